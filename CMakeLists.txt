@@ -1,0 +1,40 @@
+cmake_minimum_required(VERSION 3.25)
+project(augur VERSION 0.1.0 LANGUAGES C CXX
+        DESCRIPTION "On-line fault detection and recognition for aircraft telemetry")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(AUGUR_WERROR "Treat compiler warnings as errors" OFF)
+set(AUGUR_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
+option(AUGUR_BUILD_TESTS "Build the tests" ON)
+option(AUGUR_BUILD_BENCHMARKS "Build the benchmarks" ON)
+
+# Every executable of every component lands in <build>/bin.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+if(AUGUR_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(AUGUR_SANITIZE)
+  add_compile_options(-fsanitize=${AUGUR_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${AUGUR_SANITIZE})
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+add_subdirectory(idl)
+add_subdirectory(plant)
+
+if(AUGUR_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,253 @@
+#include "augur/plant/flight.h"
+
+#include <cmath>
+#include <string>
+
+namespace augur::plant {
+namespace {
+
+constexpr RecordColumn kColumns[] = {
+    {"t_s", &Record::t_s},
+    {"pde", &Record::pde},
+    {"ptr", &Record::ptr},
+    {"elevator_rad", &Record::elevator_rad},
+    {"elevator_trim_rad", &Record::elevator_trim_rad},
+    {"thrust_lbf", &Record::thrust_lbf},
+    {"thrust_trim_lbf", &Record::thrust_trim_lbf},
+    {"lift_lbf", &Record::lift_lbf},
+    {"drag_lbf", &Record::drag_lbf},
+    {"airspeed_ft_s", &Record::airspeed_ft_s},
+    {"flight_path_rad", &Record::flight_path_rad},
+    {"pitch_rad", &Record::pitch_rad},
+    {"pitch_rate_rad_s", &Record::pitch_rate_rad_s},
+    {"alpha_rad", &Record::alpha_rad},
+    {"altitude_ft", &Record::altitude_ft},
+    {"range_ft", &Record::range_ft},
+};
+
+// Instants are k·CINT; comparisons with event times forgive rounding of that product.
+constexpr double kRelativeTimeTolerance = 1e-9;
+
+State InitialState(const AircraftParameters& p) {
+  return State{p.initial_pitch_rate_rad_s, p.initial_pitch_rad,     p.initial_airspeed_ft_s,
+               p.initial_flight_path_rad,  p.initial_altitude_ft,   p.initial_range_ft};
+}
+
+State Add(const State& x, const State& r, double h) {
+  return State{x.pitch_rate_rad_s + h * r.pitch_rate_rad_s, x.pitch_rad + h * r.pitch_rad,
+               x.airspeed_ft_s + h * r.airspeed_ft_s,       x.flight_path_rad + h * r.flight_path_rad,
+               x.altitude_ft + h * r.altitude_ft,           x.range_ft + h * r.range_ft};
+}
+
+State Rk4Step(const AircraftModel& model, const ControlReferences& refs, const State& x,
+              double h) {
+  const State k1 = model.Rates(refs, x);
+  const State k2 = model.Rates(refs, Add(x, k1, 0.5 * h));
+  const State k3 = model.Rates(refs, Add(x, k2, 0.5 * h));
+  const State k4 = model.Rates(refs, Add(x, k3, h));
+  const auto combine = [h](double x0, double a, double b, double c, double d) {
+    return x0 + h / 6.0 * (a + 2.0 * b + 2.0 * c + d);
+  };
+  return State{
+      combine(x.pitch_rate_rad_s, k1.pitch_rate_rad_s, k2.pitch_rate_rad_s,
+              k3.pitch_rate_rad_s, k4.pitch_rate_rad_s),
+      combine(x.pitch_rad, k1.pitch_rad, k2.pitch_rad, k3.pitch_rad, k4.pitch_rad),
+      combine(x.airspeed_ft_s, k1.airspeed_ft_s, k2.airspeed_ft_s, k3.airspeed_ft_s,
+              k4.airspeed_ft_s),
+      combine(x.flight_path_rad, k1.flight_path_rad, k2.flight_path_rad, k3.flight_path_rad,
+              k4.flight_path_rad),
+      combine(x.altitude_ft, k1.altitude_ft, k2.altitude_ft, k3.altitude_ft, k4.altitude_ft),
+      combine(x.range_ft, k1.range_ft, k2.range_ft, k3.range_ft, k4.range_ft)};
+}
+
+bool Healthy(const State& x) {
+  return std::isfinite(x.pitch_rate_rad_s) && std::isfinite(x.pitch_rad) &&
+         std::isfinite(x.flight_path_rad) && std::isfinite(x.altitude_ft) &&
+         std::isfinite(x.range_ft) && std::isfinite(x.airspeed_ft_s) && x.airspeed_ft_s > 0.0;
+}
+
+// The listing's trim phase: re-initialise from trial initial conditions until the
+// weighted error of the rates is within ERMX. It corrects GAZ, THZ and DEZ in the
+// nominal set and the control-law references THTRIM and UTRIM. (DETRIM keeps its
+// constant value during the iteration, as in the listing.)
+Result<TrimReport> Trim(AircraftParameters& p, const FlightSettings& s, ControlReferences& refs) {
+  TrimReport report;
+  for (int pass = 0; pass < Flight::kMaxTrimPasses; ++pass) {
+    const Evaluation e = AircraftModel(p).Evaluate(refs, InitialState(p));
+    const double vd = e.rate.airspeed_ft_s, qd = e.rate.pitch_rate_rad_s,
+                 gad = e.rate.flight_path_rad;
+    const double error = std::pow(s.trim_weight_airspeed * vd, 2) +
+                         std::pow(s.trim_weight_pitch_rate * qd, 2) +
+                         std::pow(s.trim_weight_flight_path * gad, 2);
+    const bool accepted = error <= s.trim_error_max;
+    if (!accepted) {
+      p.initial_flight_path_rad += s.trim_gain_flight_path * vd;
+      p.initial_pitch_rad += s.trim_gain_pitch * gad;
+      p.elevator_reference_rad += s.trim_gain_elevator * qd;
+      refs.pitch_trim_rad = p.initial_pitch_rad;
+      refs.speed_trim_ft_s = e.speed_x_ft_s;
+    }
+    report.passes.push_back(TrimPass{vd, qd, gad, error, accepted, p.initial_flight_path_rad,
+                                     p.initial_pitch_rad, p.elevator_reference_rad,
+                                     p.thrust_reference_lbf});
+    if (accepted) return report;
+    if (!std::isfinite(error)) break;
+  }
+  const double last = report.passes.back().weighted_error;
+  return Status::Internal("trim did not converge after " + std::to_string(report.passes.size()) +
+                          " passes (weighted error " + std::to_string(last) + " > ERMX " +
+                          std::to_string(s.trim_error_max) + ")");
+}
+
+}  // namespace
+
+std::span<const RecordColumn> RecordColumns() { return kColumns; }
+
+Status Scenario::Validate() const {
+  AUGUR_RETURN_IF_ERROR(settings.Validate());
+  AUGUR_RETURN_IF_ERROR(aircraft.Validate().WithContext("aircraft"));
+  if (broken) AUGUR_RETURN_IF_ERROR(broken->Validate().WithContext("broken model"));
+  if (!(h_max_s > 0.0) || !std::isfinite(h_max_s))
+    return Status::InvalidArgument("the largest step h_max must be positive, got " +
+                                   std::to_string(h_max_s));
+  if (!broken && settings.accident_time_s <= settings.duration_s)
+    return Status::InvalidArgument("TBREAK=" + std::to_string(settings.accident_time_s) +
+                                   " falls within the flight but no broken model is given");
+  return Status::Ok();
+}
+
+Flight::Flight(const Scenario& scenario, AircraftModel nominal)
+    : settings_(scenario.settings),
+      model_(std::move(nominal)),
+      random_(static_cast<std::uint64_t>(scenario.settings.seed)) {
+  if (scenario.broken) broken_.emplace(*scenario.broken);
+  const double cint = settings_.communication_interval_s;
+  time_tolerance_s_ = kRelativeTimeTolerance * cint;
+  last_instant_ = static_cast<std::int64_t>(
+      std::ceil(settings_.duration_s / cint - kRelativeTimeTolerance));
+  substeps_ = static_cast<int>(std::ceil(cint / scenario.h_max_s - kRelativeTimeTolerance));
+  next_pulse_s_ = settings_.first_pulse_time_s;
+}
+
+Result<Flight> Flight::Start(const Scenario& scenario) {
+  AUGUR_RETURN_IF_ERROR(scenario.Validate());
+  AircraftParameters nominal = scenario.aircraft;
+  const FlightSettings& s = scenario.settings;
+  ControlReferences refs{s.elevator_trim_rad, s.thrust_trim_lbf, s.pitch_trim_rad,
+                         s.speed_trim_ft_s};
+  auto trim = Trim(nominal, s, refs);
+  if (!trim.ok()) return trim.status();
+
+  Flight flight(scenario, AircraftModel(nominal));
+  flight.trim_ = std::move(trim).value();
+  flight.refs_ = refs;
+  flight.state_ = InitialState(nominal);
+  flight.RunInstant();
+  return flight;
+}
+
+// The DYNAMIC section at one communication instant.
+void Flight::RunDynamic(double t) {
+  const AircraftParameters& p = model_.parameters();
+  const FlightSettings& s = settings_;
+  const double dez = p.elevator_reference_rad, trz = p.thrust_reference_lbf;
+  const auto step = [&](double at_s) { return Reached(t, at_s) ? 1.0 : 0.0; };  // ACSL STEP
+  const auto pulse = [&](double interval_s) {
+    if (!Reached(t, next_pulse_s_)) return;
+    // Draw order fixed by DESIGN §3: the interval, then PDE, then PTR.
+    next_pulse_s_ += interval_s * random_.Uniform(s.pulse_spread_low, s.pulse_spread_high);
+    pde_ = std::trunc(random_.Uniform(1.0, 3.9999));
+    ptr_ = std::trunc(random_.Uniform(1.0, 3.9999));
+    refs_.elevator_trim_rad = dez + (pde_ - 2.0) * p.elevator_pulse_rad;
+    refs_.thrust_trim_lbf = trz + (ptr_ - 2.0) * p.thrust_pulse_lbf;
+  };
+
+  switch (s.driving()) {
+    case DrivingFunction::kUndriven:
+      refs_.elevator_trim_rad = dez;
+      refs_.thrust_trim_lbf = trz;
+      break;
+    case DrivingFunction::kSteps:
+      refs_.elevator_trim_rad = dez + s.elevator_step1_rad * step(s.elevator_step1_time_s) +
+                                s.elevator_step2_rad * step(s.elevator_step2_time_s) +
+                                s.elevator_step3_rad * step(s.elevator_step3_time_s);
+      refs_.thrust_trim_lbf = trz + s.thrust_step1_lbf * step(s.thrust_step1_time_s) +
+                              s.thrust_step2_lbf * step(s.thrust_step2_time_s) +
+                              s.thrust_step3_lbf * step(s.thrust_step3_time_s);
+      break;
+    case DrivingFunction::kShaken:
+      pulse(p.pulse_interval_s);
+      break;
+    case DrivingFunction::kHarmonic:
+      pde_ = std::sin(s.elevator_frequency_rad_s * t);
+      refs_.elevator_trim_rad = dez + pde_ * p.elevator_pulse_rad;
+      ptr_ = std::sin(s.thrust_frequency_rad_s * t);
+      refs_.thrust_trim_lbf = trz + ptr_ * p.thrust_pulse_lbf;
+      break;
+    case DrivingFunction::kNormalSteps:
+      pulse(s.normal_pulse_interval_s);
+      break;
+  }
+
+  // B1: from TBREAK on the broken set is in force. (The listing reaches B1 in INPT 2
+  // and 4 only at pulse instants; the thesis's accident happens at TBREAK itself, so
+  // the switch is checked at every instant.) THTRIM and UTRIM keep their values.
+  if (broken_ && !accident_happened_ && Reached(t, s.accident_time_s)) {
+    model_ = *broken_;
+    accident_happened_ = true;
+  }
+}
+
+void Flight::RunInstant() {
+  const double t = static_cast<double>(instant_) * settings_.communication_interval_s;
+  const Evaluation e = model_.Evaluate(refs_, state_);
+  RunDynamic(t);
+  record_ = Record{t,
+                   pde_,
+                   ptr_,
+                   e.elevator_rad,
+                   refs_.elevator_trim_rad,
+                   e.thrust_lbf,
+                   refs_.thrust_trim_lbf,
+                   e.lift_lbf,
+                   e.drag_lbf,
+                   state_.airspeed_ft_s,
+                   state_.flight_path_rad,
+                   state_.pitch_rad,
+                   state_.pitch_rate_rad_s,
+                   e.alpha_rad,
+                   state_.altitude_ft,
+                   state_.range_ft};
+}
+
+Status Flight::Advance() {
+  if (finished()) return Status::FailedPrecondition("the flight has reached TMX");
+  const double h = settings_.communication_interval_s / substeps_;
+  State x = state_;
+  for (int i = 0; i < substeps_; ++i) x = Rk4Step(model_, refs_, x, h);
+  const double t_next = static_cast<double>(instant_ + 1) * settings_.communication_interval_s;
+  if (!Healthy(x)) {
+    last_instant_ = instant_;  // nothing more to fly
+    return Status::Internal("the flight diverged before t=" + std::to_string(t_next) +
+                            " s (airspeed " + std::to_string(x.airspeed_ft_s) + " ft/s)");
+  }
+  state_ = x;
+  ++instant_;
+  RunInstant();
+  return Status::Ok();
+}
+
+Result<std::vector<Record>> Simulate(const Scenario& scenario) {
+  auto flight = Flight::Start(scenario);
+  if (!flight.ok()) return flight.status();
+  std::vector<Record> records;
+  records.reserve(static_cast<std::size_t>(flight->last_instant()) + 1);
+  records.push_back(flight->record());
+  while (!flight->finished()) {
+    AUGUR_RETURN_IF_ERROR(flight->Advance());
+    records.push_back(flight->record());
+  }
+  return records;
+}
+
+}  // namespace augur::plant

@@ -33,33 +33,6 @@ State InitialState(const AircraftParameters& p) {
                p.initial_flight_path_rad,  p.initial_altitude_ft,   p.initial_range_ft};
 }
 
-State Add(const State& x, const State& r, double h) {
-  return State{x.pitch_rate_rad_s + h * r.pitch_rate_rad_s, x.pitch_rad + h * r.pitch_rad,
-               x.airspeed_ft_s + h * r.airspeed_ft_s,       x.flight_path_rad + h * r.flight_path_rad,
-               x.altitude_ft + h * r.altitude_ft,           x.range_ft + h * r.range_ft};
-}
-
-State Rk4Step(const AircraftModel& model, const ControlReferences& refs, const State& x,
-              double h) {
-  const State k1 = model.Rates(refs, x);
-  const State k2 = model.Rates(refs, Add(x, k1, 0.5 * h));
-  const State k3 = model.Rates(refs, Add(x, k2, 0.5 * h));
-  const State k4 = model.Rates(refs, Add(x, k3, h));
-  const auto combine = [h](double x0, double a, double b, double c, double d) {
-    return x0 + h / 6.0 * (a + 2.0 * b + 2.0 * c + d);
-  };
-  return State{
-      combine(x.pitch_rate_rad_s, k1.pitch_rate_rad_s, k2.pitch_rate_rad_s,
-              k3.pitch_rate_rad_s, k4.pitch_rate_rad_s),
-      combine(x.pitch_rad, k1.pitch_rad, k2.pitch_rad, k3.pitch_rad, k4.pitch_rad),
-      combine(x.airspeed_ft_s, k1.airspeed_ft_s, k2.airspeed_ft_s, k3.airspeed_ft_s,
-              k4.airspeed_ft_s),
-      combine(x.flight_path_rad, k1.flight_path_rad, k2.flight_path_rad, k3.flight_path_rad,
-              k4.flight_path_rad),
-      combine(x.altitude_ft, k1.altitude_ft, k2.altitude_ft, k3.altitude_ft, k4.altitude_ft),
-      combine(x.range_ft, k1.range_ft, k2.range_ft, k3.range_ft, k4.range_ft)};
-}
-
 bool Healthy(const State& x) {
   return std::isfinite(x.pitch_rate_rad_s) && std::isfinite(x.pitch_rad) &&
          std::isfinite(x.flight_path_rad) && std::isfinite(x.altitude_ft) &&
@@ -223,8 +196,7 @@ void Flight::RunInstant() {
 Status Flight::Advance() {
   if (finished()) return Status::FailedPrecondition("the flight has reached TMX");
   const double h = settings_.communication_interval_s / substeps_;
-  State x = state_;
-  for (int i = 0; i < substeps_; ++i) x = Rk4Step(model_, refs_, x, h);
+  const State x = model_.Integrate(refs_, state_, h, substeps_);
   const double t_next = static_cast<double>(instant_ + 1) * settings_.communication_interval_s;
   if (!Healthy(x)) {
     last_instant_ = instant_;  // nothing more to fly

@@ -44,17 +44,24 @@ class AircraftModel {
   explicit AircraftModel(const AircraftParameters& p);
 
   Evaluation Evaluate(const ControlReferences& refs, const State& x) const;
-  // Only the rates: the integrator's inner loop.
-  State Rates(const ControlReferences& refs, const State& x) const;
+  State Rates(const ControlReferences& refs, const State& x) const { return Evaluate(refs, x).rate; }
+
+  // `steps` classical RK4 steps of `h_s` from `x` with the references held fixed: the
+  // integration between two communication instants.
+  State Integrate(const ControlReferences& refs, const State& x, double h_s, int steps) const;
 
   const AircraftParameters& parameters() const { return p_; }
 
  private:
+  Evaluation EvaluateInline(const ControlReferences& refs, const State& x) const;
+
   AircraftParameters p_;
-  double mass_slug_;
+  // Reciprocals and products of the constants, so an evaluation divides only once.
+  double inverse_mass_per_slug_;
+  double inverse_inertia_per_slug_ft2_;
   double half_density_area_;     // 0.5·RO·S: QP·S = half_density_area·V²
   double half_chord_ft_;         // CBAR/2
-  double gad_inertia_per_v_;     // MASS + 0.25·RO·S·CBAR·CLAD: GAD's denominator over V
+  double inverse_gad_inertia_;   // 1 / (MASS + 0.25·RO·S·CBAR·CLAD): GAD's denominator is this·V
 };
 
 }  // namespace augur::plant

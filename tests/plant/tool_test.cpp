@@ -1,0 +1,145 @@
+// augur-plant as its users meet it: a real process, its output and its exit code.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ToolRun {
+  int exit_code;
+  std::string output;  // stdout and stderr together
+};
+
+ToolRun Plant(const std::string& arguments, bool with_stderr = true) {
+  const std::string command =
+      std::string(AUGUR_PLANT_BIN) + " " + arguments + (with_stderr ? " 2>&1" : " 2>/dev/null");
+  FILE* pipe = popen(command.c_str(), "r");
+  std::string output;
+  char buffer[4096];
+  for (std::size_t n; (n = fread(buffer, 1, sizeof buffer, pipe)) > 0;) output.append(buffer, n);
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+}
+
+class PlantTool : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("augur_plant_tool_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string Path(const std::string& name) const { return (dir_ / name).string(); }
+  fs::path dir_;
+};
+
+TEST_F(PlantTool, SimulateWritesTheRecordingColumnsInOrder) {
+  const ToolRun run = Plant("simulate --tmx 12 --cint 6", /*with_stderr=*/false);
+  ASSERT_EQ(run.exit_code, 0);
+  std::istringstream lines(run.output);
+  std::string header;
+  std::getline(lines, header);
+  EXPECT_EQ(header,
+            "t_s,pde,ptr,elevator_rad,elevator_trim_rad,thrust_lbf,thrust_trim_lbf,lift_lbf,"
+            "drag_lbf,airspeed_ft_s,flight_path_rad,pitch_rad,pitch_rate_rad_s,alpha_rad,"
+            "altitude_ft,range_ft");
+  int rows = 0;
+  for (std::string row; std::getline(lines, row);) ++rows;
+  EXPECT_EQ(rows, 3);  // t = 0, 6, 12
+}
+
+TEST_F(PlantTool, SameSeedGivesByteIdenticalFiles) {
+  const std::string args = "simulate --inpt 2 --tmx 3000 --seed 42 --output ";
+  ASSERT_EQ(Plant(args + Path("a.csv")).exit_code, 0);
+  ASSERT_EQ(Plant(args + Path("b.csv")).exit_code, 0);
+  const auto read = [](const std::string& p) {
+    std::ifstream f(p);
+    return std::string(std::istreambuf_iterator<char>(f), {});
+  };
+  EXPECT_EQ(read(Path("a.csv")), read(Path("b.csv")));
+  EXPECT_GT(read(Path("a.csv")).size(), 10000u);
+}
+
+TEST_F(PlantTool, BadInputIsOneLineNamingTheOffenderExitTwoAndNothingWritten) {
+  const std::string out = Path("never.csv");
+  struct Case {
+    std::string arguments;
+    std::string named;
+  };
+  const Case cases[] = {
+      {"--set CLAX=4.5", "CLAX"},
+      {"--set CLAL=abc", "'abc' is not a number"},
+      {"--set CLAL=nan", "'nan' is not a finite number"},
+      {"--cint 0", "CINT must be positive"},
+      {"--tmx -1", "TMX must not be negative"},
+      {"--inpt 7", "INPT"},
+      {"--broken B999", "unknown aircraft 'B999'"},
+      {"--tbreak 100", "no broken model"},
+      {"--set-broken CLAL=4", "no broken model"},
+      {"--frobnicate", "unknown option '--frobnicate'"},
+      {"--step CLAL=4", "aircraft parameter"},
+      {"--h-max 0", "h_max"},
+  };
+  for (const Case& c : cases) {
+    const ToolRun run = Plant("simulate " + c.arguments + " --output " + out);
+    EXPECT_EQ(run.exit_code, 2) << c.arguments;
+    EXPECT_NE(run.output.find(c.named), std::string::npos) << c.arguments << ": " << run.output;
+    EXPECT_EQ(std::count(run.output.begin(), run.output.end(), '\n'), 1) << run.output;
+    EXPECT_FALSE(fs::exists(out)) << c.arguments;
+  }
+}
+
+TEST_F(PlantTool, MalformedParameterFileIsNamedWithItsLine) {
+  const std::string file = Path("broken.params");
+  std::ofstream(file) << "# my model\nCLAL = 4.0\nKTH 0.2\n";
+  const ToolRun run = Plant("simulate --broken " + file + " --tbreak 60 --tmx 120");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.output.find(file + ":3"), std::string::npos) << run.output;
+}
+
+TEST_F(PlantTool, UserParameterFilesRoundTripThroughParams) {
+  const std::string file = Path("mine.params");
+  const ToolRun printed = Plant("params --aircraft B5 --set KTH=0.15", false);
+  ASSERT_EQ(printed.exit_code, 0);
+  std::ofstream(file) << printed.output;
+  const ToolRun run = Plant("params --aircraft " + file, false);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("KTH  = 0.15"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("S    = 5000"), std::string::npos) << run.output;
+}
+
+TEST_F(PlantTool, LinearizeJsonHasTheDocumentedKeys) {
+  const ToolRun run = Plant("linearize --after-accident B747 --json", false);
+  ASSERT_EQ(run.exit_code, 0);
+  for (const char* key : {"\"a_matrix\"", "\"eigenvalues\"", "\"time_constants_s\"",
+                          "\"sampling_interval_s\": 11"})
+    EXPECT_NE(run.output.find(key), std::string::npos) << key << " in " << run.output;
+}
+
+TEST_F(PlantTool, TrimPrintsTheAcceptedPass) {
+  const ToolRun run = Plant("trim", false);
+  ASSERT_EQ(run.exit_code, 0);
+  EXPECT_NE(run.output.find("pass 1:"), std::string::npos);
+  EXPECT_NE(run.output.find("<= ERMX 0.1"), std::string::npos);
+  EXPECT_EQ(run.output.find("pass 2:"), std::string::npos);
+}
+
+TEST_F(PlantTool, EveryCommandHasHelp) {
+  for (const char* command : {"simulate", "linearize", "trim", "params", "aircraft"}) {
+    const ToolRun run = Plant(std::string(command) + " --help");
+    EXPECT_EQ(run.exit_code, 0) << command;
+    EXPECT_NE(run.output.find("usage: augur-plant"), std::string::npos) << command;
+  }
+  EXPECT_EQ(Plant("--help").exit_code, 0);
+  EXPECT_EQ(Plant("fly").exit_code, 2);
+}
+
+}  // namespace

@@ -2,6 +2,7 @@ add_executable(augur_plant_tests
   parameters_test.cpp
   flight_test.cpp
   linearization_test.cpp
+  recording_test.cpp
   tool_test.cpp)
 target_link_libraries(augur_plant_tests PRIVATE augur::plant GTest::gtest_main)
 target_compile_definitions(augur_plant_tests PRIVATE

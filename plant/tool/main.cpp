@@ -7,6 +7,7 @@
 #include <string>
 
 #include "augur/cli.h"
+#include "augur/json.h"
 #include "augur/plant/aircraft_catalog.h"
 #include "augur/plant/linearization.h"
 #include "augur/plant/recording.h"
@@ -120,24 +121,26 @@ void PrintLinearizationText(const Linearization& lin, const std::string& where) 
 }
 
 void PrintLinearizationJson(const Linearization& lin, const std::string& where) {
-  std::string out = "{\"point\": \"" + where + "\", \"states\": [\"GA\", \"Q\", \"TH\", \"V\"],\n";
-  out += " \"a_matrix\": [";
+  json::Writer w;
+  w.BeginObject().Key("point").String(where).Key("states").BeginArray();
+  for (const char* state : {"GA", "Q", "TH", "V"}) w.String(state);
+  w.EndArray().Key("a_matrix").BeginArray();
   for (int i = 0; i < 4; ++i) {
-    out += i ? ", [" : "[";
-    for (int j = 0; j < 4; ++j) out += (j ? ", " : "") + FormatNumber(lin.a(i, j));
-    out += "]";
+    w.BeginArray();
+    for (int j = 0; j < 4; ++j) w.Number(lin.a(i, j));
+    w.EndArray();
   }
-  out += "],\n \"eigenvalues\": [";
-  for (std::size_t i = 0; i < lin.eigenvalues.size(); ++i)
-    out += (i ? ", [" : "[") + FormatNumber(lin.eigenvalues[i].real()) + ", " +
-           FormatNumber(lin.eigenvalues[i].imag()) + "]";
-  out += "],\n \"time_constants_s\": [";
-  for (std::size_t i = 0; i < lin.time_constants_s.size(); ++i)
-    out += (i ? ", " : "") + FormatNumber(lin.time_constants_s[i]);
-  out += "],\n \"sampling_interval_s\": ";
-  out += lin.sampling_interval_s ? FormatNumber(*lin.sampling_interval_s) : "null";
-  out += "}\n";
-  std::cout << out;
+  w.EndArray().Key("eigenvalues").BeginArray();
+  for (const auto& l : lin.eigenvalues) w.BeginArray().Number(l.real()).Number(l.imag()).EndArray();
+  w.EndArray().Key("time_constants_s").BeginArray();
+  for (double tau : lin.time_constants_s) w.Number(tau);
+  w.EndArray().Key("sampling_interval_s");
+  if (lin.sampling_interval_s)
+    w.Number(*lin.sampling_interval_s);
+  else
+    w.Null();
+  w.EndObject();
+  std::cout << w.str() << "\n";
 }
 
 int RunLinearize(const cli::Arguments& args) {

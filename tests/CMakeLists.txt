@@ -1,4 +1,5 @@
 add_subdirectory(plant)
+add_subdirectory(reasoning)
 if(AUGUR_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()

@@ -1,3 +1,5 @@
 find_package(benchmark REQUIRED)
 add_executable(augur-bench-plant plant_bench.cpp)
 target_link_libraries(augur-bench-plant PRIVATE augur::plant benchmark::benchmark)
+add_executable(augur-bench-reasoning reasoning_bench.cpp)
+target_link_libraries(augur-bench-reasoning PRIVATE augur::reasoning augur::plant benchmark::benchmark)

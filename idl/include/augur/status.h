@@ -88,9 +88,13 @@ class [[nodiscard]] Result {
 
 }  // namespace augur
 
-// Returns the error of `expr` (a Status) from the enclosing function.
-#define AUGUR_RETURN_IF_ERROR(expr)                   \
-  do {                                                \
-    if (::augur::Status augur_status_ = (expr); !augur_status_.ok()) \
-      return augur_status_;                           \
+// Returns the error of `expr` (a Status) from the enclosing function. The variable is
+// named per use so that the macro nests (a lambda inside its argument may use it too).
+#define AUGUR_STATUS_CONCAT_INNER(a, b) a##b
+#define AUGUR_STATUS_CONCAT(a, b) AUGUR_STATUS_CONCAT_INNER(a, b)
+#define AUGUR_RETURN_IF_ERROR(expr) \
+  AUGUR_RETURN_IF_ERROR_IMPL(AUGUR_STATUS_CONCAT(augur_status_, __COUNTER__), expr)
+#define AUGUR_RETURN_IF_ERROR_IMPL(name, expr)         \
+  do {                                                 \
+    if (::augur::Status name = (expr); !name.ok()) return name; \
   } while (false)

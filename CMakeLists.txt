@@ -32,6 +32,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 add_subdirectory(idl)
 add_subdirectory(reasoning)
 add_subdirectory(plant)
+add_subdirectory(library-db)
 
 if(AUGUR_BUILD_TESTS)
   enable_testing()

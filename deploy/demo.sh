@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The main job: installs what is missing, builds Augur and runs the demo of an accident.
-# Until the monitor and the service exist it shows the plant: the thesis's detection
-# flight (B4 cruise in normal flight, INPT=4, that suffers the B747 accident at 6000 s),
-# the aircraft's modes before and after, and what the accident does to the outputs.
+# Until the monitor and the service exist it shows the plant and the library: the
+# thesis's detection flight (B4 cruise in normal flight, INPT=4, that suffers the B747
+# accident at 6000 s), the aircraft's modes before and after, what the accident does to
+# the outputs, and the mask library learned from the plant (thesis 5.5).
 #   deploy/demo.sh [--broken B747|B5|B13|B14|FILE] [--seed N]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -20,7 +21,7 @@ done
 
 "$root/deploy/install-deps.sh"
 cmake -S "$root" -B "$root/build" -DAUGUR_WERROR=ON > /dev/null
-cmake --build "$root/build" -j"$(nproc)" --target augur-plant
+cmake --build "$root/build" -j"$(nproc)" --target augur-plant augur-library
 
 plant="$root/build/bin/augur-plant"
 out="$root/build/demo"
@@ -55,4 +56,12 @@ awk -F, -v name="$broken" '
   }' "$recording"
 echo
 echo "recording: $recording"
-echo "(the monitor that detects and recognises the accident arrives with issues 3-7)"
+echo
+echo "== The mask library (thesis 5.5), learned from the plant"
+library="$out/library.db"
+[ -f "$library" ] || "$root/build/bin/augur-library" bootstrap --db "$library" 2>/dev/null
+"$root/build/bin/augur-library" list --db "$library"
+echo
+"$root/build/bin/augur-library" show B4 --db "$library" | sed -n '/masks/,$p'
+echo
+echo "(the monitor that detects and recognises the accident arrives with issues 5-7)"

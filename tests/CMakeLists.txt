@@ -1,5 +1,6 @@
 add_subdirectory(plant)
 add_subdirectory(reasoning)
+add_subdirectory(library)
 if(AUGUR_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()

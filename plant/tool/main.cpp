@@ -1,11 +1,10 @@
 // augur-plant: the quantitative aircraft of the thesis as a command-line tool.
 #include <cstdio>
 #include <exception>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <string>
 
+#include "augur/atomic_file.h"
 #include "augur/cli.h"
 #include "augur/json.h"
 #include "augur/plant/aircraft_catalog.h"
@@ -53,24 +52,6 @@ void NoteLateAccident(const NamedScenario& named) {
     std::cerr << "augur-plant: note: the accident at TBREAK=" << FormatNumber(s.accident_time_s)
               << " s comes after the end of the flight (TMX=" << FormatNumber(s.duration_s)
               << " s); give --tbreak\n";
-}
-
-// Writes `text` to `path` through a temporary file, so a failure leaves no partial file.
-Status WriteFileAtomically(const std::string& path, const std::string& text) {
-  const std::string temporary = path + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) return Status::NotFound("cannot write '" + temporary + "'");
-    out.write(text.data(), static_cast<std::streamsize>(text.size()));
-    if (!out.flush()) return Status::Internal("writing '" + temporary + "' failed");
-  }
-  std::error_code error;
-  std::filesystem::rename(temporary, path, error);
-  if (error) {
-    std::filesystem::remove(temporary, error);
-    return Status::Internal("cannot move the recording to '" + path + "'");
-  }
-  return Status::Ok();
 }
 
 int RunSimulate(const cli::Arguments& args) {

@@ -1,45 +1,24 @@
 // augur-plant as its users meet it: a real process, its output and its exit code.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 
+#include "process.h"
+
 namespace {
 
 namespace fs = std::filesystem;
-
-struct ToolRun {
-  int exit_code;
-  std::string output;  // stdout and stderr together
-};
+using augur::testing::ReadFile;
+using augur::testing::ToolRun;
 
 ToolRun Plant(const std::string& arguments, bool with_stderr = true) {
-  const std::string command =
-      std::string(AUGUR_PLANT_BIN) + " " + arguments + (with_stderr ? " 2>&1" : " 2>/dev/null");
-  FILE* pipe = popen(command.c_str(), "r");
-  std::string output;
-  char buffer[4096];
-  for (std::size_t n; (n = fread(buffer, 1, sizeof buffer, pipe)) > 0;) output.append(buffer, n);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+  return augur::testing::RunTool(AUGUR_PLANT_BIN, arguments, with_stderr);
 }
 
-class PlantTool : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("augur_plant_tool_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string Path(const std::string& name) const { return (dir_ / name).string(); }
-  fs::path dir_;
-};
+class PlantTool : public augur::testing::TempDirTest {};
 
 TEST_F(PlantTool, SimulateWritesTheRecordingColumnsInOrder) {
   const ToolRun run = Plant("simulate --tmx 12 --cint 6", /*with_stderr=*/false);
@@ -60,12 +39,8 @@ TEST_F(PlantTool, SameSeedGivesByteIdenticalFiles) {
   const std::string args = "simulate --inpt 2 --tmx 3000 --seed 42 --output ";
   ASSERT_EQ(Plant(args + Path("a.csv")).exit_code, 0);
   ASSERT_EQ(Plant(args + Path("b.csv")).exit_code, 0);
-  const auto read = [](const std::string& p) {
-    std::ifstream f(p);
-    return std::string(std::istreambuf_iterator<char>(f), {});
-  };
-  EXPECT_EQ(read(Path("a.csv")), read(Path("b.csv")));
-  EXPECT_GT(read(Path("a.csv")).size(), 10000u);
+  EXPECT_TRUE(ReadFile(Path("a.csv")) == ReadFile(Path("b.csv")));
+  EXPECT_GT(ReadFile(Path("a.csv")).size(), 10000u);
 }
 
 TEST_F(PlantTool, BadInputIsOneLineNamingTheOffenderExitTwoAndNothingWritten) {

@@ -1,0 +1,96 @@
+// The mask library: an SQLite file of generative models and priority rules (thesis
+// 5.5, DESIGN §6). People curate it with `augur-library`; the service reads it while it
+// runs and sees another process's changes through data_version().
+//
+// Every write is one BEGIN IMMEDIATE transaction that validates before it changes
+// anything, so a failed write leaves the library as it was, and a reader (which reads
+// a model inside one read transaction) never sees half of one.
+//
+// Thread safety: a Library is one connection, used by one thread at a time. Several
+// processes may open the same file at once (WAL).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "augur/idl/library.pb.h"
+#include "augur/status.h"
+
+namespace augur::library {
+
+namespace v1 = ::augur::library::v1;
+
+// The version of the exchange format this build writes and reads.
+inline constexpr std::uint32_t kFormatVersion = 1;
+
+struct ModelSummary {
+  std::string name;
+  std::string description;
+  bool enabled;
+  int priority;
+  double sampling_interval_s;
+  std::vector<std::string> tags;
+  std::vector<std::string> outputs;
+};
+
+enum class ImportMode {
+  kAddOnly,  // a model or rule whose name is already in the library is an error
+  kReplace,  // such a model or rule is replaced
+};
+
+struct VerifyReport {
+  std::vector<std::string> problems;  // empty: the library is sound
+  int models_checked = 0;
+  int rules_checked = 0;
+};
+
+class Library {
+ public:
+  // Opens (creating it with `create`) and migrates the file to the current schema. A
+  // file from a newer Augur, or one that is not a library, is refused untouched.
+  static Result<Library> Open(const std::string& path, bool create);
+
+  Library(Library&&) noexcept;
+  Library& operator=(Library&&) noexcept;
+  ~Library();
+
+  Result<std::vector<ModelSummary>> List();
+  Result<v1::Model> Get(const std::string& name);
+  Result<std::vector<v1::Model>> GetAll();
+
+  Status Add(const v1::Model& model);  // the name must be new
+  Status Remove(const std::string& name);  // refused while a rule names the model
+  Status SetEnabled(const std::string& name, bool enabled);
+  Status SetPriority(const std::string& name, int priority);
+
+  Result<std::vector<v1::Rule>> Rules();  // in evaluation order
+  Status AddRule(const v1::Rule& rule);
+  Status RemoveRule(const std::string& name);
+
+  // The named models (all when empty) and, for the whole library, the rules.
+  Result<v1::LibraryFile> Export(const std::vector<std::string>& names = {});
+  // All or nothing: every model and rule is validated first.
+  Status Import(const v1::LibraryFile& file, ImportMode mode);
+
+  // SQLite's integrity and foreign-key checks, and every model and rule re-validated.
+  Result<VerifyReport> Verify();
+
+  // A number that changes whenever another connection commits to the file.
+  Result<std::int64_t> DataVersion();
+
+  const std::string& path() const;
+
+ private:
+  struct Impl;
+  explicit Library(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+// The canonical form the library stores and exports: masks in output order, tags
+// sorted, empty strategy and provenance cleared.
+v1::Model Canonical(v1::Model model);
+
+}  // namespace augur::library

@@ -1,0 +1,58 @@
+// The service's view of the library: the enabled models, ready to run, and the rules,
+// reloaded whenever another process (augur-library) commits a change, without a
+// restart. Poll() costs one PRAGMA when nothing changed.
+//
+// A snapshot is immutable and shared: a consultation keeps using the snapshot it
+// started with while a newer one is loaded.
+//
+// Thread safety: one thread polls; snapshots may be read from any thread.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "augur/idl/library.pb.h"
+#include "augur/library/library.h"
+#include "augur/reasoning/generative_model.h"
+#include "augur/status.h"
+
+namespace augur::library {
+
+struct LoadedModel {
+  v1::Model stored;                  // as curated: tags, priority, training evidence, ...
+  reasoning::GenerativeModel model;  // what the monitor runs
+};
+
+struct LibrarySnapshot {
+  std::int64_t version = 0;          // increases with every reload
+  std::vector<LoadedModel> models;   // the enabled ones, by name
+  std::vector<v1::Model> all;        // every model, for the priority rules
+  std::vector<v1::Rule> rules;
+  std::vector<std::string> skipped;  // models that failed to load, with the reason
+};
+
+class LibraryReader {
+ public:
+  // Opens the library and loads the first snapshot; a library that cannot be opened
+  // is an error (the service refuses to start).
+  static Result<LibraryReader> Open(const std::string& path);
+
+  // Reloads when another connection committed since the last load. True when a new
+  // snapshot was loaded. A failed reload keeps the previous snapshot.
+  Result<bool> Poll();
+
+  std::shared_ptr<const LibrarySnapshot> snapshot() const { return snapshot_; }
+
+ private:
+  LibraryReader(Library library, std::int64_t data_version, std::shared_ptr<const LibrarySnapshot> s)
+      : library_(std::move(library)), data_version_(data_version), snapshot_(std::move(s)) {}
+  static Result<std::shared_ptr<const LibrarySnapshot>> Load(Library& library, std::int64_t version);
+
+  Library library_;
+  std::int64_t data_version_;
+  std::shared_ptr<const LibrarySnapshot> snapshot_;
+};
+
+}  // namespace augur::library

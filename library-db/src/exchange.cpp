@@ -1,0 +1,101 @@
+#include "augur/library/exchange.h"
+
+#include <google/protobuf/io/coded_stream.h>
+#include <google/protobuf/io/tokenizer.h>
+#include <google/protobuf/io/zero_copy_stream_impl_lite.h>
+#include <google/protobuf/text_format.h>
+
+#include <fstream>
+
+#include "augur/atomic_file.h"
+
+namespace augur::library {
+namespace {
+
+// Deeper than the schema ever nests (LibraryFile > Rule > Clause > FeatureTest).
+constexpr int kMaxNesting = 16;
+
+class ErrorCollector : public google::protobuf::io::ErrorCollector {
+ public:
+  explicit ErrorCollector(std::string_view origin) : origin_(origin) {}
+  void AddError(int line, int column, const std::string& message) override {
+    if (first_.empty())
+      first_ = origin_ + ":" + std::to_string(line + 1) + ":" + std::to_string(column + 1) + ": " +
+               message;
+  }
+  const std::string& first() const { return first_; }
+
+ private:
+  std::string origin_;
+  std::string first_;
+};
+
+}  // namespace
+
+FileFormat FormatForPath(std::string_view path) {
+  for (std::string_view ext : {".txtpb", ".textproto", ".pbtxt"})
+    if (path.ends_with(ext)) return FileFormat::kText;
+  return FileFormat::kBinary;
+}
+
+Result<v1::LibraryFile> ParseLibraryFile(std::string_view bytes, FileFormat format,
+                                         std::string_view origin) {
+  if (bytes.size() > kMaxExchangeFileBytes)
+    return Status::InvalidArgument(std::string(origin) + ": larger than " +
+                                   std::to_string(kMaxExchangeFileBytes >> 20) + " MiB");
+  v1::LibraryFile file;
+  if (format == FileFormat::kText) {
+    google::protobuf::TextFormat::Parser parser;
+    ErrorCollector errors(origin);
+    parser.RecordErrorsTo(&errors);
+    parser.SetRecursionLimit(kMaxNesting);
+    google::protobuf::io::ArrayInputStream input(bytes.data(), static_cast<int>(bytes.size()));
+    if (!parser.Parse(&input, &file))
+      return Status::InvalidArgument(errors.first().empty() ? std::string(origin) + ": not a library text file"
+                                                            : errors.first());
+  } else {
+    google::protobuf::io::CodedInputStream input(reinterpret_cast<const std::uint8_t*>(bytes.data()),
+                                                 static_cast<int>(bytes.size()));
+    input.SetRecursionLimit(kMaxNesting);
+    if (!file.ParseFromCodedStream(&input) || !input.ConsumedEntireMessage())
+      return Status::InvalidArgument(std::string(origin) +
+                                     ": not a binary library file (for the text format use a "
+                                     ".txtpb name or --format text)");
+  }
+  if (file.format_version() == 0)
+    return Status::InvalidArgument(std::string(origin) + ": format_version is missing");
+  return file;
+}
+
+std::string SerializeLibraryFile(const v1::LibraryFile& file, FileFormat format) {
+  std::string out;
+  if (format == FileFormat::kText) {
+    google::protobuf::TextFormat::Printer printer;
+    printer.PrintToString(file, &out);
+    return out;
+  }
+  // Deterministic: the same library always gives the same bytes (maps included).
+  google::protobuf::io::StringOutputStream stream(&out);
+  google::protobuf::io::CodedOutputStream coded(&stream);
+  coded.SetSerializationDeterministic(true);
+  file.SerializeToCodedStream(&coded);
+  coded.Trim();
+  return out;
+}
+
+Result<v1::LibraryFile> ReadLibraryFile(const std::string& path, std::optional<FileFormat> format) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return Status::NotFound("cannot read '" + path + "'");
+  std::string bytes(kMaxExchangeFileBytes + 1, '\0');
+  in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  bytes.resize(static_cast<std::size_t>(in.gcount()));
+  return ParseLibraryFile(bytes, format.value_or(FormatForPath(path)), path);
+}
+
+Status WriteLibraryFile(const std::string& path, const v1::LibraryFile& file,
+                        std::optional<FileFormat> format) {
+  const std::string bytes = SerializeLibraryFile(file, format.value_or(FormatForPath(path)));
+  return WriteFileAtomically(path, bytes);
+}
+
+}  // namespace augur::library

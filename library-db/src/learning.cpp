@@ -1,0 +1,335 @@
+#include "augur/library/learning.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <map>
+#include <sstream>
+
+#include "augur/json.h"
+#include "augur/library/model_validation.h"
+#include "augur/plant/linearization.h"
+#include "augur/reasoning/behaviour_table.h"
+
+namespace augur::library {
+namespace {
+
+using reasoning::Role;
+
+// Short names for the plant's channels, as the thesis writes them.
+std::string VariableName(const std::string& field) {
+  static const std::map<std::string, std::string, std::less<>> kNames = {
+      {"lift_lbf", "l"}, {"drag_lbf", "d"}, {"airspeed_ft_s", "v"}, {"flight_path_rad", "ga"},
+      {"pitch_rad", "th"}, {"pitch_rate_rad_s", "q"}, {"alpha_rad", "al"}};
+  const auto it = kNames.find(field);
+  return it == kNames.end() ? field : it->second;
+}
+
+bool AreLevels(std::span<const double> values, int levels) {
+  return std::all_of(values.begin(), values.end(), [levels](double x) {
+    return x == std::floor(x) && x >= 1 && x <= levels;
+  });
+}
+
+std::string NowUtc() {
+  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  char buffer[32];
+  std::strftime(buffer, sizeof buffer, "%Y-%m-%dT%H:%M:%SZ", &utc);
+  return buffer;
+}
+
+void WriteMask(json::Writer& w, const reasoning::Mask& mask) {
+  const auto matrix = mask.matrix();
+  w.BeginArray();
+  for (int r = 0; r < matrix.rows(); ++r) {
+    w.BeginArray();
+    for (int c = 0; c < matrix.cols(); ++c) w.Int(matrix(r, c));
+    w.EndArray();
+  }
+  w.EndArray();
+}
+
+v1::RankedMask ToRanked(const reasoning::RankedMask& ranked) {
+  v1::RankedMask out;
+  *out.mutable_mask() = FromMask(ranked.mask);
+  out.set_entropy_hm(ranked.quality.h_m);
+  out.set_entropy_hr(ranked.quality.h_r);
+  out.set_quality(ranked.quality.q);
+  return out;
+}
+
+Result<std::vector<double>> Deviations(std::span<const double> values) {
+  auto deviations = reasoning::DeviationsFromMean(values);
+  if (!deviations.ok()) return deviations.status();
+  return std::move(deviations->values);
+}
+
+}  // namespace
+
+Result<Analysis> Analyze(const plant::RecordingTable& recording, const AnalysisRequest& request) {
+  if (request.inputs.empty() || request.outputs.empty())
+    return Status::InvalidArgument("the analysis needs at least one input and one output");
+  std::vector<reasoning::Variable> variables;
+  std::vector<AnalysedVariable> analysed;
+  std::vector<std::vector<reasoning::Level>> columns;
+  for (const auto* fields : {&request.inputs, &request.outputs}) {
+    for (const auto& field : *fields) {
+      auto column = recording.Column(field);
+      if (!column.ok()) return column.status();
+      AnalysedVariable v{field, AreLevels(*column, request.levels), std::nullopt, 0.0};
+      if (v.already_levels) {
+        auto levels = reasoning::LevelsFromNumbers(*column, request.levels);
+        if (!levels.ok()) return levels.status().WithContext(field);
+        columns.push_back(std::move(levels).value());
+      } else {
+        std::vector<double> values(column->begin(), column->end());
+        if (request.deviation) {
+          auto deviations = reasoning::DeviationsFromMean(values);
+          if (!deviations.ok()) return deviations.status().WithContext(field);
+          v.mean = deviations->mean;
+          values = std::move(deviations->values);
+        }
+        auto recoding = reasoning::Rekode(values, request.levels);
+        if (!recoding.ok()) return recoding.status().WithContext(field);
+        auto levels = recoding->Recode(values);
+        if (!levels.ok()) return levels.status().WithContext(field);
+        v.recoding = *recoding;
+        columns.push_back(std::move(levels).value());
+      }
+      variables.push_back({field, fields == &request.inputs ? Role::kInput : Role::kOutput,
+                           request.levels});
+      analysed.push_back(std::move(v));
+    }
+  }
+  auto source = reasoning::SourceModel::Create(variables);
+  if (!source.ok()) return source.status();
+  auto series = reasoning::QualitativeSeries::FromColumns(
+      std::vector<int>(variables.size(), request.levels), std::move(columns));
+  if (!series.ok()) return series.status();
+  auto candidates = reasoning::OmhisCandidates(*source, request.depth);
+  if (!candidates.ok()) return candidates.status();
+  reasoning::SearchOptions options;
+  options.max_complexity = request.max_complexity;
+  options.measure = request.quality;
+  options.workers = std::max(1, request.workers);
+  auto searches = reasoning::SearchOptimalMasks(*source, *series, *candidates, options);
+  if (!searches.ok()) return searches.status();
+
+  Analysis analysis{*source, std::move(analysed), *series, {}, {}};
+  for (std::size_t i = 0; i < searches->size(); ++i) {
+    auto& search = (*searches)[i];
+    if (search.data_size_warning) analysis.warnings.push_back(request.outputs[i] + ": " + *search.data_size_warning);
+    analysis.outputs.push_back({request.outputs[i], std::move(search)});
+  }
+  return analysis;
+}
+
+std::string AnalysisJson(const Analysis& analysis) {
+  json::Writer w;
+  w.BeginObject().Key("landmarks").BeginObject();
+  for (const auto& v : analysis.variables) {
+    if (!v.recoding) continue;
+    w.Key(v.field).BeginArray();
+    for (double landmark : v.recoding->inner_landmarks()) w.Number(landmark);
+    w.EndArray();
+  }
+  w.EndObject().Key("outputs").BeginObject();
+  for (const auto& out : analysis.outputs) {
+    w.Key(out.field).BeginObject().Key("optimal");
+    WriteMask(w, out.search.optimum.mask);
+    w.Key("runner_up");
+    if (out.search.runner_up)
+      WriteMask(w, out.search.runner_up->mask);
+    else
+      w.Null();
+    w.Key("history").BeginArray();
+    for (const auto& h : out.search.history) {
+      w.BeginObject().Key("complexity").Int(h.mask.complexity()).Key("mask");
+      WriteMask(w, h.mask);
+      w.Key("hm").Number(h.quality.h_m).Key("hr").Number(h.quality.h_r).Key("q").Number(h.quality.q);
+      w.EndObject();
+    }
+    w.EndArray().Key("masks_evaluated").Int(out.search.masks_evaluated).EndObject();
+  }
+  w.EndObject().Key("warnings").BeginArray();
+  for (const auto& warning : analysis.warnings) w.String(warning);
+  w.EndArray().EndObject();
+  return w.str() + "\n";
+}
+
+std::string AnalysisText(const Analysis& analysis) {
+  std::ostringstream out;
+  out << "variables (columns of the masks):";
+  for (const auto& v : analysis.variables) out << " " << v.field;
+  out << "\n\nrecoding\n";
+  for (const auto& v : analysis.variables) {
+    out << "  " << v.field << ": ";
+    if (!v.recoding) {
+      out << "already levels\n";
+      continue;
+    }
+    out << "inner landmarks";
+    for (double l : v.recoding->inner_landmarks()) out << " " << l;
+    out << "  (range " << v.recoding->lower_limit() << " .. " << v.recoding->upper_limit();
+    if (v.mean != 0.0) out << ", mean " << v.mean << " removed";
+    out << ")\n";
+  }
+  for (const auto& o : analysis.outputs) {
+    out << "\noutput " << o.field << ": " << o.search.masks_evaluated << " masks\n";
+    out << "  optimal mask (Q " << o.search.optimum.quality.q << ")\n" << o.search.optimum.mask.ToString();
+    if (o.search.runner_up)
+      out << "  runner-up (Q " << o.search.runner_up->quality.q << ")\n" << o.search.runner_up->mask.ToString();
+    out << "  mask history\n    complexity      H_m      H_r        Q\n";
+    for (const auto& h : o.search.history) {
+      char line[96];
+      std::snprintf(line, sizeof line, "    %10d %8.4f %8.4f %8.4f\n", h.mask.complexity(), h.quality.h_m,
+                    h.quality.h_r, h.quality.q);
+      out << line;
+    }
+  }
+  for (const auto& warning : analysis.warnings) out << "\nwarning: " << warning << "\n";
+  return out.str();
+}
+
+Result<v1::Model> LearnFromRecordings(const plant::RecordingTable& shaken,
+                                      const plant::RecordingTable& normal,
+                                      const LearnRequest& request, const Progress& progress) {
+  AnalysisRequest analysis_request = request.analysis;
+  analysis_request.deviation = true;
+  if (progress) progress("optimal mask analysis of " + std::to_string(shaken.rows()) + " rows");
+  auto analysis = Analyze(shaken, analysis_request);
+  if (!analysis.ok()) return analysis.status();
+
+  v1::Model model;
+  model.set_name(request.name);
+  model.set_description(request.description);
+  model.set_sampling_interval_s(request.sampling_interval_s);
+  model.set_enabled(true);
+  *model.mutable_provenance() = request.provenance;
+  if (model.provenance().learned_at_utc().empty()) model.mutable_provenance()->set_learned_at_utc(NowUtc());
+  for (const auto& tag : request.tags) model.add_tags(tag);
+
+  for (int column = 0; column < analysis->source.size(); ++column) {
+    const AnalysedVariable& analysed = analysis->variables[static_cast<std::size_t>(column)];
+    const auto& variable = analysis->source.variable(column);
+    auto* v = model.add_variables();
+    v->set_name(VariableName(analysed.field));
+    v->set_role(variable.role == Role::kOutput ? v1::ROLE_OUTPUT : v1::ROLE_INPUT);
+    v->set_telemetry_field(analysed.field);
+    v->set_levels(static_cast<unsigned>(variable.levels));
+    auto normal_column = normal.Column(analysed.field);
+    if (!normal_column.ok()) return normal_column.status().WithContext("normal flight");
+    std::vector<reasoning::Level> normal_levels;
+    if (!analysed.recoding) {
+      v->set_preprocessing(v1::PREPROCESSING_LEVELS);
+      auto levels = reasoning::LevelsFromNumbers(*normal_column, variable.levels);
+      if (!levels.ok()) return levels.status().WithContext("normal flight " + analysed.field);
+      normal_levels = std::move(levels).value();
+    } else {
+      v->set_preprocessing(v1::PREPROCESSING_DEVIATION);
+      const auto inner = analysed.recoding->inner_landmarks();
+      for (double landmark : inner) v->add_inner_landmarks(landmark);
+      // Thesis 5.3: the outer limits are the extremes of the normal flight's deviations
+      // (kept outside the inner landmarks, so the from-matrix stays a from-matrix).
+      auto deviations = Deviations(*normal_column);
+      if (!deviations.ok()) return deviations.status().WithContext("normal flight " + analysed.field);
+      const auto [lo, hi] = std::minmax_element(deviations->begin(), deviations->end());
+      v->set_lower_limit(std::min(*lo, inner.front()));
+      v->set_upper_limit(std::max(*hi, inner.back()));
+      auto recoding = reasoning::Recoding::Create(variable.levels, {inner.begin(), inner.end()},
+                                                  v->lower_limit(), v->upper_limit());
+      if (!recoding.ok()) return recoding.status().WithContext(analysed.field);
+      auto levels = recoding->Recode(*deviations);
+      if (!levels.ok()) return levels.status().WithContext("normal flight " + analysed.field);
+      normal_levels = std::move(levels).value();
+    }
+    std::vector<std::uint64_t> counts(static_cast<std::size_t>(variable.levels) + 2, 0);
+    for (auto level : normal_levels) ++counts[level];
+    for (auto count : counts) v->add_normal_level_counts(count);
+  }
+
+  for (const auto& output : analysis->outputs) {
+    auto* masks = model.add_masks();
+    masks->set_output(VariableName(output.field));
+    *masks->mutable_mask() = ToRanked(output.search.optimum);
+    if (output.search.runner_up) *masks->add_runner_ups() = ToRanked(*output.search.runner_up);
+    auto table = reasoning::BehaviourTable::Build(output.search.optimum.mask, analysis->series);
+    if (!table.ok()) return table.status();
+    for (const auto& transition : table->Transitions()) {
+      auto* count = masks->add_training_counts();
+      for (int level : transition.input_levels) count->add_input_levels(static_cast<unsigned>(level));
+      count->set_output_level(static_cast<unsigned>(transition.output_level));
+      count->set_count(static_cast<std::uint64_t>(transition.count));
+    }
+  }
+  AUGUR_RETURN_IF_ERROR(ValidateModel(model));
+  return model;
+}
+
+Result<double> SuggestedSamplingInterval(const plant::AircraftParameters& aircraft,
+                                         const std::optional<plant::AircraftParameters>& broken) {
+  plant::Scenario scenario;
+  scenario.aircraft = aircraft;
+  scenario.broken = broken;
+  plant::Linearization lin;
+  if (broken) {
+    auto point = plant::SettleAfterAccident(scenario);
+    if (!point.ok()) return point.status();
+    lin = plant::Linearize(point->model, point->references, point->state);
+  } else {
+    auto flight = plant::Flight::Start(scenario);
+    if (!flight.ok()) return flight.status();
+    lin = plant::Linearize(flight->model(), flight->references(), flight->state());
+  }
+  if (!lin.sampling_interval_s || *lin.sampling_interval_s <= 0)
+    return Status::FailedPrecondition("the linearized aircraft is not stable: no sampling interval");
+  return *lin.sampling_interval_s;
+}
+
+Result<v1::Model> LearnFromScenario(const ScenarioLearnRequest& request, const Progress& progress) {
+  double interval = request.learn.sampling_interval_s;
+  if (interval <= 0) {
+    auto suggested = SuggestedSamplingInterval(request.aircraft, request.broken);
+    if (!suggested.ok()) return suggested.status();
+    interval = *suggested;
+  }
+  // Thesis 5.4: flights start as B4 and break at the tenth interval; the first 100
+  // records, where the transients are, are discarded. 2501 rows remain either way.
+  constexpr int kRows = 2501, kDiscarded = 100, kBreakInterval = 10;
+  const bool broken = request.broken.has_value();
+  plant::Scenario shaken;
+  shaken.aircraft = request.aircraft;
+  shaken.broken = request.broken;
+  shaken.h_max_s = request.h_max_s;
+  shaken.settings.driving_function = 2;
+  shaken.settings.communication_interval_s = interval;
+  shaken.settings.seed = static_cast<double>(request.seed);
+  shaken.settings.duration_s = (kRows - 1 + (broken ? kDiscarded : 0)) * interval;
+  if (broken) shaken.settings.accident_time_s = kBreakInterval * interval;
+  plant::Scenario normal = shaken;
+  normal.settings.driving_function = 4;
+  normal.settings.communication_interval_s = 1.0;
+
+  if (progress) progress("shaken flight (INPT=2) at CINT=" + plant::FormatNumber(interval) + " s");
+  auto shaken_records = plant::Simulate(shaken);
+  if (!shaken_records.ok()) return shaken_records.status().WithContext("shaken flight");
+  if (progress) progress("normal flight (INPT=4) at CINT=1 s, sampled every " + plant::FormatNumber(interval) + " s");
+  auto normal_records = plant::Simulate(normal);
+  if (!normal_records.ok()) return normal_records.status().WithContext("normal flight");
+  auto shaken_table = plant::RecordingTable::FromRecords(*shaken_records);
+  auto normal_table = plant::RecordingTable::FromRecords(*normal_records).SampledEvery(interval);
+  if (!normal_table.ok()) return normal_table.status();
+  const std::size_t first = broken ? kDiscarded : 0;
+
+  LearnRequest learn = request.learn;
+  learn.sampling_interval_s = interval;
+  learn.provenance.set_method("scenario");
+  learn.provenance.add_seeds(request.seed);
+  return LearnFromRecordings(shaken_table.Rows(first, kRows), normal_table->Rows(first, kRows), learn,
+                             progress);
+}
+
+}  // namespace augur::library

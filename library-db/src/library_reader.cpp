@@ -1,0 +1,48 @@
+#include "augur/library/library_reader.h"
+
+#include "augur/library/model_validation.h"
+
+namespace augur::library {
+
+Result<std::shared_ptr<const LibrarySnapshot>> LibraryReader::Load(Library& library,
+                                                                   std::int64_t version) {
+  auto file = library.Export();  // one read transaction: models and rules agree
+  if (!file.ok()) return file.status();
+  auto snapshot = std::make_shared<LibrarySnapshot>();
+  snapshot->version = version;
+  for (const auto& model : file->models()) {
+    snapshot->all.push_back(model);
+    if (!model.enabled()) continue;
+    auto runnable = ToGenerativeModel(model);
+    if (!runnable.ok()) {
+      snapshot->skipped.push_back(runnable.status().message());
+      continue;
+    }
+    snapshot->models.push_back({model, std::move(runnable).value()});
+  }
+  snapshot->rules.assign(file->rules().begin(), file->rules().end());
+  return std::shared_ptr<const LibrarySnapshot>(std::move(snapshot));
+}
+
+Result<LibraryReader> LibraryReader::Open(const std::string& path) {
+  auto library = Library::Open(path, /*create=*/false);
+  if (!library.ok()) return library.status();
+  auto data_version = library->DataVersion();
+  if (!data_version.ok()) return data_version.status();
+  auto snapshot = Load(*library, 1);
+  if (!snapshot.ok()) return snapshot.status();
+  return LibraryReader(std::move(library).value(), *data_version, std::move(snapshot).value());
+}
+
+Result<bool> LibraryReader::Poll() {
+  auto data_version = library_.DataVersion();
+  if (!data_version.ok()) return data_version.status();
+  if (*data_version == data_version_) return false;
+  auto snapshot = Load(library_, snapshot_->version + 1);
+  if (!snapshot.ok()) return snapshot.status();
+  data_version_ = *data_version;
+  snapshot_ = std::move(snapshot).value();
+  return true;
+}
+
+}  // namespace augur::library

@@ -1,0 +1,288 @@
+#include "model_rows.h"
+
+#include <charconv>
+#include <sstream>
+
+namespace augur::library::rows {
+namespace {
+
+const char* RoleName(v1::Role role) { return role == v1::ROLE_OUTPUT ? "output" : "input"; }
+const char* PreprocessingName(v1::Preprocessing p) {
+  switch (p) {
+    case v1::PREPROCESSING_LEVELS: return "levels";
+    case v1::PREPROCESSING_DEVIATION: return "deviation";
+    default: return "raw";
+  }
+}
+v1::Role RoleFrom(const std::string& s) { return s == "output" ? v1::ROLE_OUTPUT : v1::ROLE_INPUT; }
+v1::Preprocessing PreprocessingFrom(const std::string& s) {
+  if (s == "levels") return v1::PREPROCESSING_LEVELS;
+  if (s == "deviation") return v1::PREPROCESSING_DEVIATION;
+  return v1::PREPROCESSING_RAW;
+}
+
+std::string JoinLevels(const v1::BehaviourCount& count) {
+  std::string out;
+  for (auto level : count.input_levels()) out += (out.empty() ? "" : " ") + std::to_string(level);
+  return out;
+}
+
+Status ParseLevels(const std::string& text, v1::BehaviourCount& count) {
+  std::istringstream in(text);
+  for (std::string word; in >> word;) {
+    unsigned level = 0;
+    const auto [end, error] = std::from_chars(word.data(), word.data() + word.size(), level);
+    if (error != std::errc() || end != word.data() + word.size())
+      return Status::DataLoss("training input_levels '" + text + "' are not levels");
+    count.add_input_levels(level);
+  }
+  return Status::Ok();
+}
+
+Status InsertRankedMask(sqlite::Database& db, std::int64_t id, const std::string& output, int rank,
+                        const v1::RankedMask& ranked) {
+  auto insert = db.Prepare(
+      "INSERT INTO mask (model_id, output, rank, rows, columns, cells, entropy_hm, entropy_hr, "
+      "quality) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)",
+      id, output, rank, static_cast<std::int64_t>(ranked.mask().rows()),
+      static_cast<std::int64_t>(ranked.mask().columns()), CellsToText(ranked.mask()),
+      ranked.entropy_hm(), ranked.entropy_hr(), ranked.quality());
+  if (!insert.ok()) return insert.status();
+  return insert->Run();
+}
+
+}  // namespace
+
+std::string CellsToText(const v1::MaskMatrix& mask) {
+  std::string out;
+  for (int i = 0; i < mask.cells_size(); ++i) {
+    if (i > 0) out += (mask.columns() && i % static_cast<int>(mask.columns()) == 0) ? "; " : " ";
+    out += std::to_string(mask.cells(i));
+  }
+  return out;
+}
+
+Status CellsFromText(const std::string& text, v1::MaskMatrix& mask) {
+  mask.clear_cells();
+  std::istringstream rows(text);
+  unsigned row_count = 0;
+  for (std::string row; std::getline(rows, row, ';'); ++row_count) {
+    std::istringstream cells(row);
+    unsigned in_row = 0;
+    for (std::string word; cells >> word; ++in_row) {
+      int value = 0;
+      const auto [end, error] = std::from_chars(word.data(), word.data() + word.size(), value);
+      if (error != std::errc() || end != word.data() + word.size())
+        return Status::DataLoss("mask cell '" + word + "' is not an integer");
+      mask.add_cells(value);
+    }
+    if (in_row != mask.columns())
+      return Status::DataLoss("mask row " + std::to_string(row_count + 1) + " has " +
+                              std::to_string(in_row) + " cells, the mask " +
+                              std::to_string(mask.columns()) + " columns");
+  }
+  if (row_count != mask.rows())
+    return Status::DataLoss("mask has " + std::to_string(row_count) + " rows, its header says " +
+                            std::to_string(mask.rows()));
+  return Status::Ok();
+}
+
+Status InsertModel(sqlite::Database& db, const v1::Model& m) {
+  auto insert = db.Prepare(
+      "INSERT INTO model (name, description, sampling_interval_s, enabled, priority, "
+      "strategy_text, provenance) VALUES (?, ?, ?, ?, ?, ?, ?)",
+      m.name(), m.description(), m.sampling_interval_s(), m.enabled() ? 1 : 0, m.priority(),
+      m.strategy().text());
+  if (!insert.ok()) return insert.status();
+  AUGUR_RETURN_IF_ERROR(insert->BindBlob(7, m.provenance().SerializeAsString()));
+  AUGUR_RETURN_IF_ERROR(insert->Run());
+  const std::int64_t id = sqlite3_last_insert_rowid(db.handle());
+
+  for (const auto& tag : m.tags()) {
+    auto s = db.Prepare("INSERT INTO model_tag (model_id, tag) VALUES (?, ?)", id, tag);
+    if (!s.ok()) return s.status();
+    AUGUR_RETURN_IF_ERROR(s->Run());
+  }
+  for (const auto& [name, value] : m.strategy().parameters()) {
+    auto s = db.Prepare("INSERT INTO strategy_parameter (model_id, name, value) VALUES (?, ?, ?)",
+                        id, name, value);
+    if (!s.ok()) return s.status();
+    AUGUR_RETURN_IF_ERROR(s->Run());
+  }
+  for (int position = 0; position < m.variables_size(); ++position) {
+    const auto& v = m.variables(position);
+    auto s = db.Prepare(
+        "INSERT INTO variable (model_id, position, name, role, telemetry_field, preprocessing, "
+        "levels, lower_limit, upper_limit) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)",
+        id, position, v.name(), std::string_view(RoleName(v.role())), v.telemetry_field(),
+        std::string_view(PreprocessingName(v.preprocessing())), static_cast<std::int64_t>(v.levels()),
+        v.lower_limit(), v.upper_limit());
+    if (!s.ok()) return s.status();
+    AUGUR_RETURN_IF_ERROR(s->Run());
+    for (int k = 0; k < v.inner_landmarks_size(); ++k) {
+      auto l = db.Prepare("INSERT INTO landmark (model_id, variable_position, position, value) "
+                          "VALUES (?, ?, ?, ?)",
+                          id, position, k, v.inner_landmarks(k));
+      if (!l.ok()) return l.status();
+      AUGUR_RETURN_IF_ERROR(l->Run());
+    }
+    for (int level = 0; level < v.normal_level_counts_size(); ++level) {
+      auto c = db.Prepare("INSERT INTO normal_level_count (model_id, variable_position, level, "
+                          "count) VALUES (?, ?, ?, ?)",
+                          id, position, level, static_cast<std::int64_t>(v.normal_level_counts(level)));
+      if (!c.ok()) return c.status();
+      AUGUR_RETURN_IF_ERROR(c->Run());
+    }
+  }
+  for (const auto& masks : m.masks()) {
+    AUGUR_RETURN_IF_ERROR(InsertRankedMask(db, id, masks.output(), 0, masks.mask()));
+    for (int k = 0; k < masks.runner_ups_size(); ++k)
+      AUGUR_RETURN_IF_ERROR(InsertRankedMask(db, id, masks.output(), k + 1, masks.runner_ups(k)));
+    for (int k = 0; k < masks.training_counts_size(); ++k) {
+      const auto& count = masks.training_counts(k);
+      auto s = db.Prepare("INSERT INTO training_count (model_id, output, position, input_levels, "
+                          "output_level, count) VALUES (?, ?, ?, ?, ?, ?)",
+                          id, masks.output(), k, JoinLevels(count),
+                          static_cast<std::int64_t>(count.output_level()),
+                          static_cast<std::int64_t>(count.count()));
+      if (!s.ok()) return s.status();
+      AUGUR_RETURN_IF_ERROR(s->Run());
+    }
+  }
+  return Status::Ok();
+}
+
+Result<std::vector<StoredModel>> ModelIds(sqlite::Database& db) {
+  auto s = db.Prepare("SELECT id, name FROM model ORDER BY name");
+  if (!s.ok()) return s.status();
+  std::vector<StoredModel> out;
+  for (;;) {
+    auto row = s->Step();
+    if (!row.ok()) return row.status();
+    if (!*row) return out;
+    out.push_back({s->Int(0), s->Text(1)});
+  }
+}
+
+// Reads every row of `sql` (bound to the model id) through `each`.
+template <class Each>
+Status ForEachRow(sqlite::Database& db, const char* sql, std::int64_t id, Each each) {
+  auto s = db.Prepare(sql, id);
+  if (!s.ok()) return s.status();
+  for (;;) {
+    auto row = s->Step();
+    if (!row.ok()) return row.status();
+    if (!*row) return Status::Ok();
+    AUGUR_RETURN_IF_ERROR(each(*s));
+  }
+}
+
+Result<v1::Model> LoadModel(sqlite::Database& db, std::int64_t id) {
+  v1::Model m;
+  bool found = false;
+  AUGUR_RETURN_IF_ERROR(ForEachRow(
+      db,
+      "SELECT name, description, sampling_interval_s, enabled, priority, strategy_text, "
+      "provenance FROM model WHERE id = ?",
+      id, [&](sqlite::Statement& s) {
+        found = true;
+        m.set_name(s.Text(0));
+        m.set_description(s.Text(1));
+        m.set_sampling_interval_s(s.Real(2));
+        m.set_enabled(s.Int(3) != 0);
+        m.set_priority(static_cast<std::int32_t>(s.Int(4)));
+        if (!s.Text(5).empty()) m.mutable_strategy()->set_text(s.Text(5));
+        if (!m.mutable_provenance()->ParseFromString(s.Blob(6)))
+          return Status::DataLoss("its provenance is not readable");
+        return Status::Ok();
+      }));
+  if (!found) return Status::NotFound("no model with id " + std::to_string(id));
+  AUGUR_RETURN_IF_ERROR(ForEachRow(db, "SELECT tag FROM model_tag WHERE model_id = ? ORDER BY tag",
+                                   id, [&](sqlite::Statement& s) {
+                                     m.add_tags(s.Text(0));
+                                     return Status::Ok();
+                                   }));
+  AUGUR_RETURN_IF_ERROR(ForEachRow(
+      db, "SELECT name, value FROM strategy_parameter WHERE model_id = ?", id,
+      [&](sqlite::Statement& s) {
+        (*m.mutable_strategy()->mutable_parameters())[s.Text(0)] = s.Real(1);
+        return Status::Ok();
+      }));
+  AUGUR_RETURN_IF_ERROR(ForEachRow(
+      db,
+      "SELECT name, role, telemetry_field, preprocessing, levels, lower_limit, upper_limit "
+      "FROM variable WHERE model_id = ? ORDER BY position",
+      id, [&](sqlite::Statement& s) {
+        auto* v = m.add_variables();
+        v->set_name(s.Text(0));
+        v->set_role(RoleFrom(s.Text(1)));
+        v->set_telemetry_field(s.Text(2));
+        v->set_preprocessing(PreprocessingFrom(s.Text(3)));
+        v->set_levels(static_cast<std::uint32_t>(s.Int(4)));
+        v->set_lower_limit(s.Real(5));
+        v->set_upper_limit(s.Real(6));
+        return Status::Ok();
+      }));
+  AUGUR_RETURN_IF_ERROR(ForEachRow(
+      db,
+      "SELECT variable_position, value FROM landmark WHERE model_id = ? "
+      "ORDER BY variable_position, position",
+      id, [&](sqlite::Statement& s) {
+        m.mutable_variables(static_cast<int>(s.Int(0)))->add_inner_landmarks(s.Real(1));
+        return Status::Ok();
+      }));
+  AUGUR_RETURN_IF_ERROR(ForEachRow(
+      db,
+      "SELECT variable_position, count FROM normal_level_count WHERE model_id = ? "
+      "ORDER BY variable_position, level",
+      id, [&](sqlite::Statement& s) {
+        m.mutable_variables(static_cast<int>(s.Int(0)))
+            ->add_normal_level_counts(static_cast<std::uint64_t>(s.Int(1)));
+        return Status::Ok();
+      }));
+  // Masks in the order of the outputs, rank 0 first.
+  std::map<std::string, v1::OutputMasks*> by_output;
+  for (const auto& v : m.variables())
+    if (v.role() == v1::ROLE_OUTPUT) {
+      auto* entry = m.add_masks();
+      entry->set_output(v.name());
+      by_output[v.name()] = entry;
+    }
+  AUGUR_RETURN_IF_ERROR(ForEachRow(
+      db,
+      "SELECT output, rank, rows, columns, cells, entropy_hm, entropy_hr, quality FROM mask "
+      "WHERE model_id = ? ORDER BY output, rank",
+      id, [&](sqlite::Statement& s) {
+        auto it = by_output.find(s.Text(0));
+        if (it == by_output.end())
+          return Status::DataLoss("a mask belongs to '" + s.Text(0) + "', not an output");
+        v1::RankedMask* ranked =
+            s.Int(1) == 0 ? it->second->mutable_mask() : it->second->add_runner_ups();
+        ranked->mutable_mask()->set_rows(static_cast<std::uint32_t>(s.Int(2)));
+        ranked->mutable_mask()->set_columns(static_cast<std::uint32_t>(s.Int(3)));
+        AUGUR_RETURN_IF_ERROR(CellsFromText(s.Text(4), *ranked->mutable_mask())
+                                  .WithContext("mask of '" + s.Text(0) + "' rank " +
+                                               std::to_string(s.Int(1))));
+        ranked->set_entropy_hm(s.Real(5));
+        ranked->set_entropy_hr(s.Real(6));
+        ranked->set_quality(s.Real(7));
+        return Status::Ok();
+      }));
+  AUGUR_RETURN_IF_ERROR(ForEachRow(
+      db,
+      "SELECT output, input_levels, output_level, count FROM training_count WHERE model_id = ? "
+      "ORDER BY output, position",
+      id, [&](sqlite::Statement& s) {
+        auto it = by_output.find(s.Text(0));
+        if (it == by_output.end())
+          return Status::DataLoss("training counts belong to '" + s.Text(0) + "', not an output");
+        auto* count = it->second->add_training_counts();
+        AUGUR_RETURN_IF_ERROR(ParseLevels(s.Text(1), *count));
+        count->set_output_level(static_cast<std::uint32_t>(s.Int(2)));
+        count->set_count(static_cast<std::uint64_t>(s.Int(3)));
+        return Status::Ok();
+      }));
+  return m;
+}
+
+}  // namespace augur::library::rows

@@ -1,0 +1,133 @@
+// augur-library as the people who curate the library meet it: real processes on a
+// real SQLite file.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "process.h"
+
+namespace {
+
+using augur::testing::ToolRun;
+
+class LibraryTool : public augur::testing::TempDirTest {
+ protected:
+  ToolRun Library(const std::string& arguments, bool with_stderr = true) {
+    return augur::testing::RunTool(AUGUR_LIBRARY_BIN, arguments + " --db " + Path("lib.db"), with_stderr);
+  }
+  std::string Export() { return Library("export --format text", false).output; }
+  void Bootstrap() { ASSERT_EQ(Library("bootstrap").exit_code, 0); }
+};
+
+TEST_F(LibraryTool, BootstrapListsTheThesisLibraryWithItsIntervals) {
+  Bootstrap();
+  const ToolRun list = Library("list", false);
+  ASSERT_EQ(list.exit_code, 0);
+  for (const char* line : {"B4               enabled         0        6 s",
+                           "B747             enabled         0       11 s",
+                           "B5               enabled         0       19 s",
+                           "B13              enabled         0       16 s",
+                           "B14              enabled         0       12 s"})
+    EXPECT_NE(list.output.find(line), std::string::npos) << line << "\n" << list.output;
+  const ToolRun show = Library("show B4", false);
+  EXPECT_NE(show.output.find("       -1  0  0  0 -2\n       -3 -4  0  0  0\n        0  0  1  0  0\n"),
+            std::string::npos)
+      << show.output;  // mb4_l, thesis 5.3
+  const ToolRun json = Library("show B747 --json", false);
+  EXPECT_NE(json.output.find("\"sampling_interval_s\": 11"), std::string::npos) << json.output;
+  EXPECT_EQ(Library("verify").exit_code, 0);
+}
+
+TEST_F(LibraryTool, MalformedImportsNameTheItemAndLeaveTheLibraryAsItWas) {
+  Bootstrap();
+  const std::string before = Export();
+  std::ofstream(Path("typo.txtpb")) << "format_version: 1\nmodels {\n  name: \"X\"\n  nmae: \"y\"\n}\n";
+  ToolRun run = Library("import " + Path("typo.txtpb"));
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.output.find("typo.txtpb:4:"), std::string::npos) << run.output;
+
+  // A model whose mask has a row too few, exported and edited by hand.
+  ASSERT_EQ(Library("export B5 --output " + Path("b5.txtpb")).exit_code, 0);
+  std::string text = augur::testing::ReadFile(Path("b5.txtpb"));
+  const auto rows = text.find("rows: 3");
+  ASSERT_NE(rows, std::string::npos);
+  text.replace(rows, 7, "rows: 2");
+  std::ofstream(Path("b5.txtpb")) << text;
+  run = Library("import --replace " + Path("b5.txtpb"));
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.output.find("model 'B5': masks[0] 'l'.mask: cells must hold rows x columns = 10 values"),
+            std::string::npos)
+      << run.output;
+
+  run = Library("import " + Path("b5.txtpb").substr(0, 0) + Path("missing.binpb"));
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_TRUE(Export() == before) << "the library changed";
+}
+
+TEST_F(LibraryTool, RulesExplainThePriorityList) {
+  Bootstrap();
+  ASSERT_EQ(Library("rules add slow --when 'mean_airspeed_ft_s<350' --target model:B747 --effect first "
+                    "--reason 'only B747 flies this slowly'")
+                .exit_code,
+            0);
+  EXPECT_EQ(Library("rules add ghost --target model:B99 --effect first").exit_code, 2);
+  const ToolRun explain = Library("rules explain --context mean_airspeed_ft_s=245", false);
+  ASSERT_EQ(explain.exit_code, 0);
+  EXPECT_EQ(explain.output.substr(0, explain.output.find('\n')), "1. B747  priority 0, tried first");
+  EXPECT_NE(explain.output.find("rule 'slow' (mean_airspeed_ft_s 245 < 350): only B747 flies this "
+                                "slowly tries it first"),
+            std::string::npos)
+      << explain.output;
+  EXPECT_EQ(Library("remove B747").exit_code, 2);  // the rule names it
+  EXPECT_NE(Library("rules list", false).output.find("slow (order 0): when mean_airspeed_ft_s < 350"),
+            std::string::npos);
+}
+
+TEST_F(LibraryTool, VerifyReportsAModelDamagedByHand) {
+  Bootstrap();
+  const std::string sql = "sqlite3 " + Path("lib.db") +
+                          " \"UPDATE mask SET cells = '0 0 0 0 0; 0 -1 0 0 -2; 0 0 1 0 1' WHERE rank = 0 AND "
+                          "output = 'l' AND model_id = (SELECT id FROM model WHERE name = 'B13')\"";
+  ASSERT_EQ(std::system(sql.c_str()), 0);
+  const ToolRun verify = Library("verify", false);
+  EXPECT_EQ(verify.exit_code, 1);
+  EXPECT_NE(verify.output.find("problem: model 'B13': masks[0] 'l'"), std::string::npos) << verify.output;
+  EXPECT_NE(verify.output.find("5 model(s), 0 rule(s) checked: 1 problem(s)"), std::string::npos);
+}
+
+TEST_F(LibraryTool, AnalyzeFindsTheThesisMaskOfLiftInAShakenFlight) {
+  const std::string csv = Path("shaken.csv");
+  ASSERT_EQ(augur::testing::RunTool(AUGUR_PLANT_BIN, "simulate --inpt 2 --tmx 15000 --cint 6 --output " + csv)
+                .exit_code,
+            0);
+  const ToolRun run = Library("analyze " + csv +
+                                  " --inputs pde,ptr --outputs lift_lbf,airspeed_ft_s,flight_path_rad "
+                                  "--deviation --json",
+                              false);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("\"lift_lbf\": {\"optimal\": [[-1, 0, 0, 0, -2], [-3, -4, 0, 0, 0], [0, 0, 1, 0, 0]]"),
+            std::string::npos)
+      << run.output;  // mb4_l, thesis 5.3
+  for (const char* key : {"\"landmarks\": {", "\"runner_up\": ", "\"history\": [{\"complexity\": 2"})
+    EXPECT_NE(run.output.find(key), std::string::npos) << key;
+}
+
+TEST_F(LibraryTool, BadInputExitsTwoWithOneLine) {
+  for (const char* args : {"frobnicate", "show", "show B4", "priority B4 high", "list --bogus",
+                           "analyze /nonexistent.csv", "learn X --broken B999"}) {
+    const ToolRun run = Library(args);
+    EXPECT_EQ(run.exit_code, 2) << args << ": " << run.output;
+    EXPECT_EQ(std::count(run.output.begin(), run.output.end(), '\n'), 1) << args << ": " << run.output;
+  }
+}
+
+TEST_F(LibraryTool, EveryCommandHasHelp) {
+  for (const char* command : {"init", "list", "show", "remove", "enable", "disable", "priority", "rules",
+                              "export", "import", "verify", "analyze", "learn", "bootstrap"}) {
+    const ToolRun run = Library(std::string(command) + " --help");
+    EXPECT_EQ(run.exit_code, 0) << command;
+    EXPECT_NE(run.output.find("usage: augur-library"), std::string::npos) << command;
+  }
+}
+
+}  // namespace

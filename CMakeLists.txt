@@ -33,6 +33,7 @@ add_subdirectory(idl)
 add_subdirectory(reasoning)
 add_subdirectory(plant)
 add_subdirectory(library-db)
+add_subdirectory(service)
 
 if(AUGUR_BUILD_TESTS)
   enable_testing()

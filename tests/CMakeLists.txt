@@ -1,6 +1,7 @@
 add_subdirectory(plant)
 add_subdirectory(reasoning)
 add_subdirectory(library)
+add_subdirectory(service)
 if(AUGUR_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()

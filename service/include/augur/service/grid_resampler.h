@@ -1,0 +1,54 @@
+// Reads a stream of samples, at any rate and with jitter, at a model's sampling
+// interval: one row per grid instant k·interval (the grid is anchored at t = 0, so
+// every model of every aircraft samples the same instants, as the thesis samples its
+// CINT = 1 s data every sint seconds).
+//
+// The row of grid instant g is the sample nearest to g among the two that bracket it,
+// so levels such as pde stay levels. A grid instant whose bracketing samples are more
+// than `max_gap_s` apart has no row: the next row is marked as following a gap, and
+// whoever forecasts from the rows must restart its windows there.
+//
+// Thread safety: a value owned by one thread.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "augur/service/telemetry.h"
+#include "augur/status.h"
+
+namespace augur::service {
+
+struct GridRow {
+  std::int64_t index;       // k: the row is at k·interval
+  double time_s;            // k·interval
+  TelemetrySample sample;   // the nearest sample
+  bool after_gap;           // grid instants before this one were skipped
+};
+
+class GridResampler {
+ public:
+  // interval_s > 0 and max_gap_s > 0.
+  static Result<GridResampler> Create(double interval_s, double max_gap_s);
+
+  // The rows completed by this sample (zero, one or several). Samples must come in
+  // increasing time; the caller rejects the others before they get here.
+  std::vector<GridRow> Push(const TelemetrySample& sample);
+
+  double interval_s() const { return interval_s_; }
+  std::int64_t gaps() const { return gaps_; }
+
+ private:
+  GridResampler(double interval_s, double max_gap_s) : interval_s_(interval_s), max_gap_s_(max_gap_s) {}
+  double GridTime(std::int64_t k) const { return static_cast<double>(k) * interval_s_; }
+
+  double interval_s_;
+  double max_gap_s_;
+  std::optional<TelemetrySample> previous_;
+  std::int64_t next_index_ = 0;   // the first grid instant not yet emitted
+  bool pending_gap_ = false;
+  std::int64_t gaps_ = 0;
+};
+
+}  // namespace augur::service

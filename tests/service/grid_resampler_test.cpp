@@ -1,0 +1,95 @@
+#include "augur/service/grid_resampler.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace augur::service {
+namespace {
+
+TelemetrySample At(double t, double lift = 0.0) {
+  TelemetrySample s;
+  s.time_s = t;
+  s.lift_lbf = lift;
+  return s;
+}
+
+// Feeds samples and collects every row.
+std::vector<GridRow> Feed(GridResampler& r, const std::vector<TelemetrySample>& samples) {
+  std::vector<GridRow> rows;
+  for (const auto& s : samples)
+    for (auto& row : r.Push(s)) rows.push_back(row);
+  return rows;
+}
+
+TEST(GridResampler, OneSecondDataReadEverySixSecondsKeepsEverySixthSample) {
+  // Thesis 5.6: CINT = 1 s data, xraw(1:sintb4:...) = the samples at 0, 6, 12, ...
+  auto r = *GridResampler::Create(6.0, 6.0);
+  std::vector<TelemetrySample> samples;
+  for (int t = 0; t <= 30; ++t) samples.push_back(At(t, 100.0 * t));
+  const auto rows = Feed(r, samples);
+  ASSERT_EQ(rows.size(), 6u);  // 0, 6, ..., 30
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    EXPECT_EQ(rows[k].index, static_cast<std::int64_t>(k));
+    EXPECT_EQ(rows[k].sample.lift_lbf, 600.0 * static_cast<double>(k));
+    EXPECT_FALSE(rows[k].after_gap);
+  }
+}
+
+TEST(GridResampler, JitteredSamplesGiveTheNearestToEachGridInstant) {
+  auto r = *GridResampler::Create(6.0, 6.0);
+  // 1 s samples with ±0.3 s jitter; the one nearest 6 s is the one stamped 5.8 s.
+  const auto rows = Feed(r, {At(0.0, 0), At(1.2, 1), At(2.1, 2), At(3.3, 3), At(3.9, 4), At(5.1, 5),
+                             At(5.8, 6), At(7.3, 7), At(8.0, 8), At(9.1, 9), At(10.2, 10), At(10.9, 11),
+                             At(12.25, 12)});
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[1].sample.lift_lbf, 6);   // 5.8 s is 0.2 s from 6 s, 7.3 s is 1.3 s away
+  EXPECT_EQ(rows[2].sample.lift_lbf, 12);  // 12.25 s is nearer to 12 s than 10.9 s
+}
+
+TEST(GridResampler, SamplesSlowerThanTheGridFillEveryInstantBetweenThem) {
+  auto r = *GridResampler::Create(1.0, 10.0);
+  const auto rows = Feed(r, {At(0, 0), At(4, 4)});
+  ASSERT_EQ(rows.size(), 5u);  // 0, 1, 2, 3, 4: nearest of 0 s and 4 s
+  EXPECT_EQ(rows[1].sample.lift_lbf, 0);
+  EXPECT_EQ(rows[3].sample.lift_lbf, 4);
+}
+
+TEST(GridResampler, GridInstantsInsideAGapHaveNoRowAndTheNextIsMarked) {
+  auto r = *GridResampler::Create(6.0, 6.0);
+  // Samples every 6 s, then nothing from 12 s to 36 s.
+  const auto rows = Feed(r, {At(0), At(6), At(12), At(36), At(42)});
+  ASSERT_EQ(rows.size(), 5u);
+  EXPECT_EQ(rows[2].index, 2);
+  EXPECT_EQ(rows[3].index, 6);  // 18, 24, 30 were skipped
+  EXPECT_TRUE(rows[3].after_gap);
+  EXPECT_FALSE(rows[4].after_gap);
+  EXPECT_EQ(r.gaps(), 1);
+}
+
+TEST(GridResampler, FirstRowIsTheFirstGridInstantCoveredByData) {
+  auto r = *GridResampler::Create(6.0, 6.0);
+  const auto rows = Feed(r, {At(2.5, 1), At(5.5, 2), At(8.5, 3)});
+  ASSERT_EQ(rows.size(), 1u);  // 6 s; 0 s came before the first sample
+  EXPECT_EQ(rows[0].index, 1);
+  EXPECT_EQ(rows[0].sample.lift_lbf, 2);
+}
+
+TEST(GridResampler, RejectsAnIntervalThatIsNotPositive) {
+  EXPECT_FALSE(GridResampler::Create(0.0, 6.0).ok());
+  EXPECT_FALSE(GridResampler::Create(6.0, -1.0).ok());
+  EXPECT_FALSE(GridResampler::Create(std::nan(""), 6.0).ok());
+}
+
+TEST(Telemetry, ChannelsAreFoundByTheirRecordingNames) {
+  TelemetrySample s;
+  s.airspeed_ft_s = 500.1375;
+  EXPECT_EQ(s.*(*FindChannel("airspeed_ft_s")), 500.1375);
+  EXPECT_FALSE(FindChannel("speed").has_value());
+  EXPECT_FALSE(FirstNonFiniteChannel(s).has_value());
+  s.flight_path_rad = std::nan("");
+  EXPECT_EQ(FirstNonFiniteChannel(s).value_or(""), "flight_path_rad");
+}
+
+}  // namespace
+}  // namespace augur::service

@@ -3,7 +3,9 @@
 add_library(augur_monitor
   src/telemetry.cpp
   src/grid_resampler.cpp
-  src/nominal_watch.cpp)
+  src/model_reader.cpp
+  src/nominal_watch.cpp
+  src/consultation.cpp)
 add_library(augur::monitor ALIAS augur_monitor)
 target_include_directories(augur_monitor PUBLIC include PRIVATE src)
 target_link_libraries(augur_monitor PUBLIC augur::status augur::reasoning augur::library)

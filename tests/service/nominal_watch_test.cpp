@@ -7,29 +7,14 @@
 #include "augur/library/learning.h"
 #include "augur/library/model_validation.h"
 #include "augur/plant/aircraft_catalog.h"
+#include "plant_flights.h"
 
 namespace augur::service {
 namespace {
 
-library::LoadedModel LearnedB4() {
-  library::ScenarioLearnRequest request;
-  request.aircraft = *plant::LoadAircraft("B4");
-  request.learn.name = "B4";
-  request.learn.sampling_interval_s = 6;  // sintb4
-  request.learn.analysis.inputs = {"pde", "ptr"};
-  request.learn.analysis.outputs = {"lift_lbf", "airspeed_ft_s", "flight_path_rad"};
-  auto stored = library::LearnFromScenario(request);
-  EXPECT_TRUE(stored.ok()) << stored.status().message();
-  auto model = library::ToGenerativeModel(*stored);
-  return {*stored, *model};
-}
+using testing::Fly;
 
-TelemetrySample ToSample(const plant::Record& r) {
-  TelemetrySample s;
-  for (const auto& column : plant::RecordColumns())
-    if (auto channel = FindChannel(column.name)) s.*(*channel) = r.*(column.member);
-  return s;
-}
+library::LoadedModel LearnedB4() { return testing::LearnedLibrary().models.front(); }
 
 // The times of the alarms of a B4 watch over the detection flight of `seed`.
 std::vector<double> AlarmTimes(const library::LoadedModel& b4, double seed) {
@@ -40,12 +25,12 @@ std::vector<double> AlarmTimes(const library::LoadedModel& b4, double seed) {
   flight.settings.accident_time_s = 6000;
   flight.settings.duration_s = 6060;
   flight.settings.seed = seed;
-  auto records = plant::Simulate(flight);
+  const auto samples = Fly(flight);
   auto resampler = *GridResampler::Create(6.0, 6.0);
   auto watch = *NominalWatch::Create(b4, WatchConfig{});
   std::vector<double> alarms;
-  for (const auto& record : *records)
-    for (const auto& row : resampler.Push(ToSample(record))) {
+  for (const auto& sample : samples)
+    for (const auto& row : resampler.Push(sample)) {
       auto step = watch.Observe(row);
       EXPECT_TRUE(step.ok()) << step.status().message();
       if (step.ok() && *step && (*step)->alarm.alarm()) alarms.push_back(row.time_s);

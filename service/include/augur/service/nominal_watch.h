@@ -20,6 +20,7 @@
 #include "augur/reasoning/alarm_filter.h"
 #include "augur/reasoning/forecaster.h"
 #include "augur/service/grid_resampler.h"
+#include "augur/service/model_reader.h"
 #include "augur/status.h"
 
 namespace augur::service {
@@ -45,22 +46,16 @@ class NominalWatch {
   Result<std::optional<WatchStep>> Observe(const GridRow& row);
 
   bool warming_up() const { return !forecaster_.has_value(); }
-  const library::LoadedModel& model() const { return model_; }
+  const library::LoadedModel& model() const { return reader_.model(); }
   // Per variable: the mean removed (0 for variables without deviation).
   const std::vector<double>& normal_mean() const { return mean_; }
 
  private:
-  NominalWatch(library::LoadedModel model, WatchConfig config,
-               std::vector<double TelemetrySample::*> channels,
-               std::vector<std::optional<reasoning::Recoding>> recodings);
-  Result<std::vector<int>> Recode(const std::vector<double>& values) const;
+  NominalWatch(ModelReader reader, WatchConfig config);
   Status FinishWarmup();
 
-  library::LoadedModel model_;
+  ModelReader reader_;
   WatchConfig config_;
-  std::vector<double TelemetrySample::*> channels_;           // per variable
-  std::vector<std::optional<reasoning::Recoding>> recodings_;  // with saturation levels
-  std::vector<bool> deviation_;                                // per variable
   std::vector<std::vector<double>> warmup_;                    // raw rows
   std::vector<double> mean_;
   std::optional<reasoning::Forecaster> forecaster_;

@@ -1,0 +1,79 @@
+// Library consultation (DESIGN §5 step 5, thesis 5.7): every library model, in the
+// order the priority rules give, is tried on the data collected after the accident and
+// judged; the hypotheses are ranked with the evidence behind each rank.
+//
+// Thesis mode follows 5.7 literally. Each model reads the collected samples at its own
+// interval; the first past_rows + future_rows rows are its data model: deviations from
+// their mean, recoded with the model's landmarks plus saturation levels; `ennustus`
+// forecasts the future rows from the past ones; the errors go through the alarm
+// filter. A model is rejected when its recoding saturates or an output is
+// overdimensioned (the central level holds too much of the data, 5.7's "non-varying"
+// variables); otherwise it is accepted when the alarm fires on at most
+// `max_alarms_accepted` of the future rows and put aside (worth trying again) up to
+// `max_alarms_put_aside`. The best accepted model - fewest alarms, then smallest error
+// - is the recognised condition; with none accepted the condition is unrecognised.
+//
+// Thread safety: pure functions.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "augur/library/library_reader.h"
+#include "augur/library/priority_rules.h"
+#include "augur/service/telemetry.h"
+#include "augur/status.h"
+
+namespace augur::service {
+
+struct ConsultationConfig {
+  int past_rows = 200;               // thesis 5.7: "a minimum data model size of 200"
+  int future_rows = 10;              // "a continuous forecasting process over 10 steps"
+  double max_saturated_share = 0.0;  // any saturation rejects (5.7: fmb5 on B13 data)
+  double max_central_share = 0.5;    // above it an output is overdimensioned (5.7: 62-77 %)
+  int max_alarms_accepted = 2;       // fmb747 on its own data: 2 alarms of 10
+  int max_alarms_put_aside = 4;      // fmb5 on B14 data: 3 alarms, put aside
+  double max_gap_s = 6.0;            // samples further apart break a model's rows
+  std::uint64_t seed = 1;            // invented states
+};
+
+enum class Verdict { kAccepted, kPutAside, kRejected, kNotTried };
+const char* VerdictName(Verdict verdict);
+
+struct OutputEvidence {
+  std::string output;
+  double saturated_share;              // of the past + future rows in levels 0 and n+1
+  std::optional<double> central_share; // of the rows in the central level
+  int guessed_forecasts;
+  int error_sum;                       // Σ|error| over the future rows
+};
+
+struct ModelEvidence {
+  std::string model;
+  int priority_position;               // 1-based, in the rules' list
+  Verdict verdict;
+  std::vector<std::string> reasons;
+  int alarms = 0;                      // future rows on which the alarm fired
+  int error_sum = 0;                   // Σ|error| over outputs and future rows
+  std::vector<OutputEvidence> outputs;
+  std::vector<int> alarm_vector;       // per future row, as the thesis prints it
+};
+
+struct ConsultationResult {
+  std::vector<ModelEvidence> ranked;   // accepted, put aside, rejected, not tried
+  std::optional<std::string> recognised;
+  double confidence = 0.0;             // 0..1
+};
+
+// Rows (per model's interval) the collected samples must cover for every model.
+double RequiredSpan_s(const library::LibrarySnapshot& library, const ConsultationConfig& config);
+
+Result<ConsultationResult> ConsultThesis(std::span<const TelemetrySample> collected,
+                                         const library::LibrarySnapshot& library,
+                                         const library::ConsultationContext& context,
+                                         const ConsultationConfig& config);
+
+}  // namespace augur::service

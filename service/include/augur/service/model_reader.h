@@ -1,0 +1,48 @@
+// How one library model reads telemetry: each variable's channel, whether its mean is
+// removed, and its recoding with the saturation levels 0 and n+1 (thesis `fadjust`:
+// values beyond the outer limits are saturated, not errors).
+//
+// Thread safety: an immutable value.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "augur/library/library_reader.h"
+#include "augur/reasoning/recoding.h"
+#include "augur/service/telemetry.h"
+#include "augur/status.h"
+
+namespace augur::service {
+
+class ModelReader {
+ public:
+  // Every variable must read a channel the telemetry carries.
+  static Result<ModelReader> Create(const library::LoadedModel& model);
+
+  // The variables' raw values in one sample.
+  std::vector<double> Values(const TelemetrySample& sample) const;
+  // One level per variable, after removing `mean` (per variable; only those with
+  // deviation preprocessing use it). A levels field must hold an integer 0..n+1.
+  Result<std::vector<int>> Recode(const std::vector<double>& values, const std::vector<double>& mean) const;
+  // The mean of each deviation variable over `rows` (0 for the others).
+  std::vector<double> MeanOf(const std::vector<std::vector<double>>& rows) const;
+
+  int variables() const { return static_cast<int>(channels_.size()); }
+  const library::LoadedModel& model() const { return model_; }
+
+ private:
+  ModelReader(library::LoadedModel model, std::vector<double TelemetrySample::*> channels,
+              std::vector<std::optional<reasoning::Recoding>> recodings, std::vector<bool> deviation)
+      : model_(std::move(model)),
+        channels_(std::move(channels)),
+        recodings_(std::move(recodings)),
+        deviation_(std::move(deviation)) {}
+
+  library::LoadedModel model_;
+  std::vector<double TelemetrySample::*> channels_;
+  std::vector<std::optional<reasoning::Recoding>> recodings_;
+  std::vector<bool> deviation_;
+};
+
+}  // namespace augur::service

@@ -1,0 +1,183 @@
+#include "augur/service/consultation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "augur/reasoning/alarm_filter.h"
+#include "augur/reasoning/forecaster.h"
+#include "augur/reasoning/model_checks.h"
+#include "augur/service/grid_resampler.h"
+#include "augur/service/model_reader.h"
+
+namespace augur::service {
+namespace {
+
+std::string Percent(double share) {
+  char buffer[16];
+  std::snprintf(buffer, sizeof buffer, "%.1f %%", 100.0 * share);
+  return buffer;
+}
+
+// The first `count` consecutive rows (no gap among them) of the samples at `interval_s`.
+Result<std::vector<GridRow>> ConsecutiveRows(std::span<const TelemetrySample> samples, double interval_s,
+                                             double max_gap_s, std::size_t count) {
+  auto resampler = GridResampler::Create(interval_s, std::max(max_gap_s, interval_s));
+  if (!resampler.ok()) return resampler.status();
+  std::vector<GridRow> rows;
+  for (const auto& sample : samples) {
+    for (auto& row : resampler->Push(sample)) {
+      if (row.after_gap) rows.clear();
+      rows.push_back(std::move(row));
+      if (rows.size() == count) return rows;
+    }
+  }
+  return rows;
+}
+
+// Tries one model on the collected data; the verdict and its evidence.
+Result<ModelEvidence> Try(const library::LoadedModel& model, std::span<const TelemetrySample> collected,
+                          const ConsultationConfig& config) {
+  ModelEvidence evidence{model.stored.name(), 0, Verdict::kRejected, {}, 0, 0, {}, {}};
+  auto reader = ModelReader::Create(model);
+  if (!reader.ok()) return reader.status();
+  const auto needed = static_cast<std::size_t>(config.past_rows + config.future_rows);
+  const double interval = model.model.sampling_interval_s();
+  auto rows = ConsecutiveRows(collected, interval, config.max_gap_s, needed);
+  if (!rows.ok()) return rows.status();
+  if (rows->size() < needed) {
+    evidence.verdict = Verdict::kNotTried;
+    evidence.reasons.push_back("only " + std::to_string(rows->size()) + " consecutive rows at " +
+                               std::to_string(static_cast<int>(interval)) + " s; it needs " +
+                               std::to_string(needed));
+    return evidence;
+  }
+  std::vector<std::vector<double>> values;
+  for (const auto& row : *rows) values.push_back(reader->Values(row.sample));
+  const auto mean = reader->MeanOf(values);  // thesis 5.7: the post-accident mean
+  const auto& source = model.model.source_model();
+  std::vector<std::vector<int>> levels;
+  for (const auto& row : values) {
+    auto recoded = reader->Recode(row, mean);
+    if (!recoded.ok()) return recoded.status();
+    levels.push_back(std::move(recoded).value());
+  }
+  std::vector<int> level_counts;
+  for (const auto& v : source.variables()) level_counts.push_back(v.levels);
+  auto series = reasoning::QualitativeSeries::FromRows(level_counts, levels);
+  if (!series.ok()) return series.status();
+  auto past = series->Slice(0, config.past_rows);
+  auto future = series->Slice(config.past_rows, config.future_rows);
+  if (!past.ok()) return past.status();
+  if (!future.ok()) return future.status();
+  std::vector<reasoning::Mask> masks(model.model.masks().begin(), model.model.masks().end());
+  auto run = reasoning::Ennustus(source, *past, *future, std::move(masks), config.seed);
+  if (!run.ok()) return run.status();
+  auto alarms = reasoning::FilterAlarms(run->error, run->saturation);
+  if (!alarms.ok()) return alarms.status();
+  evidence.alarm_vector = reasoning::AlarmVector(*alarms);
+  evidence.alarms = static_cast<int>(std::count(evidence.alarm_vector.begin(), evidence.alarm_vector.end(), 1));
+  evidence.error_sum = run->error.cwiseAbs().sum();
+  auto checks = reasoning::CheckOutputs(source, *series, run->guessed,
+                                        {config.max_saturated_share, config.max_central_share});
+  if (!checks.ok()) return checks.status();
+
+  bool rejected = false;
+  for (std::size_t i = 0; i < checks->size(); ++i) {
+    const auto& check = (*checks)[i];
+    const std::string name = source.variable(check.column).name;
+    evidence.outputs.push_back({name, check.saturated_share, check.central_share, check.guessed_forecasts,
+                                run->error.col(static_cast<Eigen::Index>(i)).cwiseAbs().sum()});
+    if (check.saturated) {
+      rejected = true;
+      evidence.reasons.push_back(name + " saturates in " + Percent(check.saturated_share) + " of the rows");
+    }
+    if (check.non_varying) {
+      rejected = true;
+      evidence.reasons.push_back(name + " is overdimensioned: " + Percent(check.central_share.value_or(0)) +
+                                 " of the rows in the central level");
+    }
+  }
+  const std::string alarm_text = "the alarm fires on " + std::to_string(evidence.alarms) + " of " +
+                                 std::to_string(config.future_rows) + " forecasts";
+  if (rejected) {
+    evidence.verdict = Verdict::kRejected;
+  } else if (evidence.alarms <= config.max_alarms_accepted) {
+    evidence.verdict = Verdict::kAccepted;
+  } else if (evidence.alarms <= config.max_alarms_put_aside) {
+    evidence.verdict = Verdict::kPutAside;
+  } else {
+    evidence.verdict = Verdict::kRejected;
+  }
+  evidence.reasons.push_back(alarm_text);
+  return evidence;
+}
+
+int VerdictRank(Verdict v) {
+  switch (v) {
+    case Verdict::kAccepted: return 0;
+    case Verdict::kPutAside: return 1;
+    case Verdict::kRejected: return 2;
+    default: return 3;
+  }
+}
+
+}  // namespace
+
+const char* VerdictName(Verdict verdict) {
+  switch (verdict) {
+    case Verdict::kAccepted: return "accepted";
+    case Verdict::kPutAside: return "put aside";
+    case Verdict::kRejected: return "rejected";
+    default: return "not tried";
+  }
+}
+
+double RequiredSpan_s(const library::LibrarySnapshot& library, const ConsultationConfig& config) {
+  double span = 0;
+  for (const auto& model : library.models)
+    span = std::max(span, model.model.sampling_interval_s() * (config.past_rows + config.future_rows - 1));
+  return span;
+}
+
+Result<ConsultationResult> ConsultThesis(std::span<const TelemetrySample> collected,
+                                         const library::LibrarySnapshot& library,
+                                         const library::ConsultationContext& context,
+                                         const ConsultationConfig& config) {
+  if (config.past_rows < 3 || config.future_rows < 1)
+    return Status::InvalidArgument("a consultation needs at least 3 past rows and 1 future row");
+  const library::PriorityList priority = library::Prioritise(library.all, library.rules, context);
+  ConsultationResult result;
+  int position = 0;
+  for (const auto& ranked : priority.order) {
+    ++position;
+    const auto loaded = std::find_if(library.models.begin(), library.models.end(),
+                                     [&](const auto& m) { return m.stored.name() == ranked.name; });
+    if (loaded == library.models.end()) {
+      result.ranked.push_back({ranked.name, position, Verdict::kNotTried, {"it did not load"}, 0, 0, {}, {}});
+      continue;
+    }
+    auto evidence = Try(*loaded, collected, config);
+    if (!evidence.ok()) return evidence.status().WithContext("model '" + ranked.name + "'");
+    evidence->priority_position = position;
+    result.ranked.push_back(std::move(evidence).value());
+  }
+  for (const auto& excluded : priority.excluded)
+    result.ranked.push_back({excluded.name, 0, Verdict::kNotTried, excluded.reasons, 0, 0, {}, {}});
+  std::stable_sort(result.ranked.begin(), result.ranked.end(), [](const auto& a, const auto& b) {
+    if (VerdictRank(a.verdict) != VerdictRank(b.verdict)) return VerdictRank(a.verdict) < VerdictRank(b.verdict);
+    if (a.alarms != b.alarms) return a.alarms < b.alarms;
+    return a.error_sum < b.error_sum;
+  });
+  const auto accepted = std::count_if(result.ranked.begin(), result.ranked.end(),
+                                      [](const auto& e) { return e.verdict == Verdict::kAccepted; });
+  if (accepted > 0) {
+    const ModelEvidence& best = result.ranked.front();
+    result.recognised = best.model;
+    // The share of clean forecasts, halved when another model was accepted as well.
+    result.confidence = (1.0 - static_cast<double>(best.alarms) / config.future_rows) * (accepted > 1 ? 0.5 : 1.0);
+  }
+  return result;
+}
+
+}  // namespace augur::service

@@ -1,0 +1,74 @@
+#include "augur/service/model_reader.h"
+
+#include <cmath>
+#include <string>
+
+namespace augur::service {
+
+namespace v1 = ::augur::library::v1;
+
+Result<ModelReader> ModelReader::Create(const library::LoadedModel& model) {
+  std::vector<double TelemetrySample::*> channels;
+  std::vector<std::optional<reasoning::Recoding>> recodings;
+  std::vector<bool> deviation;
+  const auto& generative = model.model;
+  for (int column = 0; column < generative.source_model().size(); ++column) {
+    const auto& v = model.stored.variables(column);
+    auto channel = FindChannel(v.telemetry_field());
+    if (!channel)
+      return Status::InvalidArgument("model '" + model.stored.name() + "': variable '" + v.name() +
+                                     "' reads '" + v.telemetry_field() +
+                                     "', which telemetry does not carry");
+    channels.push_back(*channel);
+    deviation.push_back(v.preprocessing() == v1::PREPROCESSING_DEVIATION);
+    if (const auto& recoding = generative.recoding(column)) {
+      auto saturated = reasoning::WithSaturationLevels(*recoding, {});
+      if (!saturated.ok()) return saturated.status();
+      recodings.push_back(*saturated);
+    } else {
+      recodings.push_back(std::nullopt);
+    }
+  }
+  return ModelReader(model, std::move(channels), std::move(recodings), std::move(deviation));
+}
+
+std::vector<double> ModelReader::Values(const TelemetrySample& sample) const {
+  std::vector<double> values;
+  values.reserve(channels_.size());
+  for (auto channel : channels_) values.push_back(sample.*channel);
+  return values;
+}
+
+Result<std::vector<int>> ModelReader::Recode(const std::vector<double>& values,
+                                             const std::vector<double>& mean) const {
+  std::vector<int> levels(values.size());
+  for (std::size_t c = 0; c < values.size(); ++c) {
+    const double x = deviation_[c] ? values[c] - mean[c] : values[c];
+    if (recodings_[c]) {
+      auto level = recodings_[c]->LevelOf(x);
+      if (!level.ok()) return level.status();
+      levels[c] = *level;
+      continue;
+    }
+    const int n = model_.model.source_model().variable(static_cast<int>(c)).levels;
+    if (x != std::floor(x) || x < 0 || x > n + 1)
+      return Status::InvalidArgument("'" + model_.stored.variables(static_cast<int>(c)).telemetry_field() +
+                                     "' = " + std::to_string(x) + " is not a level 0.." + std::to_string(n + 1));
+    levels[c] = static_cast<int>(x);
+  }
+  return levels;
+}
+
+std::vector<double> ModelReader::MeanOf(const std::vector<std::vector<double>>& rows) const {
+  std::vector<double> mean(channels_.size(), 0.0);
+  if (rows.empty()) return mean;
+  for (std::size_t c = 0; c < mean.size(); ++c) {
+    if (!deviation_[c]) continue;
+    double sum = 0;
+    for (const auto& row : rows) sum += row[c];
+    mean[c] = sum / static_cast<double>(rows.size());
+  }
+  return mean;
+}
+
+}  // namespace augur::service

@@ -1,0 +1,68 @@
+// Flights of the plant and the thesis's library, for the monitor's tests.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include "augur/library/learning.h"
+#include "augur/library/model_validation.h"
+#include "augur/plant/aircraft_catalog.h"
+#include "augur/service/telemetry.h"
+
+namespace augur::service::testing {
+
+inline TelemetrySample ToSample(const plant::Record& r) {
+  TelemetrySample s;
+  for (const auto& column : plant::RecordColumns())
+    if (auto channel = FindChannel(column.name)) s.*(*channel) = r.*(column.member);
+  return s;
+}
+
+inline std::vector<TelemetrySample> Fly(const plant::Scenario& scenario) {
+  auto records = plant::Simulate(scenario);
+  EXPECT_TRUE(records.ok()) << records.status().message();
+  std::vector<TelemetrySample> samples;
+  if (records.ok())
+    for (const auto& r : *records) samples.push_back(ToSample(r));
+  return samples;
+}
+
+// Thesis 5.7: a normal flight (INPT=4, CINT=1 s) broken at once (TBREAK=1 s), from
+// 1000 s on, when the transients are long over; 4500 s of it.
+inline std::vector<TelemetrySample> PostAccidentSamples(const std::string& broken, double seed) {
+  plant::Scenario s;
+  s.broken = *plant::LoadAircraft(broken);
+  s.settings.driving_function = 4;
+  s.settings.communication_interval_s = 1;
+  s.settings.accident_time_s = 1;
+  s.settings.duration_s = 5500;
+  s.settings.seed = seed;
+  auto samples = Fly(s);
+  samples.erase(samples.begin(), samples.begin() + 1000);
+  return samples;
+}
+
+// The thesis's library learned from the plant once per test program (thesis 5.5).
+inline const library::LibrarySnapshot& LearnedLibrary() {
+  static const library::LibrarySnapshot snapshot = [] {
+    library::LibrarySnapshot s;
+    const std::pair<const char*, double> conditions[] = {
+        {"B4", 6}, {"B747", 11}, {"B5", 19}, {"B13", 16}, {"B14", 12}};
+    for (const auto& [name, interval] : conditions) {
+      library::ScenarioLearnRequest request;
+      request.aircraft = *plant::LoadAircraft("B4");
+      if (std::string(name) != "B4") request.broken = *plant::LoadAircraft(name);
+      request.learn.name = name;
+      request.learn.sampling_interval_s = interval;
+      request.learn.analysis.inputs = {"pde", "ptr"};
+      request.learn.analysis.outputs = {"lift_lbf", "airspeed_ft_s", "flight_path_rad"};
+      auto stored = library::LearnFromScenario(request);
+      EXPECT_TRUE(stored.ok()) << stored.status().message();
+      s.all.push_back(*stored);
+      s.models.push_back({*stored, *library::ToGenerativeModel(*stored)});
+    }
+    return s;
+  }();
+  return snapshot;
+}
+
+}  // namespace augur::service::testing

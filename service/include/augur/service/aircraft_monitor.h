@@ -1,0 +1,127 @@
+// The monitor of one aircraft (DESIGN §5): a state machine driven only by timestamped
+// samples, so it runs the same live, accelerated, in replay and in offline evaluation.
+//
+//   warming up -> nominal -> alarm -> stabilising -> collecting -> consulting
+//   consulting -> recognised -> (the adopted model watches on: warming up / nominal)
+//   consulting -> unrecognised -> (collects fresh data, consults again)
+//
+// Nominal: the current model forecasts each row at its own interval and the alarm
+// filter judges the errors (NominalWatch). Alarm: the filter fired; the event carries
+// the evidence. Stabilising: the transients are waited out (thesis: 600 s). Collecting:
+// samples are kept until every library model has its past + future rows at its own
+// interval. Consulting: the library is tried (thesis mode: ConsultThesis) and the
+// ranked hypotheses are published; the best accepted model is adopted, or the aircraft
+// is in an unrecognised condition and the library is consulted again on fresh data.
+//
+// Bad samples (a NaN or infinite channel, a time that does not increase, another
+// aircraft's id) are rejected, counted by cause, and change nothing else.
+//
+// Thread safety: a monitor is owned by one thread; the library snapshot it holds is
+// immutable and may be shared.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "augur/library/library_reader.h"
+#include "augur/service/consultation.h"
+#include "augur/service/grid_resampler.h"
+#include "augur/service/nominal_watch.h"
+#include "augur/service/telemetry.h"
+#include "augur/status.h"
+
+namespace augur::service {
+
+enum class MonitorState {
+  kWarmingUp,
+  kNominal,
+  kAlarm,
+  kStabilising,
+  kCollecting,
+  kConsulting,
+  kRecognised,
+  kUnrecognised,
+};
+const char* MonitorStateName(MonitorState state);
+
+struct MonitorConfig {
+  std::string initial_model = "B4";  // watches a new aircraft
+  WatchConfig watch;
+  double stabilisation_s = 600.0;    // thesis 5.6: transients over 600 s after the accident
+  ConsultationConfig consultation;
+  double max_gap_s = 6.0;            // samples further apart break the rows
+
+  Status Validate() const;
+};
+
+enum class RejectCause { kNonFinite, kNotIncreasing, kWrongAircraft };
+const char* RejectCauseName(RejectCause cause);
+
+struct AlarmEvidence {
+  double time_s;                     // the row on which the filter fired
+  std::vector<int> errors;           // forecast − measured, per output
+  std::vector<int> saturation;       // −1 / 0 / +1 per output
+  std::vector<bool> guessed;         // per output
+  double filter_average;             // the moving average of Σ|error|
+  bool saturation_alarm;
+};
+
+struct MonitorEvent {
+  enum class Kind { kStateChanged, kAlarm, kHypotheses, kSampleRejected };
+  Kind kind;
+  double time_s;
+  MonitorState state;                           // after the event
+  std::optional<AlarmEvidence> alarm;           // kAlarm
+  std::optional<ConsultationResult> hypotheses; // kHypotheses
+  std::optional<RejectCause> rejected;          // kSampleRejected
+  std::string detail;                           // one line for the log
+};
+
+class AircraftMonitor {
+ public:
+  static Result<AircraftMonitor> Create(AircraftId aircraft,
+                                        std::shared_ptr<const library::LibrarySnapshot> library,
+                                        const MonitorConfig& config);
+
+  // Runs the pipeline on one sample; the events it caused, in order. An error is a
+  // failure of the monitor itself (e.g. a model that cannot read the telemetry).
+  Result<std::vector<MonitorEvent>> Observe(const TelemetrySample& sample);
+
+  AircraftId aircraft() const { return aircraft_; }
+  MonitorState state() const { return state_; }
+  const std::string& current_model() const { return watch_model_; }
+  std::int64_t samples_seen() const { return samples_seen_; }
+  std::int64_t rejected(RejectCause cause) const;
+  std::optional<double> last_sample_time_s() const { return last_time_s_; }
+
+ private:
+  AircraftMonitor(AircraftId aircraft, std::shared_ptr<const library::LibrarySnapshot> library,
+                  MonitorConfig config)
+      : aircraft_(aircraft), library_(std::move(library)), config_(std::move(config)) {}
+
+  Status StartWatch(const std::string& model, std::span<const TelemetrySample> history,
+                    std::vector<MonitorEvent>& events);
+  Status Watch(const TelemetrySample& sample, std::vector<MonitorEvent>& events);
+  Status Consult(double time_s, std::vector<MonitorEvent>& events);
+  void Enter(MonitorState state, double time_s, std::string detail, std::vector<MonitorEvent>& events);
+
+  AircraftId aircraft_;
+  std::shared_ptr<const library::LibrarySnapshot> library_;
+  MonitorConfig config_;
+  MonitorState state_ = MonitorState::kWarmingUp;
+  std::string watch_model_;
+  std::optional<NominalWatch> watch_;
+  std::optional<GridResampler> resampler_;
+  double alarm_time_s_ = 0.0;
+  std::vector<TelemetrySample> collected_;
+  library::ConsultationContext context_;  // outcomes of earlier consultations
+  std::optional<double> last_time_s_;
+  std::int64_t samples_seen_ = 0;
+  std::map<RejectCause, std::int64_t> rejected_;
+};
+
+}  // namespace augur::service

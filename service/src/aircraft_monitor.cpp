@@ -1,0 +1,203 @@
+#include "augur/service/aircraft_monitor.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace augur::service {
+namespace {
+
+namespace v1 = ::augur::library::v1;
+
+v1::Verdict ToLibraryVerdict(Verdict verdict) {
+  switch (verdict) {
+    case Verdict::kAccepted: return v1::VERDICT_ACCEPTED;
+    case Verdict::kPutAside: return v1::VERDICT_PUT_ASIDE;
+    default: return v1::VERDICT_REJECTED;
+  }
+}
+
+std::string Seconds(double t) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.3g s", t);
+  return buffer;
+}
+
+}  // namespace
+
+const char* MonitorStateName(MonitorState state) {
+  switch (state) {
+    case MonitorState::kWarmingUp: return "warming up";
+    case MonitorState::kNominal: return "nominal";
+    case MonitorState::kAlarm: return "alarm";
+    case MonitorState::kStabilising: return "stabilising";
+    case MonitorState::kCollecting: return "collecting";
+    case MonitorState::kConsulting: return "consulting";
+    case MonitorState::kRecognised: return "recognised";
+    case MonitorState::kUnrecognised: return "unrecognised";
+  }
+  return "?";
+}
+
+const char* RejectCauseName(RejectCause cause) {
+  switch (cause) {
+    case RejectCause::kNonFinite: return "non-finite channel";
+    case RejectCause::kNotIncreasing: return "time not increasing";
+    case RejectCause::kWrongAircraft: return "another aircraft's id";
+  }
+  return "?";
+}
+
+Status MonitorConfig::Validate() const {
+  if (initial_model.empty()) return Status::InvalidArgument("the initial model is not named");
+  if (watch.warmup_rows < 1) return Status::InvalidArgument("watch.warmup_rows must be at least 1");
+  if (!(stabilisation_s >= 0) || !std::isfinite(stabilisation_s))
+    return Status::InvalidArgument("stabilisation_s must not be negative");
+  if (!(max_gap_s > 0)) return Status::InvalidArgument("max_gap_s must be positive");
+  if (consultation.past_rows < 3 || consultation.future_rows < 1)
+    return Status::InvalidArgument("consultation needs at least 3 past rows and 1 future row");
+  return Status::Ok();
+}
+
+std::int64_t AircraftMonitor::rejected(RejectCause cause) const {
+  const auto it = rejected_.find(cause);
+  return it == rejected_.end() ? 0 : it->second;
+}
+
+Result<AircraftMonitor> AircraftMonitor::Create(AircraftId aircraft,
+                                                std::shared_ptr<const library::LibrarySnapshot> library,
+                                                const MonitorConfig& config) {
+  AUGUR_RETURN_IF_ERROR(config.Validate());
+  if (!library) return Status::InvalidArgument("a monitor needs a library");
+  AircraftMonitor monitor(aircraft, std::move(library), config);
+  std::vector<MonitorEvent> ignored;
+  AUGUR_RETURN_IF_ERROR(monitor.StartWatch(config.initial_model, {}, ignored));
+  return monitor;
+}
+
+void AircraftMonitor::Enter(MonitorState state, double time_s, std::string detail,
+                            std::vector<MonitorEvent>& events) {
+  state_ = state;
+  MonitorEvent event{MonitorEvent::Kind::kStateChanged, time_s, state, {}, {}, {}, std::move(detail)};
+  events.push_back(std::move(event));
+}
+
+// Watches with `model`; `history` (the data collected after an accident) fills the
+// warm-up so an adopted model watches on at once.
+Status AircraftMonitor::StartWatch(const std::string& model, std::span<const TelemetrySample> history,
+                                   std::vector<MonitorEvent>& events) {
+  const auto loaded = std::find_if(library_->models.begin(), library_->models.end(),
+                                   [&](const auto& m) { return m.stored.name() == model; });
+  if (loaded == library_->models.end())
+    return Status::NotFound("model '" + model + "' is not an enabled model of the library");
+  auto watch = NominalWatch::Create(*loaded, config_.watch);
+  if (!watch.ok()) return watch.status();
+  auto resampler = GridResampler::Create(loaded->model.sampling_interval_s(),
+                                         std::max(config_.max_gap_s, loaded->model.sampling_interval_s()));
+  if (!resampler.ok()) return resampler.status();
+  watch_.emplace(std::move(watch).value());
+  resampler_.emplace(std::move(resampler).value());
+  watch_model_ = model;
+  state_ = MonitorState::kWarmingUp;
+  for (const auto& sample : history)
+    for (const auto& row : resampler_->Push(sample)) {
+      auto step = watch_->Observe(row);
+      if (!step.ok()) return step.status();
+    }
+  if (!history.empty())
+    Enter(watch_->warming_up() ? MonitorState::kWarmingUp : MonitorState::kNominal, history.back().time_s,
+          "watching with " + model, events);
+  return Status::Ok();
+}
+
+Status AircraftMonitor::Watch(const TelemetrySample& sample, std::vector<MonitorEvent>& events) {
+  for (const auto& row : resampler_->Push(sample)) {
+    auto step = watch_->Observe(row);
+    if (!step.ok()) return step.status().WithContext("watching with " + watch_model_);
+    if (state_ == MonitorState::kWarmingUp && !watch_->warming_up())
+      Enter(MonitorState::kNominal, row.time_s, "the normal flight is learned; forecasting with " + watch_model_,
+            events);
+    if (!*step || !(*step)->alarm.alarm()) continue;
+    const WatchStep& s = **step;
+    AlarmEvidence evidence{s.time_s, s.forecast.error, s.forecast.saturation, {}, s.alarm.moving_average,
+                           s.alarm.saturation_alarm};
+    for (const auto& f : s.forecast.forecasts) evidence.guessed.push_back(f.guessed);
+    alarm_time_s_ = s.time_s;
+    MonitorEvent event{MonitorEvent::Kind::kAlarm, s.time_s, MonitorState::kAlarm, evidence, {}, {},
+                       (s.alarm.saturation_alarm ? "saturated outputs" : "forecast errors") +
+                           std::string(" under ") + watch_model_};
+    state_ = MonitorState::kAlarm;
+    events.push_back(std::move(event));
+    Enter(MonitorState::kStabilising, s.time_s, "waiting " + Seconds(config_.stabilisation_s) +
+                                                    " for the transients", events);
+    return Status::Ok();
+  }
+  return Status::Ok();
+}
+
+Status AircraftMonitor::Consult(double time_s, std::vector<MonitorEvent>& events) {
+  Enter(MonitorState::kConsulting, time_s, "trying the library on " + std::to_string(collected_.size()) +
+                                                " samples", events);
+  auto result = ConsultThesis(collected_, *library_, context_, config_.consultation);
+  if (!result.ok()) return result.status();
+  for (const auto& e : result->ranked)
+    if (e.verdict != Verdict::kNotTried) context_.outcomes[e.model] = ToLibraryVerdict(e.verdict);
+  MonitorEvent event{MonitorEvent::Kind::kHypotheses, time_s, state_, {}, *result, {},
+                     result->recognised ? "recognised " + *result->recognised : "no model accepted"};
+  events.push_back(std::move(event));
+  if (result->recognised) {
+    Enter(MonitorState::kRecognised, time_s, "adopting " + *result->recognised, events);
+    const std::vector<TelemetrySample> history = std::move(collected_);
+    collected_.clear();
+    context_ = {};
+    return StartWatch(*result->recognised, history, events);
+  }
+  // Unrecognised: collect fresh data and consult again, the verdicts now in the context.
+  collected_.clear();
+  Enter(MonitorState::kUnrecognised, time_s, "unrecognised condition; collecting again", events);
+  return Status::Ok();
+}
+
+Result<std::vector<MonitorEvent>> AircraftMonitor::Observe(const TelemetrySample& sample) {
+  std::vector<MonitorEvent> events;
+  const auto reject = [&](RejectCause cause, std::string detail) {
+    ++rejected_[cause];
+    events.push_back({MonitorEvent::Kind::kSampleRejected, sample.time_s, state_, {}, {}, cause, std::move(detail)});
+    return events;
+  };
+  if (sample.aircraft_id != aircraft_)
+    return reject(RejectCause::kWrongAircraft, "sample of aircraft " + std::to_string(sample.aircraft_id));
+  if (auto channel = FirstNonFiniteChannel(sample))
+    return reject(RejectCause::kNonFinite, std::string(*channel) + " is not finite");
+  if (last_time_s_ && !(sample.time_s > *last_time_s_))
+    return reject(RejectCause::kNotIncreasing, "t = " + std::to_string(sample.time_s) + " s after " +
+                                                   std::to_string(*last_time_s_) + " s");
+  last_time_s_ = sample.time_s;
+  ++samples_seen_;
+
+  switch (state_) {
+    case MonitorState::kWarmingUp:
+    case MonitorState::kNominal:
+      AUGUR_RETURN_IF_ERROR(Watch(sample, events));
+      break;
+    case MonitorState::kStabilising:
+      if (sample.time_s >= alarm_time_s_ + config_.stabilisation_s) {
+        Enter(MonitorState::kCollecting, sample.time_s,
+              "collecting " + Seconds(RequiredSpan_s(*library_, config_.consultation)) + " of data", events);
+        collected_.push_back(sample);
+      }
+      break;
+    case MonitorState::kCollecting:
+    case MonitorState::kUnrecognised:
+      collected_.push_back(sample);
+      if (sample.time_s - collected_.front().time_s >= RequiredSpan_s(*library_, config_.consultation))
+        AUGUR_RETURN_IF_ERROR(Consult(sample.time_s, events));
+      break;
+    case MonitorState::kAlarm:
+    case MonitorState::kConsulting:
+    case MonitorState::kRecognised:
+      break;  // transient states: left within the same sample
+  }
+  return events;
+}
+
+}  // namespace augur::service

@@ -5,6 +5,7 @@
 #include <google/protobuf/io/zero_copy_stream_impl_lite.h>
 #include <google/protobuf/text_format.h>
 
+#include <filesystem>
 #include <fstream>
 
 #include "augur/atomic_file.h"
@@ -84,9 +85,15 @@ std::string SerializeLibraryFile(const v1::LibraryFile& file, FileFormat format)
 }
 
 Result<v1::LibraryFile> ReadLibraryFile(const std::string& path, std::optional<FileFormat> format) {
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(path, error))
+    return Status::NotFound("'" + path + "' is not a readable file");
+  const auto size = std::filesystem::file_size(path, error);
+  if (error || size > kMaxExchangeFileBytes)
+    return Status::InvalidArgument(path + ": larger than " + std::to_string(kMaxExchangeFileBytes >> 20) + " MiB");
   std::ifstream in(path, std::ios::binary);
   if (!in) return Status::NotFound("cannot read '" + path + "'");
-  std::string bytes(kMaxExchangeFileBytes + 1, '\0');
+  std::string bytes(static_cast<std::size_t>(size), '\0');
   in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
   bytes.resize(static_cast<std::size_t>(in.gcount()));
   return ParseLibraryFile(bytes, format.value_or(FormatForPath(path)), path);

@@ -232,13 +232,14 @@ Result<v1::Model> LearnFromRecordings(const plant::RecordingTable& shaken,
       v->set_preprocessing(v1::PREPROCESSING_DEVIATION);
       const auto inner = analysed.recoding->inner_landmarks();
       for (double landmark : inner) v->add_inner_landmarks(landmark);
-      // Thesis 5.3: the outer limits are the extremes of the normal flight's deviations
-      // (kept outside the inner landmarks, so the from-matrix stays a from-matrix).
+      // Thesis 5.3: the outer limits are widened to the extremes of the normal flight's
+      // deviations. They also keep the shaken flight's own range, so the training counts
+      // (recoded within it) agree with the stored recoding.
       auto deviations = Deviations(*normal_column);
       if (!deviations.ok()) return deviations.status().WithContext("normal flight " + analysed.field);
       const auto [lo, hi] = std::minmax_element(deviations->begin(), deviations->end());
-      v->set_lower_limit(std::min(*lo, inner.front()));
-      v->set_upper_limit(std::max(*hi, inner.back()));
+      v->set_lower_limit(std::min(*lo, analysed.recoding->lower_limit()));
+      v->set_upper_limit(std::max(*hi, analysed.recoding->upper_limit()));
       auto recoding = reasoning::Recoding::Create(variable.levels, {inner.begin(), inner.end()},
                                                   v->lower_limit(), v->upper_limit());
       if (!recoding.ok()) return recoding.status().WithContext(analysed.field);
@@ -311,12 +312,15 @@ Result<v1::Model> LearnFromScenario(const ScenarioLearnRequest& request, const P
   if (broken) shaken.settings.accident_time_s = kBreakInterval * interval;
   plant::Scenario normal = shaken;
   normal.settings.driving_function = 4;
-  normal.settings.communication_interval_s = 1.0;
+  // CINT = 1 s (thesis 5.3), or the largest step below it that divides the interval.
+  normal.settings.communication_interval_s = interval / std::ceil(interval - 1e-9);
 
   if (progress) progress("shaken flight (INPT=2) at CINT=" + plant::FormatNumber(interval) + " s");
   auto shaken_records = plant::Simulate(shaken);
   if (!shaken_records.ok()) return shaken_records.status().WithContext("shaken flight");
-  if (progress) progress("normal flight (INPT=4) at CINT=1 s, sampled every " + plant::FormatNumber(interval) + " s");
+  if (progress)
+    progress("normal flight (INPT=4) at CINT=" + plant::FormatNumber(normal.settings.communication_interval_s) +
+             " s, sampled every " + plant::FormatNumber(interval) + " s");
   auto normal_records = plant::Simulate(normal);
   if (!normal_records.ok()) return normal_records.status().WithContext("normal flight");
   auto shaken_table = plant::RecordingTable::FromRecords(*shaken_records);

@@ -195,6 +195,8 @@ Status Library::SetEnabled(const std::string& name, bool enabled) {
 }
 
 Status Library::SetPriority(const std::string& name, int priority) {
+  if (priority < -kMaxPriority || priority > kMaxPriority)
+    return Status::InvalidArgument("priority must be within ±" + std::to_string(kMaxPriority));
   auto write = sqlite::Transaction::BeginImmediate(impl_->db);
   if (!write.ok()) return write.status();
   auto s = impl_->db.Prepare("UPDATE model SET priority = ? WHERE name = ?", priority, name);

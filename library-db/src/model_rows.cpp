@@ -1,6 +1,7 @@
 #include "model_rows.h"
 
 #include <charconv>
+#include <map>
 #include <sstream>
 
 namespace augur::library::rows {
@@ -208,27 +209,43 @@ Result<v1::Model> LoadModel(sqlite::Database& db, std::int64_t id) {
         (*m.mutable_strategy()->mutable_parameters())[s.Text(0)] = s.Real(1);
         return Status::Ok();
       }));
+  // Child rows name their variable by its stored position; a hand edit can leave gaps,
+  // so positions are looked up, never used as indices.
+  std::map<std::int64_t, int> index_of_position;
   AUGUR_RETURN_IF_ERROR(ForEachRow(
       db,
-      "SELECT name, role, telemetry_field, preprocessing, levels, lower_limit, upper_limit "
+      "SELECT position, name, role, telemetry_field, preprocessing, levels, lower_limit, upper_limit "
       "FROM variable WHERE model_id = ? ORDER BY position",
       id, [&](sqlite::Statement& s) {
+        if (s.Int(0) != m.variables_size())
+          return Status::DataLoss("variable positions are not 0.." + std::to_string(m.variables_size()) +
+                                  " (found " + std::to_string(s.Int(0)) + ")");
+        index_of_position[s.Int(0)] = m.variables_size();
         auto* v = m.add_variables();
-        v->set_name(s.Text(0));
-        v->set_role(RoleFrom(s.Text(1)));
-        v->set_telemetry_field(s.Text(2));
-        v->set_preprocessing(PreprocessingFrom(s.Text(3)));
-        v->set_levels(static_cast<std::uint32_t>(s.Int(4)));
-        v->set_lower_limit(s.Real(5));
-        v->set_upper_limit(s.Real(6));
+        v->set_name(s.Text(1));
+        v->set_role(RoleFrom(s.Text(2)));
+        v->set_telemetry_field(s.Text(3));
+        v->set_preprocessing(PreprocessingFrom(s.Text(4)));
+        v->set_levels(static_cast<std::uint32_t>(s.Int(5)));
+        v->set_lower_limit(s.Real(6));
+        v->set_upper_limit(s.Real(7));
         return Status::Ok();
       }));
+  const auto variable_at = [&](std::int64_t position) -> Result<v1::Variable*> {
+    const auto it = index_of_position.find(position);
+    if (it == index_of_position.end())
+      return Status::DataLoss("a row belongs to variable position " + std::to_string(position) +
+                              ", which the model does not have");
+    return m.mutable_variables(it->second);
+  };
   AUGUR_RETURN_IF_ERROR(ForEachRow(
       db,
       "SELECT variable_position, value FROM landmark WHERE model_id = ? "
       "ORDER BY variable_position, position",
       id, [&](sqlite::Statement& s) {
-        m.mutable_variables(static_cast<int>(s.Int(0)))->add_inner_landmarks(s.Real(1));
+        auto v = variable_at(s.Int(0));
+        if (!v.ok()) return v.status();
+        (*v)->add_inner_landmarks(s.Real(1));
         return Status::Ok();
       }));
   AUGUR_RETURN_IF_ERROR(ForEachRow(
@@ -236,8 +253,9 @@ Result<v1::Model> LoadModel(sqlite::Database& db, std::int64_t id) {
       "SELECT variable_position, count FROM normal_level_count WHERE model_id = ? "
       "ORDER BY variable_position, level",
       id, [&](sqlite::Statement& s) {
-        m.mutable_variables(static_cast<int>(s.Int(0)))
-            ->add_normal_level_counts(static_cast<std::uint64_t>(s.Int(1)));
+        auto v = variable_at(s.Int(0));
+        if (!v.ok()) return v.status();
+        (*v)->add_normal_level_counts(static_cast<std::uint64_t>(s.Int(1)));
         return Status::Ok();
       }));
   // Masks in the order of the outputs, rank 0 first.

@@ -1,6 +1,7 @@
 #include "augur/library/model_validation.h"
 
 #include <cmath>
+#include <cstdint>
 #include <string>
 
 namespace augur::library {
@@ -9,6 +10,15 @@ namespace {
 using reasoning::Role;
 
 std::string Quoted(const std::string& s) { return "'" + s + "'"; }
+
+// SQLite integers are signed 64-bit.
+constexpr std::uint64_t kMaxCount = static_cast<std::uint64_t>(INT64_MAX);
+
+Status CheckPriority(const std::string& where, const char* field, std::int64_t value) {
+  if (value < -kMaxPriority || value > kMaxPriority)
+    return Status::InvalidArgument(where + ": " + field + " must be within ±" + std::to_string(kMaxPriority));
+  return Status::Ok();
+}
 
 bool ValidName(const std::string& name) {
   if (name.empty() || name.size() > 64) return false;
@@ -24,6 +34,10 @@ Status Invalid(const std::string& where, const std::string& what) {
 
 Status ValidateVariable(const v1::Variable& v, const std::string& where) {
   if (v.name().empty()) return Invalid(where, "name is empty");
+  if (!std::isfinite(v.lower_limit()) || !std::isfinite(v.upper_limit()))
+    return Invalid(where, "lower_limit and upper_limit must be finite");
+  for (auto count : v.normal_level_counts())
+    if (count > kMaxCount) return Invalid(where, "normal_level_counts must be at most 2^63-1");
   if (v.role() != v1::ROLE_INPUT && v.role() != v1::ROLE_OUTPUT)
     return Invalid(where, "role must be ROLE_INPUT or ROLE_OUTPUT");
   if (v.telemetry_field().empty()) return Invalid(where, "telemetry_field is empty");
@@ -89,12 +103,17 @@ Status ValidateTrainingCounts(const reasoning::SourceModel& source, const reason
     const int out_levels = source.variable(mask.output().column).levels;
     if (count.output_level() > static_cast<unsigned>(out_levels + 1))
       return Invalid(at, "output_level must be 0.." + std::to_string(out_levels + 1));
-    if (count.count() == 0) return Invalid(at, "count must be positive");
+    if (count.count() == 0 || count.count() > kMaxCount) return Invalid(at, "count must be 1..2^63-1");
   }
   return Status::Ok();
 }
 
 }  // namespace
+
+Status ValidateName(const std::string& name, const std::string& what) {
+  if (ValidName(name)) return Status::Ok();
+  return Status::InvalidArgument(what + " '" + name + "': a name must be 1..64 characters of A-Z a-z 0-9 _ . -");
+}
 
 Result<reasoning::SourceModel> ToSourceModel(const v1::Model& model) {
   std::vector<reasoning::Variable> variables;
@@ -136,6 +155,7 @@ Status ValidateModel(const v1::Model& model) {
     return Invalid(where, "name must be 1..64 characters of A-Z a-z 0-9 _ . -");
   if (!std::isfinite(model.sampling_interval_s()) || model.sampling_interval_s() <= 0)
     return Invalid(where, "sampling_interval_s must be positive");
+  AUGUR_RETURN_IF_ERROR(CheckPriority(where, "priority", model.priority()));
   if (model.variables().empty()) return Invalid(where, "variables are missing");
   bool seen_output = false;
   for (int i = 0; i < model.variables_size(); ++i) {
@@ -223,9 +243,22 @@ Status ValidateRule(const v1::Rule& rule, const std::set<std::string, std::less<
     default:
       return Invalid(where, "target is missing");
   }
-  if (rule.effect().change_case() == v1::Effect::CHANGE_NOT_SET)
-    return Invalid(where, "effect is missing");
-  return Status::Ok();
+  if (rule.target().select_case() == v1::Selector::kAll && !rule.target().all())
+    return Invalid(where + ": target", "all: false selects nothing; name a model or tag");
+  switch (rule.effect().change_case()) {
+    case v1::Effect::kRaise:
+      return CheckPriority(where, "effect.raise", rule.effect().raise());
+    case v1::Effect::kLower:
+      return CheckPriority(where, "effect.lower", rule.effect().lower());
+    case v1::Effect::kExclude:
+      if (!rule.effect().exclude()) return Invalid(where, "effect exclude: false does nothing");
+      return Status::Ok();
+    case v1::Effect::kTryFirst:
+      if (!rule.effect().try_first()) return Invalid(where, "effect try_first: false does nothing");
+      return Status::Ok();
+    default:
+      return Invalid(where, "effect is missing");
+  }
 }
 
 Result<reasoning::GenerativeModel> ToGenerativeModel(const v1::Model& model) {

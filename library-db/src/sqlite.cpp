@@ -147,9 +147,9 @@ Transaction::~Transaction() {
 }
 
 Status Transaction::Commit() {
-  Database* db = db_;
+  AUGUR_RETURN_IF_ERROR(db_->Exec("COMMIT"));  // on failure the destructor rolls back
   db_ = nullptr;
-  return db->Exec("COMMIT");
+  return Status::Ok();
 }
 
 }  // namespace augur::library::sqlite

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "augur/library/learning.h"
+#include "augur/library/model_validation.h"
 #include "augur/plant/aircraft_catalog.h"
 #include "commands.h"
 
@@ -138,6 +139,21 @@ int RunLearn(const cli::Arguments& args) {
   auto seed = Integer(args, "seed", 555, 0, 2147483647);
   if (!interval.ok()) return Fail(interval.status());
   if (!seed.ok()) return Fail(seed.status());
+  if (args.Has("sampling-interval") && *interval <= 0)
+    return Usage("learn: --sampling-interval must be positive");
+  const bool from_recordings = args.Has("shaken") || args.Has("normal");
+  for (const char* scenario_only : {"aircraft", "broken", "seed"})
+    if (from_recordings && args.Has(scenario_only))
+      return Usage(std::string("learn: --") + scenario_only + " is for learning from the plant, not from recordings");
+  // Refuse what would fail at the end before the flights and the search run.
+  {
+    const std::string& name = args.positional().front();
+    if (Status s = ValidateName(name, "model"); !s.ok()) return Fail(s);
+    auto library = OpenLibrary(args, /*create=*/true);
+    if (!library.ok()) return Fail(library.status());
+    if (!args.Has("replace") && library->Get(name).ok())
+      return Fail(Status::InvalidArgument("model '" + name + "' is already in the library (use --replace)"));
+  }
   LearnRequest learn;
   learn.name = args.positional().front();
   learn.analysis = *analysis;
@@ -147,7 +163,7 @@ int RunLearn(const cli::Arguments& args) {
   const Progress progress = ProgressFor(learn.name);
 
   Result<v1::Model> model = Status::Internal("unset");
-  if (args.Has("shaken") || args.Has("normal")) {
+  if (from_recordings) {
     if (!args.Has("shaken") || !args.Has("normal") || *interval <= 0)
       return Usage("learn: from recordings give --shaken FILE, --normal FILE and --sampling-interval S");
     auto shaken = plant::ReadCsvFile(*args.Value("shaken"));

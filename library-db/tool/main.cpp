@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "augur/atomic_file.h"
 #include "commands.h"
 
 namespace augur::library::tool {
@@ -59,7 +60,9 @@ int Main(int argc, char** argv) {
                 << cli::FormatOptions(options);
       return cli::kExitOk;
     }
-    return command.run(*args);
+    const int code = command.run(*args);
+    if (Status s = FlushStandardOutput(); !s.ok() && code == cli::kExitOk) return Fail(s);
+    return code;
   }
   return Usage("unknown command '" + std::string(first) + "' (see augur-library --help)");
 }

@@ -143,7 +143,8 @@ int RunShow(const cli::Arguments& args) {
     google::protobuf::util::JsonPrintOptions options;
     options.preserve_proto_field_names = true;
     options.add_whitespace = true;
-    (void)google::protobuf::util::MessageToJsonString(*model, &json, options);
+    if (!google::protobuf::util::MessageToJsonString(*model, &json, options).ok())
+      return Fail(Status::Internal("model '" + *name + "' has no JSON form"));
     std::cout << json;
   } else {
     PrintModel(*model);

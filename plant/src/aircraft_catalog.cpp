@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -88,6 +89,9 @@ Result<AircraftParameters> LoadAircraft(std::string_view name_or_path) {
     return ParseAircraft(*text, name_or_path);
   }
   const std::string path(name_or_path);
+  std::error_code error;
+  if (std::filesystem::exists(path, error) && !std::filesystem::is_regular_file(path, error))
+    return Status::InvalidArgument("'" + path + "' is not a regular file");
   std::ifstream file(path, std::ios::binary);
   if (!file) return Status::NotFound("cannot read aircraft file '" + path + "'");
   std::string text(static_cast<std::size_t>(kMaxFileBytes) + 1, '\0');

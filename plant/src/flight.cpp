@@ -68,8 +68,8 @@ Result<TrimReport> Trim(AircraftParameters& p, const FlightSettings& s, ControlR
   }
   const double last = report.passes.back().weighted_error;
   return Status::Internal("trim did not converge after " + std::to_string(report.passes.size()) +
-                          " passes (weighted error " + std::to_string(last) + " > ERMX " +
-                          std::to_string(s.trim_error_max) + ")");
+                          " passes (weighted error " + FormatNumber(last) + " > ERMX " +
+                          FormatNumber(s.trim_error_max) + ")");
 }
 
 }  // namespace
@@ -81,11 +81,10 @@ Status Scenario::Validate() const {
   AUGUR_RETURN_IF_ERROR(aircraft.Validate().WithContext("aircraft"));
   if (broken) AUGUR_RETURN_IF_ERROR(broken->Validate().WithContext("broken model"));
   if (!(h_max_s > 0.0) || !std::isfinite(h_max_s))
-    return Status::InvalidArgument("the largest step h_max must be positive, got " +
-                                   std::to_string(h_max_s));
-  if (!broken && settings.accident_time_s <= settings.duration_s)
-    return Status::InvalidArgument("TBREAK=" + std::to_string(settings.accident_time_s) +
-                                   " falls within the flight but no broken model is given");
+    return Status::InvalidArgument("the largest step h_max must be positive, got " + FormatNumber(h_max_s));
+  if (settings.communication_interval_s / h_max_s > kMaxStepsPerInterval)
+    return Status::InvalidArgument("CINT/h_max = " + FormatNumber(settings.communication_interval_s / h_max_s) +
+                                   " RK4 steps per interval, more than " + FormatNumber(kMaxStepsPerInterval));
   return Status::Ok();
 }
 
@@ -200,8 +199,8 @@ Status Flight::Advance() {
   const double t_next = static_cast<double>(instant_ + 1) * settings_.communication_interval_s;
   if (!Healthy(x)) {
     last_instant_ = instant_;  // nothing more to fly
-    return Status::Internal("the flight diverged before t=" + std::to_string(t_next) +
-                            " s (airspeed " + std::to_string(x.airspeed_ft_s) + " ft/s)");
+    return Status::Internal("the flight diverged before t=" + FormatNumber(t_next) +
+                            " s (airspeed " + FormatNumber(x.airspeed_ft_s) + " ft/s)");
   }
   state_ = x;
   ++instant_;

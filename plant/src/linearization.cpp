@@ -81,8 +81,8 @@ Result<OperatingPoint> SettleAfterAccident(const Scenario& scenario) {
   const double residual = RatesOf(point.model, point.references, point.state).cwiseAbs().maxCoeff();
   if (residual < 1e-9) return point;
   return Status::Internal("the broken model does not settle to an equilibrium (largest rate " +
-                          std::to_string(residual) + " after " +
-                          std::to_string(kSettleDuration_s) + " s)");
+                          FormatNumber(residual) + " after " +
+                          FormatNumber(kSettleDuration_s) + " s)");
 }
 
 }  // namespace augur::plant

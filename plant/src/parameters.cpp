@@ -151,11 +151,11 @@ Status A::Validate() const {
   const std::pair<std::string_view, double> positive[] = {
       {"IY", pitch_inertia_slug_ft2}, {"CBAR", mean_chord_ft}, {"WT", weight_lbf},
       {"G", gravity_ft_s2},           {"S", wing_area_ft2},    {"RO", air_density_slug_ft3},
-      {"VZ", initial_airspeed_ft_s},  {"MASS", mass_slug()}};
+      {"VZ", initial_airspeed_ft_s},  {"MASS", mass_slug()},    {"SINT", pulse_interval_s}};
   for (const auto& [name, value] : positive)
     if (!(value > 0.0))
       return Status::InvalidArgument(std::string(name) + " must be positive, got " +
-                                     std::to_string(value));
+                                     FormatNumber(value));
   return Status::Ok();
 }
 
@@ -163,26 +163,32 @@ Status F::Validate() const {
   for (const auto& spec : FlightSpecs())
     AUGUR_RETURN_IF_ERROR(CheckFinite(spec.name, this->*(spec.member)));
   if (!(communication_interval_s > 0.0))
-    return Status::InvalidArgument("CINT must be positive, got " +
-                                   std::to_string(communication_interval_s));
+    return Status::InvalidArgument("CINT must be positive, got " + FormatNumber(communication_interval_s));
   if (duration_s < 0.0)
-    return Status::InvalidArgument("TMX must not be negative, got " + std::to_string(duration_s));
+    return Status::InvalidArgument("TMX must not be negative, got " + FormatNumber(duration_s));
+  // A recording has one row per instant: refuse flights no machine holds in memory.
+  if (duration_s / communication_interval_s > kMaxInstants)
+    return Status::InvalidArgument("TMX/CINT = " + FormatNumber(duration_s / communication_interval_s) +
+                                   " instants, more than the " + FormatNumber(kMaxInstants) + " a flight may have");
   if (driving_function != std::floor(driving_function) || driving_function < 0.0 ||
       driving_function > 4.0)
-    return Status::InvalidArgument("INPT must be one of 0, 1, 2, 3, 4, got " +
-                                   std::to_string(driving_function));
+    return Status::InvalidArgument("INPT must be one of 0, 1, 2, 3, 4, got " + FormatNumber(driving_function));
   if (seed != std::floor(seed) || seed < 0.0 || seed >= 18446744073709551616.0)
-    return Status::InvalidArgument("SEED must be a non-negative integer, got " +
-                                   std::to_string(seed));
-  if (!(trim_error_max >= 0.0))
-    return Status::InvalidArgument("ERMX must not be negative");
+    return Status::InvalidArgument("SEED must be a non-negative integer, got " + FormatNumber(seed));
+  if (!(trim_error_max >= 0.0)) return Status::InvalidArgument("ERMX must not be negative");
+  if (!(normal_pulse_interval_s > 0.0))
+    return Status::InvalidArgument("DELTA must be positive, got " + FormatNumber(normal_pulse_interval_s));
+  if (!(pulse_spread_low >= 0.0) || !(pulse_spread_high >= pulse_spread_low))
+    return Status::InvalidArgument("the pulse spread must satisfy 0 <= DELTA1 <= DELTA2, got " +
+                                   FormatNumber(pulse_spread_low) + " and " + FormatNumber(pulse_spread_high));
   return Status::Ok();
 }
 
 Result<double> ParseNumber(std::string_view text) {
   while (!text.empty() && (text.front() == ' ' || text.front() == '\t')) text.remove_prefix(1);
   while (!text.empty() && (text.back() == ' ' || text.back() == '\t')) text.remove_suffix(1);
-  if (!text.empty() && text.front() == '+') text.remove_prefix(1);
+  // from_chars takes no '+'; one is allowed, but not before another sign.
+  if (text.size() > 1 && text.front() == '+' && text[1] != '-' && text[1] != '+') text.remove_prefix(1);
   double value = 0.0;
   const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
   if (text.empty() || error != std::errc() || end != text.data() + text.size())

@@ -1,7 +1,9 @@
 #include "augur/plant/recording.h"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -73,9 +75,17 @@ Result<RecordingTable> RecordingTable::SampledEvery(double interval_s) const {
   auto t = Column("t_s");
   if (!t.ok()) return t.status();
   std::vector<std::vector<double>> columns(columns_.size());
+  std::optional<double> previous;
   for (std::size_t row = 0; row < rows(); ++row) {
     const double k = std::round((*t)[row] / interval_s);
     if (std::abs((*t)[row] - k * interval_s) > 1e-6) continue;
+    // Kept rows must follow each other at the interval: a recording whose own step does
+    // not divide it would silently be read at a multiple of it.
+    if (previous && std::abs((*t)[row] - *previous - interval_s) > 1e-6)
+      return Status::InvalidArgument("the recording cannot be read every " + FormatNumber(interval_s) +
+                                     " s: after t = " + FormatNumber(*previous) + " s the next row on that grid is t = " +
+                                     FormatNumber((*t)[row]) + " s");
+    previous = (*t)[row];
     for (std::size_t c = 0; c < columns_.size(); ++c) columns[c].push_back(columns_[c][row]);
   }
   return RecordingTable(names_, std::move(columns));
@@ -143,6 +153,9 @@ Result<RecordingTable> ParseCsv(std::string_view text, std::string_view origin) 
 }
 
 Result<RecordingTable> ReadCsvFile(const std::string& path) {
+  std::error_code error;
+  if (std::filesystem::exists(path, error) && !std::filesystem::is_regular_file(path, error))
+    return Status::InvalidArgument("'" + path + "' is not a regular file");
   std::ifstream in(path, std::ios::binary);
   if (!in) return Status::NotFound("cannot read recording '" + path + "'");
   std::ostringstream text;

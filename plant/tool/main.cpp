@@ -65,7 +65,8 @@ int RunSimulate(const cli::Arguments& args) {
     if (Status s = WriteFileAtomically(*path, csv); !s.ok()) return Fail(s, cli::kExitFailure);
     std::cerr << "augur-plant: wrote " << records->size() << " records to " << *path << "\n";
   } else {
-    std::cout << csv << std::flush;
+    std::cout << csv;
+    if (Status s = FlushStandardOutput(); !s.ok()) return Fail(s, cli::kExitFailure);
   }
   return cli::kExitOk;
 }
@@ -242,7 +243,9 @@ int Main(int argc, char** argv) {
       return BadInput(Status::InvalidArgument(std::string(command.name) +
                                               ": unexpected argument '" +
                                               args->positional().front() + "'"));
-    return command.run(*args);
+    const int code = command.run(*args);
+    if (Status s = FlushStandardOutput(); !s.ok() && code == cli::kExitOk) return Fail(s, cli::kExitFailure);
+    return code;
   }
   return BadInput(Status::InvalidArgument("unknown command '" + std::string(first) +
                                           "' (see augur-plant --help)"));

@@ -87,6 +87,10 @@ Result<NamedScenario> ScenarioFromArguments(const cli::Arguments& args,
     if (!value.ok()) return value.status().WithContext("--h-max");
     named.scenario.h_max_s = *value;
   }
+  if (!named.scenario.broken && (args.Has("tbreak") || !args.Values("set-broken").empty()))
+    return Status::InvalidArgument("--tbreak " + args.Value("tbreak").value_or("") +
+                                   " is given but no broken model; name one with --" +
+                                   std::string(broken_option));
   AUGUR_RETURN_IF_ERROR(named.scenario.Validate());
   return named;
 }

@@ -71,7 +71,6 @@ TEST(Learning, ModelsCarryWhatConsultationNeedsFromTraining) {
     std::uint64_t total = 0;
     for (auto count : v.normal_level_counts()) total += count;
     EXPECT_EQ(total, 2501u) << v.name();  // every row of the normal flight
-    EXPECT_EQ(v.normal_level_counts(0), 0u);  // no saturation on its own normal flight
   }
 }
 

@@ -182,6 +182,21 @@ TEST_F(LibraryTest, VerifyFindsMasksDamagedByHand) {
   EXPECT_NE(report->problems[1].find("mask has 2 rows"), std::string::npos) << report->problems[1];
 }
 
+TEST_F(LibraryTest, VerifyReportsAVariableDeletedByHandInsteadOfCrashing) {
+  {
+    Library library = OpenNew();
+    ASSERT_TRUE(library.Add(FullyFilledB4()).ok());
+  }
+  Sql(Path("library.db"), "PRAGMA foreign_keys=ON; DELETE FROM variable WHERE name = 'l'");
+  auto library = Library::Open(Path("library.db"), false);
+  auto report = library->Verify();
+  ASSERT_TRUE(report.ok());
+  ASSERT_EQ(report->problems.size(), 1u);
+  EXPECT_NE(report->problems[0].find("model 'B4': variable positions are not 0..2 (found 3)"), std::string::npos)
+      << report->problems[0];
+  EXPECT_EQ(library->Get("B4").status().code(), ErrorCode::kDataLoss);
+}
+
 struct Malformed {
   std::string what;
   std::function<void(v1::LibraryFile&)> damage;
@@ -234,10 +249,15 @@ TEST_F(LibraryTest, TextFilesWithUnknownFieldsAreRejectedWithTheirLine) {
 TEST_F(LibraryTest, UntrustedBinaryFilesAreBoundedInSizeAndNesting) {
   EXPECT_FALSE(ParseLibraryFile(std::string("\xff\xff\xff", 3), FileFormat::kBinary, "x").ok());
   EXPECT_FALSE(ParseLibraryFile(std::string(kMaxExchangeFileBytes + 1, '\0'), FileFormat::kBinary, "x").ok());
-  // A rule nested deeper than the schema allows: field 3 (rules) > 3 (conditions) > ...
-  std::string deep;
-  for (int i = 0; i < 100; ++i) deep = std::string("\x1a") + static_cast<char>(deep.size()) + deep;
-  EXPECT_FALSE(ParseLibraryFile(deep.substr(0, 120), FileFormat::kBinary, "deep").ok());
+  // Fifty nested groups of an unknown field after a valid format_version: protobuf's
+  // default nesting limit (100) accepts the bytes, the exchange format's (16) does not.
+  std::string deep = "\x08\x01";
+  for (int i = 0; i < 50; ++i) deep += '\x7b';  // field 15, start group
+  for (int i = 0; i < 50; ++i) deep += '\x7c';  // field 15, end group
+  v1::LibraryFile unlimited;
+  ASSERT_TRUE(unlimited.ParseFromString(deep));
+  auto limited = ParseLibraryFile(deep, FileFormat::kBinary, "deep");
+  EXPECT_FALSE(limited.ok());
   auto no_version = ParseLibraryFile("", FileFormat::kBinary, "empty");
   ASSERT_FALSE(no_version.ok());
   EXPECT_NE(no_version.status().message().find("format_version is missing"), std::string::npos);

@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include "augur/library/model_validation.h"
 #include "thesis_models.h"
+
+#include <cmath>
 
 namespace augur::library {
 namespace {
@@ -151,6 +154,45 @@ TEST(PriorityRules, ContextTextNamesItsBadItem) {
             std::string::npos);
   EXPECT_NE(ParseContext("outcome:B5=maybe", context).message().find("verdict"), std::string::npos);
   EXPECT_FALSE(ParseContext("lonely", context).ok());
+}
+
+}  // namespace
+}  // namespace augur::library
+
+namespace augur::library {
+namespace {
+
+TEST(RuleValidation, EffectsAndSelectorsThatDoNothingAreRefused) {
+  const std::set<std::string, std::less<>> models = {"B4"};
+  v1::Rule rule;
+  rule.set_name("r");
+  rule.mutable_target()->set_model("B4");
+  rule.mutable_effect()->set_exclude(false);
+  EXPECT_NE(ValidateRule(rule, models).message().find("exclude: false does nothing"), std::string::npos);
+  rule.mutable_effect()->set_try_first(false);
+  EXPECT_NE(ValidateRule(rule, models).message().find("try_first: false"), std::string::npos);
+  rule.mutable_effect()->set_raise(1);
+  rule.mutable_target()->set_all(false);
+  EXPECT_NE(ValidateRule(rule, models).message().find("all: false selects nothing"), std::string::npos);
+}
+
+TEST(RuleValidation, PrioritiesStayFarFromOverflow) {
+  const std::set<std::string, std::less<>> models = {"B4"};
+  v1::Rule rule;
+  rule.set_name("boost");
+  rule.mutable_target()->set_model("B4");
+  rule.mutable_effect()->set_raise(2147483647);
+  EXPECT_NE(ValidateRule(rule, models).message().find("effect.raise must be within"), std::string::npos);
+  v1::Model model = testing::ThesisB4();
+  model.set_priority(-2147483647);
+  EXPECT_NE(ValidateModel(model).message().find("priority must be within"), std::string::npos);
+}
+
+TEST(ModelValidation, LimitsOfALevelsVariableMustBeFinite) {
+  v1::Model model = testing::ThesisB4();
+  model.mutable_variables(0)->set_lower_limit(std::nan(""));
+  EXPECT_EQ(ValidateModel(model).message(),
+            "model 'B4': variables[0] 'pde': lower_limit and upper_limit must be finite");
 }
 
 }  // namespace

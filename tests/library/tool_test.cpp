@@ -59,7 +59,7 @@ TEST_F(LibraryTool, MalformedImportsNameTheItemAndLeaveTheLibraryAsItWas) {
             std::string::npos)
       << run.output;
 
-  run = Library("import " + Path("b5.txtpb").substr(0, 0) + Path("missing.binpb"));
+  run = Library("import " + Path("missing.binpb"));
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_TRUE(Export() == before) << "the library changed";
 }
@@ -114,7 +114,9 @@ TEST_F(LibraryTool, AnalyzeFindsTheThesisMaskOfLiftInAShakenFlight) {
 
 TEST_F(LibraryTool, BadInputExitsTwoWithOneLine) {
   for (const char* args : {"frobnicate", "show", "show B4", "priority B4 high", "list --bogus",
-                           "analyze /nonexistent.csv", "learn X --broken B999"}) {
+                           "analyze /nonexistent.csv", "learn X --broken B999", "learn X --sampling-interval -3",
+                           "learn 'bad name'", "learn X --shaken a.csv --normal b.csv --seed 3 --sampling-interval 6",
+                           "import /tmp"}) {
     const ToolRun run = Library(args);
     EXPECT_EQ(run.exit_code, 2) << args << ": " << run.output;
     EXPECT_EQ(std::count(run.output.begin(), run.output.end(), '\n'), 1) << args << ": " << run.output;

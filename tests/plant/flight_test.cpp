@@ -236,11 +236,27 @@ TEST(Scenario, RejectsWhatCannotBeFlown) {
   s.aircraft.wing_area_ft2 = std::nan("");
   EXPECT_NE(message(s).find("S must be a finite number"), std::string::npos);
   s = Scenario{};
-  s.settings.accident_time_s = 100.0;  // an accident without a broken model
-  EXPECT_NE(message(s).find("no broken model"), std::string::npos);
-  s = Scenario{};
   s.h_max_s = 0.0;
   EXPECT_NE(message(s).find("h_max"), std::string::npos);
+  s = Scenario{};
+  s.h_max_s = 1e-12;  // 6e12 steps per interval would overflow the step count
+  EXPECT_NE(message(s).find("RK4 steps per interval"), std::string::npos);
+  s = Scenario{};
+  s.settings.duration_s = 1e13;
+  s.settings.communication_interval_s = 1;
+  EXPECT_NE(message(s).find("instants"), std::string::npos);
+  s = Scenario{};
+  s.settings.normal_pulse_interval_s = 0;
+  EXPECT_NE(message(s).find("DELTA must be positive"), std::string::npos);
+  s = Scenario{};
+  s.settings.pulse_spread_low = 1.2;  // above DELTA2 = 1.1
+  EXPECT_NE(message(s).find("DELTA1 <= DELTA2"), std::string::npos);
+  s = Scenario{};
+  s.aircraft.pulse_interval_s = -6;
+  EXPECT_NE(message(s).find("SINT must be positive"), std::string::npos);
+  s = Scenario{};
+  s.settings.accident_time_s = 100.0;  // without a broken model there is no accident
+  EXPECT_TRUE(s.Validate().ok());
 }
 
 }  // namespace

@@ -47,7 +47,7 @@ TEST(Parameters, MassFollowsTheWeightUnlessPinned) {
 TEST(Parameters, NumbersMustBeWholeAndFinite) {
   EXPECT_EQ(*ParseNumber("  -0.001 "), -0.001);
   EXPECT_EQ(*ParseNumber("+3e3"), 3000.0);
-  for (const char* bad : {"", "nan", "inf", "-inf", "1.2x", "0x10", "1,5", "--1"}) {
+  for (const char* bad : {"", "nan", "inf", "-inf", "1.2x", "0x10", "1,5", "--1", "+-4", "++4", "+"}) {
     auto value = ParseNumber(bad);
     EXPECT_FALSE(value.ok()) << bad;
   }

@@ -30,9 +30,17 @@ TEST(Recording, MalformedCsvNamesTheLineAndColumn) {
             "the recording has no column 'missing' (it has t_s, pde)");
 }
 
+TEST(Recording, ARecordingWhoseStepDoesNotDivideTheIntervalIsRefused) {
+  // CINT = 6 s read every 11 s would keep t = 0, 66, 132, ...: one row in eleven.
+  auto table = ParseCsv("t_s,x\n0,0\n6,1\n12,2\n18,3\n60,4\n66,5\n", "coarse.csv");
+  auto sampled = table->SampledEvery(11.0);
+  ASSERT_FALSE(sampled.ok());
+  EXPECT_NE(sampled.status().message().find("cannot be read every 11 s"), std::string::npos);
+}
+
 TEST(Recording, SamplingAFineRecordingKeepsTheInstantsOnTheGrid) {
   // Thesis 5.6: a CINT = 1 s flight read every sintb4 = 6 s.
-  auto table = ParseCsv("t_s,x\n0,0\n1,1\n2,2\n3,3\n4,4\n5,5\n6,6\n7,7\n12,12\n", "fine.csv");
+  auto table = ParseCsv("t_s,x\n0,0\n1,1\n2,2\n3,3\n4,4\n5,5\n6,6\n7,7\n8,8\n9,9\n10,10\n11,11\n12,12\n", "fine.csv");
   auto sampled = table->SampledEvery(6.0);
   ASSERT_TRUE(sampled.ok());
   const auto x = *sampled->Column("x");

@@ -62,6 +62,9 @@ TEST_F(PlantTool, BadInputIsOneLineNamingTheOffenderExitTwoAndNothingWritten) {
       {"--frobnicate", "unknown option '--frobnicate'"},
       {"--step CLAL=4", "aircraft parameter"},
       {"--h-max 0", "h_max"},
+      {"--h-max 1e-12", "RK4 steps per interval"},
+      {"--tmx 1e13", "instants"},
+      {"--aircraft /tmp", "not a regular file"},
   };
   for (const Case& c : cases) {
     const ToolRun run = Plant("simulate " + c.arguments + " --output " + out);

@@ -36,9 +36,14 @@ class Arguments {
   static Result<Arguments> Parse(std::span<const Option> options, int argc, const char* const* argv,
                                  int first) {
     Arguments args;
+    bool options_end = false;  // after "--" everything is positional
     for (int i = first; i < argc; ++i) {
       std::string_view arg = argv[i];
-      if (!arg.starts_with("--") || arg == "--") {
+      if (arg == "--" && !options_end) {
+        options_end = true;
+        continue;
+      }
+      if (options_end || !arg.starts_with("--")) {
         args.positional_.emplace_back(arg);
         continue;
       }

@@ -96,7 +96,8 @@ struct ScenarioLearnRequest {
 
 // Thesis 5.3-5.5: a shaken flight (INPT=2) at the model's own interval (for a broken
 // model the accident at 10 intervals and the first 100 records discarded), 2501 rows;
-// the outer limits from an INPT=4 flight flown at CINT=1 and sampled every interval.
+// the outer limits from an INPT=4 flight flown at CINT=1 (or the largest step below
+// 1 s that divides a non-integer interval) and sampled every interval.
 Result<v1::Model> LearnFromScenario(const ScenarioLearnRequest& request,
                                     const Progress& progress = {});
 

@@ -19,7 +19,13 @@ namespace augur::library {
 
 namespace v1 = ::augur::library::v1;
 
+// Priorities and the rules' raise/lower stay within this, so their sums cannot overflow.
+inline constexpr int kMaxPriority = 1'000'000;
+
 Status ValidateModel(const v1::Model& model);
+
+// Model, rule and tag names: 1..64 characters of A-Z a-z 0-9 _ . -
+Status ValidateName(const std::string& name, const std::string& what);
 
 // A rule's own fields, and that every model it names is in `model_names`.
 Status ValidateRule(const v1::Rule& rule, const std::set<std::string, std::less<>>& model_names);

@@ -61,8 +61,12 @@ struct Scenario {
   FlightSettings settings;
   double h_max_s = 0.1;                      // largest RK4 step
 
-  // The settings' and both sets' checks, h_max > 0, and a broken set whenever TBREAK
-  // falls within the flight.
+  // More RK4 steps than this per communication interval is a mistake, not a flight.
+  static constexpr double kMaxStepsPerInterval = 1e6;
+
+  // The settings' and both sets' checks, and 0 < h_max with at most
+  // kMaxStepsPerInterval steps per interval. Without a broken set there is no
+  // accident, whatever TBREAK says.
   Status Validate() const;
 };
 

@@ -71,7 +71,8 @@ struct AircraftParameters {
 
   double mass_slug() const { return mass_override_slug.value_or(weight_lbf / gravity_ft_s2); }
 
-  // Positive airframe constants and finite values everywhere; names the first offender.
+  // Positive airframe constants and pulse interval, finite values everywhere; names the
+  // first offender.
   Status Validate() const;
 };
 
@@ -131,7 +132,11 @@ struct FlightSettings {
 
   DrivingFunction driving() const { return static_cast<DrivingFunction>(driving_function); }
 
-  // CINT > 0, TMX >= 0, INPT in 0..4, SEED a non-negative integer, all finite.
+  // The most communication instants a flight may have (TMX/CINT).
+  static constexpr double kMaxInstants = 1e7;
+
+  // CINT > 0, TMX >= 0 with at most kMaxInstants instants, INPT in 0..4, SEED a
+  // non-negative integer, DELTA > 0, 0 <= DELTA1 <= DELTA2, all finite.
   Status Validate() const;
 };
 

@@ -32,8 +32,9 @@ class RecordingTable {
   const std::vector<std::string>& names() const { return names_; }
   // The named column; NotFound lists the columns there are.
   Result<std::span<const double>> Column(std::string_view name) const;
-  // The rows whose t_s lies on the grid k·interval_s (within 1e-6 s), from the first
-  // such time on: a recording made at a finer CINT, sampled at a model's interval.
+  // The rows whose t_s lies on the grid k·interval_s (within 1e-6 s): a recording made
+  // at a finer CINT, sampled at a model's interval. The kept rows must be one interval
+  // apart; a recording whose step does not divide the interval is an error.
   Result<RecordingTable> SampledEvery(double interval_s) const;
   // Rows [first, first + count).
   RecordingTable Rows(std::size_t first, std::size_t count) const;

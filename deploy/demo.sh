@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
-# The main job: installs what is missing, builds Augur and runs the demo of an accident.
-# Until the monitor and the service exist it shows the plant and the library: the
-# thesis's detection flight (B4 cruise in normal flight, INPT=4, that suffers the B747
-# accident at 6000 s), the aircraft's modes before and after, what the accident does to
-# the outputs, and the mask library learned from the plant (thesis 5.5).
+# The main job: installs what is missing, builds Augur and shows an accident being
+# detected and recognised. Until the DDS service and the console exist, the monitor runs
+# in-process over the plant's flight (augur-eval trace), in the thesis's mode:
+#   the mask library (thesis 5.5) is learned from the plant;
+#   a B4 cruise in normal flight (INPT=4, CINT=1 s) suffers the B747 accident at 6000 s;
+#   the monitor raises the alarm, waits out the transients, collects data, consults the
+#   library with the evidence behind every verdict, and adopts the model it accepts.
 #   deploy/demo.sh [--broken B747|B5|B13|B14|FILE] [--seed N]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -14,54 +16,39 @@ while [ $# -gt 0 ]; do
   case "$1" in
     --broken) broken=${2:?"--broken needs a model"}; shift 2 ;;
     --seed) seed=${2:?"--seed needs a number"}; shift 2 ;;
-    -h|--help) sed -n '2,6p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,10p' "$0"; exit 0 ;;
     *) echo "deploy/demo.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
 
 "$root/deploy/install-deps.sh"
 cmake -S "$root" -B "$root/build" -DAUGUR_WERROR=ON > /dev/null
-cmake --build "$root/build" -j"$(nproc)" --target augur-plant augur-library
+cmake --build "$root/build" -j"$(nproc)" --target augur-plant augur-library augur-eval
 
-plant="$root/build/bin/augur-plant"
+bin="$root/build/bin"
 out="$root/build/demo"
 mkdir -p "$out"
-recording="$out/b4-$broken-accident.csv"
-
-echo "== B4 cruise before the accident"
-"$plant" linearize | sed -n '/eigenvalues/,$p'
-echo
-echo "== $broken after the accident (settled)"
-"$plant" linearize --after-accident "$broken" | sed -n '/eigenvalues/,$p'
-echo
-echo "== The thesis's detection flight: INPT=4, CINT=1 s, accident at TBREAK=6000 s"
-"$plant" simulate --inpt 4 --tmx 16100 --cint 1 --seed "$seed" \
-  --broken "$broken" --tbreak 6000 --output "$recording"
-awk -F, -v name="$broken" '
-  NR == 1 { for (i = 1; i <= NF; i++) col[$i] = i; next }
-  { t = $col["t_s"] }
-  t >= 5000 && t < 6000 { n0++; v0 += $col["airspeed_ft_s"]; l0 += $col["lift_lbf"];
-                          d0 += $col["drag_lbf"]; g0 += $col["flight_path_rad"] }
-  t >= 6600            { n1++; v1 += $col["airspeed_ft_s"]; l1 += $col["lift_lbf"];
-                          d1 += $col["drag_lbf"]; g1 += $col["flight_path_rad"] }
-  t >= 5994 && t <= 6030 && t % 6 == 0 {
-    rows = rows sprintf("  %6d %12.1f %12.1f %10.2f %10.5f\n", t, $col["lift_lbf"],
-                        $col["drag_lbf"], $col["airspeed_ft_s"], $col["flight_path_rad"]) }
-  END {
-    printf "  %6s %12s %12s %10s %10s\n", "t [s]", "lift [lb]", "drag [lb]", "v [ft/s]", "gamma [rad]"
-    printf "%s", rows
-    printf "\nmeans           %12s %12s %10s %10s\n", "lift [lb]", "drag [lb]", "v [ft/s]", "gamma [rad]"
-    printf "  B4 (5000-6000 s) %10.0f %12.0f %10.1f %10.5f\n", l0/n0, d0/n0, v0/n0, g0/n0
-    printf "  %s (6600 s-)  %10.0f %12.0f %10.1f %10.5f\n", name, l1/n1, d1/n1, v1/n1, g1/n1
-  }' "$recording"
-echo
-echo "recording: $recording"
-echo
-echo "== The mask library (thesis 5.5), learned from the plant"
 library="$out/library.db"
-[ -f "$library" ] || "$root/build/bin/augur-library" bootstrap --db "$library" 2>/dev/null
-"$root/build/bin/augur-library" list --db "$library"
+
+echo "== The aircraft before and after the accident (linearized)"
+"$bin/augur-plant" linearize | grep -A5 eigenvalues
+"$bin/augur-plant" linearize --after-accident "$broken" | grep -A5 eigenvalues
 echo
-"$root/build/bin/augur-library" show B4 --db "$library" | sed -n '/masks/,$p'
+echo "== The mask library, learned from the plant (thesis 5.5)"
+[ -f "$library" ] || "$bin/augur-library" bootstrap --db "$library" 2>/dev/null
+"$bin/augur-library" list --db "$library"
 echo
-echo "(the monitor that detects and recognises the accident arrives with issues 5-7)"
+echo "== The monitor over the flight (thesis mode)"
+trace="$out/trace-$broken-$seed.txt"
+"$bin/augur-eval" trace --true "$broken" --seeds "$seed" --db "$library" --duration 19000 2>/dev/null | tee "$trace"
+echo
+echo "== Summary"
+awk -v accident=6000 '
+  /ALARM/ && !alarm && $1 + 0 > accident { alarm = $1 + 0 }
+  /HYPOTHESES/ { consultations++; if ($4 == "recognised" && !recognised) { recognised = $5; at = $1 + 0 } }
+  END {
+    if (alarm) printf "detected at %d s, %d s after the accident\n", alarm, alarm - accident
+    else print "not detected"
+    if (recognised) printf "recognised %s at %d s, %.1f h after the accident, consultation %d\n", recognised, at, (at - accident) / 3600, consultations
+    else printf "not recognised in %d consultations\n", consultations
+  }' "$trace"

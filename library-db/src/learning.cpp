@@ -9,6 +9,7 @@
 
 #include "augur/json.h"
 #include "augur/library/model_validation.h"
+#include "augur/plant/aircraft_catalog.h"
 #include "augur/plant/linearization.h"
 #include "augur/reasoning/behaviour_table.h"
 
@@ -334,6 +335,66 @@ Result<v1::Model> LearnFromScenario(const ScenarioLearnRequest& request, const P
   learn.provenance.add_seeds(request.seed);
   return LearnFromRecordings(shaken_table.Rows(first, kRows), normal_table->Rows(first, kRows), learn,
                              progress);
+}
+
+namespace {
+
+struct ThesisCondition {
+  const char* name;
+  const char* broken;  // nullptr: the nominal aircraft itself
+  double interval_s;
+  const char* description;
+  const char* tag;
+};
+constexpr ThesisCondition kThesisLibrary[] = {
+    {"B4", nullptr, 6, "normal cruise of the B4 aircraft (thesis 5.3)", "cruise"},
+    {"B747", "B747", 11, "power approach configuration of a B747 (thesis 5.4)", "accident"},
+    {"B5", "B5", 19, "angle of attack acts differently, pitch gain halved (thesis 5.5)", "accident"},
+    {"B13", "B13", 16, "drag in alpha tripled, stronger elevator (thesis 5.5)", "accident"},
+    {"B14", "B14", 12, "elevator barely acts on the moment (thesis 5.5)", "accident"},
+};
+
+}  // namespace
+
+Result<std::vector<v1::Model>> LearnThesisLibrary(const ThesisLibraryRequest& request,
+                                                  const std::function<Progress(const std::string&)>& progress_for) {
+  auto b4 = plant::LoadAircraft("B4");
+  if (!b4.ok()) return b4.status();
+  std::vector<v1::Model> models;
+  for (const auto& condition : kThesisLibrary) {
+    ScenarioLearnRequest learn;
+    learn.aircraft = *b4;
+    if (condition.broken) {
+      auto broken = plant::LoadAircraft(condition.broken);
+      if (!broken.ok()) return broken.status();
+      learn.broken = *broken;
+    }
+    learn.seed = request.seed;
+    learn.learn.name = condition.name;
+    learn.learn.description = condition.description;
+    learn.learn.analysis = request.analysis;
+    if (learn.learn.analysis.inputs.empty()) learn.learn.analysis.inputs = {"pde", "ptr"};
+    if (learn.learn.analysis.outputs.empty())
+      learn.learn.analysis.outputs = {"lift_lbf", "airspeed_ft_s", "flight_path_rad"};
+    learn.learn.tags = {condition.tag};
+    learn.learn.sampling_interval_s = request.derive_intervals ? 0 : condition.interval_s;
+    if (learn.learn.sampling_interval_s <= 0) {
+      auto suggested = SuggestedSamplingInterval(learn.aircraft, learn.broken);
+      if (!suggested.ok()) return suggested.status();
+      learn.learn.sampling_interval_s = *suggested;
+    }
+    learn.learn.provenance.set_tool_version(request.tool_version);
+    learn.learn.provenance.set_scenario("--aircraft B4" + std::string(condition.broken ? " --broken " : "") +
+                                        (condition.broken ? condition.broken : "") + " --sampling-interval " +
+                                        plant::FormatNumber(learn.learn.sampling_interval_s) + " --seed " +
+                                        std::to_string(request.seed));
+    const Progress progress = progress_for ? progress_for(condition.name) : Progress{};
+    auto model = LearnFromScenario(learn, progress);
+    if (!model.ok()) return model.status().WithContext(condition.name);
+    if (progress) progress("learned");
+    models.push_back(std::move(model).value());
+  }
+  return models;
 }
 
 }  // namespace augur::library

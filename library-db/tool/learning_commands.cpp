@@ -210,60 +210,21 @@ int RunLearn(const cli::Arguments& args) {
   return cli::kExitOk;
 }
 
-// The library of thesis 5.5 with its sampling intervals (5.6 prints 15 s for B13, but
-// the printed B13 masks are optimal only at 16 s: DESIGN §5).
-struct Condition {
-  const char* name;
-  const char* broken;  // nullptr: the nominal aircraft itself
-  double interval_s;
-  const char* description;
-  const char* tag;
-};
-constexpr Condition kThesisLibrary[] = {
-    {"B4", nullptr, 6, "normal cruise of the B4 aircraft (thesis 5.3)", "cruise"},
-    {"B747", "B747", 11, "power approach configuration of a B747 (thesis 5.4)", "accident"},
-    {"B5", "B5", 19, "angle of attack acts differently, pitch gain halved (thesis 5.5)", "accident"},
-    {"B13", "B13", 16, "drag in alpha tripled, stronger elevator (thesis 5.5)", "accident"},
-    {"B14", "B14", 12, "elevator barely acts on the moment (thesis 5.5)", "accident"},
-};
-
 int RunBootstrap(const cli::Arguments& args) {
   auto seed = Integer(args, "seed", 555, 0, 2147483647);
   if (!seed.ok()) return Fail(seed.status());
   auto analysis = AnalysisFromArguments(args);
   if (!analysis.ok()) return Fail(analysis.status());
-  auto b4 = plant::LoadAircraft("B4");
-  if (!b4.ok()) return Fail(b4.status());
+  ThesisLibraryRequest request;
+  request.analysis = *analysis;
+  request.seed = static_cast<std::uint64_t>(*seed);
+  request.derive_intervals = args.Has("derive-intervals");
+  request.tool_version = "augur-library 0.1.0 bootstrap";
+  auto models = LearnThesisLibrary(request, ProgressFor);
+  if (!models.ok()) return Fail(models.status().WithContext("bootstrap"));
   v1::LibraryFile file;
   file.set_format_version(kFormatVersion);
-  for (const auto& condition : kThesisLibrary) {
-    const Progress progress = ProgressFor(condition.name);
-    ScenarioLearnRequest request;
-    request.aircraft = *b4;
-    if (condition.broken) {
-      auto broken = plant::LoadAircraft(condition.broken);
-      if (!broken.ok()) return Fail(broken.status());
-      request.broken = *broken;
-    }
-    request.seed = static_cast<std::uint64_t>(*seed);
-    request.learn.name = condition.name;
-    request.learn.description = condition.description;
-    request.learn.analysis = *analysis;
-    request.learn.tags = {condition.tag};
-    request.learn.sampling_interval_s = args.Has("derive-intervals") ? 0 : condition.interval_s;
-    if (request.learn.sampling_interval_s <= 0) {
-      auto suggested = SuggestedSamplingInterval(request.aircraft, request.broken);
-      if (!suggested.ok()) return Fail(suggested.status());
-      request.learn.sampling_interval_s = *suggested;
-    }
-    request.learn.provenance.set_tool_version("augur-library 0.1.0 bootstrap");
-    request.learn.provenance.set_scenario(ScenarioText("B4", condition.broken ? condition.broken : "",
-                                                       request.learn.sampling_interval_s, request.seed));
-    auto model = LearnFromScenario(request, progress);
-    if (!model.ok()) return Fail(model.status().WithContext(std::string("bootstrap ") + condition.name));
-    progress("learned");
-    *file.add_models() = *model;
-  }
+  for (auto& model : *models) *file.add_models() = std::move(model);
   auto library = OpenLibrary(args, /*create=*/true);
   if (!library.ok()) return Fail(library.status());
   if (Status s = library->Import(file, args.Has("replace") ? ImportMode::kReplace : ImportMode::kAddOnly);

@@ -18,7 +18,7 @@ v1::Verdict ToLibraryVerdict(Verdict verdict) {
 
 std::string Seconds(double t) {
   char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.3g s", t);
+  std::snprintf(buffer, sizeof buffer, "%.0f s", t);
   return buffer;
 }
 

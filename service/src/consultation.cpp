@@ -134,9 +134,11 @@ const char* VerdictName(Verdict verdict) {
 }
 
 double RequiredSpan_s(const library::LibrarySnapshot& library, const ConsultationConfig& config) {
+  // rows - 1 intervals between the rows, and up to one more before the first grid
+  // instant of the model's grid (anchored at t = 0) after the collection starts.
   double span = 0;
   for (const auto& model : library.models)
-    span = std::max(span, model.model.sampling_interval_s() * (config.past_rows + config.future_rows - 1));
+    span = std::max(span, model.model.sampling_interval_s() * (config.past_rows + config.future_rows));
   return span;
 }
 

@@ -2,6 +2,11 @@ add_executable(augur_service_tests
   grid_resampler_test.cpp
   nominal_watch_test.cpp
   consultation_test.cpp
-  aircraft_monitor_test.cpp)
-target_link_libraries(augur_service_tests PRIVATE augur::monitor augur::library_learning GTest::gtest_main)
+  aircraft_monitor_test.cpp
+  evaluation_test.cpp
+  eval_tool_test.cpp)
+target_include_directories(augur_service_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+target_compile_definitions(augur_service_tests PRIVATE AUGUR_EVAL_BIN="$<TARGET_FILE:augur-eval>")
+add_dependencies(augur_service_tests augur-eval)
+target_link_libraries(augur_service_tests PRIVATE augur::evaluation GTest::gtest_main)
 gtest_discover_tests(augur_service_tests DISCOVERY_TIMEOUT 60)

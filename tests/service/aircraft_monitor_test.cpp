@@ -51,7 +51,7 @@ MonitorRun Feed(AircraftMonitor& monitor, const std::vector<TelemetrySample>& sa
 
 TEST(AircraftMonitor, DetectsStabilisesCollectsAndConsultsOnTheThesisFlight) {
   auto monitor = *AircraftMonitor::Create(0, Library(), MonitorConfig{});
-  const MonitorRun run = Feed(monitor, DetectionFlight(10700));
+  const MonitorRun run = Feed(monitor, DetectionFlight(10800));
   ASSERT_GE(run.states.size(), 5u);
   EXPECT_EQ(run.states[0], MonitorState::kNominal);  // after 990 rows of 6 s
   // The first alarm after the accident is on the first row after it (thesis mode may
@@ -63,12 +63,12 @@ TEST(AircraftMonitor, DetectsStabilisesCollectsAndConsultsOnTheThesisFlight) {
   EXPECT_EQ(alarm->time_s, 6006);
   ASSERT_TRUE(alarm->alarm.has_value());
   EXPECT_EQ(alarm->alarm->errors.size(), 3u);  // l, v, γ
-  // 600 s of stabilisation, then 19 s · 209 of data for the slowest model (B5).
+  // 600 s of stabilisation, then 19 s · 210 of data for the slowest model (B5).
   const auto hypotheses = std::find_if(run.events.begin(), run.events.end(), [](const MonitorEvent& e) {
     return e.kind == MonitorEvent::Kind::kHypotheses;
   });
   ASSERT_NE(hypotheses, run.events.end());
-  EXPECT_NEAR(hypotheses->time_s, 6006 + 600 + 19 * 209, 1.0);
+  EXPECT_NEAR(hypotheses->time_s, 6006 + 600 + 19 * 210, 1.0);
   EXPECT_EQ(hypotheses->hypotheses->ranked.size(), 5u);
   const MonitorState after = run.states.back();
   EXPECT_TRUE(after == MonitorState::kNominal || after == MonitorState::kWarmingUp ||

@@ -48,7 +48,7 @@ TEST(ThesisConsultation, TooShortADataModelIsNotTried) {
   EXPECT_EQ(b5.verdict, Verdict::kNotTried);
   EXPECT_NE(b5.reasons.front().find("it needs 210"), std::string::npos) << b5.reasons.front();
   EXPECT_NE(Find(*result, "B4").verdict, Verdict::kNotTried);
-  EXPECT_EQ(RequiredSpan_s(library, ConsultationConfig{}), 19.0 * 209);
+  EXPECT_EQ(RequiredSpan_s(library, ConsultationConfig{}), 19.0 * 210);
 }
 
 }  // namespace

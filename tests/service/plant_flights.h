@@ -45,20 +45,11 @@ inline std::vector<TelemetrySample> PostAccidentSamples(const std::string& broke
 inline const library::LibrarySnapshot& LearnedLibrary() {
   static const library::LibrarySnapshot snapshot = [] {
     library::LibrarySnapshot s;
-    const std::pair<const char*, double> conditions[] = {
-        {"B4", 6}, {"B747", 11}, {"B5", 19}, {"B13", 16}, {"B14", 12}};
-    for (const auto& [name, interval] : conditions) {
-      library::ScenarioLearnRequest request;
-      request.aircraft = *plant::LoadAircraft("B4");
-      if (std::string(name) != "B4") request.broken = *plant::LoadAircraft(name);
-      request.learn.name = name;
-      request.learn.sampling_interval_s = interval;
-      request.learn.analysis.inputs = {"pde", "ptr"};
-      request.learn.analysis.outputs = {"lift_lbf", "airspeed_ft_s", "flight_path_rad"};
-      auto stored = library::LearnFromScenario(request);
-      EXPECT_TRUE(stored.ok()) << stored.status().message();
-      s.all.push_back(*stored);
-      s.models.push_back({*stored, *library::ToGenerativeModel(*stored)});
+    auto models = library::LearnThesisLibrary({});
+    EXPECT_TRUE(models.ok()) << models.status().message();
+    for (const auto& model : *models) {
+      s.all.push_back(model);
+      s.models.push_back({model, *library::ToGenerativeModel(model)});
     }
     return s;
   }();

@@ -101,6 +101,19 @@ struct ScenarioLearnRequest {
 Result<v1::Model> LearnFromScenario(const ScenarioLearnRequest& request,
                                     const Progress& progress = {});
 
+// The library of thesis 5.5 learned from the plant: B4, B747, B5, B13, B14 at the
+// thesis's sampling intervals (6, 11, 19, 16, 12 s; 5.6 prints 15 s for B13, but its
+// printed masks are optimal only at 16 s), or at the linearization's with
+// `derive_intervals`.
+struct ThesisLibraryRequest {
+  AnalysisRequest analysis;  // inputs and outputs default to the thesis's
+  std::uint64_t seed = 555;
+  bool derive_intervals = false;
+  std::string tool_version = "augur 0.1.0";
+};
+Result<std::vector<v1::Model>> LearnThesisLibrary(const ThesisLibraryRequest& request,
+                                                  const std::function<Progress(const std::string&)>& progress_for = {});
+
 // The interval the plant's linearization suggests: at t = 0, or after the accident.
 Result<double> SuggestedSamplingInterval(const plant::AircraftParameters& aircraft,
                                          const std::optional<plant::AircraftParameters>& broken);

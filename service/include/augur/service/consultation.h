@@ -68,7 +68,8 @@ struct ConsultationResult {
   double confidence = 0.0;             // 0..1
 };
 
-// Rows (per model's interval) the collected samples must cover for every model.
+// How long the collected samples must span for every model to get its rows at its own
+// interval, whatever the phase of its grid: interval · (past + future rows).
 double RequiredSpan_s(const library::LibrarySnapshot& library, const ConsultationConfig& config);
 
 Result<ConsultationResult> ConsultThesis(std::span<const TelemetrySample> collected,

@@ -1,0 +1,163 @@
+#include "evaluation.h"
+
+#include <algorithm>
+#include <atomic>
+#include <mutex>
+#include <thread>
+
+#include "augur/plant/flight.h"
+#include "augur/service/consultation.h"
+#include "augur/service/grid_resampler.h"
+#include "augur/service/nominal_watch.h"
+
+namespace augur::service::eval {
+namespace {
+
+// Hours of watched normal flight in one evaluation flight without an accident.
+constexpr double kNormalWatchedHours = 3.0;
+
+Result<std::vector<TelemetrySample>> Fly(const EvalFlight& flight, std::uint64_t seed, double duration_s) {
+  plant::Scenario s;
+  s.aircraft = flight.aircraft;
+  s.broken = flight.broken;
+  s.settings.driving_function = 4;  // normal flight, thesis 5.6
+  s.settings.communication_interval_s = 1;
+  s.settings.seed = static_cast<double>(seed);
+  s.settings.duration_s = duration_s;
+  if (flight.broken) s.settings.accident_time_s = flight.accident_s;
+  auto records = plant::Simulate(s);
+  if (!records.ok()) return records.status();
+  std::vector<TelemetrySample> samples;
+  samples.reserve(records->size());
+  for (const auto& r : *records) {
+    TelemetrySample sample;
+    for (const auto& column : plant::RecordColumns())
+      if (auto channel = FindChannel(column.name)) sample.*(*channel) = r.*(column.member);
+    samples.push_back(sample);
+  }
+  return samples;
+}
+
+// Runs `task(seed, slot)` for every seed on `threads` workers; the first error wins.
+template <class Task>
+Status ForEachSeed(const EvalOptions& options, const Progress& progress, Task task) {
+  if (options.last_seed < options.first_seed) return Status::InvalidArgument("the seed range is empty");
+  const int total = static_cast<int>(options.last_seed - options.first_seed + 1);
+  std::atomic<int> next{0}, done{0};
+  std::mutex mutex;
+  Status first_error = Status::Ok();
+  const auto worker = [&] {
+    for (int i; (i = next++) < total;) {
+      Status status = task(options.first_seed + static_cast<std::uint64_t>(i), static_cast<std::size_t>(i));
+      std::lock_guard lock(mutex);
+      if (!status.ok() && first_error.ok()) first_error = status.WithContext("seed " + std::to_string(options.first_seed + i));
+      ++done;
+      if (progress) progress(done, total);
+    }
+  };
+  std::vector<std::thread> workers;
+  for (int t = 0; t < std::max(1, options.threads); ++t) workers.emplace_back(worker);
+  for (auto& w : workers) w.join();
+  return first_error;
+}
+
+const library::LoadedModel* Find(const library::LibrarySnapshot& library, const std::string& name) {
+  for (const auto& m : library.models)
+    if (m.stored.name() == name) return &m;
+  return nullptr;
+}
+
+}  // namespace
+
+Result<std::vector<MonitorEvent>> TraceFlight(const EvalFlight& flight, const library::LibrarySnapshot& library,
+                                              std::uint64_t seed, const MonitorConfig& config) {
+  const double duration = flight.duration_s > 0 ? flight.duration_s
+                                                : flight.accident_s + config.stabilisation_s +
+                                                      RequiredSpan_s(library, config.consultation) + 120;
+  auto samples = Fly(flight, seed, duration);
+  if (!samples.ok()) return samples.status();
+  auto monitor = AircraftMonitor::Create(0, std::make_shared<const library::LibrarySnapshot>(library), config);
+  if (!monitor.ok()) return monitor.status();
+  std::vector<MonitorEvent> all;
+  for (const auto& sample : *samples) {
+    auto events = monitor->Observe(sample);
+    if (!events.ok()) return events.status();
+    for (auto& e : *events) all.push_back(std::move(e));
+  }
+  return all;
+}
+
+Result<DetectionReport> EvaluateDetection(const EvalFlight& flight, const library::LibrarySnapshot& library,
+                                          const EvalOptions& options, const Progress& progress) {
+  const library::LoadedModel* cruise = Find(library, options.monitor.initial_model);
+  if (!cruise) return Status::NotFound("the library has no enabled model '" + options.monitor.initial_model + "'");
+  const double interval = cruise->model.sampling_interval_s();
+  const double warmup_s = options.monitor.watch.warmup_rows * interval;
+  const double duration = flight.duration_s > 0 ? flight.duration_s
+                          : flight.broken       ? flight.accident_s + 60 * interval
+                                                : warmup_s + kNormalWatchedHours * 3600;
+  const auto seeds = static_cast<std::size_t>(options.last_seed - options.first_seed + 1);
+  std::vector<std::optional<double>> delays(seeds);
+  std::vector<int> episodes(seeds, 0);
+  std::vector<double> watched_s(seeds, 0.0);
+  AUGUR_RETURN_IF_ERROR(ForEachSeed(options, progress, [&](std::uint64_t seed, std::size_t slot) -> Status {
+    auto samples = Fly(flight, seed, duration);
+    if (!samples.ok()) return samples.status();
+    auto watch = NominalWatch::Create(*cruise, options.monitor.watch);
+    if (!watch.ok()) return watch.status();
+    auto resampler = GridResampler::Create(interval, std::max(interval, options.monitor.max_gap_s));
+    if (!resampler.ok()) return resampler.status();
+    bool in_alarm = false;
+    for (const auto& sample : *samples)
+      for (const auto& row : resampler->Push(sample)) {
+        auto step = watch->Observe(row);
+        if (!step.ok()) return step.status();
+        if (!*step) continue;
+        const bool alarm = (*step)->alarm.alarm();
+        const bool before_accident = !flight.broken || row.time_s <= flight.accident_s;
+        if (before_accident) {
+          watched_s[slot] += interval;
+          if (alarm && !in_alarm) ++episodes[slot];
+        } else if (alarm && !delays[slot]) {
+          delays[slot] = row.time_s - flight.accident_s;
+        }
+        in_alarm = alarm;
+      }
+    return Status::Ok();
+  }));
+  DetectionReport report;
+  report.delay_s = std::move(delays);
+  for (std::size_t i = 0; i < seeds; ++i) {
+    report.alarm_episodes += episodes[i];
+    report.watched_hours += watched_s[i] / 3600.0;
+  }
+  return report;
+}
+
+Result<RecognitionReport> EvaluateRecognition(const EvalFlight& flight, const library::LibrarySnapshot& library,
+                                              const EvalOptions& options, const Progress& progress) {
+  if (!flight.broken) return Status::InvalidArgument("recognition needs an accident (--true MODEL)");
+  const double start = flight.accident_s + options.monitor.stabilisation_s;
+  const double span = RequiredSpan_s(library, options.monitor.consultation);
+  const double duration = flight.duration_s > 0 ? flight.duration_s : start + span + 1;
+  const auto seeds = static_cast<std::size_t>(options.last_seed - options.first_seed + 1);
+  std::vector<std::string> tops(seeds);
+  AUGUR_RETURN_IF_ERROR(ForEachSeed(options, progress, [&](std::uint64_t seed, std::size_t slot) -> Status {
+    auto samples = Fly(flight, seed, duration);
+    if (!samples.ok()) return samples.status();
+    std::vector<TelemetrySample> collected;
+    for (const auto& s : *samples)
+      if (s.time_s >= start) collected.push_back(s);
+    auto result = ConsultThesis(collected, library, {}, options.monitor.consultation);
+    if (!result.ok()) return result.status();
+    tops[slot] = result->recognised.value_or("unrecognised");
+    return Status::Ok();
+  }));
+  RecognitionReport report;
+  report.flights = static_cast<int>(seeds);
+  for (const auto& top : tops) ++report.top[top];
+  report.per_seed = std::move(tops);
+  return report;
+}
+
+}  // namespace augur::service::eval

@@ -1,0 +1,71 @@
+// The evaluation harness behind augur-eval: seeded flights of the plant, flown
+// in-process, watched by the monitor, and what its decisions were worth.
+//
+// Detection runs the nominal watch of the library's cruise model over a normal flight
+// (INPT=4, CINT=1 s) that breaks at `accident_s`: the delay from the accident to the
+// first alarm after it; over a flight without an accident, the alarm episodes (runs of
+// consecutive alarm rows) per hour of watched flight. Recognition collects the data of
+// the broken aircraft after the stabilisation time and consults the library as the
+// monitor would: the top hypothesis per flight, or "unrecognised".
+//
+// Thread safety: the functions are reentrant; `threads` workers fly the seeds.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "augur/library/library_reader.h"
+#include "augur/plant/parameters.h"
+#include "augur/service/aircraft_monitor.h"
+#include "augur/status.h"
+
+namespace augur::service::eval {
+
+struct EvalFlight {
+  plant::AircraftParameters aircraft;               // B4
+  std::optional<plant::AircraftParameters> broken;  // the true condition; none: normal flight
+  std::string truth;                                // its name ("normal" without accident)
+  double accident_s = 6000;
+  double duration_s = 0;                            // 0: long enough for the evaluation
+};
+
+struct EvalOptions {
+  std::uint64_t first_seed = 1;
+  std::uint64_t last_seed = 20;
+  int threads = 2;
+  MonitorConfig monitor;
+};
+
+struct DetectionReport {
+  std::vector<std::optional<double>> delay_s;  // per seed; none: not detected
+  int alarm_episodes = 0;                      // before the accident (or in the whole flight)
+  double watched_hours = 0;
+  double false_alarms_per_hour() const { return watched_hours > 0 ? alarm_episodes / watched_hours : 0; }
+};
+
+struct RecognitionReport {
+  std::map<std::string, int> top;              // top hypothesis ("unrecognised") -> flights
+  std::vector<std::string> per_seed;
+  int flights = 0;
+  double accuracy(const std::string& truth) const {
+    const auto it = top.find(truth);
+    return flights ? (it == top.end() ? 0.0 : it->second / static_cast<double>(flights)) : 0.0;
+  }
+};
+
+using Progress = std::function<void(int done, int total)>;
+
+// One flight watched by the full monitor (state machine), every event in order: the
+// example flight of a report, and the demo.
+Result<std::vector<MonitorEvent>> TraceFlight(const EvalFlight& flight, const library::LibrarySnapshot& library,
+                                              std::uint64_t seed, const MonitorConfig& config);
+
+Result<DetectionReport> EvaluateDetection(const EvalFlight& flight, const library::LibrarySnapshot& library,
+                                          const EvalOptions& options, const Progress& progress = {});
+Result<RecognitionReport> EvaluateRecognition(const EvalFlight& flight, const library::LibrarySnapshot& library,
+                                              const EvalOptions& options, const Progress& progress = {});
+
+}  // namespace augur::service::eval

@@ -1,0 +1,315 @@
+// augur-eval: how good the monitor's decisions are, over many seeded flights of the
+// plant flown in-process.
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <iostream>
+#include <sstream>
+
+#include <unistd.h>
+
+#include "augur/atomic_file.h"
+#include "augur/cli.h"
+#include "augur/json.h"
+#include "augur/library/learning.h"
+#include "augur/library/library_reader.h"
+#include "augur/library/model_validation.h"
+#include "augur/plant/aircraft_catalog.h"
+#include "evaluation.h"
+
+namespace augur::service::eval {
+namespace {
+
+constexpr std::string_view kUsage = R"(augur-eval: measure the monitor's decisions over seeded flights of the plant
+
+usage: augur-eval detect --true B747|B5|B13|B14|normal|FILE [options]
+       augur-eval recognize --true B747|B5|B13|B14|FILE [options]
+       augur-eval trace --true B747|B5|B13|B14|normal|FILE [--seeds N] [options]
+
+  detect     the delay from the accident to the first alarm, per flight; with
+             --true normal, alarm episodes per hour of normal flight
+  recognize  the library's top hypothesis after the accident, per flight: a confusion
+             row with an "unrecognised" column
+  trace      one flight through the whole monitor: every state change, the alarm
+             with its evidence, the ranked hypotheses with theirs
+
+Flights: B4 in normal flight (INPT=4, CINT=1 s), seeded; the accident at --at.
+The library: --db FILE, or the thesis's library learned from the plant in-process.
+Exit codes: 0 done, 1 the evaluation failed, 2 bad input.
+)";
+
+std::vector<cli::Option> Options() {
+  return {
+      {"true", "CONDITION", "the aircraft's true condition after --at: a broken model, or normal"},
+      {"at", "SECONDS", "time of the accident (default 6000, thesis 5.6)"},
+      {"seeds", "A-B", "the seeds of the flights (default 1-20)"},
+      {"mode", "thesis", "decision rules: thesis (chapter 5 literally; the Augur mode is to come)"},
+      {"db", "FILE", "the library (default: learn the thesis's from the plant)"},
+      {"threads", "N", "flights flown at once (default 2)"},
+      {"duration", "SECONDS", "length of each flight (default: as long as the evaluation needs)"},
+      {"set", "NAME=VALUE", "a constant of the aircraft before the accident", true},
+      {"set-broken", "NAME=VALUE", "a constant of the broken aircraft (e.g. DDE=0.0015)", true},
+      {"json", "", "print the results as JSON"},
+      {"help", "", "show this help"},
+  };
+}
+
+int Fail(const Status& status, int code) {
+  std::cerr << "augur-eval: " << status.message() << "\n";
+  return code;
+}
+
+Result<std::pair<std::uint64_t, std::uint64_t>> SeedRange(const std::string& text) {
+  const auto dash = text.find('-');
+  const std::string a = text.substr(0, dash), b = dash == std::string::npos ? a : text.substr(dash + 1);
+  std::uint64_t first = 0, last = 0;
+  const auto parse = [](const std::string& s, std::uint64_t& v) {
+    const auto [end, error] = std::from_chars(s.data(), s.data() + s.size(), v);
+    return !s.empty() && error == std::errc() && end == s.data() + s.size();
+  };
+  if (!parse(a, first) || !parse(b, last) || last < first)
+    return Status::InvalidArgument("--seeds '" + text + "' is not A-B with A <= B");
+  return std::pair{first, last};
+}
+
+Result<double> Seconds(const cli::Arguments& args, const char* option, double fallback) {
+  const auto text = args.Value(option);
+  if (!text) return fallback;
+  auto value = plant::ParseNumber(*text);
+  if (!value.ok()) return value.status().WithContext(std::string("--") + option);
+  if (*value < 0) return Status::InvalidArgument(std::string("--") + option + " must not be negative");
+  return *value;
+}
+
+Status ApplySets(const cli::Arguments& args, const char* option, plant::AircraftParameters& set) {
+  for (const auto& text : args.Values(option)) {
+    auto assignment = plant::ParseAssignment(text);
+    if (!assignment.ok()) return assignment.status().WithContext(std::string("--") + option);
+    AUGUR_RETURN_IF_ERROR(
+        plant::SetAircraftParameter(set, assignment->name, assignment->value).WithContext(std::string("--") + option));
+  }
+  return Status::Ok();
+}
+
+Result<library::LibrarySnapshot> LoadLibrary(const cli::Arguments& args) {
+  if (auto db = args.Value("db")) {
+    auto reader = library::LibraryReader::Open(*db);
+    if (!reader.ok()) return reader.status();
+    return *reader->snapshot();
+  }
+  std::cerr << "augur-eval: learning the thesis's library from the plant\n";
+  auto models = library::LearnThesisLibrary({});
+  if (!models.ok()) return models.status();
+  library::LibrarySnapshot snapshot;
+  for (const auto& model : *models) {
+    auto runnable = library::ToGenerativeModel(model);
+    if (!runnable.ok()) return runnable.status();
+    snapshot.all.push_back(model);
+    snapshot.models.push_back({model, std::move(runnable).value()});
+  }
+  return snapshot;
+}
+
+// On a terminal one line that counts up; elsewhere (a log, CI) a line per tenth.
+Progress ProgressLine(const std::string& what) {
+  const bool terminal = ::isatty(2);
+  return [what, terminal](int done, int total) {
+    if (terminal) {
+      std::cerr << "\raugur-eval: " << what << " " << done << "/" << total << " flights"
+                << (done == total ? "\n" : "") << std::flush;
+    } else if (done == total || done % std::max(1, total / 10) == 0) {
+      std::cerr << "augur-eval: " << what << " " << done << "/" << total << " flights\n";
+    }
+  };
+}
+
+struct Stats {
+  double median, p95, max;
+};
+Stats Summarise(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  const auto at = [&](double q) {
+    return values[static_cast<std::size_t>(std::ceil(q * static_cast<double>(values.size()))) - 1];
+  };
+  return {at(0.5), at(0.95), values.back()};
+}
+
+int RunDetect(const cli::Arguments& args, const EvalFlight& flight, const library::LibrarySnapshot& library,
+              const EvalOptions& options) {
+  auto report = EvaluateDetection(flight, library, options, ProgressLine("detect " + flight.truth));
+  if (!report.ok()) return Fail(report.status(), cli::kExitFailure);
+  std::vector<double> delays;
+  int missed = 0;
+  for (const auto& d : report->delay_s) d ? delays.push_back(*d) : void(++missed);
+  const double interval = std::find_if(library.models.begin(), library.models.end(), [&](const auto& m) {
+                            return m.stored.name() == options.monitor.initial_model;
+                          })->model.sampling_interval_s();
+  if (args.Has("json")) {
+    json::Writer w;
+    w.BeginObject().Key("true").String(flight.truth).Key("mode").String("thesis");
+    if (flight.broken) {
+      w.Key("detection_delay_s").BeginArray();
+      for (const auto& d : report->delay_s) d ? w.Number(*d) : w.Null();
+      w.EndArray().Key("missed").Int(missed);
+    }
+    w.Key("false_alarms_per_hour").Number(report->false_alarms_per_hour());
+    w.Key("alarm_episodes").Int(report->alarm_episodes).Key("watched_hours").Number(report->watched_hours);
+    w.EndObject();
+    std::cout << w.str() << "\n";
+    return cli::kExitOk;
+  }
+  std::printf("condition %s, %zu flights, thesis mode\n", flight.truth.c_str(), report->delay_s.size());
+  if (flight.broken) {
+    if (!delays.empty()) {
+      const Stats s = Summarise(delays);
+      std::printf("detection delay: median %.0f s (%.1f samples of %.0f s), 95th percentile %.0f s, max %.0f s\n",
+                  s.median, s.median / interval, interval, s.p95, s.max);
+    }
+    std::printf("missed: %d\n", missed);
+  }
+  std::printf("false alarm episodes: %d in %.1f h of watched normal flight = %.2f per hour\n", report->alarm_episodes,
+              report->watched_hours, report->false_alarms_per_hour());
+  return cli::kExitOk;
+}
+
+int RunRecognize(const cli::Arguments& args, const EvalFlight& flight, const library::LibrarySnapshot& library,
+                 const EvalOptions& options) {
+  auto report = EvaluateRecognition(flight, library, options, ProgressLine("recognize " + flight.truth));
+  if (!report.ok()) return Fail(report.status(), cli::kExitFailure);
+  std::vector<std::string> columns;
+  for (const auto& m : library.models) columns.push_back(m.stored.name());
+  columns.push_back("unrecognised");
+  if (args.Has("json")) {
+    json::Writer w;
+    w.BeginObject().Key("true").String(flight.truth).Key("mode").String("thesis").Key("confusion").BeginObject();
+    w.Key(flight.truth).BeginObject();
+    for (const auto& c : columns) w.Key(c).Int(report->top.count(c) ? report->top.at(c) : 0);
+    w.EndObject().EndObject().Key("accuracy").Number(report->accuracy(flight.truth));
+    w.Key("per_seed").BeginArray();
+    for (const auto& top : report->per_seed) w.String(top);
+    w.EndArray().EndObject();
+    std::cout << w.str() << "\n";
+    return cli::kExitOk;
+  }
+  std::printf("condition %s, %d flights, thesis mode\ntop hypothesis:", flight.truth.c_str(), report->flights);
+  for (const auto& c : columns) std::printf("  %s %d", c.c_str(), report->top.count(c) ? report->top.at(c) : 0);
+  std::printf("\naccuracy: %.1f %%\n", 100.0 * report->accuracy(flight.truth));
+  return cli::kExitOk;
+}
+
+std::string Levels(const std::vector<int>& values) {
+  std::string out;
+  for (int v : values) out += (out.empty() ? "" : " ") + std::to_string(v);
+  return out;
+}
+
+int RunTrace(const EvalFlight& flight, const library::LibrarySnapshot& library, const EvalOptions& options) {
+  auto events = TraceFlight(flight, library, options.first_seed, options.monitor);
+  if (!events.ok()) return Fail(events.status(), cli::kExitFailure);
+  std::printf("B4 in normal flight (INPT=4, CINT=1 s, seed %llu)%s\n",
+              static_cast<unsigned long long>(options.first_seed),
+              flight.broken ? (", becoming " + flight.truth + " at " + plant::FormatNumber(flight.accident_s) + " s").c_str()
+                            : "");
+  for (const auto& e : *events) {
+    switch (e.kind) {
+      case MonitorEvent::Kind::kStateChanged:
+        std::printf("%8.0f s  %-12s %s\n", e.time_s, MonitorStateName(e.state), e.detail.c_str());
+        break;
+      case MonitorEvent::Kind::kAlarm:
+        std::printf("%8.0f s  ALARM        %s: errors [%s], saturation [%s], filter %.2f\n", e.time_s,
+                    e.detail.c_str(), Levels(e.alarm->errors).c_str(), Levels(e.alarm->saturation).c_str(),
+                    e.alarm->filter_average);
+        break;
+      case MonitorEvent::Kind::kHypotheses: {
+        const auto& h = *e.hypotheses;
+        std::printf("%8.0f s  HYPOTHESES   %s (confidence %.2f)\n", e.time_s, e.detail.c_str(), h.confidence);
+        int rank = 0;
+        for (const auto& m : h.ranked) {
+          std::printf("             %d. %-6s %-10s alarms %d/10, |error| %d:", ++rank, m.model.c_str(),
+                      VerdictName(m.verdict), m.alarms, m.error_sum);
+          for (const auto& r : m.reasons) std::printf(" %s;", r.c_str());
+          std::printf("\n");
+        }
+        break;
+      }
+      case MonitorEvent::Kind::kSampleRejected:
+        std::printf("%8.0f s  rejected     %s\n", e.time_s, e.detail.c_str());
+        break;
+    }
+  }
+  return cli::kExitOk;
+}
+
+int Main(int argc, char** argv) {
+  const std::string_view command = argc > 1 ? argv[1] : "";
+  if (command.empty() || command == "--help" || command == "-h") {
+    std::cout << kUsage << "\noptions:\n" << cli::FormatOptions(Options());
+    return command.empty() ? cli::kExitBadInput : cli::kExitOk;
+  }
+  if (command != "detect" && command != "recognize" && command != "trace")
+    return Fail(Status::InvalidArgument("unknown command '" + std::string(command) + "' (see augur-eval --help)"),
+                cli::kExitBadInput);
+  auto args = cli::Arguments::Parse(Options(), argc, argv, 2);
+  if (!args.ok()) return Fail(args.status(), cli::kExitBadInput);
+  if (args->Has("help")) {
+    std::cout << kUsage << "\noptions:\n" << cli::FormatOptions(Options());
+    return cli::kExitOk;
+  }
+  if (args->Value("mode").value_or("thesis") != "thesis")
+    return Fail(Status::InvalidArgument("--mode: only thesis is available so far"), cli::kExitBadInput);
+
+  EvalFlight flight;
+  flight.aircraft = *plant::LoadAircraft("B4");
+  flight.truth = args->Value("true").value_or("");
+  if (flight.truth.empty()) return Fail(Status::InvalidArgument("give --true CONDITION"), cli::kExitBadInput);
+  if (flight.truth != "normal") {
+    auto broken = plant::LoadAircraft(flight.truth);
+    if (!broken.ok()) return Fail(broken.status().WithContext("--true"), cli::kExitBadInput);
+    flight.broken = *broken;
+  } else if (command == "recognize") {
+    return Fail(Status::InvalidArgument("recognize needs an accident: --true B747, B5, B13, B14 or a file"),
+                cli::kExitBadInput);
+  }
+  if (Status s = ApplySets(*args, "set", flight.aircraft); !s.ok()) return Fail(s, cli::kExitBadInput);
+  if (flight.broken)
+    if (Status s = ApplySets(*args, "set-broken", *flight.broken); !s.ok()) return Fail(s, cli::kExitBadInput);
+  auto at = Seconds(*args, "at", 6000);
+  auto duration = Seconds(*args, "duration", 0);
+  if (!at.ok()) return Fail(at.status(), cli::kExitBadInput);
+  if (!duration.ok()) return Fail(duration.status(), cli::kExitBadInput);
+  flight.accident_s = *at;
+  flight.duration_s = *duration;
+
+  EvalOptions options;
+  auto seeds = SeedRange(args->Value("seeds").value_or("1-20"));
+  if (!seeds.ok()) return Fail(seeds.status(), cli::kExitBadInput);
+  options.first_seed = seeds->first;
+  options.last_seed = seeds->second;
+  if (auto threads = args->Value("threads")) {
+    auto n = plant::ParseNumber(*threads);
+    if (!n.ok() || *n < 1 || *n > 256 || *n != std::floor(*n))
+      return Fail(Status::InvalidArgument("--threads must be an integer 1..256"), cli::kExitBadInput);
+    options.threads = static_cast<int>(*n);
+  }
+  auto library = LoadLibrary(*args);
+  if (!library.ok()) return Fail(library.status(), cli::kExitBadInput);
+  const int code = command == "detect"    ? RunDetect(*args, flight, *library, options)
+                   : command == "trace" ? RunTrace(flight, *library, options)
+                                        : RunRecognize(*args, flight, *library, options);
+  if (Status s = FlushStandardOutput(); !s.ok() && code == cli::kExitOk) return Fail(s, cli::kExitFailure);
+  return code;
+}
+
+}  // namespace
+}  // namespace augur::service::eval
+
+int main(int argc, char** argv) {
+  try {
+    return augur::service::eval::Main(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "augur-eval: internal error: " << e.what() << "\n";
+    return augur::cli::kExitFailure;
+  }
+}

@@ -1,0 +1,66 @@
+// The thesis mode as the issue measures it (an independent reimplementation found
+// about 13 false alarm episodes per flight hour and the right accident accepted in
+// about one flight in five), over seeded flights of the plant.
+#include "evaluation.h"
+
+#include <gtest/gtest.h>
+
+#include "augur/plant/aircraft_catalog.h"
+#include "plant_flights.h"
+
+namespace augur::service::eval {
+namespace {
+
+EvalFlight Accident(const char* broken) {
+  EvalFlight flight;
+  flight.aircraft = *plant::LoadAircraft("B4");
+  flight.broken = *plant::LoadAircraft(broken);
+  flight.truth = broken;
+  return flight;
+}
+
+EvalOptions Seeds(std::uint64_t first, std::uint64_t last) {
+  EvalOptions options;
+  options.first_seed = first;
+  options.last_seed = last;
+  return options;
+}
+
+TEST(ThesisModeEvaluation, B747AccidentIsDetectedOneSampleLateInEveryFlight) {
+  auto report = EvaluateDetection(Accident("B747"), testing::LearnedLibrary(), Seeds(1, 20));
+  ASSERT_TRUE(report.ok()) << report.status().message();
+  ASSERT_EQ(report->delay_s.size(), 20u);
+  for (const auto& delay : report->delay_s) EXPECT_EQ(delay.value_or(-1), 6.0);  // one row of sintb4
+}
+
+TEST(ThesisModeEvaluation, NormalFlightRaisesAboutThirteenAlarmEpisodesAnHour) {
+  EvalFlight normal;
+  normal.aircraft = *plant::LoadAircraft("B4");
+  normal.truth = "normal";
+  auto report = EvaluateDetection(normal, testing::LearnedLibrary(), Seeds(1, 4));
+  ASSERT_TRUE(report.ok()) << report.status().message();
+  EXPECT_NEAR(report->watched_hours, 12.0, 0.01);  // 4 flights of 3 watched hours
+  EXPECT_GT(report->false_alarms_per_hour(), 8.0);
+  EXPECT_LT(report->false_alarms_per_hour(), 20.0);
+}
+
+TEST(ThesisModeEvaluation, RecognitionGivesOneTopHypothesisPerFlight) {
+  auto report = EvaluateRecognition(Accident("B13"), testing::LearnedLibrary(), Seeds(1, 6));
+  ASSERT_TRUE(report.ok()) << report.status().message();
+  int flights = 0;
+  for (const auto& [top, count] : report->top) flights += count;
+  EXPECT_EQ(flights, 6);
+  EXPECT_EQ(report->per_seed.size(), 6u);
+  // Thesis mode is weak, but never names a model outside the library.
+  for (const auto& top : report->per_seed)
+    EXPECT_TRUE(top == "unrecognised" || top == "B4" || top == "B747" || top == "B5" || top == "B13" || top == "B14");
+}
+
+TEST(ThesisModeEvaluation, RecognitionNeedsAnAccident) {
+  EvalFlight normal;
+  normal.truth = "normal";
+  EXPECT_FALSE(EvaluateRecognition(normal, testing::LearnedLibrary(), Seeds(1, 1)).ok());
+}
+
+}  // namespace
+}  // namespace augur::service::eval

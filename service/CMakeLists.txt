@@ -7,6 +7,7 @@ add_library(augur_monitor
   src/grid_resampler.cpp
   src/model_reader.cpp
   src/nominal_watch.cpp
+  src/likelihood_watch.cpp
   src/consultation.cpp
   src/aircraft_monitor.cpp)
 add_library(augur::monitor ALIAS augur_monitor)

@@ -20,6 +20,7 @@
 #include "augur/library/library_reader.h"
 #include "augur/plant/parameters.h"
 #include "augur/service/aircraft_monitor.h"
+#include "augur/service/likelihood_watch.h"
 #include "augur/status.h"
 
 namespace augur::service::eval {
@@ -32,11 +33,16 @@ struct EvalFlight {
   double duration_s = 0;                            // 0: long enough for the evaluation
 };
 
+// Which decision rules are measured: the thesis's chapter 5, or Augur's.
+enum class DecisionMode { kThesis, kAugur };
+
 struct EvalOptions {
   std::uint64_t first_seed = 1;
   std::uint64_t last_seed = 20;
   int threads = 2;
+  DecisionMode mode = DecisionMode::kThesis;
   MonitorConfig monitor;
+  LikelihoodConfig likelihood;  // the Augur mode's detector
 };
 
 struct DetectionReport {

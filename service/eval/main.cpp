@@ -45,7 +45,8 @@ std::vector<cli::Option> Options() {
       {"true", "CONDITION", "the aircraft's true condition after --at: a broken model, or normal"},
       {"at", "SECONDS", "time of the accident (default 6000, thesis 5.6)"},
       {"seeds", "A-B", "the seeds of the flights (default 1-20)"},
-      {"mode", "thesis", "decision rules: thesis (chapter 5 literally; the Augur mode is to come)"},
+      {"mode", "thesis|augur", "decision rules: thesis (chapter 5 literally) or augur (detect only, so far)"},
+      {"tune", "KNOB=VALUE", "an Augur detector setting: prior_weight, floor, drift_bits, threshold_bits, warmup_rows", true},
       {"db", "FILE", "the library (default: learn the thesis's from the plant)"},
       {"threads", "N", "flights flown at once (default 2)"},
       {"duration", "SECONDS", "length of each flight (default: as long as the evaluation needs)"},
@@ -148,7 +149,7 @@ int RunDetect(const cli::Arguments& args, const EvalFlight& flight, const librar
                           })->model.sampling_interval_s();
   if (args.Has("json")) {
     json::Writer w;
-    w.BeginObject().Key("true").String(flight.truth).Key("mode").String("thesis");
+    w.BeginObject().Key("true").String(flight.truth).Key("mode").String(options.mode == DecisionMode::kAugur ? "augur" : "thesis");
     if (flight.broken) {
       w.Key("detection_delay_s").BeginArray();
       for (const auto& d : report->delay_s) d ? w.Number(*d) : w.Null();
@@ -160,7 +161,8 @@ int RunDetect(const cli::Arguments& args, const EvalFlight& flight, const librar
     std::cout << w.str() << "\n";
     return cli::kExitOk;
   }
-  std::printf("condition %s, %zu flights, thesis mode\n", flight.truth.c_str(), report->delay_s.size());
+  std::printf("condition %s, %zu flights, %s mode\n", flight.truth.c_str(), report->delay_s.size(),
+              options.mode == DecisionMode::kAugur ? "augur" : "thesis");
   if (flight.broken) {
     if (!delays.empty()) {
       const Stats s = Summarise(delays);
@@ -257,8 +259,10 @@ int Main(int argc, char** argv) {
     std::cout << kUsage << "\noptions:\n" << cli::FormatOptions(Options());
     return cli::kExitOk;
   }
-  if (args->Value("mode").value_or("thesis") != "thesis")
-    return Fail(Status::InvalidArgument("--mode: only thesis is available so far"), cli::kExitBadInput);
+  const std::string mode = args->Value("mode").value_or("thesis");
+  if (mode != "thesis" && !(mode == "augur" && command == "detect"))
+    return Fail(Status::InvalidArgument("--mode: thesis, or augur for detect (Augur recognition is to come)"),
+                cli::kExitBadInput);
 
   EvalFlight flight;
   flight.aircraft = *plant::LoadAircraft("B4");
@@ -287,6 +291,19 @@ int Main(int argc, char** argv) {
   if (!seeds.ok()) return Fail(seeds.status(), cli::kExitBadInput);
   options.first_seed = seeds->first;
   options.last_seed = seeds->second;
+  options.mode = mode == "augur" ? DecisionMode::kAugur : DecisionMode::kThesis;
+  for (const auto& text : args->Values("tune")) {
+    auto assignment = plant::ParseAssignment(text);
+    if (!assignment.ok()) return Fail(assignment.status().WithContext("--tune"), cli::kExitBadInput);
+    auto& l = options.likelihood;
+    const std::pair<const char*, double*> knobs[] = {{"prior_weight", &l.prior_weight}, {"floor", &l.floor},
+                                                      {"drift_bits", &l.drift_bits}, {"threshold_bits", &l.threshold_bits}};
+    bool known = false;
+    for (const auto& [name, target] : knobs)
+      if (assignment->name == name) *target = assignment->value, known = true;
+    if (assignment->name == "warmup_rows") l.warmup_rows = static_cast<int>(assignment->value), known = true;
+    if (!known) return Fail(Status::InvalidArgument("--tune: unknown knob '" + assignment->name + "'"), cli::kExitBadInput);
+  }
   if (auto threads = args->Value("threads")) {
     auto n = plant::ParseNumber(*threads);
     if (!n.ok() || *n < 1 || *n > 256 || *n != std::floor(*n))

@@ -1,6 +1,7 @@
 add_executable(augur_service_tests
   grid_resampler_test.cpp
   nominal_watch_test.cpp
+  likelihood_watch_test.cpp
   consultation_test.cpp
   aircraft_monitor_test.cpp
   evaluation_test.cpp

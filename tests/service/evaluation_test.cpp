@@ -64,3 +64,34 @@ TEST(ThesisModeEvaluation, RecognitionNeedsAnAccident) {
 
 }  // namespace
 }  // namespace augur::service::eval
+
+namespace augur::service::eval {
+namespace {
+
+TEST(AugurModeEvaluation, EveryThesisAccidentIsDetectedWithinFiveRows) {
+  EvalOptions options = Seeds(1, 10);
+  options.mode = DecisionMode::kAugur;
+  for (const char* broken : {"B747", "B5", "B13", "B14"}) {
+    auto report = EvaluateDetection(Accident(broken), testing::LearnedLibrary(), options);
+    ASSERT_TRUE(report.ok()) << report.status().message();
+    for (const auto& delay : report->delay_s) {
+      ASSERT_TRUE(delay.has_value()) << broken;
+      EXPECT_LE(*delay, 5 * 6.0) << broken;  // issue 5: at most 5 samples of 6 s
+    }
+  }
+}
+
+TEST(AugurModeEvaluation, NormalFlightRarelyRaisesAnAlarm) {
+  EvalFlight normal;
+  normal.aircraft = *plant::LoadAircraft("B4");
+  normal.truth = "normal";
+  EvalOptions options = Seeds(1, 4);
+  options.mode = DecisionMode::kAugur;
+  auto report = EvaluateDetection(normal, testing::LearnedLibrary(), options);
+  ASSERT_TRUE(report.ok()) << report.status().message();
+  // 12 h of normal flight; the thesis mode raises about 160 episodes in that time.
+  EXPECT_LE(report->alarm_episodes, 3);
+}
+
+}  // namespace
+}  // namespace augur::service::eval

@@ -1,0 +1,90 @@
+// The Augur mode's detector: how surprising each row is to the model, accumulated so
+// that only evidence that persists raises the alarm.
+//
+// For each output the probability of the measured level is read from the mask's
+// behaviour table on the flight so far, with the model's own training behaviour
+// (stored in the library) as prior knowledge: p(o | i) = (n(i, o) + w·q(o | i)) /
+// (n(i) + w), q the training flight's state-transition probability (uniform over the
+// regular levels for an input state training never saw), mixed with a small floor so
+// no level is impossible. The row's surprise is Σ_outputs −log2 p(measured); minus what
+// a fitting model is expected to show (the masks' training H_m) and a drift, it feeds a
+// one-sided CUSUM: S = max(0, S + surprise − expected − drift), alarm when S exceeds the
+// threshold. An accident that saturates the recoding alarms on its first row; the
+// isolated surprises of a normal flight are absorbed by the drift.
+//
+// Thread safety: a value owned by one thread.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <unordered_map>
+#include <vector>
+
+#include "augur/library/library_reader.h"
+#include "augur/reasoning/behaviour_table.h"
+#include "augur/service/grid_resampler.h"
+#include "augur/service/model_reader.h"
+#include "augur/status.h"
+
+namespace augur::service {
+
+// The defaults were chosen with augur-eval over 100 seeds per case (library learned
+// from the plant with seed 555): 0.06 false alarm episodes per hour over 300 h of
+// normal flight; B747, B5, B13 detected a median of 1 row (6 s) after the accident, B14
+// 2 rows, none later than 4 rows. drift 3 / threshold 18 detects B747 and B13 always
+// on the first row but raises 0.18 episodes an hour.
+struct LikelihoodConfig {
+  int warmup_rows = 200;          // the flight's own past before judging starts
+  double prior_weight = 20.0;     // pseudo-windows of training behaviour per input state
+  double floor = 0.01;            // share of probability spread evenly over all levels
+  double drift_bits = 3.5;        // per row, beyond the expected surprise
+  double threshold_bits = 20.0;   // accumulated surprise that raises the alarm
+};
+
+struct LikelihoodStep {
+  std::int64_t row_index;
+  double time_s;
+  std::vector<int> levels;              // the recoded row
+  std::vector<double> surprise_bits;    // per output
+  std::vector<int> saturation;          // −1 / 0 / +1 per output
+  double evidence_bits;                 // the CUSUM after this row
+  bool alarm;                           // evidence_bits >= threshold (then it restarts)
+};
+
+class LikelihoodWatch {
+ public:
+  static Result<LikelihoodWatch> Create(const library::LoadedModel& model, const LikelihoodConfig& config);
+
+  // One row at the model's interval; nothing while warming up or right after a gap.
+  Result<std::optional<LikelihoodStep>> Observe(const GridRow& row);
+
+  bool warming_up() const { return !started_; }
+  double expected_bits() const { return expected_bits_; }
+
+ private:
+  struct OutputTable {
+    reasoning::BehaviourTable table;
+    std::vector<int> radix;  // per mask input: levels + 2
+    int output_column;
+    int output_levels;
+    // Training state-transition probabilities by input state (levels 0..n+1).
+    std::unordered_map<reasoning::BehaviourTable::InputState, std::vector<double>> prior;
+  };
+  LikelihoodWatch(ModelReader reader, LikelihoodConfig config) : reader_(std::move(reader)), config_(config) {}
+  Status Start();
+  double Probability(const OutputTable& t, reasoning::BehaviourTable::InputState state, int level) const;
+
+  ModelReader reader_;
+  LikelihoodConfig config_;
+  std::vector<std::vector<double>> warmup_;
+  std::vector<double> mean_;
+  std::optional<reasoning::QualitativeSeries> past_;
+  std::vector<OutputTable> outputs_;
+  bool started_ = false;
+  double expected_bits_ = 0.0;
+  double evidence_bits_ = 0.0;
+  int unjudged_rows_ = 0;
+  int depth_ = 0;
+};
+
+}  // namespace augur::service

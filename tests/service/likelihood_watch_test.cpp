@@ -1,0 +1,61 @@
+#include "augur/service/likelihood_watch.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "plant_flights.h"
+
+namespace augur::service {
+namespace {
+
+const library::LoadedModel& B4() { return testing::LearnedLibrary().models.front(); }
+
+TelemetrySample Cruise(double lift_deviation) {
+  TelemetrySample s;
+  s.pde = 2;
+  s.ptr = 2;
+  s.lift_lbf = 500000 + lift_deviation;
+  s.airspeed_ft_s = 500;
+  return s;
+}
+
+TEST(LikelihoodWatch, ExpectsTheSurpriseOfTheMasksTrainingEntropy) {
+  auto watch = *LikelihoodWatch::Create(B4(), LikelihoodConfig{});
+  double hm = 0;
+  for (const auto& m : B4().stored.masks()) hm += m.mask().entropy_hm();
+  for (int i = 0; i < 200; ++i) ASSERT_TRUE(watch.Observe({i, 6.0 * i, Cruise(i % 2 ? 300 : -300), false}).ok());
+  EXPECT_FALSE(watch.warming_up());
+  EXPECT_DOUBLE_EQ(watch.expected_bits(), hm);
+}
+
+TEST(LikelihoodWatch, SaturationOfEveryOutputAlarmsAtOnceAnIsolatedSurpriseDoesNot) {
+  LikelihoodConfig config;
+  auto watch = *LikelihoodWatch::Create(B4(), config);
+  for (int i = 0; i < 200; ++i) ASSERT_TRUE(watch.Observe({i, 6.0 * i, Cruise(i % 2 ? 300 : -300), false}).ok());
+  // One lift far above fb4's outer limit: at most −log2(floor/5) ≈ 9 bits, below 20.
+  auto step = watch.Observe({200, 1200, Cruise(30000), false});
+  ASSERT_TRUE(step.ok() && step->has_value());
+  EXPECT_EQ((*step)->saturation[0], 1);
+  EXPECT_LE((*step)->surprise_bits[0], -std::log2(config.floor / 5) + 1e-9);
+  EXPECT_FALSE((*step)->alarm);
+  // Every output saturated, as in the first row after the B747 accident.
+  TelemetrySample broken = Cruise(30000);
+  broken.airspeed_ft_s = 450;
+  broken.flight_path_rad = 0.3;
+  step = watch.Observe({201, 1206, broken, false});
+  ASSERT_TRUE(step.ok() && step->has_value());
+  EXPECT_TRUE((*step)->alarm);
+}
+
+TEST(LikelihoodWatch, SettingsAreChecked) {
+  LikelihoodConfig config;
+  config.floor = 0;
+  EXPECT_FALSE(LikelihoodWatch::Create(B4(), config).ok());
+  config = LikelihoodConfig{};
+  config.warmup_rows = 1;
+  EXPECT_FALSE(LikelihoodWatch::Create(B4(), config).ok());
+}
+
+}  // namespace
+}  // namespace augur::service

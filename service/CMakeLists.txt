@@ -8,6 +8,7 @@ add_library(augur_monitor
   src/model_reader.cpp
   src/nominal_watch.cpp
   src/likelihood_watch.cpp
+  src/detector.cpp
   src/consultation.cpp
   src/aircraft_monitor.cpp)
 add_library(augur::monitor ALIAS augur_monitor)

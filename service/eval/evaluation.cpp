@@ -87,50 +87,14 @@ Result<std::vector<MonitorEvent>> TraceFlight(const EvalFlight& flight, const li
   return all;
 }
 
-namespace {
-
-// The detector of a mode, as one alarm flag per judged row.
-class Detector {
- public:
-  static Result<Detector> Create(const library::LoadedModel& model, const EvalOptions& options) {
-    Detector d;
-    if (options.mode == DecisionMode::kThesis) {
-      auto watch = NominalWatch::Create(model, options.monitor.watch);
-      if (!watch.ok()) return watch.status();
-      d.thesis_.emplace(std::move(watch).value());
-    } else {
-      auto watch = LikelihoodWatch::Create(model, options.likelihood);
-      if (!watch.ok()) return watch.status();
-      d.augur_.emplace(std::move(watch).value());
-    }
-    return d;
-  }
-  // Nothing while warming up; otherwise whether the row raised the alarm.
-  Result<std::optional<bool>> Observe(const GridRow& row) {
-    if (thesis_) {
-      auto step = thesis_->Observe(row);
-      if (!step.ok()) return step.status();
-      return *step ? std::optional<bool>((*step)->alarm.alarm()) : std::nullopt;
-    }
-    auto step = augur_->Observe(row);
-    if (!step.ok()) return step.status();
-    return *step ? std::optional<bool>((*step)->alarm) : std::nullopt;
-  }
-
- private:
-  std::optional<NominalWatch> thesis_;
-  std::optional<LikelihoodWatch> augur_;
-};
-
-}  // namespace
-
 Result<DetectionReport> EvaluateDetection(const EvalFlight& flight, const library::LibrarySnapshot& library,
                                           const EvalOptions& options, const Progress& progress) {
   const library::LoadedModel* cruise = Find(library, options.monitor.initial_model);
   if (!cruise) return Status::NotFound("the library has no enabled model '" + options.monitor.initial_model + "'");
   const double interval = cruise->model.sampling_interval_s();
-  const int warmup_rows =
-      options.mode == DecisionMode::kThesis ? options.monitor.watch.warmup_rows : options.likelihood.warmup_rows;
+  const auto& detector_config = options.monitor.detector;
+  const int warmup_rows = detector_config.mode == DecisionMode::kThesis ? detector_config.thesis.warmup_rows
+                                                                        : detector_config.augur.warmup_rows;
   const double warmup_s = warmup_rows * interval;
   const double duration = flight.duration_s > 0 ? flight.duration_s
                           : flight.broken       ? flight.accident_s + 60 * interval
@@ -142,7 +106,7 @@ Result<DetectionReport> EvaluateDetection(const EvalFlight& flight, const librar
   AUGUR_RETURN_IF_ERROR(ForEachSeed(options, progress, [&](std::uint64_t seed, std::size_t slot) -> Status {
     auto samples = Fly(flight, seed, duration);
     if (!samples.ok()) return samples.status();
-    auto detector = Detector::Create(*cruise, options);
+    auto detector = Detector::Create(*cruise, detector_config);
     if (!detector.ok()) return detector.status();
     auto resampler = GridResampler::Create(interval, std::max(interval, options.monitor.max_gap_s));
     if (!resampler.ok()) return resampler.status();
@@ -152,7 +116,7 @@ Result<DetectionReport> EvaluateDetection(const EvalFlight& flight, const librar
         auto judged = detector->Observe(row);
         if (!judged.ok()) return judged.status();
         if (!*judged) continue;
-        const bool alarm = **judged;
+        const bool alarm = (*judged)->alarm;
         const bool before_accident = !flight.broken || row.time_s <= flight.accident_s;
         if (before_accident) {
           watched_s[slot] += interval;

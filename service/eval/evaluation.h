@@ -33,16 +33,11 @@ struct EvalFlight {
   double duration_s = 0;                            // 0: long enough for the evaluation
 };
 
-// Which decision rules are measured: the thesis's chapter 5, or Augur's.
-enum class DecisionMode { kThesis, kAugur };
-
 struct EvalOptions {
   std::uint64_t first_seed = 1;
   std::uint64_t last_seed = 20;
   int threads = 2;
-  DecisionMode mode = DecisionMode::kThesis;
-  MonitorConfig monitor;
-  LikelihoodConfig likelihood;  // the Augur mode's detector
+  MonitorConfig monitor;        // monitor.detector.mode: the decision rules measured
 };
 
 struct DetectionReport {

@@ -45,7 +45,8 @@ std::vector<cli::Option> Options() {
       {"true", "CONDITION", "the aircraft's true condition after --at: a broken model, or normal"},
       {"at", "SECONDS", "time of the accident (default 6000, thesis 5.6)"},
       {"seeds", "A-B", "the seeds of the flights (default 1-20)"},
-      {"mode", "thesis|augur", "decision rules: thesis (chapter 5 literally) or augur (detect only, so far)"},
+      {"mode", "thesis|augur", "decision rules: thesis (chapter 5 literally) or augur (default for detect and trace;"
+                               " recognition still by the thesis's rules)"},
       {"tune", "KNOB=VALUE", "an Augur detector setting: prior_weight, floor, drift_bits, threshold_bits, warmup_rows", true},
       {"db", "FILE", "the library (default: learn the thesis's from the plant)"},
       {"threads", "N", "flights flown at once (default 2)"},
@@ -149,7 +150,7 @@ int RunDetect(const cli::Arguments& args, const EvalFlight& flight, const librar
                           })->model.sampling_interval_s();
   if (args.Has("json")) {
     json::Writer w;
-    w.BeginObject().Key("true").String(flight.truth).Key("mode").String(options.mode == DecisionMode::kAugur ? "augur" : "thesis");
+    w.BeginObject().Key("true").String(flight.truth).Key("mode").String(DecisionModeName(options.monitor.detector.mode));
     if (flight.broken) {
       w.Key("detection_delay_s").BeginArray();
       for (const auto& d : report->delay_s) d ? w.Number(*d) : w.Null();
@@ -162,7 +163,7 @@ int RunDetect(const cli::Arguments& args, const EvalFlight& flight, const librar
     return cli::kExitOk;
   }
   std::printf("condition %s, %zu flights, %s mode\n", flight.truth.c_str(), report->delay_s.size(),
-              options.mode == DecisionMode::kAugur ? "augur" : "thesis");
+              DecisionModeName(options.monitor.detector.mode));
   if (flight.broken) {
     if (!delays.empty()) {
       const Stats s = Summarise(delays);
@@ -220,9 +221,11 @@ int RunTrace(const EvalFlight& flight, const library::LibrarySnapshot& library, 
         std::printf("%8.0f s  %-12s %s\n", e.time_s, MonitorStateName(e.state), e.detail.c_str());
         break;
       case MonitorEvent::Kind::kAlarm:
-        std::printf("%8.0f s  ALARM        %s: errors [%s], saturation [%s], filter %.2f\n", e.time_s,
-                    e.detail.c_str(), Levels(e.alarm->errors).c_str(), Levels(e.alarm->saturation).c_str(),
-                    e.alarm->filter_average);
+        std::printf("%8.0f s  ALARM        %s: saturation [%s], %s\n", e.time_s, e.detail.c_str(),
+                    Levels(e.alarm->saturation).c_str(),
+                    e.alarm->errors.empty()
+                        ? ("evidence " + plant::FormatNumber(std::round(e.alarm->evidence * 10) / 10) + " bits").c_str()
+                        : ("errors [" + Levels(e.alarm->errors) + "], filter " + plant::FormatNumber(e.alarm->evidence)).c_str());
         break;
       case MonitorEvent::Kind::kHypotheses: {
         const auto& h = *e.hypotheses;
@@ -259,9 +262,10 @@ int Main(int argc, char** argv) {
     std::cout << kUsage << "\noptions:\n" << cli::FormatOptions(Options());
     return cli::kExitOk;
   }
-  const std::string mode = args->Value("mode").value_or("thesis");
-  if (mode != "thesis" && !(mode == "augur" && command == "detect"))
-    return Fail(Status::InvalidArgument("--mode: thesis, or augur for detect (Augur recognition is to come)"),
+  const std::string mode = args->Value("mode").value_or(command == "detect" || command == "trace" ? "augur" : "thesis");
+  if (mode != "thesis" && !(mode == "augur" && command != "recognize"))
+    return Fail(Status::InvalidArgument("--mode: thesis, or augur for detect and trace (Augur's recognition "
+                                        "scoring is to come)"),
                 cli::kExitBadInput);
 
   EvalFlight flight;
@@ -291,11 +295,11 @@ int Main(int argc, char** argv) {
   if (!seeds.ok()) return Fail(seeds.status(), cli::kExitBadInput);
   options.first_seed = seeds->first;
   options.last_seed = seeds->second;
-  options.mode = mode == "augur" ? DecisionMode::kAugur : DecisionMode::kThesis;
+  options.monitor.detector.mode = mode == "augur" ? DecisionMode::kAugur : DecisionMode::kThesis;
   for (const auto& text : args->Values("tune")) {
     auto assignment = plant::ParseAssignment(text);
     if (!assignment.ok()) return Fail(assignment.status().WithContext("--tune"), cli::kExitBadInput);
-    auto& l = options.likelihood;
+    auto& l = options.monitor.detector.augur;
     const std::pair<const char*, double*> knobs[] = {{"prior_weight", &l.prior_weight}, {"floor", &l.floor},
                                                       {"drift_bits", &l.drift_bits}, {"threshold_bits", &l.threshold_bits}};
     bool known = false;

@@ -49,7 +49,8 @@ const char* RejectCauseName(RejectCause cause) {
 
 Status MonitorConfig::Validate() const {
   if (initial_model.empty()) return Status::InvalidArgument("the initial model is not named");
-  if (watch.warmup_rows < 1) return Status::InvalidArgument("watch.warmup_rows must be at least 1");
+  if (detector.thesis.warmup_rows < 1) return Status::InvalidArgument("detector.thesis.warmup_rows must be at least 1");
+  if (detector.augur.warmup_rows < 3) return Status::InvalidArgument("detector.augur.warmup_rows must be at least 3");
   if (!(stabilisation_s >= 0) || !std::isfinite(stabilisation_s))
     return Status::InvalidArgument("stabilisation_s must not be negative");
   if (!(max_gap_s > 0)) return Status::InvalidArgument("max_gap_s must be positive");
@@ -89,7 +90,7 @@ Status AircraftMonitor::StartWatch(const std::string& model, std::span<const Tel
                                    [&](const auto& m) { return m.stored.name() == model; });
   if (loaded == library_->models.end())
     return Status::NotFound("model '" + model + "' is not an enabled model of the library");
-  auto watch = NominalWatch::Create(*loaded, config_.watch);
+  auto watch = Detector::Create(*loaded, config_.detector);
   if (!watch.ok()) return watch.status();
   auto resampler = GridResampler::Create(loaded->model.sampling_interval_s(),
                                          std::max(config_.max_gap_s, loaded->model.sampling_interval_s()));
@@ -116,18 +117,17 @@ Status AircraftMonitor::Watch(const TelemetrySample& sample, std::vector<Monitor
     if (state_ == MonitorState::kWarmingUp && !watch_->warming_up())
       Enter(MonitorState::kNominal, row.time_s, "the normal flight is learned; forecasting with " + watch_model_,
             events);
-    if (!*step || !(*step)->alarm.alarm()) continue;
-    const WatchStep& s = **step;
-    AlarmEvidence evidence{s.time_s, s.forecast.error, s.forecast.saturation, {}, s.alarm.moving_average,
-                           s.alarm.saturation_alarm};
-    for (const auto& f : s.forecast.forecasts) evidence.guessed.push_back(f.guessed);
-    alarm_time_s_ = s.time_s;
-    MonitorEvent event{MonitorEvent::Kind::kAlarm, s.time_s, MonitorState::kAlarm, evidence, {}, {},
-                       (s.alarm.saturation_alarm ? "saturated outputs" : "forecast errors") +
-                           std::string(" under ") + watch_model_};
+    if (!*step || !(*step)->alarm) continue;
+    const Judgement& j = **step;
+    alarm_time_s_ = j.time_s;
+    const bool saturated = std::any_of(j.saturation.begin(), j.saturation.end(), [](int s) { return s != 0; });
+    MonitorEvent event{MonitorEvent::Kind::kAlarm, j.time_s, MonitorState::kAlarm, j, {}, {},
+                       std::string(saturated ? "saturated outputs" : "outputs the model cannot forecast") +
+                           " under " +
+                           watch_model_ + " (" + DecisionModeName(config_.detector.mode) + " mode)"};
     state_ = MonitorState::kAlarm;
     events.push_back(std::move(event));
-    Enter(MonitorState::kStabilising, s.time_s, "waiting " + Seconds(config_.stabilisation_s) +
+    Enter(MonitorState::kStabilising, j.time_s, "waiting " + Seconds(config_.stabilisation_s) +
                                                     " for the transients", events);
     return Status::Ok();
   }

@@ -77,7 +77,7 @@ TEST(Parameters, NumbersAreWrittenInTheirShortestExactForm) {
 TEST(AircraftCatalog, ShipsTheThesisConditionsAndTheirLiteralVariants) {
   const auto names = ShippedAircraftNames();
   for (const char* name : {"B4", "B747", "B5", "B13", "B14", "B747-literal", "B5-literal",
-                           "B13-literal", "B14-literal"})
+                           "B13-literal", "B14-literal", "B747-fitted"})
     EXPECT_NE(std::find(names.begin(), names.end(), name), names.end()) << name;
 }
 

@@ -49,11 +49,18 @@ MonitorRun Feed(AircraftMonitor& monitor, const std::vector<TelemetrySample>& sa
   return run;
 }
 
+MonitorConfig ThesisMode() {
+  MonitorConfig config;
+  config.detector.mode = DecisionMode::kThesis;
+  return config;
+}
+
 TEST(AircraftMonitor, DetectsStabilisesCollectsAndConsultsOnTheThesisFlight) {
-  auto monitor = *AircraftMonitor::Create(0, Library(), MonitorConfig{});
+  auto monitor = *AircraftMonitor::Create(0, Library(), ThesisMode());
   const MonitorRun run = Feed(monitor, DetectionFlight(10800));
   ASSERT_GE(run.states.size(), 5u);
   EXPECT_EQ(run.states[0], MonitorState::kNominal);  // after 990 rows of 6 s
+  EXPECT_EQ(run.events[0].time_s, 5934);
   // The first alarm after the accident is on the first row after it (thesis mode may
   // raise false alarms before; each is waited out like an accident).
   const auto alarm = std::find_if(run.events.begin(), run.events.end(), [](const MonitorEvent& e) {
@@ -62,7 +69,7 @@ TEST(AircraftMonitor, DetectsStabilisesCollectsAndConsultsOnTheThesisFlight) {
   ASSERT_NE(alarm, run.events.end());
   EXPECT_EQ(alarm->time_s, 6006);
   ASSERT_TRUE(alarm->alarm.has_value());
-  EXPECT_EQ(alarm->alarm->errors.size(), 3u);  // l, v, γ
+  EXPECT_EQ(alarm->alarm->errors.size(), 3u);  // l, v, γ: the thesis's forecast errors
   // 600 s of stabilisation, then 19 s · 210 of data for the slowest model (B5).
   const auto hypotheses = std::find_if(run.events.begin(), run.events.end(), [](const MonitorEvent& e) {
     return e.kind == MonitorEvent::Kind::kHypotheses;
@@ -77,6 +84,22 @@ TEST(AircraftMonitor, DetectsStabilisesCollectsAndConsultsOnTheThesisFlight) {
   if (hypotheses->hypotheses->recognised) {
     EXPECT_EQ(monitor.current_model(), *hypotheses->hypotheses->recognised);
   }
+}
+
+TEST(AircraftMonitor, AugurModeWatchesAfterAShortWarmupAndAlarmsOnTheFirstRowAfterTheAccident) {
+  auto monitor = *AircraftMonitor::Create(0, Library(), MonitorConfig{});  // Augur mode by default
+  const MonitorRun run = Feed(monitor, DetectionFlight(6100));
+  ASSERT_FALSE(run.events.empty());
+  EXPECT_EQ(run.events[0].state, MonitorState::kNominal);
+  EXPECT_EQ(run.events[0].time_s, 1194);  // 200 rows of 6 s
+  const auto alarms = std::count_if(run.events.begin(), run.events.end(),
+                                    [](const MonitorEvent& e) { return e.kind == MonitorEvent::Kind::kAlarm; });
+  EXPECT_EQ(alarms, 1);  // no false alarm in 80 min of normal flight
+  const auto alarm = std::find_if(run.events.begin(), run.events.end(),
+                                  [](const MonitorEvent& e) { return e.kind == MonitorEvent::Kind::kAlarm; });
+  EXPECT_EQ(alarm->time_s, 6006);
+  EXPECT_EQ(alarm->alarm->surprise_bits.size(), 3u);
+  EXPECT_GE(alarm->alarm->evidence, 20.0);  // the CUSUM crossed its threshold
 }
 
 TEST(AircraftMonitor, BadSamplesAreRejectedCountedAndChangeNothing) {
@@ -119,7 +142,7 @@ TEST(AircraftMonitor, JitteredAndGappedTelemetryIsReadOnTheModelsGrid) {
     samples[i].time_s += 0.3 * std::sin(static_cast<double>(i));  // ±0.3 s of jitter
   // A dead feed for a minute well before the accident.
   samples.erase(samples.begin() + 5000, samples.begin() + 5060);
-  auto monitor = *AircraftMonitor::Create(0, Library(), MonitorConfig{});
+  auto monitor = *AircraftMonitor::Create(0, Library(), ThesisMode());
   const MonitorRun run = Feed(monitor, samples);
   const auto alarm = std::find_if(run.events.begin(), run.events.end(), [](const MonitorEvent& e) {
     return e.kind == MonitorEvent::Kind::kAlarm && e.time_s > 6000;

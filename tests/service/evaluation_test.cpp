@@ -19,10 +19,11 @@ EvalFlight Accident(const char* broken) {
   return flight;
 }
 
-EvalOptions Seeds(std::uint64_t first, std::uint64_t last) {
+EvalOptions Seeds(std::uint64_t first, std::uint64_t last, DecisionMode mode = DecisionMode::kThesis) {
   EvalOptions options;
   options.first_seed = first;
   options.last_seed = last;
+  options.monitor.detector.mode = mode;
   return options;
 }
 
@@ -69,8 +70,7 @@ namespace augur::service::eval {
 namespace {
 
 TEST(AugurModeEvaluation, EveryThesisAccidentIsDetectedWithinFiveRows) {
-  EvalOptions options = Seeds(1, 10);
-  options.mode = DecisionMode::kAugur;
+  const EvalOptions options = Seeds(1, 10, DecisionMode::kAugur);
   for (const char* broken : {"B747", "B5", "B13", "B14"}) {
     auto report = EvaluateDetection(Accident(broken), testing::LearnedLibrary(), options);
     ASSERT_TRUE(report.ok()) << report.status().message();
@@ -85,8 +85,7 @@ TEST(AugurModeEvaluation, NormalFlightRarelyRaisesAnAlarm) {
   EvalFlight normal;
   normal.aircraft = *plant::LoadAircraft("B4");
   normal.truth = "normal";
-  EvalOptions options = Seeds(1, 4);
-  options.mode = DecisionMode::kAugur;
+  const EvalOptions options = Seeds(1, 4, DecisionMode::kAugur);
   auto report = EvaluateDetection(normal, testing::LearnedLibrary(), options);
   ASSERT_TRUE(report.ok()) << report.status().message();
   // 12 h of normal flight; the thesis mode raises about 160 episodes in that time.

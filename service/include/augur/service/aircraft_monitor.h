@@ -5,8 +5,8 @@
 //   consulting -> recognised -> (the adopted model watches on: warming up / nominal)
 //   consulting -> unrecognised -> (collects fresh data, consults again)
 //
-// Nominal: the current model forecasts each row at its own interval and the alarm
-// filter judges the errors (NominalWatch). Alarm: the filter fired; the event carries
+// Nominal: the current model judges each row at its own interval (Detector: the
+// thesis's alarm filter, or Augur's accumulated surprise). Alarm: the filter fired; the event carries
 // the evidence. Stabilising: the transients are waited out (thesis: 600 s). Collecting:
 // samples are kept until every library model has its past + future rows at its own
 // interval. Consulting: the library is tried (thesis mode: ConsultThesis) and the
@@ -29,8 +29,8 @@
 
 #include "augur/library/library_reader.h"
 #include "augur/service/consultation.h"
+#include "augur/service/detector.h"
 #include "augur/service/grid_resampler.h"
-#include "augur/service/nominal_watch.h"
 #include "augur/service/telemetry.h"
 #include "augur/status.h"
 
@@ -50,7 +50,7 @@ const char* MonitorStateName(MonitorState state);
 
 struct MonitorConfig {
   std::string initial_model = "B4";  // watches a new aircraft
-  WatchConfig watch;
+  DetectorConfig detector;           // the mode, and each mode's detector settings
   double stabilisation_s = 600.0;    // thesis 5.6: transients over 600 s after the accident
   ConsultationConfig consultation;
   double max_gap_s = 6.0;            // samples further apart break the rows
@@ -61,21 +61,13 @@ struct MonitorConfig {
 enum class RejectCause { kNonFinite, kNotIncreasing, kWrongAircraft };
 const char* RejectCauseName(RejectCause cause);
 
-struct AlarmEvidence {
-  double time_s;                     // the row on which the filter fired
-  std::vector<int> errors;           // forecast − measured, per output
-  std::vector<int> saturation;       // −1 / 0 / +1 per output
-  std::vector<bool> guessed;         // per output
-  double filter_average;             // the moving average of Σ|error|
-  bool saturation_alarm;
-};
 
 struct MonitorEvent {
   enum class Kind { kStateChanged, kAlarm, kHypotheses, kSampleRejected };
   Kind kind;
   double time_s;
   MonitorState state;                           // after the event
-  std::optional<AlarmEvidence> alarm;           // kAlarm
+  std::optional<Judgement> alarm;               // kAlarm: the row that raised it
   std::optional<ConsultationResult> hypotheses; // kHypotheses
   std::optional<RejectCause> rejected;          // kSampleRejected
   std::string detail;                           // one line for the log
@@ -114,7 +106,7 @@ class AircraftMonitor {
   MonitorConfig config_;
   MonitorState state_ = MonitorState::kWarmingUp;
   std::string watch_model_;
-  std::optional<NominalWatch> watch_;
+  std::optional<Detector> watch_;
   std::optional<GridResampler> resampler_;
   double alarm_time_s_ = 0.0;
   std::vector<TelemetrySample> collected_;

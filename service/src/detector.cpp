@@ -1,0 +1,40 @@
+#include "augur/service/detector.h"
+
+namespace augur::service {
+
+const char* DecisionModeName(DecisionMode mode) { return mode == DecisionMode::kThesis ? "thesis" : "augur"; }
+
+Result<Detector> Detector::Create(const library::LoadedModel& model, const DetectorConfig& config) {
+  Detector d;
+  if (config.mode == DecisionMode::kThesis) {
+    auto watch = NominalWatch::Create(model, config.thesis);
+    if (!watch.ok()) return watch.status();
+    d.thesis_.emplace(std::move(watch).value());
+  } else {
+    auto watch = LikelihoodWatch::Create(model, config.augur);
+    if (!watch.ok()) return watch.status();
+    d.augur_.emplace(std::move(watch).value());
+  }
+  return d;
+}
+
+Result<std::optional<Judgement>> Detector::Observe(const GridRow& row) {
+  if (thesis_) {
+    auto step = thesis_->Observe(row);
+    if (!step.ok()) return step.status();
+    if (!*step) return std::optional<Judgement>();
+    const WatchStep& s = **step;
+    Judgement j{s.time_s, s.alarm.alarm(), s.forecast.saturation, s.forecast.error, {}, {},
+                s.alarm.moving_average, s.alarm.saturation_alarm && !s.alarm.forecast_alarm};
+    for (const auto& f : s.forecast.forecasts) j.guessed.push_back(f.guessed);
+    return std::optional<Judgement>(std::move(j));
+  }
+  auto step = augur_->Observe(row);
+  if (!step.ok()) return step.status();
+  if (!*step) return std::optional<Judgement>();
+  const LikelihoodStep& s = **step;
+  return std::optional<Judgement>(
+      Judgement{s.time_s, s.alarm, s.saturation, {}, {}, s.surprise_bits, s.evidence_bits, false});
+}
+
+}  // namespace augur::service

@@ -56,15 +56,7 @@ Result<ModelEvidence> Try(const library::LoadedModel& model, std::span<const Tel
   for (const auto& row : *rows) values.push_back(reader->Values(row.sample));
   const auto mean = reader->MeanOf(values);  // thesis 5.7: the post-accident mean
   const auto& source = model.model.source_model();
-  std::vector<std::vector<int>> levels;
-  for (const auto& row : values) {
-    auto recoded = reader->Recode(row, mean);
-    if (!recoded.ok()) return recoded.status();
-    levels.push_back(std::move(recoded).value());
-  }
-  std::vector<int> level_counts;
-  for (const auto& v : source.variables()) level_counts.push_back(v.levels);
-  auto series = reasoning::QualitativeSeries::FromRows(level_counts, levels);
+  auto series = reader->RecodeRows(values, mean);
   if (!series.ok()) return series.status();
   auto past = series->Slice(0, config.past_rows);
   auto future = series->Slice(config.past_rows, config.future_rows);

@@ -18,13 +18,9 @@ Status LikelihoodWatch::Start() {
   mean_ = reader_.MeanOf(warmup_);
   const auto& model = reader_.model();
   const auto& source = model.model.source_model();
-  auto past = reasoning::QualitativeSeries::Empty(source);
-  for (const auto& row : warmup_) {
-    auto levels = reader_.Recode(row, mean_);
-    if (!levels.ok()) return levels.status();
-    AUGUR_RETURN_IF_ERROR(past.Append(*levels));
-  }
-  past_.emplace(std::move(past));
+  auto past = reader_.RecodeRows(warmup_, mean_);
+  if (!past.ok()) return past.status();
+  past_.emplace(std::move(past).value());
   warmup_.clear();
   expected_bits_ = 0;
   for (const auto& mask : model.model.masks()) {

@@ -59,6 +59,17 @@ Result<std::vector<int>> ModelReader::Recode(const std::vector<double>& values,
   return levels;
 }
 
+Result<reasoning::QualitativeSeries> ModelReader::RecodeRows(const std::vector<std::vector<double>>& rows,
+                                                             const std::vector<double>& mean) const {
+  auto series = reasoning::QualitativeSeries::Empty(model_.model.source_model());
+  for (const auto& row : rows) {
+    auto levels = Recode(row, mean);
+    if (!levels.ok()) return levels.status();
+    AUGUR_RETURN_IF_ERROR(series.Append(*levels));
+  }
+  return series;
+}
+
 std::vector<double> ModelReader::MeanOf(const std::vector<std::vector<double>>& rows) const {
   std::vector<double> mean(channels_.size(), 0.0);
   if (rows.empty()) return mean;

@@ -20,15 +20,11 @@ Result<NominalWatch> NominalWatch::Create(const library::LoadedModel& model, con
 Status NominalWatch::FinishWarmup() {
   mean_ = reader_.MeanOf(warmup_);
   const auto& generative = reader_.model().model;
-  auto past = reasoning::QualitativeSeries::Empty(generative.source_model());
-  for (const auto& row : warmup_) {
-    auto levels = reader_.Recode(row, mean_);
-    if (!levels.ok()) return levels.status();
-    AUGUR_RETURN_IF_ERROR(past.Append(*levels));
-  }
+  auto past = reader_.RecodeRows(warmup_, mean_);
+  if (!past.ok()) return past.status();
   std::vector<reasoning::Mask> masks(generative.masks().begin(), generative.masks().end());
   auto forecaster = reasoning::Forecaster::Create(generative.source_model(), std::move(masks),
-                                                  std::move(past), config_.seed);
+                                                  std::move(past).value(), config_.seed);
   if (!forecaster.ok()) return forecaster.status();
   forecaster_.emplace(std::move(forecaster).value());
   warmup_.clear();

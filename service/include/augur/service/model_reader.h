@@ -25,6 +25,9 @@ class ModelReader {
   // One level per variable, after removing `mean` (per variable; only those with
   // deviation preprocessing use it). A levels field must hold an integer 0..n+1.
   Result<std::vector<int>> Recode(const std::vector<double>& values, const std::vector<double>& mean) const;
+  // The rows recoded into a data model (one row per element of `rows`).
+  Result<reasoning::QualitativeSeries> RecodeRows(const std::vector<std::vector<double>>& rows,
+                                                  const std::vector<double>& mean) const;
   // The mean of each deviation variable over `rows` (0 for the others).
   std::vector<double> MeanOf(const std::vector<std::vector<double>>& rows) const;
 

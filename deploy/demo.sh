@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The main job: installs what is missing, builds Augur and shows an accident being
 # detected and recognised. Until the DDS service and the console exist, the monitor runs
-# in-process over the plant's flight (augur-eval trace); it detects in Augur's mode and
-# recognises by the thesis's rules (Augur's scoring is to come):
+# in-process over the plant's flight (augur-eval trace), in Augur's mode (--mode thesis
+# for chapter 5 literally):
 #   the mask library (thesis 5.5) is learned from the plant;
 #   a B4 cruise in normal flight (INPT=4, CINT=1 s) suffers the B747 accident at 6000 s;
 #   the monitor raises the alarm, waits out the transients, collects data, consults the
@@ -41,7 +41,7 @@ echo "== The mask library, learned from the plant (thesis 5.5)"
 echo
 echo "== The monitor over the flight"
 trace="$out/trace-$broken-$seed.txt"
-"$bin/augur-eval" trace --true "$broken" --seeds "$seed" --db "$library" --duration 19000 2>/dev/null | tee "$trace"
+"$bin/augur-eval" trace --true "$broken" --seeds "$seed" --db "$library" --duration 12000 2>/dev/null | tee "$trace"
 echo
 echo "== Summary"
 awk -v accident=6000 '

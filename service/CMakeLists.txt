@@ -7,6 +7,7 @@ add_library(augur_monitor
   src/grid_resampler.cpp
   src/model_reader.cpp
   src/nominal_watch.cpp
+  src/transition_model.cpp
   src/likelihood_watch.cpp
   src/detector.cpp
   src/consultation.cpp

@@ -151,7 +151,9 @@ Result<RecognitionReport> EvaluateRecognition(const EvalFlight& flight, const li
     std::vector<TelemetrySample> collected;
     for (const auto& s : *samples)
       if (s.time_s >= start) collected.push_back(s);
-    auto result = ConsultThesis(collected, library, {}, options.monitor.consultation);
+    auto result = options.monitor.detector.mode == DecisionMode::kThesis
+                      ? ConsultThesis(collected, library, {}, options.monitor.consultation)
+                      : ConsultAugur(collected, library, {}, options.monitor.consultation, options.monitor.scoring);
     if (!result.ok()) return result.status();
     tops[slot] = result->recognised.value_or("unrecognised");
     return Status::Ok();

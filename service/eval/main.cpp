@@ -186,7 +186,7 @@ int RunRecognize(const cli::Arguments& args, const EvalFlight& flight, const lib
   columns.push_back("unrecognised");
   if (args.Has("json")) {
     json::Writer w;
-    w.BeginObject().Key("true").String(flight.truth).Key("mode").String("thesis").Key("confusion").BeginObject();
+    w.BeginObject().Key("true").String(flight.truth).Key("mode").String(DecisionModeName(options.monitor.detector.mode)).Key("confusion").BeginObject();
     w.Key(flight.truth).BeginObject();
     for (const auto& c : columns) w.Key(c).Int(report->top.count(c) ? report->top.at(c) : 0);
     w.EndObject().EndObject().Key("accuracy").Number(report->accuracy(flight.truth));
@@ -196,7 +196,8 @@ int RunRecognize(const cli::Arguments& args, const EvalFlight& flight, const lib
     std::cout << w.str() << "\n";
     return cli::kExitOk;
   }
-  std::printf("condition %s, %d flights, thesis mode\ntop hypothesis:", flight.truth.c_str(), report->flights);
+  std::printf("condition %s, %d flights, %s mode\ntop hypothesis:", flight.truth.c_str(), report->flights,
+              DecisionModeName(options.monitor.detector.mode));
   for (const auto& c : columns) std::printf("  %s %d", c.c_str(), report->top.count(c) ? report->top.at(c) : 0);
   std::printf("\naccuracy: %.1f %%\n", 100.0 * report->accuracy(flight.truth));
   return cli::kExitOk;
@@ -232,8 +233,11 @@ int RunTrace(const EvalFlight& flight, const library::LibrarySnapshot& library, 
         std::printf("%8.0f s  HYPOTHESES   %s (confidence %.2f)\n", e.time_s, e.detail.c_str(), h.confidence);
         int rank = 0;
         for (const auto& m : h.ranked) {
-          std::printf("             %d. %-6s %-10s alarms %d/10, |error| %d:", ++rank, m.model.c_str(),
-                      VerdictName(m.verdict), m.alarms, m.error_sum);
+          if (options.monitor.detector.mode == DecisionMode::kThesis)
+            std::printf("             %d. %-6s %-10s alarms %d/10, |error| %d:", ++rank, m.model.c_str(),
+                        VerdictName(m.verdict), m.alarms, m.error_sum);
+          else
+            std::printf("             %d. %-6s %-10s", ++rank, m.model.c_str(), VerdictName(m.verdict));
           for (const auto& r : m.reasons) std::printf(" %s;", r.c_str());
           std::printf("\n");
         }
@@ -263,10 +267,8 @@ int Main(int argc, char** argv) {
     return cli::kExitOk;
   }
   const std::string mode = args->Value("mode").value_or(command == "detect" || command == "trace" ? "augur" : "thesis");
-  if (mode != "thesis" && !(mode == "augur" && command != "recognize"))
-    return Fail(Status::InvalidArgument("--mode: thesis, or augur for detect and trace (Augur's recognition "
-                                        "scoring is to come)"),
-                cli::kExitBadInput);
+  if (mode != "thesis" && mode != "augur")
+    return Fail(Status::InvalidArgument("--mode must be thesis or augur"), cli::kExitBadInput);
 
   EvalFlight flight;
   flight.aircraft = *plant::LoadAircraft("B4");
@@ -306,6 +308,12 @@ int Main(int argc, char** argv) {
     for (const auto& [name, target] : knobs)
       if (assignment->name == name) *target = assignment->value, known = true;
     if (assignment->name == "warmup_rows") l.warmup_rows = static_cast<int>(assignment->value), known = true;
+    auto& r = options.monitor.scoring;
+    const std::pair<const char*, double*> scoring[] = {{"score_prior_weight", &r.prior_weight}, {"score_floor", &r.floor},
+                                                        {"level_weight", &r.level_weight}, {"accept_bits", &r.accept_bits},
+                                                        {"entropy_weight", &r.entropy_weight}};
+    for (const auto& [name, target] : scoring)
+      if (assignment->name == name) *target = assignment->value, known = true;
     if (!known) return Fail(Status::InvalidArgument("--tune: unknown knob '" + assignment->name + "'"), cli::kExitBadInput);
   }
   if (auto threads = args->Value("threads")) {

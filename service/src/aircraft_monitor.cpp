@@ -137,7 +137,9 @@ Status AircraftMonitor::Watch(const TelemetrySample& sample, std::vector<Monitor
 Status AircraftMonitor::Consult(double time_s, std::vector<MonitorEvent>& events) {
   Enter(MonitorState::kConsulting, time_s, "trying the library on " + std::to_string(collected_.size()) +
                                                 " samples", events);
-  auto result = ConsultThesis(collected_, *library_, context_, config_.consultation);
+  auto result = config_.detector.mode == DecisionMode::kThesis
+                    ? ConsultThesis(collected_, *library_, context_, config_.consultation)
+                    : ConsultAugur(collected_, *library_, context_, config_.consultation, config_.scoring);
   if (!result.ok()) return result.status();
   for (const auto& e : result->ranked)
     if (e.verdict != Verdict::kNotTried) context_.outcomes[e.model] = ToLibraryVerdict(e.verdict);

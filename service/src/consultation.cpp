@@ -9,6 +9,7 @@
 #include "augur/reasoning/model_checks.h"
 #include "augur/service/grid_resampler.h"
 #include "augur/service/model_reader.h"
+#include "augur/service/transition_model.h"
 
 namespace augur::service {
 namespace {
@@ -105,6 +106,93 @@ Result<ModelEvidence> Try(const library::LoadedModel& model, std::span<const Tel
   return evidence;
 }
 
+// Augur's score of one model on the collected data.
+Result<ModelEvidence> Score(const library::LoadedModel& model, std::span<const TelemetrySample> collected,
+                            const ConsultationConfig& config, const AugurScoringConfig& scoring) {
+  ModelEvidence evidence{model.stored.name(), 0, Verdict::kRejected, {}, 0, 0, {}, {}};
+  auto reader = ModelReader::Create(model);
+  if (!reader.ok()) return reader.status();
+  const auto needed = static_cast<std::size_t>(config.past_rows + config.future_rows);
+  const double interval = model.model.sampling_interval_s();
+  auto rows = ConsecutiveRows(collected, interval, config.max_gap_s, needed);
+  if (!rows.ok()) return rows.status();
+  if (rows->size() < needed) {
+    evidence.verdict = Verdict::kNotTried;
+    evidence.reasons.push_back("only " + std::to_string(rows->size()) + " consecutive rows at " +
+                               std::to_string(static_cast<int>(interval)) + " s; it needs " + std::to_string(needed));
+    return evidence;
+  }
+  std::vector<std::vector<double>> values;
+  for (const auto& row : *rows) values.push_back(reader->Values(row.sample));
+  const auto mean = reader->MeanOf(values);
+  auto series = reader->RecodeRows(values, mean);
+  if (!series.ok()) return series.status();
+  const auto& source = model.model.source_model();
+
+  // Surprise, row by row, each mask's table growing with the data.
+  auto past = reasoning::QualitativeSeries::Empty(source);
+  std::vector<TransitionModel> masks;
+  double expected = 0;
+  for (std::size_t i = 0; i < model.model.masks().size(); ++i) {
+    auto t = TransitionModel::Create(model, i, past, scoring.prior_weight, scoring.floor);
+    if (!t.ok()) return t.status();
+    expected += t->training_entropy_bits();
+    masks.push_back(std::move(t).value());
+  }
+  double bits = 0;
+  int judged = 0;
+  std::vector<int> row(static_cast<std::size_t>(source.size()));
+  for (int r = 0; r < series->rows(); ++r) {
+    for (int c = 0; c < source.size(); ++c) row[static_cast<std::size_t>(c)] = series->at(r, c);
+    bool counted = false;
+    for (const auto& t : masks) {
+      if (past.rows() < t.depth()) continue;
+      auto state = t.StateFor(past, row);
+      if (!state.ok()) return state.status();
+      bits -= std::log2(t.Probability(*state, row[static_cast<std::size_t>(t.output_column())]));
+      counted = true;
+    }
+    judged += counted;
+    AUGUR_RETURN_IF_ERROR(past.Append(row));
+    for (auto& t : masks) AUGUR_RETURN_IF_ERROR(t.Extend(past));
+  }
+  evidence.excess_surprise_bits = (judged ? bits / judged : 0.0) - scoring.entropy_weight * expected;
+
+  // The recoded levels against the model's normal flight.
+  double divergence = 0;
+  for (int column : source.output_columns()) {
+    const auto& v = model.stored.variables(column);
+    const int n = source.variable(column).levels;
+    std::vector<double> seen(static_cast<std::size_t>(n) + 2, 0.0), normal(seen.size(), 1.0);  // +1 smoothing
+    for (int r = 0; r < series->rows(); ++r) seen[series->at(r, column)] += 1;
+    for (int level = 0; level < v.normal_level_counts_size(); ++level)
+      normal[static_cast<std::size_t>(level)] += static_cast<double>(v.normal_level_counts(level));
+    double seen_total = 0, normal_total = 0;
+    for (std::size_t l = 0; l < seen.size(); ++l) seen_total += seen[l], normal_total += normal[l];
+    double kl = 0;
+    for (std::size_t l = 0; l < seen.size(); ++l)
+      if (seen[l] > 0) kl += seen[l] / seen_total * std::log2((seen[l] / seen_total) / (normal[l] / normal_total));
+    divergence += kl;
+    evidence.outputs.push_back({source.variable(column).name,
+                                (seen[0] + seen.back()) / seen_total,
+                                n % 2 ? std::optional<double>(seen[static_cast<std::size_t>((n + 1) / 2)] / seen_total)
+                                      : std::nullopt,
+                                0, 0});
+  }
+  evidence.level_divergence_bits = divergence;
+  evidence.score_bits = evidence.excess_surprise_bits + scoring.level_weight * divergence;
+  char text[160];
+  std::snprintf(text, sizeof text, "score %.2f bits/row: surprise %+.2f over training, level divergence %.2f",
+                evidence.score_bits, evidence.excess_surprise_bits, divergence);
+  evidence.reasons.push_back(text);
+  evidence.verdict = evidence.score_bits <= scoring.accept_bits ? Verdict::kAccepted : Verdict::kRejected;
+  if (evidence.verdict == Verdict::kRejected) {
+    std::snprintf(text, sizeof text, "above the acceptance of %.2f bits/row", scoring.accept_bits);
+    evidence.reasons.push_back(text);
+  }
+  return evidence;
+}
+
 int VerdictRank(Verdict v) {
   switch (v) {
     case Verdict::kAccepted: return 0;
@@ -170,6 +258,44 @@ Result<ConsultationResult> ConsultThesis(std::span<const TelemetrySample> collec
     result.recognised = best.model;
     // The share of clean forecasts, halved when another model was accepted as well.
     result.confidence = (1.0 - static_cast<double>(best.alarms) / config.future_rows) * (accepted > 1 ? 0.5 : 1.0);
+  }
+  return result;
+}
+
+Result<ConsultationResult> ConsultAugur(std::span<const TelemetrySample> collected,
+                                        const library::LibrarySnapshot& library,
+                                        const library::ConsultationContext& context,
+                                        const ConsultationConfig& config, const AugurScoringConfig& scoring) {
+  const library::PriorityList priority = library::Prioritise(library.all, library.rules, context);
+  ConsultationResult result;
+  int position = 0;
+  for (const auto& ranked : priority.order) {
+    ++position;
+    const auto loaded = std::find_if(library.models.begin(), library.models.end(),
+                                     [&](const auto& m) { return m.stored.name() == ranked.name; });
+    if (loaded == library.models.end()) {
+      result.ranked.push_back({ranked.name, position, Verdict::kNotTried, {"it did not load"}, 0, 0, {}, {}});
+      continue;
+    }
+    auto evidence = Score(*loaded, collected, config, scoring);
+    if (!evidence.ok()) return evidence.status().WithContext("model '" + ranked.name + "'");
+    evidence->priority_position = position;
+    result.ranked.push_back(std::move(evidence).value());
+  }
+  for (const auto& excluded : priority.excluded)
+    result.ranked.push_back({excluded.name, 0, Verdict::kNotTried, excluded.reasons, 0, 0, {}, {}});
+  std::stable_sort(result.ranked.begin(), result.ranked.end(), [](const auto& a, const auto& b) {
+    const bool ta = a.verdict != Verdict::kNotTried, tb = b.verdict != Verdict::kNotTried;
+    if (ta != tb) return ta;
+    return a.score_bits < b.score_bits;
+  });
+  if (!result.ranked.empty() && result.ranked.front().verdict == Verdict::kAccepted) {
+    result.recognised = result.ranked.front().model;
+    // The margin to the runner-up, in bits per row, mapped to 0..1.
+    const double margin = result.ranked.size() > 1 && result.ranked[1].verdict != Verdict::kNotTried
+                              ? result.ranked[1].score_bits - result.ranked.front().score_bits
+                              : 1.0;
+    result.confidence = 1.0 - std::exp(-margin);
   }
   return result;
 }

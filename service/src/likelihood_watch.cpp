@@ -17,56 +17,20 @@ Result<LikelihoodWatch> LikelihoodWatch::Create(const library::LoadedModel& mode
 Status LikelihoodWatch::Start() {
   mean_ = reader_.MeanOf(warmup_);
   const auto& model = reader_.model();
-  const auto& source = model.model.source_model();
   auto past = reader_.RecodeRows(warmup_, mean_);
   if (!past.ok()) return past.status();
   past_.emplace(std::move(past).value());
   warmup_.clear();
   expected_bits_ = 0;
-  for (const auto& mask : model.model.masks()) {
-    auto table = reasoning::BehaviourTable::Build(mask, *past_);
-    if (!table.ok()) return table.status();
-    depth_ = std::max(depth_, mask.depth());
-    OutputTable t{std::move(table).value(), {}, mask.output().column, source.variable(mask.output().column).levels, {}};
-    for (const auto& cell : mask.inputs()) t.radix.push_back(source.variable(cell.column).levels + 2);
-    const std::string& name = source.variable(t.output_column).name;
-    for (const auto& stored : model.stored.masks()) {
-      if (stored.output() != name) continue;
-      expected_bits_ += stored.mask().entropy_hm();
-      std::unordered_map<reasoning::BehaviourTable::InputState, std::vector<double>> counts;
-      for (const auto& c : stored.training_counts()) {
-        reasoning::BehaviourTable::InputState state = 0;
-        for (int k = 0; k < c.input_levels_size(); ++k)
-          state = state * static_cast<reasoning::BehaviourTable::InputState>(t.radix[static_cast<std::size_t>(k)]) +
-                  c.input_levels(k);
-        auto& row = counts[state];
-        row.resize(static_cast<std::size_t>(t.output_levels) + 2, 0.0);
-        row[c.output_level()] += static_cast<double>(c.count());
-      }
-      for (auto& [state, row] : counts) {
-        double total = 0;
-        for (double x : row) total += x;
-        for (double& x : row) x /= total;
-      }
-      t.prior = std::move(counts);
-    }
-    outputs_.push_back(std::move(t));
+  for (std::size_t i = 0; i < model.model.masks().size(); ++i) {
+    auto t = TransitionModel::Create(model, i, *past_, config_.prior_weight, config_.floor);
+    if (!t.ok()) return t.status();
+    depth_ = std::max(depth_, t->depth());
+    expected_bits_ += t->training_entropy_bits();
+    outputs_.push_back(std::move(t).value());
   }
   started_ = true;
   return Status::Ok();
-}
-
-double LikelihoodWatch::Probability(const OutputTable& t, reasoning::BehaviourTable::InputState state,
-                                    int level) const {
-  const auto counts = t.table.OutputCounts(state);
-  const double seen = t.table.InputCount(state);
-  const auto prior = t.prior.find(state);
-  const double q = prior != t.prior.end() ? prior->second[static_cast<std::size_t>(level)]
-                   : (level >= 1 && level <= t.output_levels) ? 1.0 / t.output_levels
-                                                              : 0.0;
-  const double w = config_.prior_weight;
-  const double p = seen + w > 0 ? (counts[static_cast<std::size_t>(level)] + w * q) / (seen + w) : q;
-  return (1.0 - config_.floor) * p + config_.floor / (t.output_levels + 2);
 }
 
 Result<std::optional<LikelihoodStep>> LikelihoodWatch::Observe(const GridRow& row) {
@@ -82,16 +46,16 @@ Result<std::optional<LikelihoodStep>> LikelihoodWatch::Observe(const GridRow& ro
   LikelihoodStep step{row.index, row.time_s, *levels, {}, {}, 0.0, false};
   double surprise = 0;
   for (const auto& t : outputs_) {
-    auto state = t.table.InputStateFor(*past_, *levels);
+    auto state = t.StateFor(*past_, *levels);
     if (!state.ok()) return state.status();
-    const int level = (*levels)[static_cast<std::size_t>(t.output_column)];
-    const double bits = -std::log2(Probability(t, *state, level));
+    const int level = (*levels)[static_cast<std::size_t>(t.output_column())];
+    const double bits = -std::log2(t.Probability(*state, level));
     step.surprise_bits.push_back(bits);
-    step.saturation.push_back(level == 0 ? -1 : level == t.output_levels + 1 ? 1 : 0);
+    step.saturation.push_back(level == 0 ? -1 : level == t.output_levels() + 1 ? 1 : 0);
     surprise += bits;
   }
   AUGUR_RETURN_IF_ERROR(past_->Append(*levels));
-  for (auto& t : outputs_) AUGUR_RETURN_IF_ERROR(t.table.Extend(*past_));
+  for (auto& t : outputs_) AUGUR_RETURN_IF_ERROR(t.Extend(*past_));
   if (unjudged_rows_ > 0) {
     --unjudged_rows_;
     return std::optional<LikelihoodStep>();

@@ -25,7 +25,7 @@ TEST(EvalTool, RecognizeJsonHasAConfusionRowWithAnUnrecognisedColumn) {
 
 TEST(EvalTool, BadInputExitsTwo) {
   for (const char* args : {"", "fly", "detect", "detect --true B999", "detect --true B747 --seeds 5-1",
-                           "recognize --true B747 --mode augur", "recognize --true normal",
+                           "recognize --true normal",
                            "detect --true B747 --set-broken CLAX=1", "detect --true B747 --threads 0"}) {
     const auto run = Eval(args);
     EXPECT_EQ(run.exit_code, 2) << args << ": " << run.output;

@@ -94,3 +94,18 @@ TEST(AugurModeEvaluation, NormalFlightRarelyRaisesAnAlarm) {
 
 }  // namespace
 }  // namespace augur::service::eval
+
+namespace augur::service::eval {
+namespace {
+
+TEST(AugurModeEvaluation, TheThesisAccidentsAreRecognisedAtTheLibrarysExcitation) {
+  const EvalOptions options = Seeds(1, 5, DecisionMode::kAugur);
+  for (const char* broken : {"B747", "B5", "B13", "B14"}) {
+    auto report = EvaluateRecognition(Accident(broken), testing::LearnedLibrary(), options);
+    ASSERT_TRUE(report.ok()) << report.status().message();
+    EXPECT_EQ(report->accuracy(broken), 1.0) << broken;
+  }
+}
+
+}  // namespace
+}  // namespace augur::service::eval

@@ -53,6 +53,7 @@ struct MonitorConfig {
   DetectorConfig detector;           // the mode, and each mode's detector settings
   double stabilisation_s = 600.0;    // thesis 5.6: transients over 600 s after the accident
   ConsultationConfig consultation;
+  AugurScoringConfig scoring;        // the consultation's scoring in Augur mode
   double max_gap_s = 6.0;            // samples further apart break the rows
 
   Status Validate() const;

@@ -40,6 +40,26 @@ struct ConsultationConfig {
   std::uint64_t seed = 1;            // invented states
 };
 
+// Augur's scoring: how well a model explains the post-accident data, in bits per row.
+//   score = (mean surprise of the measured output levels − the masks' training H_m)
+//         + level_weight · Σ_outputs KL(levels seen ‖ levels of the model's normal flight)
+// The surprise uses each mask's behaviour on the data so far with the model's training
+// behaviour as prior (TransitionModel), so a short data model is judged by what the
+// model learned, not only by what it has seen. The best model is recognised when its
+// score is at most `accept_bits`; otherwise the condition is unrecognised.
+//
+// Measured with augur-eval (library learned with seed 555, flights 1-100): the right
+// model on top in 100 % of B747, B5, B13 flights and 99 % of B14 flights at the
+// library's excitation. Not yet: other pilot-input amplitudes (0.67x, 1.5x break the
+// level distributions) and accidents outside the library (mostly named B4).
+struct AugurScoringConfig {
+  double prior_weight = 20.0;
+  double floor = 0.01;
+  double level_weight = 20.0;   // B5 and B13 forecast each other's data; their levels differ
+  double entropy_weight = 1.0;  // how much of the training H_m is subtracted (0: raw surprise)
+  double accept_bits = 5.0;
+};
+
 enum class Verdict { kAccepted, kPutAside, kRejected, kNotTried };
 const char* VerdictName(Verdict verdict);
 
@@ -60,6 +80,10 @@ struct ModelEvidence {
   int error_sum = 0;                   // Σ|error| over outputs and future rows
   std::vector<OutputEvidence> outputs;
   std::vector<int> alarm_vector;       // per future row, as the thesis prints it
+  // Augur mode: the score and its parts, bits per row (lower explains the data better).
+  double score_bits = 0;
+  double excess_surprise_bits = 0;
+  double level_divergence_bits = 0;
 };
 
 struct ConsultationResult {
@@ -76,5 +100,12 @@ Result<ConsultationResult> ConsultThesis(std::span<const TelemetrySample> collec
                                          const library::LibrarySnapshot& library,
                                          const library::ConsultationContext& context,
                                          const ConsultationConfig& config);
+
+// The same consultation with Augur's scoring over the same rows (past + future rows of
+// each model at its own interval).
+Result<ConsultationResult> ConsultAugur(std::span<const TelemetrySample> collected,
+                                        const library::LibrarySnapshot& library,
+                                        const library::ConsultationContext& context,
+                                        const ConsultationConfig& config, const AugurScoringConfig& scoring);
 
 }  // namespace augur::service

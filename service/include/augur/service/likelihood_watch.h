@@ -1,12 +1,9 @@
 // The Augur mode's detector: how surprising each row is to the model, accumulated so
 // that only evidence that persists raises the alarm.
 //
-// For each output the probability of the measured level is read from the mask's
-// behaviour table on the flight so far, with the model's own training behaviour
-// (stored in the library) as prior knowledge: p(o | i) = (n(i, o) + w·q(o | i)) /
-// (n(i) + w), q the training flight's state-transition probability (uniform over the
-// regular levels for an input state training never saw), mixed with a small floor so
-// no level is impossible. The row's surprise is Σ_outputs −log2 p(measured); minus what
+// For each output the probability of the measured level comes from the mask's
+// behaviour on the flight so far with the model's training behaviour as prior
+// knowledge (TransitionModel). The row's surprise is Σ_outputs −log2 p(measured); minus what
 // a fitting model is expected to show (the masks' training H_m) and a drift, it feeds a
 // one-sided CUSUM: S = max(0, S + surprise − expected − drift), alarm when S exceeds the
 // threshold. An accident that saturates the recoding alarms on its first row; the
@@ -17,13 +14,13 @@
 
 #include <cstdint>
 #include <optional>
-#include <unordered_map>
 #include <vector>
 
 #include "augur/library/library_reader.h"
 #include "augur/reasoning/behaviour_table.h"
 #include "augur/service/grid_resampler.h"
 #include "augur/service/model_reader.h"
+#include "augur/service/transition_model.h"
 #include "augur/status.h"
 
 namespace augur::service {
@@ -62,24 +59,15 @@ class LikelihoodWatch {
   double expected_bits() const { return expected_bits_; }
 
  private:
-  struct OutputTable {
-    reasoning::BehaviourTable table;
-    std::vector<int> radix;  // per mask input: levels + 2
-    int output_column;
-    int output_levels;
-    // Training state-transition probabilities by input state (levels 0..n+1).
-    std::unordered_map<reasoning::BehaviourTable::InputState, std::vector<double>> prior;
-  };
   LikelihoodWatch(ModelReader reader, LikelihoodConfig config) : reader_(std::move(reader)), config_(config) {}
   Status Start();
-  double Probability(const OutputTable& t, reasoning::BehaviourTable::InputState state, int level) const;
 
   ModelReader reader_;
   LikelihoodConfig config_;
   std::vector<std::vector<double>> warmup_;
   std::vector<double> mean_;
   std::optional<reasoning::QualitativeSeries> past_;
-  std::vector<OutputTable> outputs_;
+  std::vector<TransitionModel> outputs_;  // one per mask, in output-column order
   bool started_ = false;
   double expected_bits_ = 0.0;
   double evidence_bits_ = 0.0;

@@ -36,10 +36,14 @@ Result<std::vector<GridRow>> ConsecutiveRows(std::span<const TelemetrySample> sa
   return rows;
 }
 
-// Tries one model on the collected data; the verdict and its evidence.
-Result<ModelEvidence> Try(const library::LoadedModel& model, std::span<const TelemetrySample> collected,
-                          const ConsultationConfig& config) {
-  ModelEvidence evidence{model.stored.name(), 0, Verdict::kRejected, {}, 0, 0, {}, {}};
+// The model's data model of the collected samples: its first past + future consecutive
+// rows at its own interval, deviations from their mean (thesis 5.7: the post-accident
+// mean), recoded with its landmarks and saturation levels. None, with the reason in
+// `evidence`, when the samples do not give enough rows.
+Result<std::optional<reasoning::QualitativeSeries>> DataModel(const library::LoadedModel& model,
+                                                              std::span<const TelemetrySample> collected,
+                                                              const ConsultationConfig& config,
+                                                              ModelEvidence& evidence) {
   auto reader = ModelReader::Create(model);
   if (!reader.ok()) return reader.status();
   const auto needed = static_cast<std::size_t>(config.past_rows + config.future_rows);
@@ -51,16 +55,25 @@ Result<ModelEvidence> Try(const library::LoadedModel& model, std::span<const Tel
     evidence.reasons.push_back("only " + std::to_string(rows->size()) + " consecutive rows at " +
                                std::to_string(static_cast<int>(interval)) + " s; it needs " +
                                std::to_string(needed));
-    return evidence;
+    return std::optional<reasoning::QualitativeSeries>();
   }
   std::vector<std::vector<double>> values;
   for (const auto& row : *rows) values.push_back(reader->Values(row.sample));
-  const auto mean = reader->MeanOf(values);  // thesis 5.7: the post-accident mean
-  const auto& source = model.model.source_model();
-  auto series = reader->RecodeRows(values, mean);
+  auto series = reader->RecodeRows(values, reader->MeanOf(values));
   if (!series.ok()) return series.status();
-  auto past = series->Slice(0, config.past_rows);
-  auto future = series->Slice(config.past_rows, config.future_rows);
+  return std::optional<reasoning::QualitativeSeries>(std::move(series).value());
+}
+
+// Tries one model on the collected data with the thesis's rules.
+Result<ModelEvidence> Try(const library::LoadedModel& model, std::span<const TelemetrySample> collected,
+                          const ConsultationConfig& config) {
+  ModelEvidence evidence{model.stored.name(), 0, Verdict::kRejected, {}, 0, 0, {}, {}};
+  auto series = DataModel(model, collected, config, evidence);
+  if (!series.ok()) return series.status();
+  if (!*series) return evidence;
+  const auto& source = model.model.source_model();
+  auto past = (*series)->Slice(0, config.past_rows);
+  auto future = (*series)->Slice(config.past_rows, config.future_rows);
   if (!past.ok()) return past.status();
   if (!future.ok()) return future.status();
   std::vector<reasoning::Mask> masks(model.model.masks().begin(), model.model.masks().end());
@@ -71,7 +84,7 @@ Result<ModelEvidence> Try(const library::LoadedModel& model, std::span<const Tel
   evidence.alarm_vector = reasoning::AlarmVector(*alarms);
   evidence.alarms = static_cast<int>(std::count(evidence.alarm_vector.begin(), evidence.alarm_vector.end(), 1));
   evidence.error_sum = run->error.cwiseAbs().sum();
-  auto checks = reasoning::CheckOutputs(source, *series, run->guessed,
+  auto checks = reasoning::CheckOutputs(source, **series, run->guessed,
                                         {config.max_saturated_share, config.max_central_share});
   if (!checks.ok()) return checks.status();
 
@@ -110,23 +123,10 @@ Result<ModelEvidence> Try(const library::LoadedModel& model, std::span<const Tel
 Result<ModelEvidence> Score(const library::LoadedModel& model, std::span<const TelemetrySample> collected,
                             const ConsultationConfig& config, const AugurScoringConfig& scoring) {
   ModelEvidence evidence{model.stored.name(), 0, Verdict::kRejected, {}, 0, 0, {}, {}};
-  auto reader = ModelReader::Create(model);
-  if (!reader.ok()) return reader.status();
-  const auto needed = static_cast<std::size_t>(config.past_rows + config.future_rows);
-  const double interval = model.model.sampling_interval_s();
-  auto rows = ConsecutiveRows(collected, interval, config.max_gap_s, needed);
-  if (!rows.ok()) return rows.status();
-  if (rows->size() < needed) {
-    evidence.verdict = Verdict::kNotTried;
-    evidence.reasons.push_back("only " + std::to_string(rows->size()) + " consecutive rows at " +
-                               std::to_string(static_cast<int>(interval)) + " s; it needs " + std::to_string(needed));
-    return evidence;
-  }
-  std::vector<std::vector<double>> values;
-  for (const auto& row : *rows) values.push_back(reader->Values(row.sample));
-  const auto mean = reader->MeanOf(values);
-  auto series = reader->RecodeRows(values, mean);
-  if (!series.ok()) return series.status();
+  auto data = DataModel(model, collected, config, evidence);
+  if (!data.ok()) return data.status();
+  if (!*data) return evidence;
+  const reasoning::QualitativeSeries& series = **data;
   const auto& source = model.model.source_model();
 
   // Surprise, row by row, each mask's table growing with the data.
@@ -142,8 +142,8 @@ Result<ModelEvidence> Score(const library::LoadedModel& model, std::span<const T
   double bits = 0;
   int judged = 0;
   std::vector<int> row(static_cast<std::size_t>(source.size()));
-  for (int r = 0; r < series->rows(); ++r) {
-    for (int c = 0; c < source.size(); ++c) row[static_cast<std::size_t>(c)] = series->at(r, c);
+  for (int r = 0; r < series.rows(); ++r) {
+    for (int c = 0; c < source.size(); ++c) row[static_cast<std::size_t>(c)] = series.at(r, c);
     bool counted = false;
     for (const auto& t : masks) {
       if (past.rows() < t.depth()) continue;
@@ -164,7 +164,7 @@ Result<ModelEvidence> Score(const library::LoadedModel& model, std::span<const T
     const auto& v = model.stored.variables(column);
     const int n = source.variable(column).levels;
     std::vector<double> seen(static_cast<std::size_t>(n) + 2, 0.0), normal(seen.size(), 1.0);  // +1 smoothing
-    for (int r = 0; r < series->rows(); ++r) seen[series->at(r, column)] += 1;
+    for (int r = 0; r < series.rows(); ++r) seen[series.at(r, column)] += 1;
     for (int level = 0; level < v.normal_level_counts_size(); ++level)
       normal[static_cast<std::size_t>(level)] += static_cast<double>(v.normal_level_counts(level));
     double seen_total = 0, normal_total = 0;
@@ -222,12 +222,12 @@ double RequiredSpan_s(const library::LibrarySnapshot& library, const Consultatio
   return span;
 }
 
-Result<ConsultationResult> ConsultThesis(std::span<const TelemetrySample> collected,
-                                         const library::LibrarySnapshot& library,
-                                         const library::ConsultationContext& context,
-                                         const ConsultationConfig& config) {
-  if (config.past_rows < 3 || config.future_rows < 1)
-    return Status::InvalidArgument("a consultation needs at least 3 past rows and 1 future row");
+namespace {
+
+// Judges every model of the priority list with `judge`, then ranks them with `before`.
+template <class Judge, class Before>
+Result<ConsultationResult> Consult(const library::LibrarySnapshot& library,
+                                   const library::ConsultationContext& context, Judge judge, Before before) {
   const library::PriorityList priority = library::Prioritise(library.all, library.rules, context);
   ConsultationResult result;
   int position = 0;
@@ -239,25 +239,40 @@ Result<ConsultationResult> ConsultThesis(std::span<const TelemetrySample> collec
       result.ranked.push_back({ranked.name, position, Verdict::kNotTried, {"it did not load"}, 0, 0, {}, {}});
       continue;
     }
-    auto evidence = Try(*loaded, collected, config);
+    Result<ModelEvidence> evidence = judge(*loaded);
     if (!evidence.ok()) return evidence.status().WithContext("model '" + ranked.name + "'");
     evidence->priority_position = position;
     result.ranked.push_back(std::move(evidence).value());
   }
   for (const auto& excluded : priority.excluded)
     result.ranked.push_back({excluded.name, 0, Verdict::kNotTried, excluded.reasons, 0, 0, {}, {}});
-  std::stable_sort(result.ranked.begin(), result.ranked.end(), [](const auto& a, const auto& b) {
-    if (VerdictRank(a.verdict) != VerdictRank(b.verdict)) return VerdictRank(a.verdict) < VerdictRank(b.verdict);
-    if (a.alarms != b.alarms) return a.alarms < b.alarms;
-    return a.error_sum < b.error_sum;
-  });
-  const auto accepted = std::count_if(result.ranked.begin(), result.ranked.end(),
+  std::stable_sort(result.ranked.begin(), result.ranked.end(), before);
+  return result;
+}
+
+}  // namespace
+
+Result<ConsultationResult> ConsultThesis(std::span<const TelemetrySample> collected,
+                                         const library::LibrarySnapshot& library,
+                                         const library::ConsultationContext& context,
+                                         const ConsultationConfig& config) {
+  if (config.past_rows < 3 || config.future_rows < 1)
+    return Status::InvalidArgument("a consultation needs at least 3 past rows and 1 future row");
+  auto result = Consult(
+      library, context, [&](const library::LoadedModel& m) { return Try(m, collected, config); },
+      [](const ModelEvidence& a, const ModelEvidence& b) {
+        if (VerdictRank(a.verdict) != VerdictRank(b.verdict)) return VerdictRank(a.verdict) < VerdictRank(b.verdict);
+        if (a.alarms != b.alarms) return a.alarms < b.alarms;
+        return a.error_sum < b.error_sum;
+      });
+  if (!result.ok()) return result;
+  const auto accepted = std::count_if(result->ranked.begin(), result->ranked.end(),
                                       [](const auto& e) { return e.verdict == Verdict::kAccepted; });
   if (accepted > 0) {
-    const ModelEvidence& best = result.ranked.front();
-    result.recognised = best.model;
+    const ModelEvidence& best = result->ranked.front();
+    result->recognised = best.model;
     // The share of clean forecasts, halved when another model was accepted as well.
-    result.confidence = (1.0 - static_cast<double>(best.alarms) / config.future_rows) * (accepted > 1 ? 0.5 : 1.0);
+    result->confidence = (1.0 - static_cast<double>(best.alarms) / config.future_rows) * (accepted > 1 ? 0.5 : 1.0);
   }
   return result;
 }
@@ -266,36 +281,22 @@ Result<ConsultationResult> ConsultAugur(std::span<const TelemetrySample> collect
                                         const library::LibrarySnapshot& library,
                                         const library::ConsultationContext& context,
                                         const ConsultationConfig& config, const AugurScoringConfig& scoring) {
-  const library::PriorityList priority = library::Prioritise(library.all, library.rules, context);
-  ConsultationResult result;
-  int position = 0;
-  for (const auto& ranked : priority.order) {
-    ++position;
-    const auto loaded = std::find_if(library.models.begin(), library.models.end(),
-                                     [&](const auto& m) { return m.stored.name() == ranked.name; });
-    if (loaded == library.models.end()) {
-      result.ranked.push_back({ranked.name, position, Verdict::kNotTried, {"it did not load"}, 0, 0, {}, {}});
-      continue;
-    }
-    auto evidence = Score(*loaded, collected, config, scoring);
-    if (!evidence.ok()) return evidence.status().WithContext("model '" + ranked.name + "'");
-    evidence->priority_position = position;
-    result.ranked.push_back(std::move(evidence).value());
-  }
-  for (const auto& excluded : priority.excluded)
-    result.ranked.push_back({excluded.name, 0, Verdict::kNotTried, excluded.reasons, 0, 0, {}, {}});
-  std::stable_sort(result.ranked.begin(), result.ranked.end(), [](const auto& a, const auto& b) {
-    const bool ta = a.verdict != Verdict::kNotTried, tb = b.verdict != Verdict::kNotTried;
-    if (ta != tb) return ta;
-    return a.score_bits < b.score_bits;
-  });
-  if (!result.ranked.empty() && result.ranked.front().verdict == Verdict::kAccepted) {
-    result.recognised = result.ranked.front().model;
+  auto result = Consult(
+      library, context, [&](const library::LoadedModel& m) { return Score(m, collected, config, scoring); },
+      [](const ModelEvidence& a, const ModelEvidence& b) {
+        const bool ta = a.verdict != Verdict::kNotTried, tb = b.verdict != Verdict::kNotTried;
+        if (ta != tb) return ta;
+        return a.score_bits < b.score_bits;
+      });
+  if (!result.ok()) return result;
+  auto& ranked = result->ranked;
+  if (!ranked.empty() && ranked.front().verdict == Verdict::kAccepted) {
+    result->recognised = ranked.front().model;
     // The margin to the runner-up, in bits per row, mapped to 0..1.
-    const double margin = result.ranked.size() > 1 && result.ranked[1].verdict != Verdict::kNotTried
-                              ? result.ranked[1].score_bits - result.ranked.front().score_bits
+    const double margin = ranked.size() > 1 && ranked[1].verdict != Verdict::kNotTried
+                              ? ranked[1].score_bits - ranked.front().score_bits
                               : 1.0;
-    result.confidence = 1.0 - std::exp(-margin);
+    result->confidence = 1.0 - std::exp(-margin);
   }
   return result;
 }

@@ -45,8 +45,7 @@ std::vector<cli::Option> Options() {
       {"true", "CONDITION", "the aircraft's true condition after --at: a broken model, or normal"},
       {"at", "SECONDS", "time of the accident (default 6000, thesis 5.6)"},
       {"seeds", "A-B", "the seeds of the flights (default 1-20)"},
-      {"mode", "thesis|augur", "decision rules: thesis (chapter 5 literally) or augur (default for detect and trace;"
-                               " recognition still by the thesis's rules)"},
+      {"mode", "thesis|augur", "decision rules: augur (the default) or thesis (chapter 5 literally)"},
       {"tune", "KNOB=VALUE", "an Augur detector setting: prior_weight, floor, drift_bits, threshold_bits, warmup_rows", true},
       {"db", "FILE", "the library (default: learn the thesis's from the plant)"},
       {"threads", "N", "flights flown at once (default 2)"},
@@ -266,7 +265,7 @@ int Main(int argc, char** argv) {
     std::cout << kUsage << "\noptions:\n" << cli::FormatOptions(Options());
     return cli::kExitOk;
   }
-  const std::string mode = args->Value("mode").value_or(command == "detect" || command == "trace" ? "augur" : "thesis");
+  const std::string mode = args->Value("mode").value_or("augur");
   if (mode != "thesis" && mode != "augur")
     return Fail(Status::InvalidArgument("--mode must be thesis or augur"), cli::kExitBadInput);
 

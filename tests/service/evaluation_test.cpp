@@ -19,6 +19,14 @@ EvalFlight Accident(const char* broken) {
   return flight;
 }
 
+// A B4 flight without an accident.
+EvalFlight NormalFlight() {
+  EvalFlight flight;
+  flight.aircraft = *plant::LoadAircraft("B4");
+  flight.truth = "normal";
+  return flight;
+}
+
 EvalOptions Seeds(std::uint64_t first, std::uint64_t last, DecisionMode mode = DecisionMode::kThesis) {
   EvalOptions options;
   options.first_seed = first;
@@ -35,9 +43,7 @@ TEST(ThesisModeEvaluation, B747AccidentIsDetectedOneSampleLateInEveryFlight) {
 }
 
 TEST(ThesisModeEvaluation, NormalFlightRaisesAboutThirteenAlarmEpisodesAnHour) {
-  EvalFlight normal;
-  normal.aircraft = *plant::LoadAircraft("B4");
-  normal.truth = "normal";
+  const EvalFlight normal = NormalFlight();
   auto report = EvaluateDetection(normal, testing::LearnedLibrary(), Seeds(1, 4));
   ASSERT_TRUE(report.ok()) << report.status().message();
   EXPECT_NEAR(report->watched_hours, 12.0, 0.01);  // 4 flights of 3 watched hours
@@ -58,16 +64,9 @@ TEST(ThesisModeEvaluation, RecognitionGivesOneTopHypothesisPerFlight) {
 }
 
 TEST(ThesisModeEvaluation, RecognitionNeedsAnAccident) {
-  EvalFlight normal;
-  normal.truth = "normal";
+  const EvalFlight normal = NormalFlight();
   EXPECT_FALSE(EvaluateRecognition(normal, testing::LearnedLibrary(), Seeds(1, 1)).ok());
 }
-
-}  // namespace
-}  // namespace augur::service::eval
-
-namespace augur::service::eval {
-namespace {
 
 TEST(AugurModeEvaluation, EveryThesisAccidentIsDetectedWithinFiveRows) {
   const EvalOptions options = Seeds(1, 10, DecisionMode::kAugur);
@@ -82,21 +81,13 @@ TEST(AugurModeEvaluation, EveryThesisAccidentIsDetectedWithinFiveRows) {
 }
 
 TEST(AugurModeEvaluation, NormalFlightRarelyRaisesAnAlarm) {
-  EvalFlight normal;
-  normal.aircraft = *plant::LoadAircraft("B4");
-  normal.truth = "normal";
+  const EvalFlight normal = NormalFlight();
   const EvalOptions options = Seeds(1, 4, DecisionMode::kAugur);
   auto report = EvaluateDetection(normal, testing::LearnedLibrary(), options);
   ASSERT_TRUE(report.ok()) << report.status().message();
   // 12 h of normal flight; the thesis mode raises about 160 episodes in that time.
   EXPECT_LE(report->alarm_episodes, 3);
 }
-
-}  // namespace
-}  // namespace augur::service::eval
-
-namespace augur::service::eval {
-namespace {
 
 TEST(AugurModeEvaluation, TheThesisAccidentsAreRecognisedAtTheLibrarysExcitation) {
   const EvalOptions options = Seeds(1, 5, DecisionMode::kAugur);

@@ -253,6 +253,23 @@ Result<v1::Model> LearnFromRecordings(const plant::RecordingTable& shaken,
     for (auto count : counts) v->add_normal_level_counts(count);
   }
 
+  // The channels the pilot's inputs move (the plant's pde and ptr step the trim
+  // references), sorted by name; a recording without them leaves the model unscaled.
+  for (const char* field : {"elevator_trim_rad", "thrust_trim_lbf"}) {
+    auto column = normal.Column(field);
+    if (!column.ok()) continue;
+    auto deviations = Deviations(*column);
+    if (!deviations.ok()) return deviations.status().WithContext(std::string("normal flight ") + field);
+    double squares = 0;
+    for (double d : *deviations) squares += d * d;
+    const double rms = std::sqrt(squares / static_cast<double>(deviations->size()));
+    if (rms > 0) {
+      auto* e = model.add_excitation();
+      e->set_telemetry_field(field);
+      e->set_rms_deviation(rms);
+    }
+  }
+
   for (const auto& output : analysis->outputs) {
     auto* masks = model.add_masks();
     masks->set_output(VariableName(output.field));

@@ -110,6 +110,12 @@ Status InsertModel(sqlite::Database& db, const v1::Model& m) {
     if (!s.ok()) return s.status();
     AUGUR_RETURN_IF_ERROR(s->Run());
   }
+  for (const auto& e : m.excitation()) {
+    auto s = db.Prepare("INSERT INTO excitation (model_id, telemetry_field, rms_deviation) VALUES (?, ?, ?)", id,
+                        e.telemetry_field(), e.rms_deviation());
+    if (!s.ok()) return s.status();
+    AUGUR_RETURN_IF_ERROR(s->Run());
+  }
   for (int position = 0; position < m.variables_size(); ++position) {
     const auto& v = m.variables(position);
     auto s = db.Prepare(
@@ -207,6 +213,14 @@ Result<v1::Model> LoadModel(sqlite::Database& db, std::int64_t id) {
       db, "SELECT name, value FROM strategy_parameter WHERE model_id = ?", id,
       [&](sqlite::Statement& s) {
         (*m.mutable_strategy()->mutable_parameters())[s.Text(0)] = s.Real(1);
+        return Status::Ok();
+      }));
+  AUGUR_RETURN_IF_ERROR(ForEachRow(
+      db, "SELECT telemetry_field, rms_deviation FROM excitation WHERE model_id = ? ORDER BY telemetry_field", id,
+      [&](sqlite::Statement& s) {
+        auto* e = m.add_excitation();
+        e->set_telemetry_field(s.Text(0));
+        e->set_rms_deviation(s.Real(1));
         return Status::Ok();
       }));
   // Child rows name their variable by its stored position; a hand edit can leave gaps,

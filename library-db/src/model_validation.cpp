@@ -189,6 +189,15 @@ Status ValidateModel(const v1::Model& model) {
       return Invalid(where + ": masks", "output " + Quoted(source->variable(column).name) +
                                             " has no mask");
 
+  for (int i = 0; i < model.excitation_size(); ++i) {
+    const auto& e = model.excitation(i);
+    const std::string at = where + ": excitation[" + std::to_string(i) + "] " + Quoted(e.telemetry_field());
+    if (e.telemetry_field().empty()) return Invalid(at, "telemetry_field is empty");
+    if (i > 0 && !(model.excitation(i - 1).telemetry_field() < e.telemetry_field()))
+      return Invalid(at, "excitation must be sorted by telemetry_field, each field once");
+    if (!std::isfinite(e.rms_deviation()) || e.rms_deviation() <= 0)
+      return Invalid(at, "rms_deviation must be positive and finite");
+  }
   std::set<std::string, std::less<>> tags;
   for (const auto& tag : model.tags()) {
     if (!ValidName(tag)) return Invalid(where + ": tags", Quoted(tag) + " is not a valid tag");

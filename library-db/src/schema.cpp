@@ -102,6 +102,15 @@ CREATE TABLE normal_level_count (
     REFERENCES variable (model_id, position) ON DELETE CASCADE
 ) STRICT;
 )sql",
+    // 2 -> 3
+    R"sql(
+CREATE TABLE excitation (
+  model_id INTEGER NOT NULL REFERENCES model (id) ON DELETE CASCADE,
+  telemetry_field TEXT NOT NULL,
+  rms_deviation REAL NOT NULL CHECK (rms_deviation > 0),
+  PRIMARY KEY (model_id, telemetry_field)
+) STRICT;
+)sql",
 };
 static_assert(std::size(kMigrations) == kCurrentVersion);
 

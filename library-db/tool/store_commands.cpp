@@ -97,6 +97,11 @@ void PrintModel(const v1::Model& m) {
     if (!p.tool_version().empty()) std::cout << ", " << p.tool_version();
     std::cout << "\n";
   }
+  if (!m.excitation().empty()) {
+    std::cout << "  excitation (rms deviation on the normal flight)";
+    for (const auto& e : m.excitation()) std::cout << " " << e.telemetry_field() << " " << Fixed(e.rms_deviation());
+    std::cout << "\n";
+  }
   std::cout << "  variables\n";
   std::printf("    %-3s %-6s %-7s %-18s %-10s %-6s %s\n", "col", "name", "role", "field", "prep", "levels",
               "from-matrix (lower | inner | upper)");

@@ -7,6 +7,7 @@
 #include "augur/reasoning/alarm_filter.h"
 #include "augur/reasoning/forecaster.h"
 #include "augur/reasoning/model_checks.h"
+#include "augur/service/excitation.h"
 #include "augur/service/grid_resampler.h"
 #include "augur/service/model_reader.h"
 #include "augur/service/transition_model.h"
@@ -38,11 +39,12 @@ Result<std::vector<GridRow>> ConsecutiveRows(std::span<const TelemetrySample> sa
 
 // The model's data model of the collected samples: its first past + future consecutive
 // rows at its own interval, deviations from their mean (thesis 5.7: the post-accident
-// mean), recoded with its landmarks and saturation levels. None, with the reason in
-// `evidence`, when the samples do not give enough rows.
+// mean), recoded with its landmarks and saturation levels. With `scale_excitation`
+// the outputs' deviations are first scaled to the model's training excitation. None,
+// with the reason in `evidence`, when the samples do not give enough rows.
 Result<std::optional<reasoning::QualitativeSeries>> DataModel(const library::LoadedModel& model,
                                                               std::span<const TelemetrySample> collected,
-                                                              const ConsultationConfig& config,
+                                                              const ConsultationConfig& config, bool scale_excitation,
                                                               ModelEvidence& evidence) {
   auto reader = ModelReader::Create(model);
   if (!reader.ok()) return reader.status();
@@ -59,7 +61,19 @@ Result<std::optional<reasoning::QualitativeSeries>> DataModel(const library::Loa
   }
   std::vector<std::vector<double>> values;
   for (const auto& row : *rows) values.push_back(reader->Values(row.sample));
-  auto series = reader->RecodeRows(values, reader->MeanOf(values));
+  const std::vector<double> mean = reader->MeanOf(values);
+  if (scale_excitation) {
+    std::vector<TelemetrySample> samples;
+    for (const auto& row : *rows) samples.push_back(row.sample);
+    const ExcitationScale scale = MeasureExcitation(model.stored, samples);
+    if (!scale.explanation.empty()) evidence.reasons.push_back(scale.explanation);
+    evidence.excitation_factor = scale.factor;
+    for (auto& row : values)
+      for (std::size_t c = 0; c < row.size(); ++c)
+        if (model.stored.variables(static_cast<int>(c)).role() == library::v1::ROLE_OUTPUT)
+          row[c] = mean[c] + scale.factor * (row[c] - mean[c]);
+  }
+  auto series = reader->RecodeRows(values, mean);
   if (!series.ok()) return series.status();
   return std::optional<reasoning::QualitativeSeries>(std::move(series).value());
 }
@@ -68,7 +82,7 @@ Result<std::optional<reasoning::QualitativeSeries>> DataModel(const library::Loa
 Result<ModelEvidence> Try(const library::LoadedModel& model, std::span<const TelemetrySample> collected,
                           const ConsultationConfig& config) {
   ModelEvidence evidence{model.stored.name(), 0, Verdict::kRejected, {}, 0, 0, {}, {}};
-  auto series = DataModel(model, collected, config, evidence);
+  auto series = DataModel(model, collected, config, /*scale_excitation=*/false, evidence);
   if (!series.ok()) return series.status();
   if (!*series) return evidence;
   const auto& source = model.model.source_model();
@@ -123,7 +137,7 @@ Result<ModelEvidence> Try(const library::LoadedModel& model, std::span<const Tel
 Result<ModelEvidence> Score(const library::LoadedModel& model, std::span<const TelemetrySample> collected,
                             const ConsultationConfig& config, const AugurScoringConfig& scoring) {
   ModelEvidence evidence{model.stored.name(), 0, Verdict::kRejected, {}, 0, 0, {}, {}};
-  auto data = DataModel(model, collected, config, evidence);
+  auto data = DataModel(model, collected, config, /*scale_excitation=*/true, evidence);
   if (!data.ok()) return data.status();
   if (!*data) return evidence;
   const reasoning::QualitativeSeries& series = **data;

@@ -72,6 +72,13 @@ TEST(Learning, ModelsCarryWhatConsultationNeedsFromTraining) {
     for (auto count : v.normal_level_counts()) total += count;
     EXPECT_EQ(total, 2501u) << v.name();  // every row of the normal flight
   }
+  // INPT=4 steps the trim references by -1, 0 or +1 pulse (DDE = 0.001 rad, DTR = 3000
+  // lb), each equally likely: rms deviation = pulse * sqrt(2/3), within sampling error.
+  ASSERT_EQ(b4.excitation_size(), 2);
+  EXPECT_EQ(b4.excitation(0).telemetry_field(), "elevator_trim_rad");
+  EXPECT_NEAR(b4.excitation(0).rms_deviation(), 0.001 * std::sqrt(2.0 / 3.0), 0.05 * 0.000816);
+  EXPECT_EQ(b4.excitation(1).telemetry_field(), "thrust_trim_lbf");
+  EXPECT_NEAR(b4.excitation(1).rms_deviation(), 3000 * std::sqrt(2.0 / 3.0), 0.05 * 2449);
 }
 
 TEST(Learning, AnalysisNamesAMissingField) {

@@ -112,11 +112,11 @@ TEST_F(LibraryTest, VersionOneFileIsMigratedWithItsModels) {
   auto library = Library::Open(Path("old.db"), false);
   ASSERT_TRUE(library.ok()) << library.status().message();
   auto db = sqlite::Database::Open(Path("old.db"), sqlite::OpenMode::kReadOnly);
-  EXPECT_EQ(*db->QueryInt("PRAGMA user_version"), 2);
+  EXPECT_EQ(*db->QueryInt("PRAGMA user_version"), schema::kCurrentVersion);
   auto b4 = library->Get("B4");
   ASSERT_TRUE(b4.ok()) << b4.status().message();
   EXPECT_TRUE(MessageDifferencer::Equals(*b4, Canonical(ThesisB4())));
-  // The version 2 tables take training data now.
+  // The version 2 and 3 tables take training data now.
   ASSERT_TRUE(library->Import([] {
     v1::LibraryFile f;
     f.set_format_version(1);
@@ -225,6 +225,18 @@ TEST_F(LibraryTest, MalformedImportsAreRejectedByNameAndChangeNothing) {
        "rule 'x': target: names the model 'B13', which is not in the library"},
       {"output without a mask", [](auto& f) { f.mutable_models(0)->mutable_masks()->RemoveLast(); },
        "model 'B747': masks: output 'ga' has no mask"},
+      {"excitation of no size",
+       [](auto& f) { f.mutable_models(0)->add_excitation()->set_telemetry_field("elevator_trim_rad"); },
+       "model 'B747': excitation[0] 'elevator_trim_rad': rms_deviation must be positive and finite"},
+      {"excitation twice",
+       [](auto& f) {
+         for (int i = 0; i < 2; ++i) {
+           auto* e = f.mutable_models(0)->add_excitation();
+           e->set_telemetry_field("thrust_trim_lbf");
+           e->set_rms_deviation(2400);
+         }
+       },
+       "model 'B747': excitation[1] 'thrust_trim_lbf': excitation must be sorted by telemetry_field, each field once"},
   };
   for (const auto& c : cases) {
     v1::LibraryFile file;

@@ -121,6 +121,12 @@ inline v1::Model FullyFilledB4() {
     if (masks.output() != "l") masks.mutable_training_counts(0)->mutable_input_levels()->RemoveLast();
   for (auto& v : *m.mutable_variables())
     for (int level = 0; level < 5; ++level) v.add_normal_level_counts(static_cast<unsigned>(level * 7));
+  auto* elevator = m.add_excitation();
+  elevator->set_telemetry_field("elevator_trim_rad");
+  elevator->set_rms_deviation(0.1 / 3.0 * 0.0245);
+  auto* thrust = m.add_excitation();
+  thrust->set_telemetry_field("thrust_trim_lbf");
+  thrust->set_rms_deviation(2449.489742783178);
   return m;
 }
 

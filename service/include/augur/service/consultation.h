@@ -84,6 +84,7 @@ struct ModelEvidence {
   double score_bits = 0;
   double excess_surprise_bits = 0;
   double level_divergence_bits = 0;
+  double excitation_factor = 1;        // the outputs' scaling to the training excitation
 };
 
 struct ConsultationResult {

@@ -11,6 +11,7 @@ add_library(augur_monitor
   src/likelihood_watch.cpp
   src/detector.cpp
   src/consultation.cpp
+  src/excitation.cpp
   src/aircraft_monitor.cpp)
 add_library(augur::monitor ALIAS augur_monitor)
 target_include_directories(augur_monitor PUBLIC include PRIVATE src)
@@ -18,7 +19,7 @@ target_link_libraries(augur_monitor PUBLIC augur::status augur::reasoning augur:
 
 # augur-eval: the monitor over seeded plant flights (the only part of service/ that
 # flies the plant).
-add_library(augur_evaluation eval/evaluation.cpp)
+add_library(augur_evaluation eval/evaluation.cpp eval/report.cpp eval/svg.cpp)
 add_library(augur::evaluation ALIAS augur_evaluation)
 target_include_directories(augur_evaluation PUBLIC eval)
 target_link_libraries(augur_evaluation PUBLIC augur::monitor augur::library_learning augur::plant Threads::Threads)

@@ -213,6 +213,8 @@ Result<v1::Model> LearnFromRecordings(const plant::RecordingTable& shaken,
   if (model.provenance().learned_at_utc().empty()) model.mutable_provenance()->set_learned_at_utc(NowUtc());
   for (const auto& tag : request.tags) model.add_tags(tag);
 
+  std::vector<int> level_counts;
+  std::vector<std::vector<reasoning::Level>> normal_columns;
   for (int column = 0; column < analysis->source.size(); ++column) {
     const AnalysedVariable& analysed = analysis->variables[static_cast<std::size_t>(column)];
     const auto& variable = analysis->source.variable(column);
@@ -251,7 +253,11 @@ Result<v1::Model> LearnFromRecordings(const plant::RecordingTable& shaken,
     std::vector<std::uint64_t> counts(static_cast<std::size_t>(variable.levels) + 2, 0);
     for (auto level : normal_levels) ++counts[level];
     for (auto count : counts) v->add_normal_level_counts(count);
+    level_counts.push_back(variable.levels);
+    normal_columns.push_back(std::move(normal_levels));
   }
+  auto normal_series = reasoning::QualitativeSeries::FromColumns(level_counts, std::move(normal_columns));
+  if (!normal_series.ok()) return normal_series.status().WithContext("normal flight");
 
   // The channels the pilot's inputs move (the plant's pde and ptr step the trim
   // references), sorted by name; a recording without them leaves the model unscaled.
@@ -275,13 +281,16 @@ Result<v1::Model> LearnFromRecordings(const plant::RecordingTable& shaken,
     masks->set_output(VariableName(output.field));
     *masks->mutable_mask() = ToRanked(output.search.optimum);
     if (output.search.runner_up) *masks->add_runner_ups() = ToRanked(*output.search.runner_up);
-    auto table = reasoning::BehaviourTable::Build(output.search.optimum.mask, analysis->series);
-    if (!table.ok()) return table.status();
-    for (const auto& transition : table->Transitions()) {
-      auto* count = masks->add_training_counts();
-      for (int level : transition.input_levels) count->add_input_levels(static_cast<unsigned>(level));
-      count->set_output_level(static_cast<unsigned>(transition.output_level));
-      count->set_count(static_cast<std::uint64_t>(transition.count));
+    for (const bool training : {true, false}) {
+      auto table = reasoning::BehaviourTable::Build(output.search.optimum.mask,
+                                                    training ? analysis->series : *normal_series);
+      if (!table.ok()) return table.status();
+      for (const auto& transition : table->Transitions()) {
+        auto* count = training ? masks->add_training_counts() : masks->add_normal_counts();
+        for (int level : transition.input_levels) count->add_input_levels(static_cast<unsigned>(level));
+        count->set_output_level(static_cast<unsigned>(transition.output_level));
+        count->set_count(static_cast<std::uint64_t>(transition.count));
+      }
     }
   }
   AUGUR_RETURN_IF_ERROR(ValidateModel(model));

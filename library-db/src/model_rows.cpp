@@ -52,6 +52,21 @@ Status InsertRankedMask(sqlite::Database& db, std::int64_t id, const std::string
   return insert->Run();
 }
 
+// A behaviour table's counts into `table` (training_count or normal_count), in order.
+Status InsertCounts(sqlite::Database& db, const std::string& table, std::int64_t id, const std::string& output,
+                    const google::protobuf::RepeatedPtrField<v1::BehaviourCount>& counts) {
+  for (int k = 0; k < counts.size(); ++k) {
+    const auto& count = counts.Get(k);
+    auto s = db.Prepare("INSERT INTO " + table +
+                            " (model_id, output, position, input_levels, output_level, count) VALUES (?, ?, ?, ?, ?, ?)",
+                        id, output, k, JoinLevels(count), static_cast<std::int64_t>(count.output_level()),
+                        static_cast<std::int64_t>(count.count()));
+    if (!s.ok()) return s.status();
+    AUGUR_RETURN_IF_ERROR(s->Run());
+  }
+  return Status::Ok();
+}
+
 }  // namespace
 
 std::string CellsToText(const v1::MaskMatrix& mask) {
@@ -145,16 +160,8 @@ Status InsertModel(sqlite::Database& db, const v1::Model& m) {
     AUGUR_RETURN_IF_ERROR(InsertRankedMask(db, id, masks.output(), 0, masks.mask()));
     for (int k = 0; k < masks.runner_ups_size(); ++k)
       AUGUR_RETURN_IF_ERROR(InsertRankedMask(db, id, masks.output(), k + 1, masks.runner_ups(k)));
-    for (int k = 0; k < masks.training_counts_size(); ++k) {
-      const auto& count = masks.training_counts(k);
-      auto s = db.Prepare("INSERT INTO training_count (model_id, output, position, input_levels, "
-                          "output_level, count) VALUES (?, ?, ?, ?, ?, ?)",
-                          id, masks.output(), k, JoinLevels(count),
-                          static_cast<std::int64_t>(count.output_level()),
-                          static_cast<std::int64_t>(count.count()));
-      if (!s.ok()) return s.status();
-      AUGUR_RETURN_IF_ERROR(s->Run());
-    }
+    AUGUR_RETURN_IF_ERROR(InsertCounts(db, "training_count", id, masks.output(), masks.training_counts()));
+    AUGUR_RETURN_IF_ERROR(InsertCounts(db, "normal_count", id, masks.output(), masks.normal_counts()));
   }
   return Status::Ok();
 }
@@ -300,20 +307,24 @@ Result<v1::Model> LoadModel(sqlite::Database& db, std::int64_t id) {
         ranked->set_quality(s.Real(7));
         return Status::Ok();
       }));
-  AUGUR_RETURN_IF_ERROR(ForEachRow(
-      db,
-      "SELECT output, input_levels, output_level, count FROM training_count WHERE model_id = ? "
-      "ORDER BY output, position",
-      id, [&](sqlite::Statement& s) {
-        auto it = by_output.find(s.Text(0));
-        if (it == by_output.end())
-          return Status::DataLoss("training counts belong to '" + s.Text(0) + "', not an output");
-        auto* count = it->second->add_training_counts();
-        AUGUR_RETURN_IF_ERROR(ParseLevels(s.Text(1), *count));
-        count->set_output_level(static_cast<std::uint32_t>(s.Int(2)));
-        count->set_count(static_cast<std::uint64_t>(s.Int(3)));
-        return Status::Ok();
-      }));
+  // Behaviour counts, training and normal flight.
+  for (const bool training : {true, false}) {
+    const std::string table = training ? "training_count" : "normal_count";
+    AUGUR_RETURN_IF_ERROR(ForEachRow(
+        db,
+        ("SELECT output, input_levels, output_level, count FROM " + table +
+         " WHERE model_id = ? ORDER BY output, position").c_str(),
+        id, [&](sqlite::Statement& s) {
+          auto it = by_output.find(s.Text(0));
+          if (it == by_output.end())
+            return Status::DataLoss(table + " rows belong to '" + s.Text(0) + "', not an output");
+          auto* count = training ? it->second->add_training_counts() : it->second->add_normal_counts();
+          AUGUR_RETURN_IF_ERROR(ParseLevels(s.Text(1), *count));
+          count->set_output_level(static_cast<std::uint32_t>(s.Int(2)));
+          count->set_count(static_cast<std::uint64_t>(s.Int(3)));
+          return Status::Ok();
+        }));
+  }
   return m;
 }
 

@@ -85,11 +85,13 @@ Status ValidateRankedMask(const reasoning::SourceModel& source, const v1::Ranked
   return Status::Ok();
 }
 
-Status ValidateTrainingCounts(const reasoning::SourceModel& source, const reasoning::Mask& mask,
-                              const v1::OutputMasks& masks, const std::string& where) {
-  for (int i = 0; i < masks.training_counts_size(); ++i) {
-    const auto& count = masks.training_counts(i);
-    const std::string at = where + ".training_counts[" + std::to_string(i) + "]";
+// The counts of a behaviour table of `mask` (training_counts or normal_counts).
+Status ValidateBehaviourCounts(const reasoning::SourceModel& source, const reasoning::Mask& mask,
+                               const google::protobuf::RepeatedPtrField<v1::BehaviourCount>& counts,
+                               const std::string& where) {
+  for (int i = 0; i < counts.size(); ++i) {
+    const auto& count = counts.Get(i);
+    const std::string at = where + "[" + std::to_string(i) + "]";
     if (count.input_levels_size() != static_cast<int>(mask.inputs().size()))
       return Invalid(at, "input_levels must hold one level per mask input (" +
                              std::to_string(mask.inputs().size()) + "), got " +
@@ -181,8 +183,9 @@ Status ValidateModel(const v1::Model& model) {
     for (int k = 0; k < masks.runner_ups_size(); ++k)
       AUGUR_RETURN_IF_ERROR(ValidateRankedMask(*source, masks.runner_ups(k), masks.output(),
                                                at + ": runner_ups[" + std::to_string(k) + "]"));
-    AUGUR_RETURN_IF_ERROR(
-        ValidateTrainingCounts(*source, *ToMask(*source, masks.mask().mask()), masks, at));
+    const reasoning::Mask mask = *ToMask(*source, masks.mask().mask());
+    AUGUR_RETURN_IF_ERROR(ValidateBehaviourCounts(*source, mask, masks.training_counts(), at + ".training_counts"));
+    AUGUR_RETURN_IF_ERROR(ValidateBehaviourCounts(*source, mask, masks.normal_counts(), at + ".normal_counts"));
   }
   for (int column : source->output_columns())
     if (!covered.count(source->variable(column).name))

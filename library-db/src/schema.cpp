@@ -110,6 +110,17 @@ CREATE TABLE excitation (
   rms_deviation REAL NOT NULL CHECK (rms_deviation > 0),
   PRIMARY KEY (model_id, telemetry_field)
 ) STRICT;
+
+CREATE TABLE normal_count (
+  model_id INTEGER NOT NULL,
+  output TEXT NOT NULL,
+  position INTEGER NOT NULL,            -- keeps the normal table's order
+  input_levels TEXT NOT NULL,           -- the mask inputs' levels, space separated
+  output_level INTEGER NOT NULL,
+  count INTEGER NOT NULL CHECK (count > 0),
+  PRIMARY KEY (model_id, output, position),
+  FOREIGN KEY (model_id, output) REFERENCES variable (model_id, name) ON DELETE CASCADE
+) STRICT;
 )sql",
 };
 static_assert(std::size(kMigrations) == kCurrentVersion);

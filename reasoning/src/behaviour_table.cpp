@@ -86,6 +86,16 @@ Status BehaviourTable::Extend(const QualitativeSeries& series) {
   return Status::Ok();
 }
 
+Status BehaviourTable::Count(InputState state, int output) {
+  if (state >= input_counts_.size() || output < 0 || output >= output_radix_)
+    return Status::InvalidArgument("window with input state " + std::to_string(state) + " and output level " +
+                                   std::to_string(output) + " is outside the table");
+  ++counts_[static_cast<std::size_t>(state) * output_radix_ + static_cast<std::size_t>(output)];
+  ++input_counts_[state];
+  ++windows_;
+  return Status::Ok();
+}
+
 Result<BehaviourTable::InputState> BehaviourTable::InputStateFor(const QualitativeSeries& past,
                                                                  std::span<const int> present) const {
   if (past.columns() != series_columns_ || static_cast<int>(present.size()) != series_columns_)

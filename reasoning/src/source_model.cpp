@@ -1,5 +1,6 @@
 #include "augur/reasoning/source_model.h"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -121,6 +122,21 @@ Status QualitativeSeries::Append(std::span<const int> row) {
   for (std::size_t j = 0; j < row.size(); ++j)
     AUGUR_RETURN_IF_ERROR(CheckLevel(row[j], levels_[j], rows(), static_cast<int>(j)));
   for (std::size_t j = 0; j < row.size(); ++j) columns_[j].push_back(static_cast<Level>(row[j]));
+  return Status::Ok();
+}
+
+Status QualitativeSeries::Roll(std::span<const int> row) {
+  if (row.size() != levels_.size())
+    return Status::InvalidArgument("a row has " + std::to_string(row.size()) +
+                                   " values, expected " + std::to_string(levels_.size()));
+  for (std::size_t j = 0; j < row.size(); ++j)
+    AUGUR_RETURN_IF_ERROR(CheckLevel(row[j], levels_[j], rows(), static_cast<int>(j)));
+  if (rows() == 0) return Status::Ok();
+  for (std::size_t j = 0; j < row.size(); ++j) {
+    auto& c = columns_[j];
+    std::copy(c.begin() + 1, c.end(), c.begin());
+    c.back() = static_cast<Level>(row[j]);
+  }
   return Status::Ok();
 }
 

@@ -72,7 +72,7 @@ const library::LoadedModel* Find(const library::LibrarySnapshot& library, const 
 Result<std::vector<MonitorEvent>> TraceFlight(const EvalFlight& flight, const library::LibrarySnapshot& library,
                                               std::uint64_t seed, const MonitorConfig& config) {
   const double duration = flight.duration_s > 0 ? flight.duration_s
-                                                : flight.accident_s + config.stabilisation_s +
+                                                : flight.accident_s + config.stabilisation_s() +
                                                       RequiredSpan_s(library, config.consultation) + 120;
   auto samples = Fly(flight, seed, duration);
   if (!samples.ok()) return samples.status();
@@ -137,31 +137,64 @@ Result<DetectionReport> EvaluateDetection(const EvalFlight& flight, const librar
   return report;
 }
 
+std::vector<double> RecognitionReport::time_to_recognition_s(const std::string& truth) const {
+  std::vector<double> times;
+  for (const auto& outcome : per_seed)
+    if (outcome.top == truth && outcome.decided_s) times.push_back(*outcome.decided_s - accident_s);
+  return times;
+}
+
 Result<RecognitionReport> EvaluateRecognition(const EvalFlight& flight, const library::LibrarySnapshot& library,
                                               const EvalOptions& options, const Progress& progress) {
   if (!flight.broken) return Status::InvalidArgument("recognition needs an accident (--true MODEL)");
-  const double start = flight.accident_s + options.monitor.stabilisation_s;
-  const double span = RequiredSpan_s(library, options.monitor.consultation);
-  const double duration = flight.duration_s > 0 ? flight.duration_s : start + span + 1;
+  const library::LoadedModel* cruise = Find(library, options.monitor.initial_model);
+  if (!cruise) return Status::NotFound("the library has no enabled model '" + options.monitor.initial_model + "'");
+  const double interval = cruise->model.sampling_interval_s();
+  const auto& detector = options.monitor.detector;
+  const int warmup_rows = detector.mode == DecisionMode::kThesis ? detector.thesis.warmup_rows : detector.augur.warmup_rows;
+  // The monitor starts so that its warm-up ends just before the accident; the flight
+  // lasts for a detection within 40 minutes and one complete consultation.
+  const double start = std::max(0.0, flight.accident_s - (warmup_rows + 1) * interval);
+  const double duration = flight.duration_s > 0 ? flight.duration_s
+                                                : flight.accident_s + 2400 + options.monitor.stabilisation_s() +
+                                                      RequiredSpan_s(library, options.monitor.consultation) + 120;
+  const auto snapshot = std::make_shared<const library::LibrarySnapshot>(library);
   const auto seeds = static_cast<std::size_t>(options.last_seed - options.first_seed + 1);
-  std::vector<std::string> tops(seeds);
+  std::vector<RecognitionOutcome> outcomes(seeds);
   AUGUR_RETURN_IF_ERROR(ForEachSeed(options, progress, [&](std::uint64_t seed, std::size_t slot) -> Status {
     auto samples = Fly(flight, seed, duration);
     if (!samples.ok()) return samples.status();
-    std::vector<TelemetrySample> collected;
-    for (const auto& s : *samples)
-      if (s.time_s >= start) collected.push_back(s);
-    auto result = options.monitor.detector.mode == DecisionMode::kThesis
-                      ? ConsultThesis(collected, library, {}, options.monitor.consultation)
-                      : ConsultAugur(collected, library, {}, options.monitor.consultation, options.monitor.scoring);
-    if (!result.ok()) return result.status();
-    tops[slot] = result->recognised.value_or("unrecognised");
+    auto monitor = AircraftMonitor::Create(0, snapshot, options.monitor);
+    if (!monitor.ok()) return monitor.status();
+    RecognitionOutcome& outcome = outcomes[slot];
+    outcome.top = "undetected";
+    for (const auto& sample : *samples) {
+      if (sample.time_s < start) continue;
+      auto events = monitor->Observe(sample);
+      if (!events.ok()) return events.status();
+      for (auto& e : *events) {
+        if (e.time_s <= flight.accident_s) continue;
+        if (e.kind == MonitorEvent::Kind::kAlarm && !outcome.alarm_s) outcome.alarm_s = e.time_s;
+        if (e.kind != MonitorEvent::Kind::kHypotheses) continue;
+        std::vector<std::string> ranking;
+        for (const auto& m : e.hypotheses->ranked) ranking.push_back(m.model);
+        outcome.rankings.emplace_back(e.time_s, std::move(ranking));
+        if (e.hypotheses->recognised || e.hypotheses->complete) {
+          outcome.top = e.hypotheses->recognised.value_or("unrecognised");
+          outcome.decided_s = e.time_s;
+          outcome.decision = std::move(e.hypotheses);
+        }
+      }
+      if (outcome.decided_s) break;
+    }
+    if (outcome.alarm_s && !outcome.decided_s) outcome.top = "undecided";
     return Status::Ok();
   }));
   RecognitionReport report;
   report.flights = static_cast<int>(seeds);
-  for (const auto& top : tops) ++report.top[top];
-  report.per_seed = std::move(tops);
+  report.accident_s = flight.accident_s;
+  for (const auto& outcome : outcomes) ++report.top[outcome.top];
+  report.per_seed = std::move(outcomes);
   return report;
 }
 

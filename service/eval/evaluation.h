@@ -47,14 +47,27 @@ struct DetectionReport {
   double false_alarms_per_hour() const { return watched_hours > 0 ? alarm_episodes / watched_hours : 0; }
 };
 
+// What the monitor made of one accident flight.
+struct RecognitionOutcome {
+  std::optional<double> alarm_s;        // the first alarm after the accident
+  std::string top;                      // the recognised model, "unrecognised" or "undetected"
+  std::optional<double> decided_s;      // when the monitor decided
+  std::optional<ConsultationResult> decision;
+  // Every consultation after the alarm: its time and the models best first.
+  std::vector<std::pair<double, std::vector<std::string>>> rankings;
+};
+
 struct RecognitionReport {
   std::map<std::string, int> top;              // top hypothesis ("unrecognised") -> flights
-  std::vector<std::string> per_seed;
+  std::vector<RecognitionOutcome> per_seed;
   int flights = 0;
+  double accident_s = 0;
   double accuracy(const std::string& truth) const {
     const auto it = top.find(truth);
     return flights ? (it == top.end() ? 0.0 : it->second / static_cast<double>(flights)) : 0.0;
   }
+  // From the accident to the decision, for the flights whose decision was `truth`.
+  std::vector<double> time_to_recognition_s(const std::string& truth) const;
 };
 
 using Progress = std::function<void(int done, int total)>;

@@ -46,7 +46,11 @@ std::vector<cli::Option> Options() {
       {"at", "SECONDS", "time of the accident (default 6000, thesis 5.6)"},
       {"seeds", "A-B", "the seeds of the flights (default 1-20)"},
       {"mode", "thesis|augur", "decision rules: augur (the default) or thesis (chapter 5 literally)"},
-      {"tune", "KNOB=VALUE", "an Augur detector setting: prior_weight, floor, drift_bits, threshold_bits, warmup_rows", true},
+      {"tune", "KNOB=VALUE",
+       "a monitor setting. Detector: prior_weight, floor, drift_bits, threshold_bits, warmup_rows. "
+       "Scoring: score_floor, level_weight, accept_bits, early_accept_bits, decisive_margin_bits, min_rows, "
+       "max_operating_shift, stabilisation_s, consult_every_s. Thesis: past_rows, thesis_stabilisation_s",
+       true},
       {"db", "FILE", "the library (default: learn the thesis's from the plant)"},
       {"threads", "N", "flights flown at once (default 2)"},
       {"duration", "SECONDS", "length of each flight (default: as long as the evaluation needs)"},
@@ -55,6 +59,30 @@ std::vector<cli::Option> Options() {
       {"json", "", "print the results as JSON"},
       {"help", "", "show this help"},
   };
+}
+
+// The settings --tune reaches, by name.
+Status Tune(MonitorConfig& config, const std::string& name, double value) {
+  auto& d = config.detector.augur;
+  auto& r = config.scoring;
+  const std::pair<const char*, double*> reals[] = {
+      {"prior_weight", &d.prior_weight},        {"floor", &d.floor},
+      {"drift_bits", &d.drift_bits},            {"threshold_bits", &d.threshold_bits},
+      {"score_floor", &r.floor},                {"level_weight", &r.level_weight},
+      {"accept_bits", &r.accept_bits},          {"early_accept_bits", &r.early_accept_bits},
+      {"decisive_margin_bits", &r.decisive_margin_bits},
+      {"max_operating_shift", &r.max_operating_shift}, {"stabilisation_s", &r.stabilisation_s},
+      {"consult_every_s", &r.consult_every_s},  {"thesis_stabilisation_s", &config.consultation.stabilisation_s}};
+  const std::pair<const char*, int*> integers[] = {
+      {"warmup_rows", &d.warmup_rows}, {"min_rows", &r.min_rows}, {"past_rows", &config.consultation.past_rows}};
+  for (const auto& [knob, target] : reals)
+    if (name == knob) return *target = value, Status::Ok();
+  for (const auto& [knob, target] : integers)
+    if (name == knob) {
+      if (value != std::floor(value)) return Status::InvalidArgument("--tune " + name + " must be an integer");
+      return *target = static_cast<int>(value), Status::Ok();
+    }
+  return Status::InvalidArgument("--tune: unknown knob '" + name + "'");
 }
 
 int Fail(const Status& status, int code) {
@@ -176,6 +204,14 @@ int RunDetect(const cli::Arguments& args, const EvalFlight& flight, const librar
   return cli::kExitOk;
 }
 
+// The decision that is right for `truth`: the model itself, or "unrecognised" for an
+// accident the library does not hold.
+std::string RightDecision(const std::string& truth, const library::LibrarySnapshot& library) {
+  const bool known = std::any_of(library.models.begin(), library.models.end(),
+                                 [&](const auto& m) { return m.stored.name() == truth; });
+  return known ? truth : "unrecognised";
+}
+
 int RunRecognize(const cli::Arguments& args, const EvalFlight& flight, const library::LibrarySnapshot& library,
                  const EvalOptions& options) {
   auto report = EvaluateRecognition(flight, library, options, ProgressLine("recognize " + flight.truth));
@@ -183,22 +219,53 @@ int RunRecognize(const cli::Arguments& args, const EvalFlight& flight, const lib
   std::vector<std::string> columns;
   for (const auto& m : library.models) columns.push_back(m.stored.name());
   columns.push_back("unrecognised");
+  for (const char* other : {"undetected", "undecided"})
+    if (report->top.count(other)) columns.push_back(other);
+  const std::string right = RightDecision(flight.truth, library);
+  const std::vector<double> times = report->time_to_recognition_s(right);
+  const auto count = [&](const std::string& c) { return report->top.count(c) ? report->top.at(c) : 0; };
   if (args.Has("json")) {
     json::Writer w;
-    w.BeginObject().Key("true").String(flight.truth).Key("mode").String(DecisionModeName(options.monitor.detector.mode)).Key("confusion").BeginObject();
+    w.BeginObject().Key("true").String(flight.truth).Key("right_decision").String(right);
+    w.Key("mode").String(DecisionModeName(options.monitor.detector.mode)).Key("confusion").BeginObject();
     w.Key(flight.truth).BeginObject();
-    for (const auto& c : columns) w.Key(c).Int(report->top.count(c) ? report->top.at(c) : 0);
-    w.EndObject().EndObject().Key("accuracy").Number(report->accuracy(flight.truth));
-    w.Key("per_seed").BeginArray();
-    for (const auto& top : report->per_seed) w.String(top);
+    for (const auto& c : columns) w.Key(c).Int(count(c));
+    w.EndObject().EndObject().Key("accuracy").Number(report->accuracy(right));
+    w.Key("time_to_recognition_s").BeginObject();
+    if (!times.empty()) {
+      const Stats t = Summarise(times);
+      w.Key("median").Number(t.median).Key("p95").Number(t.p95).Key("max").Number(t.max);
+    }
+    w.EndObject().Key("flights").BeginArray();
+    for (std::size_t i = 0; i < report->per_seed.size(); ++i) {
+      const auto& o = report->per_seed[i];
+      w.BeginObject().Key("seed").Int(static_cast<std::int64_t>(options.first_seed + i)).Key("decision").String(o.top);
+      w.Key("detection_delay_s");
+      o.alarm_s ? w.Number(*o.alarm_s - flight.accident_s) : w.Null();
+      w.Key("time_to_decision_s");
+      o.decided_s ? w.Number(*o.decided_s - flight.accident_s) : w.Null();
+      w.Key("scores").BeginObject();
+      if (o.decision)
+        for (const auto& m : o.decision->ranked)
+          if (m.verdict != Verdict::kNotTried)
+            w.Key(m.model).BeginObject().Key("score_bits").Number(m.score_bits).Key("surprise_bits")
+                .Number(m.excess_surprise_bits).Key("level_divergence_bits").Number(m.level_divergence_bits)
+                .Key("verdict").String(VerdictName(m.verdict)).EndObject();
+      w.EndObject().EndObject();
+    }
     w.EndArray().EndObject();
     std::cout << w.str() << "\n";
     return cli::kExitOk;
   }
-  std::printf("condition %s, %d flights, %s mode\ntop hypothesis:", flight.truth.c_str(), report->flights,
-              DecisionModeName(options.monitor.detector.mode));
-  for (const auto& c : columns) std::printf("  %s %d", c.c_str(), report->top.count(c) ? report->top.at(c) : 0);
-  std::printf("\naccuracy: %.1f %%\n", 100.0 * report->accuracy(flight.truth));
+  std::printf("condition %s, %d flights, %s mode (right decision: %s)\ndecision:", flight.truth.c_str(),
+              report->flights, DecisionModeName(options.monitor.detector.mode), right.c_str());
+  for (const auto& c : columns) std::printf("  %s %d", c.c_str(), count(c));
+  std::printf("\naccuracy: %.1f %%\n", 100.0 * report->accuracy(right));
+  if (!times.empty()) {
+    const Stats t = Summarise(times);
+    std::printf("time from the accident to the right decision: median %.0f s (%.1f min), 95th percentile %.0f s, max %.0f s\n",
+                t.median, t.median / 60, t.p95, t.max);
+  }
   return cli::kExitOk;
 }
 
@@ -300,20 +367,7 @@ int Main(int argc, char** argv) {
   for (const auto& text : args->Values("tune")) {
     auto assignment = plant::ParseAssignment(text);
     if (!assignment.ok()) return Fail(assignment.status().WithContext("--tune"), cli::kExitBadInput);
-    auto& l = options.monitor.detector.augur;
-    const std::pair<const char*, double*> knobs[] = {{"prior_weight", &l.prior_weight}, {"floor", &l.floor},
-                                                      {"drift_bits", &l.drift_bits}, {"threshold_bits", &l.threshold_bits}};
-    bool known = false;
-    for (const auto& [name, target] : knobs)
-      if (assignment->name == name) *target = assignment->value, known = true;
-    if (assignment->name == "warmup_rows") l.warmup_rows = static_cast<int>(assignment->value), known = true;
-    auto& r = options.monitor.scoring;
-    const std::pair<const char*, double*> scoring[] = {{"score_prior_weight", &r.prior_weight}, {"score_floor", &r.floor},
-                                                        {"level_weight", &r.level_weight}, {"accept_bits", &r.accept_bits},
-                                                        {"entropy_weight", &r.entropy_weight}};
-    for (const auto& [name, target] : scoring)
-      if (assignment->name == name) *target = assignment->value, known = true;
-    if (!known) return Fail(Status::InvalidArgument("--tune: unknown knob '" + assignment->name + "'"), cli::kExitBadInput);
+    if (Status s = Tune(options.monitor, assignment->name, assignment->value); !s.ok()) return Fail(s, cli::kExitBadInput);
   }
   if (auto threads = args->Value("threads")) {
     auto n = plant::ParseNumber(*threads);

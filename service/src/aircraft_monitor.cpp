@@ -51,8 +51,9 @@ Status MonitorConfig::Validate() const {
   if (initial_model.empty()) return Status::InvalidArgument("the initial model is not named");
   if (detector.thesis.warmup_rows < 1) return Status::InvalidArgument("detector.thesis.warmup_rows must be at least 1");
   if (detector.augur.warmup_rows < 3) return Status::InvalidArgument("detector.augur.warmup_rows must be at least 3");
-  if (!(stabilisation_s >= 0) || !std::isfinite(stabilisation_s))
-    return Status::InvalidArgument("stabilisation_s must not be negative");
+  if (!(consultation.stabilisation_s >= 0) || !std::isfinite(consultation.stabilisation_s))
+    return Status::InvalidArgument("consultation.stabilisation_s must not be negative");
+  AUGUR_RETURN_IF_ERROR(scoring.Validate());
   if (!(max_gap_s > 0)) return Status::InvalidArgument("max_gap_s must be positive");
   if (consultation.past_rows < 3 || consultation.future_rows < 1)
     return Status::InvalidArgument("consultation needs at least 3 past rows and 1 future row");
@@ -99,6 +100,8 @@ Status AircraftMonitor::StartWatch(const std::string& model, std::span<const Tel
   resampler_.emplace(std::move(resampler).value());
   watch_model_ = model;
   state_ = MonitorState::kWarmingUp;
+  operating_sum_ = {};
+  operating_rows_ = 0;
   for (const auto& sample : history)
     for (const auto& row : resampler_->Push(sample)) {
       auto step = watch_->Observe(row);
@@ -114,12 +117,17 @@ Status AircraftMonitor::Watch(const TelemetrySample& sample, std::vector<Monitor
   for (const auto& row : resampler_->Push(sample)) {
     auto step = watch_->Observe(row);
     if (!step.ok()) return step.status().WithContext("watching with " + watch_model_);
+    for (const auto& channel : TelemetryChannels()) operating_sum_.*channel.member += row.sample.*channel.member;
+    ++operating_rows_;
     if (state_ == MonitorState::kWarmingUp && !watch_->warming_up())
       Enter(MonitorState::kNominal, row.time_s, "the normal flight is learned; forecasting with " + watch_model_,
             events);
     if (!*step || !(*step)->alarm) continue;
     const Judgement& j = **step;
     alarm_time_s_ = j.time_s;
+    watched_ = OperatingPoint{watch_model_, operating_sum_};
+    for (const auto& channel : TelemetryChannels())
+      watched_->mean.*channel.member /= static_cast<double>(operating_rows_);
     const bool saturated = std::any_of(j.saturation.begin(), j.saturation.end(), [](int s) { return s != 0; });
     MonitorEvent event{MonitorEvent::Kind::kAlarm, j.time_s, MonitorState::kAlarm, j, {}, {},
                        std::string(saturated ? "saturated outputs" : "outputs the model cannot forecast") +
@@ -127,7 +135,7 @@ Status AircraftMonitor::Watch(const TelemetrySample& sample, std::vector<Monitor
                            watch_model_ + " (" + DecisionModeName(config_.detector.mode) + " mode)"};
     state_ = MonitorState::kAlarm;
     events.push_back(std::move(event));
-    Enter(MonitorState::kStabilising, j.time_s, "waiting " + Seconds(config_.stabilisation_s) +
+    Enter(MonitorState::kStabilising, j.time_s, "waiting " + Seconds(config_.stabilisation_s()) +
                                                     " for the transients", events);
     return Status::Ok();
   }
@@ -135,12 +143,20 @@ Status AircraftMonitor::Watch(const TelemetrySample& sample, std::vector<Monitor
 }
 
 Status AircraftMonitor::Consult(double time_s, std::vector<MonitorEvent>& events) {
-  Enter(MonitorState::kConsulting, time_s, "trying the library on " + std::to_string(collected_.size()) +
-                                                " samples", events);
-  auto result = config_.detector.mode == DecisionMode::kThesis
-                    ? ConsultThesis(collected_, *library_, context_, config_.consultation)
-                    : ConsultAugur(collected_, *library_, context_, config_.consultation, config_.scoring);
+  const bool thesis = config_.detector.mode == DecisionMode::kThesis;
+  last_consult_s_ = time_s;
+  auto result = thesis ? ConsultThesis(collected_, *library_, context_, config_.consultation)
+                       : ConsultAugur(collected_, *library_, context_, config_.consultation, config_.scoring, watched_);
   if (!result.ok()) return result.status();
+  const bool final = result->recognised || result->complete;
+  if (!final) {  // Augur: a provisional ranking; collecting goes on
+    const std::string best = result->ranked.empty() ? "none" : result->ranked.front().model;
+    events.push_back({MonitorEvent::Kind::kHypotheses, time_s, state_, {}, *result, {},
+                      "provisional, " + std::to_string(collected_.size()) + " samples: " + best + " leads"});
+    return Status::Ok();
+  }
+  Enter(MonitorState::kConsulting, time_s, "the library decides on " + std::to_string(collected_.size()) + " samples",
+        events);
   for (const auto& e : result->ranked)
     if (e.verdict != Verdict::kNotTried) context_.outcomes[e.model] = ToLibraryVerdict(e.verdict);
   MonitorEvent event{MonitorEvent::Kind::kHypotheses, time_s, state_, {}, *result, {},
@@ -156,6 +172,21 @@ Status AircraftMonitor::Consult(double time_s, std::vector<MonitorEvent>& events
   // Unrecognised: collect fresh data and consult again, the verdicts now in the context.
   collected_.clear();
   Enter(MonitorState::kUnrecognised, time_s, "unrecognised condition; collecting again", events);
+  return Status::Ok();
+}
+
+// Keeps the sample and consults when the data are due: the thesis once every model
+// has all its rows, Augur every `consult_every_s` once every model has its first rows.
+Status AircraftMonitor::Collect(const TelemetrySample& sample, std::vector<MonitorEvent>& events) {
+  collected_.push_back(sample);
+  const double span = sample.time_s - collected_.front().time_s;
+  if (config_.detector.mode == DecisionMode::kThesis) {
+    if (span >= RequiredSpan_s(*library_, config_.consultation)) return Consult(sample.time_s, events);
+    return Status::Ok();
+  }
+  if (span >= SpanForRows(*library_, config_.scoring.min_rows) &&
+      (!last_consult_s_ || sample.time_s - *last_consult_s_ >= config_.scoring.consult_every_s))
+    return Consult(sample.time_s, events);
   return Status::Ok();
 }
 
@@ -182,17 +213,16 @@ Result<std::vector<MonitorEvent>> AircraftMonitor::Observe(const TelemetrySample
       AUGUR_RETURN_IF_ERROR(Watch(sample, events));
       break;
     case MonitorState::kStabilising:
-      if (sample.time_s >= alarm_time_s_ + config_.stabilisation_s) {
+      if (sample.time_s >= alarm_time_s_ + config_.stabilisation_s()) {
         Enter(MonitorState::kCollecting, sample.time_s,
-              "collecting " + Seconds(RequiredSpan_s(*library_, config_.consultation)) + " of data", events);
-        collected_.push_back(sample);
+              "collecting up to " + Seconds(RequiredSpan_s(*library_, config_.consultation)) + " of data", events);
+        last_consult_s_.reset();
+        AUGUR_RETURN_IF_ERROR(Collect(sample, events));
       }
       break;
     case MonitorState::kCollecting:
     case MonitorState::kUnrecognised:
-      collected_.push_back(sample);
-      if (sample.time_s - collected_.front().time_s >= RequiredSpan_s(*library_, config_.consultation))
-        AUGUR_RETURN_IF_ERROR(Consult(sample.time_s, events));
+      AUGUR_RETURN_IF_ERROR(Collect(sample, events));
       break;
     case MonitorState::kAlarm:
     case MonitorState::kConsulting:

@@ -37,28 +37,34 @@ Result<std::vector<GridRow>> ConsecutiveRows(std::span<const TelemetrySample> sa
   return rows;
 }
 
-// The model's data model of the collected samples: its first past + future consecutive
-// rows at its own interval, deviations from their mean (thesis 5.7: the post-accident
-// mean), recoded with its landmarks and saturation levels. With `scale_excitation`
-// the outputs' deviations are first scaled to the model's training excitation. None,
-// with the reason in `evidence`, when the samples do not give enough rows.
+// The model's data model of the collected samples: its first consecutive rows at its
+// own interval (at least `min_rows`, at most `max_rows`), deviations from their mean
+// (thesis 5.7: the post-accident mean), recoded with its landmarks and saturation
+// levels. With `scale_excitation` the outputs' deviations are first scaled to the
+// model's training excitation. None, with the reason in `evidence`, when the samples
+// do not give enough rows. `mean`, when given, receives the variables' mean.
+struct RowRange {
+  int min_rows, max_rows;
+};
 Result<std::optional<reasoning::QualitativeSeries>> DataModel(const library::LoadedModel& model,
                                                               std::span<const TelemetrySample> collected,
-                                                              const ConsultationConfig& config, bool scale_excitation,
-                                                              ModelEvidence& evidence) {
+                                                              RowRange range, double max_gap_s, bool scale_excitation,
+                                                              ModelEvidence& evidence,
+                                                              std::vector<double>* mean_out = nullptr) {
   auto reader = ModelReader::Create(model);
   if (!reader.ok()) return reader.status();
-  const auto needed = static_cast<std::size_t>(config.past_rows + config.future_rows);
   const double interval = model.model.sampling_interval_s();
-  auto rows = ConsecutiveRows(collected, interval, config.max_gap_s, needed);
+  auto rows = ConsecutiveRows(collected, interval, max_gap_s, static_cast<std::size_t>(range.max_rows));
   if (!rows.ok()) return rows.status();
-  if (rows->size() < needed) {
+  if (rows->size() < static_cast<std::size_t>(range.min_rows)) {
     evidence.verdict = Verdict::kNotTried;
-    evidence.reasons.push_back("only " + std::to_string(rows->size()) + " consecutive rows at " +
-                               std::to_string(static_cast<int>(interval)) + " s; it needs " +
-                               std::to_string(needed));
+    char text[96];
+    std::snprintf(text, sizeof text, "only %zu consecutive rows at %g s; it needs %d", rows->size(), interval,
+                  range.min_rows);
+    evidence.reasons.push_back(text);
     return std::optional<reasoning::QualitativeSeries>();
   }
+  evidence.rows = static_cast<int>(rows->size());
   std::vector<std::vector<double>> values;
   for (const auto& row : *rows) values.push_back(reader->Values(row.sample));
   const std::vector<double> mean = reader->MeanOf(values);
@@ -73,6 +79,7 @@ Result<std::optional<reasoning::QualitativeSeries>> DataModel(const library::Loa
         if (model.stored.variables(static_cast<int>(c)).role() == library::v1::ROLE_OUTPUT)
           row[c] = mean[c] + scale.factor * (row[c] - mean[c]);
   }
+  if (mean_out) *mean_out = mean;
   auto series = reader->RecodeRows(values, mean);
   if (!series.ok()) return series.status();
   return std::optional<reasoning::QualitativeSeries>(std::move(series).value());
@@ -82,7 +89,8 @@ Result<std::optional<reasoning::QualitativeSeries>> DataModel(const library::Loa
 Result<ModelEvidence> Try(const library::LoadedModel& model, std::span<const TelemetrySample> collected,
                           const ConsultationConfig& config) {
   ModelEvidence evidence{model.stored.name(), 0, Verdict::kRejected, {}, 0, 0, {}, {}};
-  auto series = DataModel(model, collected, config, /*scale_excitation=*/false, evidence);
+  const int rows = config.past_rows + config.future_rows;
+  auto series = DataModel(model, collected, {rows, rows}, config.max_gap_s, /*scale_excitation=*/false, evidence);
   if (!series.ok()) return series.status();
   if (!*series) return evidence;
   const auto& source = model.model.source_model();
@@ -133,24 +141,18 @@ Result<ModelEvidence> Try(const library::LoadedModel& model, std::span<const Tel
   return evidence;
 }
 
-// Augur's score of one model on the collected data.
-Result<ModelEvidence> Score(const library::LoadedModel& model, std::span<const TelemetrySample> collected,
-                            const ConsultationConfig& config, const AugurScoringConfig& scoring) {
-  ModelEvidence evidence{model.stored.name(), 0, Verdict::kRejected, {}, 0, 0, {}, {}};
-  auto data = DataModel(model, collected, config, /*scale_excitation=*/true, evidence);
-  if (!data.ok()) return data.status();
-  if (!*data) return evidence;
-  const reasoning::QualitativeSeries& series = **data;
+// The mean surprise per row of the data under the masks' training behaviour, minus
+// the same on the model's normal flight.
+Result<double> ExcessSurprise(const library::LoadedModel& model, const reasoning::QualitativeSeries& series,
+                              double floor) {
   const auto& source = model.model.source_model();
-
-  // Surprise, row by row, each mask's table growing with the data.
   auto past = reasoning::QualitativeSeries::Empty(source);
   std::vector<TransitionModel> masks;
-  double expected = 0;
+  double baseline = 0;
   for (std::size_t i = 0; i < model.model.masks().size(); ++i) {
-    auto t = TransitionModel::Create(model, i, past, scoring.prior_weight, scoring.floor);
+    auto t = TransitionModel::Create(model, i, past, 0.0, floor);
     if (!t.ok()) return t.status();
-    expected += t->training_entropy_bits();
+    baseline += t->normal_surprise_bits();
     masks.push_back(std::move(t).value());
   }
   double bits = 0;
@@ -158,21 +160,24 @@ Result<ModelEvidence> Score(const library::LoadedModel& model, std::span<const T
   std::vector<int> row(static_cast<std::size_t>(source.size()));
   for (int r = 0; r < series.rows(); ++r) {
     for (int c = 0; c < source.size(); ++c) row[static_cast<std::size_t>(c)] = series.at(r, c);
-    bool counted = false;
-    for (const auto& t : masks) {
-      if (past.rows() < t.depth()) continue;
-      auto state = t.StateFor(past, row);
-      if (!state.ok()) return state.status();
-      bits -= std::log2(t.Probability(*state, row[static_cast<std::size_t>(t.output_column())]));
-      counted = true;
+    if (past.rows() >= model.model.masks().front().depth()) {
+      for (const auto& t : masks) {
+        auto state = t.StateFor(past, row);
+        if (!state.ok()) return state.status();
+        bits -= std::log2(t.PriorProbability(*state, row[static_cast<std::size_t>(t.output_column())]));
+      }
+      ++judged;
     }
-    judged += counted;
     AUGUR_RETURN_IF_ERROR(past.Append(row));
-    for (auto& t : masks) AUGUR_RETURN_IF_ERROR(t.Extend(past));
   }
-  evidence.excess_surprise_bits = (judged ? bits / judged : 0.0) - scoring.entropy_weight * expected;
+  return (judged ? bits / judged : 0.0) - baseline;
+}
 
-  // The recoded levels against the model's normal flight.
+// Σ_outputs KL(levels seen ‖ the normal flight's levels), bits, each bias-corrected for
+// the rows seen; the shares of saturated and central levels go into `evidence`.
+double LevelDivergence(const library::LoadedModel& model, const reasoning::QualitativeSeries& series,
+                       ModelEvidence& evidence) {
+  const auto& source = model.model.source_model();
   double divergence = 0;
   for (int column : source.output_columns()) {
     const auto& v = model.stored.variables(column);
@@ -182,28 +187,72 @@ Result<ModelEvidence> Score(const library::LoadedModel& model, std::span<const T
     for (int level = 0; level < v.normal_level_counts_size(); ++level)
       normal[static_cast<std::size_t>(level)] += static_cast<double>(v.normal_level_counts(level));
     double seen_total = 0, normal_total = 0;
-    for (std::size_t l = 0; l < seen.size(); ++l) seen_total += seen[l], normal_total += normal[l];
+    int kinds = 0;
+    for (std::size_t l = 0; l < seen.size(); ++l) seen_total += seen[l], normal_total += normal[l], kinds += seen[l] > 0;
     double kl = 0;
     for (std::size_t l = 0; l < seen.size(); ++l)
       if (seen[l] > 0) kl += seen[l] / seen_total * std::log2((seen[l] / seen_total) / (normal[l] / normal_total));
-    divergence += kl;
-    evidence.outputs.push_back({source.variable(column).name,
-                                (seen[0] + seen.back()) / seen_total,
+    divergence += std::max(0.0, kl - (kinds - 1) / (2.0 * seen_total * std::log(2.0)));
+    evidence.outputs.push_back({source.variable(column).name, (seen[0] + seen.back()) / seen_total,
                                 n % 2 ? std::optional<double>(seen[static_cast<std::size_t>((n + 1) / 2)] / seen_total)
                                       : std::nullopt,
                                 0, 0});
   }
-  evidence.level_divergence_bits = divergence;
-  evidence.score_bits = evidence.excess_surprise_bits + scoring.level_weight * divergence;
+  return divergence;
+}
+
+// The outputs whose mean moved from the watched model's operating point by more than
+// `max_shift` central-level widths (the span of the inner landmarks), as reasons.
+std::vector<std::string> OperatingShifts(const library::LoadedModel& model, const std::vector<double>& before,
+                                         const std::vector<double>& after, double factor, double max_shift) {
+  std::vector<std::string> moved;
+  for (int c = 0; c < model.stored.variables_size(); ++c) {
+    const auto& v = model.stored.variables(c);
+    if (v.role() != library::v1::ROLE_OUTPUT || v.preprocessing() != library::v1::PREPROCESSING_DEVIATION ||
+        v.inner_landmarks_size() < 2 || static_cast<std::size_t>(c) >= before.size())
+      continue;
+    const double width = v.inner_landmarks(v.inner_landmarks_size() - 1) - v.inner_landmarks(0);
+    const double shift = factor * (after[static_cast<std::size_t>(c)] - before[static_cast<std::size_t>(c)]) / width;
+    if (std::abs(shift) > max_shift) {
+      char text[160];
+      std::snprintf(text, sizeof text, "its operating point moved: %s by %+.1f central-level widths since the alarm",
+                    v.name().c_str(), shift);
+      moved.push_back(text);
+    }
+  }
+  return moved;
+}
+
+// Augur's score of one model on the collected data.
+Result<ModelEvidence> Score(const library::LoadedModel& model, std::span<const TelemetrySample> collected,
+                            const ConsultationConfig& config, const AugurScoringConfig& scoring,
+                            const std::optional<OperatingPoint>& watched) {
+  ModelEvidence evidence{model.stored.name(), 0, Verdict::kRejected, {}, 0, 0, {}, {}};
+  std::vector<double> mean;
+  auto data = DataModel(model, collected, {scoring.min_rows, config.past_rows + config.future_rows}, config.max_gap_s,
+                        /*scale_excitation=*/true, evidence, &mean);
+  if (!data.ok()) return data.status();
+  if (!*data) return evidence;
+  auto excess = ExcessSurprise(model, **data, scoring.floor);
+  if (!excess.ok()) return excess.status();
+  evidence.excess_surprise_bits = *excess;
+  evidence.level_divergence_bits = LevelDivergence(model, **data, evidence);
+  evidence.score_bits = evidence.excess_surprise_bits + scoring.level_weight * evidence.level_divergence_bits;
   char text[160];
-  std::snprintf(text, sizeof text, "score %.2f bits/row: surprise %+.2f over training, level divergence %.2f",
-                evidence.score_bits, evidence.excess_surprise_bits, divergence);
+  std::snprintf(text, sizeof text, "score %.2f bits/row over %d rows: surprise %+.2f over its normal flight, level divergence %.3f",
+                evidence.score_bits, evidence.rows, evidence.excess_surprise_bits, evidence.level_divergence_bits);
   evidence.reasons.push_back(text);
-  evidence.verdict = evidence.score_bits <= scoring.accept_bits ? Verdict::kAccepted : Verdict::kRejected;
-  if (evidence.verdict == Verdict::kRejected) {
+  std::vector<std::string> moved;
+  if (watched && watched->model == model.stored.name())
+    moved = OperatingShifts(model, ModelReader::Create(model)->Values(watched->mean), mean, evidence.excitation_factor,
+                            scoring.max_operating_shift);
+  evidence.ruled_out = !moved.empty();
+  evidence.verdict = evidence.score_bits <= scoring.accept_bits && !evidence.ruled_out ? Verdict::kAccepted : Verdict::kRejected;
+  if (evidence.score_bits > scoring.accept_bits) {
     std::snprintf(text, sizeof text, "above the acceptance of %.2f bits/row", scoring.accept_bits);
     evidence.reasons.push_back(text);
   }
+  for (auto& reason : moved) evidence.reasons.push_back(std::move(reason));
   return evidence;
 }
 
@@ -291,26 +340,65 @@ Result<ConsultationResult> ConsultThesis(std::span<const TelemetrySample> collec
   return result;
 }
 
+Status AugurScoringConfig::Validate() const {
+  if (!(floor > 0 && floor < 1)) return Status::InvalidArgument("scoring.floor must be in (0, 1)");
+  if (!(level_weight >= 0)) return Status::InvalidArgument("scoring.level_weight must not be negative");
+  if (!std::isfinite(accept_bits)) return Status::InvalidArgument("scoring.accept_bits must be finite");
+  if (!std::isfinite(early_accept_bits)) return Status::InvalidArgument("scoring.early_accept_bits must be finite");
+  if (!(decisive_margin_bits >= 0)) return Status::InvalidArgument("scoring.decisive_margin_bits must not be negative");
+  if (min_rows < 3) return Status::InvalidArgument("scoring.min_rows must be at least 3");
+  if (!(max_operating_shift > 0)) return Status::InvalidArgument("scoring.max_operating_shift must be positive");
+  if (!(stabilisation_s >= 0) || !std::isfinite(stabilisation_s))
+    return Status::InvalidArgument("scoring.stabilisation_s must not be negative");
+  if (!(consult_every_s > 0) || !std::isfinite(consult_every_s))
+    return Status::InvalidArgument("scoring.consult_every_s must be positive");
+  return Status::Ok();
+}
+
+double SpanForRows(const library::LibrarySnapshot& library, int rows) {
+  double span = 0;
+  for (const auto& model : library.models) span = std::max(span, model.model.sampling_interval_s() * rows);
+  return span;
+}
+
 Result<ConsultationResult> ConsultAugur(std::span<const TelemetrySample> collected,
                                         const library::LibrarySnapshot& library,
                                         const library::ConsultationContext& context,
-                                        const ConsultationConfig& config, const AugurScoringConfig& scoring) {
+                                        const ConsultationConfig& config, const AugurScoringConfig& scoring,
+                                        const std::optional<OperatingPoint>& watched) {
+  AUGUR_RETURN_IF_ERROR(scoring.Validate());
+  if (scoring.min_rows > config.past_rows + config.future_rows)
+    return Status::InvalidArgument("scoring.min_rows must not exceed the consultation's past + future rows");
   auto result = Consult(
-      library, context, [&](const library::LoadedModel& m) { return Score(m, collected, config, scoring); },
+      library, context, [&](const library::LoadedModel& m) { return Score(m, collected, config, scoring, watched); },
       [](const ModelEvidence& a, const ModelEvidence& b) {
         const bool ta = a.verdict != Verdict::kNotTried, tb = b.verdict != Verdict::kNotTried;
         if (ta != tb) return ta;
+        const bool aa = a.verdict == Verdict::kAccepted, ab = b.verdict == Verdict::kAccepted;
+        if (aa != ab) return aa;
         return a.score_bits < b.score_bits;
       });
   if (!result.ok()) return result;
   auto& ranked = result->ranked;
-  if (!ranked.empty() && ranked.front().verdict == Verdict::kAccepted) {
+  const int full_rows = config.past_rows + config.future_rows;
+  bool all_tried = true;
+  result->complete = true;
+  for (const auto& e : ranked) {
+    if (e.priority_position == 0) continue;  // excluded by a rule
+    if (e.verdict == Verdict::kNotTried) all_tried = false;
+    if (e.verdict == Verdict::kNotTried || e.rows < full_rows) result->complete = false;
+  }
+  if (ranked.empty() || ranked.front().verdict != Verdict::kAccepted || !all_tried) return result;
+  // The lead over the best other model still in question.
+  const auto runner_up = std::find_if(ranked.begin() + 1, ranked.end(), [](const ModelEvidence& e) {
+    return e.verdict != Verdict::kNotTried && !e.ruled_out;
+  });
+  const double margin = runner_up != ranked.end() ? runner_up->score_bits - ranked.front().score_bits
+                                                  : scoring.decisive_margin_bits;
+  const bool early = margin >= scoring.decisive_margin_bits && ranked.front().score_bits <= scoring.early_accept_bits;
+  if (early || result->complete) {
     result->recognised = ranked.front().model;
-    // The margin to the runner-up, in bits per row, mapped to 0..1.
-    const double margin = ranked.size() > 1 && ranked[1].verdict != Verdict::kNotTried
-                              ? ranked[1].score_bits - ranked.front().score_bits
-                              : 1.0;
-    result->confidence = 1.0 - std::exp(-margin);
+    result->confidence = 1.0 - std::exp(-std::max(0.0, margin));  // the lead, bits per row, mapped to 0..1
   }
   return result;
 }

@@ -23,18 +23,19 @@ Result<std::optional<Judgement>> Detector::Observe(const GridRow& row) {
     auto step = thesis_->Observe(row);
     if (!step.ok()) return step.status();
     if (!*step) return std::optional<Judgement>();
-    const WatchStep& s = **step;
-    Judgement j{s.time_s, s.alarm.alarm(), s.forecast.saturation, s.forecast.error, {}, {},
+    WatchStep& s = **step;  // ours to take apart: the judgement moves its evidence
+    Judgement j{s.time_s, s.alarm.alarm(), std::move(s.forecast.saturation), std::move(s.forecast.error), {}, {},
                 s.alarm.moving_average, s.alarm.saturation_alarm && !s.alarm.forecast_alarm};
+    j.guessed.reserve(s.forecast.forecasts.size());
     for (const auto& f : s.forecast.forecasts) j.guessed.push_back(f.guessed);
     return std::optional<Judgement>(std::move(j));
   }
   auto step = augur_->Observe(row);
   if (!step.ok()) return step.status();
   if (!*step) return std::optional<Judgement>();
-  const LikelihoodStep& s = **step;
-  return std::optional<Judgement>(
-      Judgement{s.time_s, s.alarm, s.saturation, {}, {}, s.surprise_bits, s.evidence_bits, false});
+  LikelihoodStep& s = **step;  // ours to take apart: the judgement moves its evidence
+  return std::optional<Judgement>(Judgement{s.time_s, s.alarm, std::move(s.saturation), {}, {},
+                                            std::move(s.surprise_bits), s.evidence_bits, false});
 }
 
 }  // namespace augur::service

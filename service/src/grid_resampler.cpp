@@ -32,8 +32,7 @@ std::vector<GridRow> GridResampler::Push(const TelemetrySample& sample) {
     }
     return rows;
   }
-  const TelemetrySample before = *previous_;
-  previous_ = sample;
+  const TelemetrySample& before = *previous_;  // becomes `sample` once its rows are out
   const bool gap = sample.time_s - before.time_s > max_gap_s_ + kTimeSlack_s;
   for (; GridTime(next_index_) <= sample.time_s + kTimeSlack_s; ++next_index_) {
     const double g = GridTime(next_index_);
@@ -47,6 +46,7 @@ std::vector<GridRow> GridResampler::Push(const TelemetrySample& sample) {
     rows.push_back({next_index_, g, nearer_before ? before : sample, pending_gap_});
     pending_gap_ = false;
   }
+  previous_ = sample;
   return rows;
 }
 

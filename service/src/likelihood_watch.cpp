@@ -19,43 +19,57 @@ Status LikelihoodWatch::Start() {
   const auto& model = reader_.model();
   auto past = reader_.RecodeRows(warmup_, mean_);
   if (!past.ok()) return past.status();
-  past_.emplace(std::move(past).value());
   warmup_.clear();
   expected_bits_ = 0;
   for (std::size_t i = 0; i < model.model.masks().size(); ++i) {
-    auto t = TransitionModel::Create(model, i, *past_, config_.prior_weight, config_.floor);
+    auto t = TransitionModel::Create(model, i, *past, config_.prior_weight, config_.floor);
     if (!t.ok()) return t.status();
     depth_ = std::max(depth_, t->depth());
     expected_bits_ += t->training_entropy_bits();
     outputs_.push_back(std::move(t).value());
   }
+  // From here on the tables count each row as it comes, so the past need only hold the
+  // rows the deepest mask reads (a nominal flight may last for days).
+  const int kept = std::min(depth_, past->rows());
+  auto recent = past->Slice(past->rows() - kept, kept);
+  if (!recent.ok()) return recent.status();
+  past_.emplace(std::move(recent).value());
+  values_.resize(static_cast<std::size_t>(reader_.variables()));
+  states_.resize(outputs_.size());
   started_ = true;
   return Status::Ok();
 }
 
 Result<std::optional<LikelihoodStep>> LikelihoodWatch::Observe(const GridRow& row) {
-  std::vector<double> values = reader_.Values(row.sample);
   if (!started_) {
-    warmup_.push_back(std::move(values));
+    warmup_.push_back(reader_.Values(row.sample));
     if (static_cast<int>(warmup_.size()) >= config_.warmup_rows) AUGUR_RETURN_IF_ERROR(Start());
     return std::optional<LikelihoodStep>();
   }
-  auto levels = reader_.Recode(values, mean_);
-  if (!levels.ok()) return levels.status();
+  reader_.Values(row.sample, values_);
+  LikelihoodStep step{row.index, row.time_s, std::vector<int>(values_.size()), {}, {}, 0.0, false};
+  AUGUR_RETURN_IF_ERROR(reader_.Recode(values_, mean_, step.levels));
+  const std::vector<int>& levels = step.levels;
   if (row.after_gap) unjudged_rows_ = depth_;
-  LikelihoodStep step{row.index, row.time_s, *levels, {}, {}, 0.0, false};
+  step.surprise_bits.reserve(outputs_.size());
+  step.saturation.reserve(outputs_.size());
   double surprise = 0;
-  for (const auto& t : outputs_) {
-    auto state = t.StateFor(*past_, *levels);
+  for (std::size_t k = 0; k < outputs_.size(); ++k) {
+    const TransitionModel& t = outputs_[k];
+    auto state = t.StateFor(*past_, levels);
     if (!state.ok()) return state.status();
-    const int level = (*levels)[static_cast<std::size_t>(t.output_column())];
+    states_[k] = *state;
+    const int level = levels[static_cast<std::size_t>(t.output_column())];
     const double bits = -std::log2(t.Probability(*state, level));
     step.surprise_bits.push_back(bits);
     step.saturation.push_back(level == 0 ? -1 : level == t.output_levels() + 1 ? 1 : 0);
     surprise += bits;
   }
-  AUGUR_RETURN_IF_ERROR(past_->Append(*levels));
-  for (auto& t : outputs_) AUGUR_RETURN_IF_ERROR(t.Extend(*past_));
+  // The window each mask just read, ending at this row, is the one it counts.
+  AUGUR_RETURN_IF_ERROR(past_->Roll(levels));
+  for (std::size_t k = 0; k < outputs_.size(); ++k)
+    AUGUR_RETURN_IF_ERROR(
+        outputs_[k].Count(states_[k], levels[static_cast<std::size_t>(outputs_[k].output_column())]));
   if (unjudged_rows_ > 0) {
     --unjudged_rows_;
     return std::optional<LikelihoodStep>();

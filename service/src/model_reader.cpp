@@ -33,15 +33,24 @@ Result<ModelReader> ModelReader::Create(const library::LoadedModel& model) {
 }
 
 std::vector<double> ModelReader::Values(const TelemetrySample& sample) const {
-  std::vector<double> values;
-  values.reserve(channels_.size());
-  for (auto channel : channels_) values.push_back(sample.*channel);
+  std::vector<double> values(channels_.size());
+  Values(sample, values);
   return values;
+}
+
+void ModelReader::Values(const TelemetrySample& sample, std::span<double> values) const {
+  for (std::size_t c = 0; c < channels_.size(); ++c) values[c] = sample.*channels_[c];
 }
 
 Result<std::vector<int>> ModelReader::Recode(const std::vector<double>& values,
                                              const std::vector<double>& mean) const {
   std::vector<int> levels(values.size());
+  AUGUR_RETURN_IF_ERROR(Recode(values, mean, levels));
+  return levels;
+}
+
+Status ModelReader::Recode(std::span<const double> values, std::span<const double> mean,
+                           std::span<int> levels) const {
   for (std::size_t c = 0; c < values.size(); ++c) {
     const double x = deviation_[c] ? values[c] - mean[c] : values[c];
     if (recodings_[c]) {
@@ -56,7 +65,7 @@ Result<std::vector<int>> ModelReader::Recode(const std::vector<double>& values,
                                      "' = " + std::to_string(x) + " is not a level 0.." + std::to_string(n + 1));
     levels[c] = static_cast<int>(x);
   }
-  return levels;
+  return Status::Ok();
 }
 
 Result<reasoning::QualitativeSeries> ModelReader::RecodeRows(const std::vector<std::vector<double>>& rows,

@@ -66,6 +66,9 @@ TEST(Learning, ModelsCarryWhatConsultationNeedsFromTraining) {
     std::uint64_t windows = 0;
     for (const auto& count : masks.training_counts()) windows += count.count();
     EXPECT_EQ(windows, 2501u - 2u) << masks.output();  // every window of a depth-2 mask
+    std::uint64_t normal_windows = 0;
+    for (const auto& count : masks.normal_counts()) normal_windows += count.count();
+    EXPECT_EQ(normal_windows, 2501u - 2u) << masks.output();  // the normal flight's windows
   }
   for (const auto& v : b4.variables()) {
     std::uint64_t total = 0;

@@ -225,6 +225,8 @@ TEST_F(LibraryTest, MalformedImportsAreRejectedByNameAndChangeNothing) {
        "rule 'x': target: names the model 'B13', which is not in the library"},
       {"output without a mask", [](auto& f) { f.mutable_models(0)->mutable_masks()->RemoveLast(); },
        "model 'B747': masks: output 'ga' has no mask"},
+      {"normal counts of the wrong shape", [](auto& f) { f.mutable_models(0)->mutable_masks(0)->add_normal_counts(); },
+       "model 'B747': masks[0] 'l'.normal_counts[0]: input_levels must hold one level per mask input"},
       {"excitation of no size",
        [](auto& f) { f.mutable_models(0)->add_excitation()->set_telemetry_field("elevator_trim_rad"); },
        "model 'B747': excitation[0] 'elevator_trim_rad': rms_deviation must be positive and finite"},

@@ -115,10 +115,15 @@ inline v1::Model FullyFilledB4() {
     for (int i = 0; i < 4; ++i) count->add_input_levels(static_cast<unsigned>(1 + i % 3));
     count->set_output_level(2);
     count->set_count(17);
+    *masks.add_normal_counts() = *count;
+    masks.mutable_normal_counts(0)->set_count(4);
   }
   // mb4_v and mb4_ga have three inputs, mb4_l four: fix the counts' lengths.
   for (auto& masks : *m.mutable_masks())
-    if (masks.output() != "l") masks.mutable_training_counts(0)->mutable_input_levels()->RemoveLast();
+    if (masks.output() != "l") {
+      masks.mutable_training_counts(0)->mutable_input_levels()->RemoveLast();
+      masks.mutable_normal_counts(0)->mutable_input_levels()->RemoveLast();
+    }
   for (auto& v : *m.mutable_variables())
     for (int level = 0; level < 5; ++level) v.add_normal_level_counts(static_cast<unsigned>(level * 7));
   auto* elevator = m.add_excitation();

@@ -108,6 +108,35 @@ TEST(BehaviourTable, ReadsTheInputStateOfARowNotYetInTheSeries) {
   EXPECT_FALSE(table.InputStateFor(past, too_short).ok());
 }
 
+TEST(BehaviourTable, CountingReadWindowsOverARollingPastGivesTheSameCountsAsExtending) {
+  // A watch that keeps only the rows the mask reads: each new row's input state is read
+  // against the rolling past, counted with its output, and the row rolled in.
+  const auto full = Section34DataModel();
+  const int depth = Section34Mask().depth();
+  auto recent = *full.Slice(0, depth);
+  auto table = *BehaviourTable::Build(Section34Mask(), recent);
+  for (int r = depth; r < full.rows(); ++r) {
+    std::vector<int> row;
+    for (int c = 0; c < full.columns(); ++c) row.push_back(full.at(r, c));
+    const auto state = table.InputStateFor(recent, row);
+    ASSERT_TRUE(state.ok());
+    ASSERT_TRUE(table.Count(*state, row[4]).ok());
+    ASSERT_TRUE(recent.Roll(row).ok());
+    EXPECT_EQ(recent.rows(), depth);
+  }
+  const auto at_once = *BehaviourTable::Build(Section34Mask(), full);
+  EXPECT_EQ(table.windows(), at_once.windows());
+  const auto a = table.Transitions(), b = at_once.Transitions();
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    EXPECT_EQ(a[k].input_levels, b[k].input_levels);
+    EXPECT_EQ(a[k].output_level, b[k].output_level);
+    EXPECT_EQ(a[k].count, b[k].count);
+  }
+  EXPECT_FALSE(table.Count(static_cast<BehaviourTable::InputState>(table.input_states()), 1).ok());
+  EXPECT_FALSE(table.Count(0, table.output_radix()).ok());
+}
+
 TEST(BehaviourTable, RejectsAMaskOfTheWrongShapeForTheSeries) {
   auto narrow = *QualitativeSeries::FromRows({3, 3}, {{1, 1}, {2, 2}, {3, 3}});
   auto table = BehaviourTable::Build(Section34Mask(), narrow);

@@ -72,5 +72,22 @@ TEST(QualitativeSeries, SlicesAndAppendsRows) {
   EXPECT_EQ(series.rows(), 4);  // a rejected row leaves the series as it was
 }
 
+TEST(QualitativeSeries, RollingARowInDropsTheOldestAndKeepsTheLength) {
+  auto series = *QualitativeSeries::FromRows({3, 3}, {{1, 1}, {2, 2}, {3, 3}});
+  const int row[] = {0, 4};  // saturation levels are levels too
+  ASSERT_TRUE(series.Roll(row).ok());
+  EXPECT_EQ(series.rows(), 3);
+  EXPECT_EQ(series.at(0, 0), 2);
+  EXPECT_EQ(series.at(1, 1), 3);
+  EXPECT_EQ(series.at(2, 0), 0);
+  EXPECT_EQ(series.at(2, 1), 4);
+  const int bad[] = {3, 9};
+  EXPECT_FALSE(series.Roll(bad).ok());
+  EXPECT_EQ(series.at(2, 1), 4);  // a rejected row leaves the series as it was
+  auto empty = *QualitativeSeries::FromRows({3, 3}, {});
+  ASSERT_TRUE(empty.Roll(row).ok());
+  EXPECT_EQ(empty.rows(), 0);
+}
+
 }  // namespace
 }  // namespace augur::reasoning

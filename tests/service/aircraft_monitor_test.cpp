@@ -153,7 +153,7 @@ TEST(AircraftMonitor, JitteredAndGappedTelemetryIsReadOnTheModelsGrid) {
 
 TEST(AircraftMonitor, ConfigurationAndLibraryAreChecked) {
   MonitorConfig config;
-  config.stabilisation_s = -1;
+  config.scoring.stabilisation_s = -1;
   EXPECT_FALSE(AircraftMonitor::Create(0, Library(), config).ok());
   config = MonitorConfig{};
   config.initial_model = "B99";

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "augur/plant/aircraft_catalog.h"
 #include "plant_flights.h"
 
@@ -58,9 +60,17 @@ TEST(ThesisModeEvaluation, RecognitionGivesOneTopHypothesisPerFlight) {
   for (const auto& [top, count] : report->top) flights += count;
   EXPECT_EQ(flights, 6);
   EXPECT_EQ(report->per_seed.size(), 6u);
-  // Thesis mode is weak, but never names a model outside the library.
-  for (const auto& top : report->per_seed)
-    EXPECT_TRUE(top == "unrecognised" || top == "B4" || top == "B747" || top == "B5" || top == "B13" || top == "B14");
+  // Thesis mode is weak, but never names a model outside the library, and decides only
+  // on complete data: 200 + 10 rows of B5's 19 s after its 600 s of stabilisation.
+  for (const auto& outcome : report->per_seed) {
+    const std::string& top = outcome.top;
+    EXPECT_TRUE(top == "unrecognised" || top == "B4" || top == "B747" || top == "B5" || top == "B13" ||
+                top == "B14" || top == "undetected" || top == "undecided")
+        << top;
+    if (outcome.decided_s) {
+      EXPECT_GE(*outcome.decided_s - *outcome.alarm_s, 600 + 209 * 19.0);
+    }
+  }
 }
 
 TEST(ThesisModeEvaluation, RecognitionNeedsAnAccident) {
@@ -95,6 +105,36 @@ TEST(AugurModeEvaluation, TheThesisAccidentsAreRecognisedAtTheLibrarysExcitation
     auto report = EvaluateRecognition(Accident(broken), testing::LearnedLibrary(), options);
     ASSERT_TRUE(report.ok()) << report.status().message();
     EXPECT_EQ(report->accuracy(broken), 1.0) << broken;
+    // Sequential consultations decide in less than half the time of the thesis's single
+    // consultation (600 s + 210 rows of 19 s), and never later. (Over 100 flights the
+    // median is under the 20 minutes: augur-eval recognize.)
+    std::vector<double> times = report->time_to_recognition_s(broken);
+    ASSERT_EQ(times.size(), 5u);
+    std::sort(times.begin(), times.end());
+    EXPECT_LT(times[2], (600 + 210 * 19.0) / 2) << broken;
+    EXPECT_LT(times.back(), 600 + 210 * 19.0) << broken;
+  }
+}
+
+TEST(AugurModeEvaluation, OtherPilotInputAmplitudesAreRecognisedToo) {
+  const EvalOptions options = Seeds(1, 5, DecisionMode::kAugur);
+  for (const double scale : {0.67, 1.5}) {
+    EvalFlight flight = Accident("B5");
+    flight.broken->elevator_pulse_rad *= scale;  // the listing's DDE and DTR
+    flight.broken->thrust_pulse_lbf *= scale;
+    auto report = EvaluateRecognition(flight, testing::LearnedLibrary(), options);
+    ASSERT_TRUE(report.ok()) << report.status().message();
+    EXPECT_EQ(report->accuracy("B5"), 1.0) << scale;
+  }
+}
+
+TEST(AugurModeEvaluation, AccidentsOutsideTheLibraryAreUnrecognised) {
+  const EvalOptions options = Seeds(1, 5, DecisionMode::kAugur);
+  // A jammed flap keeps B4's dynamics: B4 is ruled out by its moved operating point.
+  for (const char* unknown : {"FLAPJAM", "AFTCG"}) {
+    auto report = EvaluateRecognition(Accident(unknown), testing::LearnedLibrary(), options);
+    ASSERT_TRUE(report.ok()) << report.status().message();
+    EXPECT_EQ(report->accuracy("unrecognised"), 1.0) << unknown;
   }
 }
 

@@ -7,7 +7,8 @@
 // Each input state is a mixed-radix integer over the mask's inputs, every digit one
 // level 0..n+1, so saturated data fit. The table is incremental: Extend() counts the
 // windows of rows appended to the series since the last call, so one forecasting step
-// costs O(1) per mask rather than a rebuild.
+// costs O(1) per mask rather than a rebuild; Count() adds one window read elsewhere, so
+// a watch that runs for days need not keep every row.
 //
 // Thread safety: a value; const methods may be called concurrently, Extend may not.
 #pragma once
@@ -45,6 +46,11 @@ class BehaviourTable {
   // Counts the windows ending at the rows appended to `series` since the last
   // Build/Extend. `series` must be the same series, grown only at its end.
   Status Extend(const QualitativeSeries& series);
+
+  // Counts one window read elsewhere: its input state (from InputStateFor) and its
+  // output level. For a reader that keeps only the last depth rows of its past, which
+  // Extend cannot follow; a table is grown either this way or by Extend, not both.
+  Status Count(InputState state, int output);
 
   // The input state read by the mask when the upper rows are the last depth rows of
   // `past` and the bottom row is `present` (one level per column; the output columns of

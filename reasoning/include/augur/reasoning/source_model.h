@@ -87,6 +87,9 @@ class QualitativeSeries {
 
   // Appends one row (one level per column), validating every level.
   Status Append(std::span<const int> row);
+  // Appends one row and drops the oldest, validating like Append: a series that holds
+  // only the recent past (the rows a mask reads) keeps its length, zero included.
+  Status Roll(std::span<const int> row);
 
   int rows() const { return columns_.empty() ? 0 : static_cast<int>(columns_.front().size()); }
   int columns() const { return static_cast<int>(columns_.size()); }

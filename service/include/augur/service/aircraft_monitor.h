@@ -6,12 +6,14 @@
 //   consulting -> unrecognised -> (collects fresh data, consults again)
 //
 // Nominal: the current model judges each row at its own interval (Detector: the
-// thesis's alarm filter, or Augur's accumulated surprise). Alarm: the filter fired; the event carries
-// the evidence. Stabilising: the transients are waited out (thesis: 600 s). Collecting:
-// samples are kept until every library model has its past + future rows at its own
-// interval. Consulting: the library is tried (thesis mode: ConsultThesis) and the
-// ranked hypotheses are published; the best accepted model is adopted, or the aircraft
-// is in an unrecognised condition and the library is consulted again on fresh data.
+// thesis's alarm filter, or Augur's accumulated surprise). Alarm: the filter fired; the
+// event carries the evidence. Stabilising: the transients are waited out (thesis 600 s,
+// Augur 180 s). Collecting: samples are kept; the thesis consults once every library
+// model has its past + future rows at its own interval, Augur consults every minute
+// from the first rows on and publishes each provisional ranking until one is decisive
+// (ConsultAugur). Consulting: the ranked hypotheses are published; the best accepted
+// model is adopted, or the aircraft is in an unrecognised condition and the library is
+// consulted again on fresh data.
 //
 // Bad samples (a NaN or infinite channel, a time that does not increase, another
 // aircraft's id) are rejected, counted by cause, and change nothing else.
@@ -51,12 +53,15 @@ const char* MonitorStateName(MonitorState state);
 struct MonitorConfig {
   std::string initial_model = "B4";  // watches a new aircraft
   DetectorConfig detector;           // the mode, and each mode's detector settings
-  double stabilisation_s = 600.0;    // thesis 5.6: transients over 600 s after the accident
-  ConsultationConfig consultation;
+  ConsultationConfig consultation;   // the thesis's consultation (and the rows Augur's may use)
   AugurScoringConfig scoring;        // the consultation's scoring in Augur mode
   double max_gap_s = 6.0;            // samples further apart break the rows
 
   Status Validate() const;
+  // The wait after an alarm before collecting, in the detector's mode.
+  double stabilisation_s() const {
+    return detector.mode == DecisionMode::kThesis ? consultation.stabilisation_s : scoring.stabilisation_s;
+  }
 };
 
 enum class RejectCause { kNonFinite, kNotIncreasing, kWrongAircraft };
@@ -100,6 +105,7 @@ class AircraftMonitor {
                     std::vector<MonitorEvent>& events);
   Status Watch(const TelemetrySample& sample, std::vector<MonitorEvent>& events);
   Status Consult(double time_s, std::vector<MonitorEvent>& events);
+  Status Collect(const TelemetrySample& sample, std::vector<MonitorEvent>& events);
   void Enter(MonitorState state, double time_s, std::string detail, std::vector<MonitorEvent>& events);
 
   AircraftId aircraft_;
@@ -110,7 +116,12 @@ class AircraftMonitor {
   std::optional<Detector> watch_;
   std::optional<GridResampler> resampler_;
   double alarm_time_s_ = 0.0;
+  std::optional<double> last_consult_s_;
   std::vector<TelemetrySample> collected_;
+  // The watched model's operating point: every channel summed over its rows.
+  TelemetrySample operating_sum_;
+  std::int64_t operating_rows_ = 0;
+  std::optional<OperatingPoint> watched_;  // at the last alarm
   library::ConsultationContext context_;  // outcomes of earlier consultations
   std::optional<double> last_time_s_;
   std::int64_t samples_seen_ = 0;

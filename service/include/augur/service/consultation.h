@@ -38,26 +38,55 @@ struct ConsultationConfig {
   int max_alarms_put_aside = 4;      // fmb5 on B14 data: 3 alarms, put aside
   double max_gap_s = 6.0;            // samples further apart break a model's rows
   std::uint64_t seed = 1;            // invented states
+  double stabilisation_s = 600.0;    // thesis 5.6: transients over 600 s after the accident
 };
 
-// Augur's scoring: how well a model explains the post-accident data, in bits per row.
-//   score = (mean surprise of the measured output levels − the masks' training H_m)
-//         + level_weight · Σ_outputs KL(levels seen ‖ levels of the model's normal flight)
-// The surprise uses each mask's behaviour on the data so far with the model's training
-// behaviour as prior (TransitionModel), so a short data model is judged by what the
-// model learned, not only by what it has seen. The best model is recognised when its
-// score is at most `accept_bits`; otherwise the condition is unrecognised.
+// Augur's scoring: how badly a model explains the post-accident data, in bits per row
+// (0: as well as it explains its own normal flight).
 //
-// Measured with augur-eval (library learned with seed 555, flights 1-100): the right
-// model on top in 100 % of B747, B5, B13 flights and 99 % of B14 flights at the
-// library's excitation. Not yet: other pilot-input amplitudes (0.67x, 1.5x break the
-// level distributions) and accidents outside the library (mostly named B4).
+//   score = mean surprise of the measured output levels − the model's normal surprise
+//         + level_weight · Σ_outputs KL(levels seen ‖ levels of the model's normal flight)
+//
+// The surprise is −log2 p(level | input state) under the masks' training behaviour
+// alone (the library's training counts, not adapted to the data, so a wrong model
+// cannot learn the data away); the baseline is the same surprise over the model's own
+// normal flight (the library's normal counts). The KL is bias-corrected for the rows it
+// has ((k − 1) / (2 N ln 2) for k levels seen), so short data are not penalised. Before
+// recoding, the outputs are scaled to the model's training excitation (excitation.h).
+//
+// The model that watched the aircraft when the alarm came is also checked against its
+// own operating point before the alarm: if an output's mean moved by more than
+// `max_operating_shift` central-level widths, the alarm stands and that model is
+// rejected, however well it explains the deviations (a jammed flap leaves B4's
+// dynamics, not its trim).
+//
+// Consultations are sequential: each model is scored on its first rows at its own
+// interval (at least `min_rows`, at most past + future rows); the best model is
+// recognised early once every model is scored, the best scores at most
+// `early_accept_bits` and it leads the runner-up by `decisive_margin_bits`, or when
+// every model has all its rows (complete) and the best is accepted; with none
+// accepted on complete data the condition is unrecognised. The early bar is the
+// stricter one because short data let an accident outside the library look like a
+// near neighbour in it.
 struct AugurScoringConfig {
-  double prior_weight = 20.0;
-  double floor = 0.01;
-  double level_weight = 20.0;   // B5 and B13 forecast each other's data; their levels differ
-  double entropy_weight = 1.0;  // how much of the training H_m is subtracted (0: raw surprise)
-  double accept_bits = 5.0;
+  double floor = 0.01;                // share of probability spread evenly over all levels
+  double level_weight = 20.0;         // B5 and B13 forecast each other's data; their levels differ
+  double accept_bits = 1.5;           // a model's score at most this is accepted
+  double early_accept_bits = 0.5;     // the best model's score that can end a consultation early
+  double decisive_margin_bits = 1.5;  // lead over the runner-up that ends a consultation early
+  int min_rows = 40;                  // rows a model needs before it is scored
+  double max_operating_shift = 1.0;   // central-level widths the watched model's trim may move
+  double stabilisation_s = 180.0;     // after the alarm, before collecting
+  double consult_every_s = 60.0;      // between the sequential consultations
+
+  Status Validate() const;
+};
+
+// The model watching when the alarm came and the mean of every channel over the rows
+// it judged before: its operating point.
+struct OperatingPoint {
+  std::string model;
+  TelemetrySample mean;
 };
 
 enum class Verdict { kAccepted, kPutAside, kRejected, kNotTried };
@@ -85,12 +114,15 @@ struct ModelEvidence {
   double excess_surprise_bits = 0;
   double level_divergence_bits = 0;
   double excitation_factor = 1;        // the outputs' scaling to the training excitation
+  int rows = 0;                        // rows of the data model
+  bool ruled_out = false;              // rejected whatever its score (its operating point moved)
 };
 
 struct ConsultationResult {
   std::vector<ModelEvidence> ranked;   // accepted, put aside, rejected, not tried
   std::optional<std::string> recognised;
   double confidence = 0.0;             // 0..1
+  bool complete = true;                // every model judged on all its rows: final
 };
 
 // How long the collected samples must span for every model to get its rows at its own
@@ -102,11 +134,15 @@ Result<ConsultationResult> ConsultThesis(std::span<const TelemetrySample> collec
                                          const library::ConsultationContext& context,
                                          const ConsultationConfig& config);
 
-// The same consultation with Augur's scoring over the same rows (past + future rows of
-// each model at its own interval).
+// One sequential consultation with Augur's scoring on the samples collected so far.
+// `watched`: the model that raised the alarm and its operating point, if known.
 Result<ConsultationResult> ConsultAugur(std::span<const TelemetrySample> collected,
                                         const library::LibrarySnapshot& library,
                                         const library::ConsultationContext& context,
-                                        const ConsultationConfig& config, const AugurScoringConfig& scoring);
+                                        const ConsultationConfig& config, const AugurScoringConfig& scoring,
+                                        const std::optional<OperatingPoint>& watched = std::nullopt);
+
+// The span the samples must cover for every model to get `rows` rows.
+double SpanForRows(const library::LibrarySnapshot& library, int rows);
 
 }  // namespace augur::service

@@ -66,8 +66,10 @@ class LikelihoodWatch {
   LikelihoodConfig config_;
   std::vector<std::vector<double>> warmup_;
   std::vector<double> mean_;
-  std::optional<reasoning::QualitativeSeries> past_;
+  std::optional<reasoning::QualitativeSeries> past_;  // once started, only the rows the masks read
   std::vector<TransitionModel> outputs_;  // one per mask, in output-column order
+  std::vector<double> values_;            // the row being judged, reused row after row
+  std::vector<reasoning::BehaviourTable::InputState> states_;  // per mask, the row's input state
   bool started_ = false;
   double expected_bits_ = 0.0;
   double evidence_bits_ = 0.0;

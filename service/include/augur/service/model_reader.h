@@ -6,6 +6,7 @@
 #pragma once
 
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "augur/library/library_reader.h"
@@ -22,9 +23,13 @@ class ModelReader {
 
   // The variables' raw values in one sample.
   std::vector<double> Values(const TelemetrySample& sample) const;
+  // The same into `values` (one per variable), for a caller that reads row after row.
+  void Values(const TelemetrySample& sample, std::span<double> values) const;
   // One level per variable, after removing `mean` (per variable; only those with
   // deviation preprocessing use it). A levels field must hold an integer 0..n+1.
   Result<std::vector<int>> Recode(const std::vector<double>& values, const std::vector<double>& mean) const;
+  // The same into `levels` (one per value).
+  Status Recode(std::span<const double> values, std::span<const double> mean, std::span<int> levels) const;
   // The rows recoded into a data model (one row per element of `rows`).
   Result<reasoning::QualitativeSeries> RecodeRows(const std::vector<std::vector<double>>& rows,
                                                   const std::vector<double>& mean) const;

@@ -11,7 +11,7 @@
 // Thread safety: a value owned by one thread.
 #pragma once
 
-#include <unordered_map>
+#include <cstdint>
 #include <vector>
 
 #include "augur/library/library_reader.h"
@@ -35,10 +35,18 @@ class TransitionModel {
   double Probability(reasoning::BehaviourTable::InputState state, int level) const;
   // Counts the windows of rows appended to `data` since the last call.
   Status Extend(const reasoning::QualitativeSeries& data) { return table_.Extend(data); }
+  // Counts one window, its input state from StateFor and its output level: for a caller
+  // that keeps only the rows the mask reads (not both this and Extend).
+  Status Count(reasoning::BehaviourTable::InputState state, int level) { return table_.Count(state, level); }
 
   int output_column() const { return output_column_; }
   int output_levels() const { return output_levels_; }
   double training_entropy_bits() const { return training_entropy_bits_; }  // the mask's H_m
+  // p(o | i) from training alone, as if no data had been counted.
+  double PriorProbability(reasoning::BehaviourTable::InputState state, int level) const;
+  // Mean −log2 PriorProbability over the model's normal flight (the library's normal
+  // counts; H_m without them): what a fitting model's data cost per row.
+  double normal_surprise_bits() const { return normal_surprise_bits_; }
   int depth() const { return table_.mask().depth(); }
 
  private:
@@ -50,13 +58,20 @@ class TransitionModel {
         prior_weight_(prior_weight),
         floor_(floor) {}
 
+  double TrainingPrior(reasoning::BehaviourTable::InputState state, int level) const;  // q(o | i)
+
   reasoning::BehaviourTable table_;
   int output_column_;
   int output_levels_;
   double prior_weight_;
   double floor_;
   double training_entropy_bits_ = 0.0;
-  std::unordered_map<reasoning::BehaviourTable::InputState, std::vector<double>> prior_;
+  double normal_surprise_bits_ = 0.0;
+  // q(o | i) of the input states training saw, flat: the row of state i starts at
+  // prior_[prior_row_[i] · (n + 2)]; prior_row_[i] < 0 for a state training never saw.
+  // Indexed rather than hashed: one lookup per output and row of a watch.
+  std::vector<std::int32_t> prior_row_;  // per input state of the table
+  std::vector<double> prior_;
 };
 
 }  // namespace augur::service

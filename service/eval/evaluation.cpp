@@ -71,6 +71,15 @@ const library::LoadedModel* Find(const library::LibrarySnapshot& library, const 
 
 Result<std::vector<MonitorEvent>> TraceFlight(const EvalFlight& flight, const library::LibrarySnapshot& library,
                                               std::uint64_t seed, const MonitorConfig& config) {
+  auto example = FlyExample(flight, library, seed, config);
+  if (!example.ok()) return example.status();
+  return std::move(example->events);
+}
+
+Result<ExampleFlight> FlyExample(const EvalFlight& flight, const library::LibrarySnapshot& library,
+                                 std::uint64_t seed, const MonitorConfig& config) {
+  const library::LoadedModel* cruise = Find(library, config.initial_model);
+  if (!cruise) return Status::NotFound("the library has no enabled model '" + config.initial_model + "'");
   const double duration = flight.duration_s > 0 ? flight.duration_s
                                                 : flight.accident_s + config.stabilisation_s() +
                                                       RequiredSpan_s(library, config.consultation) + 120;
@@ -78,13 +87,25 @@ Result<std::vector<MonitorEvent>> TraceFlight(const EvalFlight& flight, const li
   if (!samples.ok()) return samples.status();
   auto monitor = AircraftMonitor::Create(0, std::make_shared<const library::LibrarySnapshot>(library), config);
   if (!monitor.ok()) return monitor.status();
-  std::vector<MonitorEvent> all;
+  auto detector = Detector::Create(*cruise, config.detector);
+  if (!detector.ok()) return detector.status();
+  const double interval = cruise->model.sampling_interval_s();
+  auto resampler = GridResampler::Create(interval, std::max(interval, config.max_gap_s));
+  if (!resampler.ok()) return resampler.status();
+  ExampleFlight example;
+  for (int column : cruise->model.source_model().output_columns())
+    example.outputs.push_back(cruise->model.source_model().variable(column).name);
   for (const auto& sample : *samples) {
     auto events = monitor->Observe(sample);
     if (!events.ok()) return events.status();
-    for (auto& e : *events) all.push_back(std::move(e));
+    for (auto& e : *events) example.events.push_back(std::move(e));
+    for (const auto& row : resampler->Push(sample)) {
+      auto judged = detector->Observe(row);
+      if (!judged.ok()) return judged.status();
+      if (*judged) example.rows.push_back(std::move(**judged));
+    }
   }
-  return all;
+  return example;
 }
 
 Result<DetectionReport> EvaluateDetection(const EvalFlight& flight, const library::LibrarySnapshot& library,

@@ -77,6 +77,16 @@ using Progress = std::function<void(int done, int total)>;
 Result<std::vector<MonitorEvent>> TraceFlight(const EvalFlight& flight, const library::LibrarySnapshot& library,
                                               std::uint64_t seed, const MonitorConfig& config);
 
+// The example flight of a report: every row the initial model judged (what it saw,
+// its outputs' names) and every event of the monitor, in time order.
+struct ExampleFlight {
+  std::vector<std::string> outputs;
+  std::vector<Judgement> rows;
+  std::vector<MonitorEvent> events;
+};
+Result<ExampleFlight> FlyExample(const EvalFlight& flight, const library::LibrarySnapshot& library,
+                                 std::uint64_t seed, const MonitorConfig& config);
+
 Result<DetectionReport> EvaluateDetection(const EvalFlight& flight, const library::LibrarySnapshot& library,
                                           const EvalOptions& options, const Progress& progress = {});
 Result<RecognitionReport> EvaluateRecognition(const EvalFlight& flight, const library::LibrarySnapshot& library,

@@ -17,7 +17,7 @@
 #include "augur/library/library_reader.h"
 #include "augur/library/model_validation.h"
 #include "augur/plant/aircraft_catalog.h"
-#include "evaluation.h"
+#include "commands.h"
 
 namespace augur::service::eval {
 namespace {
@@ -25,13 +25,15 @@ namespace {
 constexpr std::string_view kUsage = R"(augur-eval: measure the monitor's decisions over seeded flights of the plant
 
 usage: augur-eval detect --true B747|B5|B13|B14|normal|FILE [options]
-       augur-eval recognize --true B747|B5|B13|B14|FILE [options]
+       augur-eval recognize --true CONDITION[,CONDITION...] [--compare] [options]
        augur-eval trace --true B747|B5|B13|B14|normal|FILE [--seeds N] [options]
 
   detect     the delay from the accident to the first alarm, per flight; with
              --true normal, alarm episodes per hour of normal flight
-  recognize  the library's top hypothesis after the accident, per flight: a confusion
-             row with an "unrecognised" column
+  recognize  the whole monitor from just before the accident to its decision: a
+             confusion row per condition (an "unrecognised" column; right for an
+             accident outside the library, e.g. ICING, AFTCG, FLAPJAM) and the time
+             from the accident to the right decision
   trace      one flight through the whole monitor: every state change, the alarm
              with its evidence, the ranked hypotheses with theirs
 
@@ -56,6 +58,8 @@ std::vector<cli::Option> Options() {
       {"duration", "SECONDS", "length of each flight (default: as long as the evaluation needs)"},
       {"set", "NAME=VALUE", "a constant of the aircraft before the accident", true},
       {"set-broken", "NAME=VALUE", "a constant of the broken aircraft (e.g. DDE=0.0015)", true},
+      {"compare", "", "recognize: also the thesis's rules and Augur's variants, side by side"},
+      {"report", "DIR", "also write DIR/report.md with SVG figures"},
       {"json", "", "print the results as JSON"},
       {"help", "", "show this help"},
   };
@@ -83,11 +87,6 @@ Status Tune(MonitorConfig& config, const std::string& name, double value) {
       return *target = static_cast<int>(value), Status::Ok();
     }
   return Status::InvalidArgument("--tune: unknown knob '" + name + "'");
-}
-
-int Fail(const Status& status, int code) {
-  std::cerr << "augur-eval: " << status.message() << "\n";
-  return code;
 }
 
 Result<std::pair<std::uint64_t, std::uint64_t>> SeedRange(const std::string& text) {
@@ -141,30 +140,6 @@ Result<library::LibrarySnapshot> LoadLibrary(const cli::Arguments& args) {
   return snapshot;
 }
 
-// On a terminal one line that counts up; elsewhere (a log, CI) a line per tenth.
-Progress ProgressLine(const std::string& what) {
-  const bool terminal = ::isatty(2);
-  return [what, terminal](int done, int total) {
-    if (terminal) {
-      std::cerr << "\raugur-eval: " << what << " " << done << "/" << total << " flights"
-                << (done == total ? "\n" : "") << std::flush;
-    } else if (done == total || done % std::max(1, total / 10) == 0) {
-      std::cerr << "augur-eval: " << what << " " << done << "/" << total << " flights\n";
-    }
-  };
-}
-
-struct Stats {
-  double median, p95, max;
-};
-Stats Summarise(std::vector<double> values) {
-  std::sort(values.begin(), values.end());
-  const auto at = [&](double q) {
-    return values[static_cast<std::size_t>(std::ceil(q * static_cast<double>(values.size()))) - 1];
-  };
-  return {at(0.5), at(0.95), values.back()};
-}
-
 int RunDetect(const cli::Arguments& args, const EvalFlight& flight, const library::LibrarySnapshot& library,
               const EvalOptions& options) {
   auto report = EvaluateDetection(flight, library, options, ProgressLine("detect " + flight.truth));
@@ -175,6 +150,22 @@ int RunDetect(const cli::Arguments& args, const EvalFlight& flight, const librar
   const double interval = std::find_if(library.models.begin(), library.models.end(), [&](const auto& m) {
                             return m.stored.name() == options.monitor.initial_model;
                           })->model.sampling_interval_s();
+  if (auto directory = args.Value("report")) {
+    ReportData data;
+    data.title = "augur-eval detect --true " + flight.truth + ", seeds " + std::to_string(options.first_seed) + "-" +
+                 std::to_string(options.last_seed);
+    data.mode = DecisionModeName(options.monitor.detector.mode);
+    char line[160];
+    std::snprintf(line, sizeof line, "%d false alarm episodes in %.1f h of normal flight: %.2f per hour",
+                  report->alarm_episodes, report->watched_hours, report->false_alarms_per_hour());
+    data.summary.push_back(line);
+    if (flight.broken) data.detection_delay_s = report->delay_s;
+    data.sample_interval_s = interval;
+    if (Status s = AddExampleFlight(flight, library, options.first_seed, options.monitor, data); !s.ok())
+      return Fail(s, cli::kExitFailure);
+    if (Status s = WriteReport(*directory, data); !s.ok()) return Fail(s, cli::kExitFailure);
+    std::cerr << "augur-eval: report written to " << *directory << "/report.md\n";
+  }
   if (args.Has("json")) {
     json::Writer w;
     w.BeginObject().Key("true").String(flight.truth).Key("mode").String(DecisionModeName(options.monitor.detector.mode));
@@ -201,71 +192,6 @@ int RunDetect(const cli::Arguments& args, const EvalFlight& flight, const librar
   }
   std::printf("false alarm episodes: %d in %.1f h of watched normal flight = %.2f per hour\n", report->alarm_episodes,
               report->watched_hours, report->false_alarms_per_hour());
-  return cli::kExitOk;
-}
-
-// The decision that is right for `truth`: the model itself, or "unrecognised" for an
-// accident the library does not hold.
-std::string RightDecision(const std::string& truth, const library::LibrarySnapshot& library) {
-  const bool known = std::any_of(library.models.begin(), library.models.end(),
-                                 [&](const auto& m) { return m.stored.name() == truth; });
-  return known ? truth : "unrecognised";
-}
-
-int RunRecognize(const cli::Arguments& args, const EvalFlight& flight, const library::LibrarySnapshot& library,
-                 const EvalOptions& options) {
-  auto report = EvaluateRecognition(flight, library, options, ProgressLine("recognize " + flight.truth));
-  if (!report.ok()) return Fail(report.status(), cli::kExitFailure);
-  std::vector<std::string> columns;
-  for (const auto& m : library.models) columns.push_back(m.stored.name());
-  columns.push_back("unrecognised");
-  for (const char* other : {"undetected", "undecided"})
-    if (report->top.count(other)) columns.push_back(other);
-  const std::string right = RightDecision(flight.truth, library);
-  const std::vector<double> times = report->time_to_recognition_s(right);
-  const auto count = [&](const std::string& c) { return report->top.count(c) ? report->top.at(c) : 0; };
-  if (args.Has("json")) {
-    json::Writer w;
-    w.BeginObject().Key("true").String(flight.truth).Key("right_decision").String(right);
-    w.Key("mode").String(DecisionModeName(options.monitor.detector.mode)).Key("confusion").BeginObject();
-    w.Key(flight.truth).BeginObject();
-    for (const auto& c : columns) w.Key(c).Int(count(c));
-    w.EndObject().EndObject().Key("accuracy").Number(report->accuracy(right));
-    w.Key("time_to_recognition_s").BeginObject();
-    if (!times.empty()) {
-      const Stats t = Summarise(times);
-      w.Key("median").Number(t.median).Key("p95").Number(t.p95).Key("max").Number(t.max);
-    }
-    w.EndObject().Key("flights").BeginArray();
-    for (std::size_t i = 0; i < report->per_seed.size(); ++i) {
-      const auto& o = report->per_seed[i];
-      w.BeginObject().Key("seed").Int(static_cast<std::int64_t>(options.first_seed + i)).Key("decision").String(o.top);
-      w.Key("detection_delay_s");
-      o.alarm_s ? w.Number(*o.alarm_s - flight.accident_s) : w.Null();
-      w.Key("time_to_decision_s");
-      o.decided_s ? w.Number(*o.decided_s - flight.accident_s) : w.Null();
-      w.Key("scores").BeginObject();
-      if (o.decision)
-        for (const auto& m : o.decision->ranked)
-          if (m.verdict != Verdict::kNotTried)
-            w.Key(m.model).BeginObject().Key("score_bits").Number(m.score_bits).Key("surprise_bits")
-                .Number(m.excess_surprise_bits).Key("level_divergence_bits").Number(m.level_divergence_bits)
-                .Key("verdict").String(VerdictName(m.verdict)).EndObject();
-      w.EndObject().EndObject();
-    }
-    w.EndArray().EndObject();
-    std::cout << w.str() << "\n";
-    return cli::kExitOk;
-  }
-  std::printf("condition %s, %d flights, %s mode (right decision: %s)\ndecision:", flight.truth.c_str(),
-              report->flights, DecisionModeName(options.monitor.detector.mode), right.c_str());
-  for (const auto& c : columns) std::printf("  %s %d", c.c_str(), count(c));
-  std::printf("\naccuracy: %.1f %%\n", 100.0 * report->accuracy(right));
-  if (!times.empty()) {
-    const Stats t = Summarise(times);
-    std::printf("time from the accident to the right decision: median %.0f s (%.1f min), 95th percentile %.0f s, max %.0f s\n",
-                t.median, t.median / 60, t.p95, t.max);
-  }
   return cli::kExitOk;
 }
 
@@ -336,27 +262,39 @@ int Main(int argc, char** argv) {
   if (mode != "thesis" && mode != "augur")
     return Fail(Status::InvalidArgument("--mode must be thesis or augur"), cli::kExitBadInput);
 
-  EvalFlight flight;
-  flight.aircraft = *plant::LoadAircraft("B4");
-  flight.truth = args->Value("true").value_or("");
-  if (flight.truth.empty()) return Fail(Status::InvalidArgument("give --true CONDITION"), cli::kExitBadInput);
-  if (flight.truth != "normal") {
-    auto broken = plant::LoadAircraft(flight.truth);
-    if (!broken.ok()) return Fail(broken.status().WithContext("--true"), cli::kExitBadInput);
-    flight.broken = *broken;
-  } else if (command == "recognize") {
-    return Fail(Status::InvalidArgument("recognize needs an accident: --true B747, B5, B13, B14 or a file"),
-                cli::kExitBadInput);
-  }
-  if (Status s = ApplySets(*args, "set", flight.aircraft); !s.ok()) return Fail(s, cli::kExitBadInput);
-  if (flight.broken)
-    if (Status s = ApplySets(*args, "set-broken", *flight.broken); !s.ok()) return Fail(s, cli::kExitBadInput);
+  const std::string truths = args->Value("true").value_or("");
+  if (truths.empty()) return Fail(Status::InvalidArgument("give --true CONDITION"), cli::kExitBadInput);
   auto at = Seconds(*args, "at", 6000);
   auto duration = Seconds(*args, "duration", 0);
   if (!at.ok()) return Fail(at.status(), cli::kExitBadInput);
   if (!duration.ok()) return Fail(duration.status(), cli::kExitBadInput);
-  flight.accident_s = *at;
-  flight.duration_s = *duration;
+  std::vector<EvalFlight> flights;
+  for (std::size_t begin = 0; begin <= truths.size();) {
+    const std::size_t comma = std::min(truths.find(',', begin), truths.size());
+    EvalFlight flight;
+    flight.aircraft = *plant::LoadAircraft("B4");
+    flight.truth = truths.substr(begin, comma - begin);
+    begin = comma + 1;
+    if (flight.truth != "normal") {
+      auto broken = plant::LoadAircraft(flight.truth);
+      if (!broken.ok()) return Fail(broken.status().WithContext("--true"), cli::kExitBadInput);
+      flight.broken = *broken;
+    } else if (command == "recognize") {
+      return Fail(Status::InvalidArgument("recognize needs an accident: --true B747, B5, B13, B14 or a file"),
+                  cli::kExitBadInput);
+    }
+    if (Status s = ApplySets(*args, "set", flight.aircraft); !s.ok()) return Fail(s, cli::kExitBadInput);
+    if (flight.broken)
+      if (Status s = ApplySets(*args, "set-broken", *flight.broken); !s.ok()) return Fail(s, cli::kExitBadInput);
+    flight.accident_s = *at;
+    flight.duration_s = *duration;
+    flights.push_back(std::move(flight));
+  }
+  if (command != "recognize" && flights.size() != 1)
+    return Fail(Status::InvalidArgument(std::string(command) + " takes one --true condition"), cli::kExitBadInput);
+  if (command != "recognize" && args->Has("compare"))
+    return Fail(Status::InvalidArgument("--compare is an option of recognize"), cli::kExitBadInput);
+  const EvalFlight& flight = flights.front();
 
   EvalOptions options;
   auto seeds = SeedRange(args->Value("seeds").value_or("1-20"));
@@ -379,7 +317,7 @@ int Main(int argc, char** argv) {
   if (!library.ok()) return Fail(library.status(), cli::kExitBadInput);
   const int code = command == "detect"    ? RunDetect(*args, flight, *library, options)
                    : command == "trace" ? RunTrace(flight, *library, options)
-                                        : RunRecognize(*args, flight, *library, options);
+                                        : RunRecognize(*args, flights, *library, options);
   if (Status s = FlushStandardOutput(); !s.ok() && code == cli::kExitOk) return Fail(s, cli::kExitFailure);
   return code;
 }

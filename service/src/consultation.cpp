@@ -230,7 +230,7 @@ Result<ModelEvidence> Score(const library::LoadedModel& model, std::span<const T
   ModelEvidence evidence{model.stored.name(), 0, Verdict::kRejected, {}, 0, 0, {}, {}};
   std::vector<double> mean;
   auto data = DataModel(model, collected, {scoring.min_rows, config.past_rows + config.future_rows}, config.max_gap_s,
-                        /*scale_excitation=*/true, evidence, &mean);
+                        scoring.scale_excitation, evidence, &mean);
   if (!data.ok()) return data.status();
   if (!*data) return evidence;
   auto excess = ExcessSurprise(model, **data, scoring.floor);

@@ -24,8 +24,9 @@ Result<std::optional<Judgement>> Detector::Observe(const GridRow& row) {
     if (!step.ok()) return step.status();
     if (!*step) return std::optional<Judgement>();
     WatchStep& s = **step;  // ours to take apart: the judgement moves its evidence
-    Judgement j{s.time_s, s.alarm.alarm(), std::move(s.forecast.saturation), std::move(s.forecast.error), {}, {},
-                s.alarm.moving_average, s.alarm.saturation_alarm && !s.alarm.forecast_alarm};
+    Judgement j{s.time_s,           s.alarm.alarm(), std::move(s.levels), std::move(s.forecast.saturation),
+                std::move(s.forecast.error), {}, {}, s.alarm.moving_average,
+                s.alarm.saturation_alarm && !s.alarm.forecast_alarm};
     j.guessed.reserve(s.forecast.forecasts.size());
     for (const auto& f : s.forecast.forecasts) j.guessed.push_back(f.guessed);
     return std::optional<Judgement>(std::move(j));
@@ -34,7 +35,7 @@ Result<std::optional<Judgement>> Detector::Observe(const GridRow& row) {
   if (!step.ok()) return step.status();
   if (!*step) return std::optional<Judgement>();
   LikelihoodStep& s = **step;  // ours to take apart: the judgement moves its evidence
-  return std::optional<Judgement>(Judgement{s.time_s, s.alarm, std::move(s.saturation), {}, {},
+  return std::optional<Judgement>(Judgement{s.time_s, s.alarm, std::move(s.levels), std::move(s.saturation), {}, {},
                                             std::move(s.surprise_bits), s.evidence_bits, false});
 }
 

@@ -6,6 +6,8 @@
 
 #include <cmath>
 #include <memory>
+#include <chrono>
+#include <cstdio>
 
 #include "plant_flights.h"
 
@@ -160,6 +162,25 @@ TEST(AircraftMonitor, ConfigurationAndLibraryAreChecked) {
   auto monitor = AircraftMonitor::Create(0, Library(), config);
   ASSERT_FALSE(monitor.ok());
   EXPECT_NE(monitor.status().message().find("'B99'"), std::string::npos);
+}
+
+
+TEST(AircraftMonitorExplore, Print) {
+  using clk = std::chrono::steady_clock;
+  auto t0 = clk::now();
+  auto f = DetectionFlight(10800);
+  auto t1 = clk::now();
+  auto monitor = *AircraftMonitor::Create(0, Library(), ThesisMode());
+  double worst = 0, worst_t = 0; double total = 0;
+  for (const auto& s : f) {
+    auto a = clk::now();
+    auto ev = monitor.Observe(s);
+    double d = std::chrono::duration<double>(clk::now() - a).count();
+    total += d;
+    if (d > worst) worst = d, worst_t = s.time_s;
+    for (auto& e : *ev) std::printf("%g kind %d state %s %s\n", e.time_s, (int)e.kind, MonitorStateName(e.state), e.detail.c_str());
+  }
+  std::printf("flight %g s; monitor total %g s, worst %g s at %g\n", std::chrono::duration<double>(t1 - t0).count(), total, worst, worst_t);
 }
 
 }  // namespace

@@ -78,6 +78,7 @@ struct AugurScoringConfig {
   double max_operating_shift = 1.0;   // central-level widths the watched model's trim may move
   double stabilisation_s = 180.0;     // after the alarm, before collecting
   double consult_every_s = 60.0;      // between the sequential consultations
+  bool scale_excitation = true;       // scale the outputs to the training excitation
 
   Status Validate() const;
 };

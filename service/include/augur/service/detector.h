@@ -34,6 +34,7 @@ struct DetectorConfig {
 struct Judgement {
   double time_s;
   bool alarm;
+  std::vector<int> levels;            // the recoded row, one level per variable
   std::vector<int> saturation;        // −1 / 0 / +1
   std::vector<int> errors;            // thesis: forecast − measured; empty in Augur mode
   std::vector<bool> guessed;          // thesis: invented forecasts; empty in Augur mode

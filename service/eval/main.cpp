@@ -222,6 +222,13 @@ int RunTrace(const EvalFlight& flight, const library::LibrarySnapshot& library, 
         break;
       case MonitorEvent::Kind::kHypotheses: {
         const auto& h = *e.hypotheses;
+        if (!h.recognised && !h.complete) {  // a provisional ranking: one line
+          std::printf("%8.0f s  provisional ", e.time_s);
+          for (const auto& m : h.ranked)
+            if (m.verdict != Verdict::kNotTried) std::printf(" %s %.2f", m.model.c_str(), m.score_bits);
+          std::printf(" (bits/row)\n");
+          break;
+        }
         std::printf("%8.0f s  HYPOTHESES   %s (confidence %.2f)\n", e.time_s, e.detail.c_str(), h.confidence);
         int rank = 0;
         for (const auto& m : h.ranked) {

@@ -11,6 +11,8 @@ add_library(augur_monitor
   src/likelihood_watch.cpp
   src/detector.cpp
   src/consultation.cpp
+  src/data_model.cpp
+  src/augur_score.cpp
   src/excitation.cpp
   src/aircraft_monitor.cpp)
 add_library(augur::monitor ALIAS augur_monitor)

@@ -48,15 +48,25 @@ const char* RejectCauseName(RejectCause cause) {
 }
 
 Status MonitorConfig::Validate() const {
-  if (initial_model.empty()) return Status::InvalidArgument("the initial model is not named");
-  if (detector.thesis.warmup_rows < 1) return Status::InvalidArgument("detector.thesis.warmup_rows must be at least 1");
-  if (detector.augur.warmup_rows < 3) return Status::InvalidArgument("detector.augur.warmup_rows must be at least 3");
+  const auto invalid = [](const std::string& what) { return Status::InvalidArgument(what); };
+  if (initial_model.empty()) return invalid("the initial model is not named");
+  if (detector.thesis.warmup_rows < 1) return invalid("detector.thesis.warmup_rows must be at least 1");
+  const auto& augur = detector.augur;
+  if (augur.warmup_rows < 3) return invalid("detector.augur.warmup_rows must be at least 3");
+  if (!(augur.floor > 0 && augur.floor < 1)) return invalid("detector.augur.floor must be in (0, 1)");
+  if (!(augur.prior_weight >= 0) || !std::isfinite(augur.prior_weight))
+    return invalid("detector.augur.prior_weight must be finite and not negative");
+  if (!std::isfinite(augur.drift_bits)) return invalid("detector.augur.drift_bits must be finite");
+  if (!(augur.threshold_bits > 0) || !std::isfinite(augur.threshold_bits))
+    return invalid("detector.augur.threshold_bits must be positive and finite");
   if (!(consultation.stabilisation_s >= 0) || !std::isfinite(consultation.stabilisation_s))
-    return Status::InvalidArgument("consultation.stabilisation_s must not be negative");
+    return invalid("consultation.stabilisation_s must not be negative");
+  if (consultation.past_rows < 3) return invalid("consultation.past_rows must be at least 3");
+  if (consultation.future_rows < 1) return invalid("consultation.future_rows must be at least 1");
   AUGUR_RETURN_IF_ERROR(scoring.Validate());
-  if (!(max_gap_s > 0)) return Status::InvalidArgument("max_gap_s must be positive");
-  if (consultation.past_rows < 3 || consultation.future_rows < 1)
-    return Status::InvalidArgument("consultation needs at least 3 past rows and 1 future row");
+  if (scoring.min_rows > consultation.past_rows + consultation.future_rows)
+    return invalid("scoring.min_rows must not exceed consultation.past_rows + consultation.future_rows");
+  if (!(max_gap_s > 0)) return invalid("max_gap_s must be positive");
   return Status::Ok();
 }
 
@@ -176,8 +186,14 @@ Status AircraftMonitor::Consult(double time_s, std::vector<MonitorEvent>& events
 }
 
 // Keeps the sample and consults when the data are due: the thesis once every model
-// has all its rows, Augur every `consult_every_s` once every model has its first rows.
+// has all its rows, Augur every `consult_every_s` once every model has its first rows;
+// both counted from the last gap.
 Status AircraftMonitor::Collect(const TelemetrySample& sample, std::vector<MonitorEvent>& events) {
+  // A gap breaks every model's rows: the collection starts again after it.
+  if (!collected_.empty() && sample.time_s - collected_.back().time_s > config_.max_gap_s) {
+    collected_.clear();
+    last_consult_s_.reset();
+  }
   collected_.push_back(sample);
   const double span = sample.time_s - collected_.front().time_s;
   if (config_.detector.mode == DecisionMode::kThesis) {

@@ -7,10 +7,8 @@
 #include "augur/reasoning/alarm_filter.h"
 #include "augur/reasoning/forecaster.h"
 #include "augur/reasoning/model_checks.h"
-#include "augur/service/excitation.h"
-#include "augur/service/grid_resampler.h"
-#include "augur/service/model_reader.h"
-#include "augur/service/transition_model.h"
+#include "augur_score.h"
+#include "data_model.h"
 
 namespace augur::service {
 namespace {
@@ -19,70 +17,6 @@ std::string Percent(double share) {
   char buffer[16];
   std::snprintf(buffer, sizeof buffer, "%.1f %%", 100.0 * share);
   return buffer;
-}
-
-// The first `count` consecutive rows (no gap among them) of the samples at `interval_s`.
-Result<std::vector<GridRow>> ConsecutiveRows(std::span<const TelemetrySample> samples, double interval_s,
-                                             double max_gap_s, std::size_t count) {
-  auto resampler = GridResampler::Create(interval_s, std::max(max_gap_s, interval_s));
-  if (!resampler.ok()) return resampler.status();
-  std::vector<GridRow> rows;
-  for (const auto& sample : samples) {
-    for (auto& row : resampler->Push(sample)) {
-      if (row.after_gap) rows.clear();
-      rows.push_back(std::move(row));
-      if (rows.size() == count) return rows;
-    }
-  }
-  return rows;
-}
-
-// The model's data model of the collected samples: its first consecutive rows at its
-// own interval (at least `min_rows`, at most `max_rows`), deviations from their mean
-// (thesis 5.7: the post-accident mean), recoded with its landmarks and saturation
-// levels. With `scale_excitation` the outputs' deviations are first scaled to the
-// model's training excitation. None, with the reason in `evidence`, when the samples
-// do not give enough rows. `mean`, when given, receives the variables' mean.
-struct RowRange {
-  int min_rows, max_rows;
-};
-Result<std::optional<reasoning::QualitativeSeries>> DataModel(const library::LoadedModel& model,
-                                                              std::span<const TelemetrySample> collected,
-                                                              RowRange range, double max_gap_s, bool scale_excitation,
-                                                              ModelEvidence& evidence,
-                                                              std::vector<double>* mean_out = nullptr) {
-  auto reader = ModelReader::Create(model);
-  if (!reader.ok()) return reader.status();
-  const double interval = model.model.sampling_interval_s();
-  auto rows = ConsecutiveRows(collected, interval, max_gap_s, static_cast<std::size_t>(range.max_rows));
-  if (!rows.ok()) return rows.status();
-  if (rows->size() < static_cast<std::size_t>(range.min_rows)) {
-    evidence.verdict = Verdict::kNotTried;
-    char text[96];
-    std::snprintf(text, sizeof text, "only %zu consecutive rows at %g s; it needs %d", rows->size(), interval,
-                  range.min_rows);
-    evidence.reasons.push_back(text);
-    return std::optional<reasoning::QualitativeSeries>();
-  }
-  evidence.rows = static_cast<int>(rows->size());
-  std::vector<std::vector<double>> values;
-  for (const auto& row : *rows) values.push_back(reader->Values(row.sample));
-  const std::vector<double> mean = reader->MeanOf(values);
-  if (scale_excitation) {
-    std::vector<TelemetrySample> samples;
-    for (const auto& row : *rows) samples.push_back(row.sample);
-    const ExcitationScale scale = MeasureExcitation(model.stored, samples);
-    if (!scale.explanation.empty()) evidence.reasons.push_back(scale.explanation);
-    evidence.excitation_factor = scale.factor;
-    for (auto& row : values)
-      for (std::size_t c = 0; c < row.size(); ++c)
-        if (model.stored.variables(static_cast<int>(c)).role() == library::v1::ROLE_OUTPUT)
-          row[c] = mean[c] + scale.factor * (row[c] - mean[c]);
-  }
-  if (mean_out) *mean_out = mean;
-  auto series = reader->RecodeRows(values, mean);
-  if (!series.ok()) return series.status();
-  return std::optional<reasoning::QualitativeSeries>(std::move(series).value());
 }
 
 // Tries one model on the collected data with the thesis's rules.
@@ -138,121 +72,6 @@ Result<ModelEvidence> Try(const library::LoadedModel& model, std::span<const Tel
     evidence.verdict = Verdict::kRejected;
   }
   evidence.reasons.push_back(alarm_text);
-  return evidence;
-}
-
-// The mean surprise per row of the data under the masks' training behaviour, minus
-// the same on the model's normal flight.
-Result<double> ExcessSurprise(const library::LoadedModel& model, const reasoning::QualitativeSeries& series,
-                              double floor) {
-  const auto& source = model.model.source_model();
-  auto past = reasoning::QualitativeSeries::Empty(source);
-  std::vector<TransitionModel> masks;
-  double baseline = 0;
-  for (std::size_t i = 0; i < model.model.masks().size(); ++i) {
-    auto t = TransitionModel::Create(model, i, past, 0.0, floor);
-    if (!t.ok()) return t.status();
-    baseline += t->normal_surprise_bits();
-    masks.push_back(std::move(t).value());
-  }
-  double bits = 0;
-  int judged = 0;
-  std::vector<int> row(static_cast<std::size_t>(source.size()));
-  for (int r = 0; r < series.rows(); ++r) {
-    for (int c = 0; c < source.size(); ++c) row[static_cast<std::size_t>(c)] = series.at(r, c);
-    if (past.rows() >= model.model.masks().front().depth()) {
-      for (const auto& t : masks) {
-        auto state = t.StateFor(past, row);
-        if (!state.ok()) return state.status();
-        bits -= std::log2(t.PriorProbability(*state, row[static_cast<std::size_t>(t.output_column())]));
-      }
-      ++judged;
-    }
-    AUGUR_RETURN_IF_ERROR(past.Append(row));
-  }
-  return (judged ? bits / judged : 0.0) - baseline;
-}
-
-// Σ_outputs KL(levels seen ‖ the normal flight's levels), bits, each bias-corrected for
-// the rows seen; the shares of saturated and central levels go into `evidence`.
-double LevelDivergence(const library::LoadedModel& model, const reasoning::QualitativeSeries& series,
-                       ModelEvidence& evidence) {
-  const auto& source = model.model.source_model();
-  double divergence = 0;
-  for (int column : source.output_columns()) {
-    const auto& v = model.stored.variables(column);
-    const int n = source.variable(column).levels;
-    std::vector<double> seen(static_cast<std::size_t>(n) + 2, 0.0), normal(seen.size(), 1.0);  // +1 smoothing
-    for (int r = 0; r < series.rows(); ++r) seen[series.at(r, column)] += 1;
-    for (int level = 0; level < v.normal_level_counts_size(); ++level)
-      normal[static_cast<std::size_t>(level)] += static_cast<double>(v.normal_level_counts(level));
-    double seen_total = 0, normal_total = 0;
-    int kinds = 0;
-    for (std::size_t l = 0; l < seen.size(); ++l) seen_total += seen[l], normal_total += normal[l], kinds += seen[l] > 0;
-    double kl = 0;
-    for (std::size_t l = 0; l < seen.size(); ++l)
-      if (seen[l] > 0) kl += seen[l] / seen_total * std::log2((seen[l] / seen_total) / (normal[l] / normal_total));
-    divergence += std::max(0.0, kl - (kinds - 1) / (2.0 * seen_total * std::log(2.0)));
-    evidence.outputs.push_back({source.variable(column).name, (seen[0] + seen.back()) / seen_total,
-                                n % 2 ? std::optional<double>(seen[static_cast<std::size_t>((n + 1) / 2)] / seen_total)
-                                      : std::nullopt,
-                                0, 0});
-  }
-  return divergence;
-}
-
-// The outputs whose mean moved from the watched model's operating point by more than
-// `max_shift` central-level widths (the span of the inner landmarks), as reasons.
-std::vector<std::string> OperatingShifts(const library::LoadedModel& model, const std::vector<double>& before,
-                                         const std::vector<double>& after, double factor, double max_shift) {
-  std::vector<std::string> moved;
-  for (int c = 0; c < model.stored.variables_size(); ++c) {
-    const auto& v = model.stored.variables(c);
-    if (v.role() != library::v1::ROLE_OUTPUT || v.preprocessing() != library::v1::PREPROCESSING_DEVIATION ||
-        v.inner_landmarks_size() < 2 || static_cast<std::size_t>(c) >= before.size())
-      continue;
-    const double width = v.inner_landmarks(v.inner_landmarks_size() - 1) - v.inner_landmarks(0);
-    const double shift = factor * (after[static_cast<std::size_t>(c)] - before[static_cast<std::size_t>(c)]) / width;
-    if (std::abs(shift) > max_shift) {
-      char text[160];
-      std::snprintf(text, sizeof text, "its operating point moved: %s by %+.1f central-level widths since the alarm",
-                    v.name().c_str(), shift);
-      moved.push_back(text);
-    }
-  }
-  return moved;
-}
-
-// Augur's score of one model on the collected data.
-Result<ModelEvidence> Score(const library::LoadedModel& model, std::span<const TelemetrySample> collected,
-                            const ConsultationConfig& config, const AugurScoringConfig& scoring,
-                            const std::optional<OperatingPoint>& watched) {
-  ModelEvidence evidence{model.stored.name(), 0, Verdict::kRejected, {}, 0, 0, {}, {}};
-  std::vector<double> mean;
-  auto data = DataModel(model, collected, {scoring.min_rows, config.past_rows + config.future_rows}, config.max_gap_s,
-                        scoring.scale_excitation, evidence, &mean);
-  if (!data.ok()) return data.status();
-  if (!*data) return evidence;
-  auto excess = ExcessSurprise(model, **data, scoring.floor);
-  if (!excess.ok()) return excess.status();
-  evidence.excess_surprise_bits = *excess;
-  evidence.level_divergence_bits = LevelDivergence(model, **data, evidence);
-  evidence.score_bits = evidence.excess_surprise_bits + scoring.level_weight * evidence.level_divergence_bits;
-  char text[160];
-  std::snprintf(text, sizeof text, "score %.2f bits/row over %d rows: surprise %+.2f over its normal flight, level divergence %.3f",
-                evidence.score_bits, evidence.rows, evidence.excess_surprise_bits, evidence.level_divergence_bits);
-  evidence.reasons.push_back(text);
-  std::vector<std::string> moved;
-  if (watched && watched->model == model.stored.name())
-    moved = OperatingShifts(model, ModelReader::Create(model)->Values(watched->mean), mean, evidence.excitation_factor,
-                            scoring.max_operating_shift);
-  evidence.ruled_out = !moved.empty();
-  evidence.verdict = evidence.score_bits <= scoring.accept_bits && !evidence.ruled_out ? Verdict::kAccepted : Verdict::kRejected;
-  if (evidence.score_bits > scoring.accept_bits) {
-    std::snprintf(text, sizeof text, "above the acceptance of %.2f bits/row", scoring.accept_bits);
-    evidence.reasons.push_back(text);
-  }
-  for (auto& reason : moved) evidence.reasons.push_back(std::move(reason));
   return evidence;
 }
 
@@ -370,7 +189,7 @@ Result<ConsultationResult> ConsultAugur(std::span<const TelemetrySample> collect
   if (scoring.min_rows > config.past_rows + config.future_rows)
     return Status::InvalidArgument("scoring.min_rows must not exceed the consultation's past + future rows");
   auto result = Consult(
-      library, context, [&](const library::LoadedModel& m) { return Score(m, collected, config, scoring, watched); },
+      library, context, [&](const library::LoadedModel& m) { return ScoreModel(m, collected, config, scoring, watched); },
       [](const ModelEvidence& a, const ModelEvidence& b) {
         const bool ta = a.verdict != Verdict::kNotTried, tb = b.verdict != Verdict::kNotTried;
         if (ta != tb) return ta;

@@ -1,61 +1,247 @@
-// The monitor's state machine over sample streams: the thesis's B4/B747 flight, and
-// hand-made bad samples.
+// The monitor's state machine (aircraft_monitor.h) over sample streams: every
+// transition of both modes, jitter, gaps and bad samples. The streams are the plant's
+// B4 in normal flight (INPT=4, CINT=1 s, seed 555), its accidents, and hand-made
+// changes to them; every expected time is computed by hand from the configuration, the
+// models' sampling intervals (B4 6 s, B747 11 s, B5 19 s, B13 16 s, B14 12 s) and the
+// grid anchored at t = 0 (grid_resampler.h): a row at k·interval is emitted by the first
+// sample at or after it, so with samples on whole seconds a row's time is the time of
+// the sample that completes it.
 #include "augur/service/aircraft_monitor.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
+#include <limits>
+#include <map>
 #include <memory>
-#include <chrono>
-#include <cstdio>
+#include <ostream>
+#include <random>
+#include <set>
+#include <string>
+#include <tuple>
+#include <utility>
+#include <vector>
 
 #include "plant_flights.h"
 
 namespace augur::service {
+
+// Names in gtest's messages.
+[[maybe_unused]] static void PrintTo(MonitorState state, std::ostream* os) { *os << MonitorStateName(state); }
+[[maybe_unused]] static void PrintTo(RejectCause cause, std::ostream* os) { *os << RejectCauseName(cause); }
+[[maybe_unused]] static void PrintTo(Verdict verdict, std::ostream* os) { *os << VerdictName(verdict); }
+
 namespace {
 
 using testing::Fly;
 using testing::LearnedLibrary;
+using Kind = MonitorEvent::Kind;
+using Snapshot = std::shared_ptr<const library::LibrarySnapshot>;
 
-std::shared_ptr<const library::LibrarySnapshot> Library() {
-  return std::make_shared<const library::LibrarySnapshot>(LearnedLibrary());
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// ---- Libraries -------------------------------------------------------------------
+
+// The thesis's five models, learned from the plant once per test program.
+Snapshot Library() {
+  static const Snapshot library = std::make_shared<const library::LibrarySnapshot>(LearnedLibrary());
+  return library;
 }
 
-// Thesis 5.6: B4 in normal flight (INPT=4, CINT=1 s) broken into B747 at 6000 s.
-std::vector<TelemetrySample> DetectionFlight(double duration_s) {
-  plant::Scenario s;
-  s.broken = *plant::LoadAircraft("B747");
-  s.settings.driving_function = 4;
-  s.settings.communication_interval_s = 1;
-  s.settings.accident_time_s = 6000;
-  s.settings.duration_s = duration_s;
-  return Fly(s);
+// The thesis's library with only B4 enabled: every accident is outside it.
+Snapshot OnlyB4() {
+  static const Snapshot library = [] {
+    library::LibrarySnapshot s = LearnedLibrary();
+    for (auto& model : s.all) model.set_enabled(model.name() == "B4");
+    std::erase_if(s.models, [](const library::LoadedModel& m) { return m.stored.name() != "B4"; });
+    return std::make_shared<const library::LibrarySnapshot>(std::move(s));
+  }();
+  return library;
 }
 
-struct MonitorRun {
-  std::vector<MonitorEvent> events;
-  std::vector<MonitorState> states;  // every state entered, in order
-};
+double IntervalOf(const library::LibrarySnapshot& library, const std::string& model) {
+  for (const auto& m : library.models)
+    if (m.stored.name() == model) return m.model.sampling_interval_s();
+  ADD_FAILURE() << "no model " << model;
+  return 0;
+}
 
-MonitorRun Feed(AircraftMonitor& monitor, const std::vector<TelemetrySample>& samples) {
-  MonitorRun run;
-  for (const auto& sample : samples) {
-    auto events = monitor.Observe(sample);
-    EXPECT_TRUE(events.ok()) << events.status().message();
-    if (!events.ok()) break;
-    for (auto& e : *events) {
-      if (e.kind == MonitorEvent::Kind::kStateChanged) run.states.push_back(e.state);
-      run.events.push_back(std::move(e));
-    }
+// ---- Streams ----------------------------------------------------------------------
+
+// B4 in normal flight (INPT=4, CINT=1 s), broken into `broken` at `accident_s` if
+// given; samples on whole seconds 0..duration_s. Flights are cached per program.
+const std::vector<TelemetrySample>& Flight(const std::string& broken, double accident_s, double duration_s) {
+  static std::map<std::tuple<std::string, double, double>, std::vector<TelemetrySample>> cache;
+  auto& samples = cache[{broken, accident_s, duration_s}];
+  if (samples.empty()) {
+    plant::Scenario s;
+    if (!broken.empty()) s.broken = *plant::LoadAircraft(broken);
+    s.settings.driving_function = 4;
+    s.settings.communication_interval_s = 1;
+    s.settings.accident_time_s = broken.empty() ? 1e9 : accident_s;
+    s.settings.duration_s = duration_s;
+    samples = Fly(s);
   }
-  return run;
+  return samples;
 }
+const std::vector<TelemetrySample>& NormalFlight(double duration_s) { return Flight("", 0, duration_s); }
+// Thesis 5.6: broken at 6000 s.
+const std::vector<TelemetrySample>& Accident(const std::string& broken, double duration_s) {
+  return Flight(broken, 6000, duration_s);
+}
+
+// The samples with from_s <= t < to_s.
+std::vector<TelemetrySample> Between(const std::vector<TelemetrySample>& samples, double from_s,
+                                     double to_s = kInf) {
+  std::vector<TelemetrySample> out;
+  for (const auto& s : samples)
+    if (s.time_s >= from_s && s.time_s < to_s) out.push_back(s);
+  return out;
+}
+
+// A dead feed: the samples with from_s < t < to_s are lost.
+std::vector<TelemetrySample> WithGap(std::vector<TelemetrySample> samples, double from_s, double to_s) {
+  std::erase_if(samples, [&](const TelemetrySample& s) { return s.time_s > from_s && s.time_s < to_s; });
+  return samples;
+}
+
+// A hand-made step from from_s on (up to to_s) in the three outputs the models read
+// (l, v, γ), far beyond the outer limits of every model's recoding (B4: about ±11,000
+// lbf, ±7 ft/s, ±0.012 rad): every output saturates.
+std::vector<TelemetrySample> WithSaturatingStep(std::vector<TelemetrySample> samples, double from_s,
+                                                double to_s = kInf) {
+  for (auto& s : samples)
+    if (s.time_s >= from_s && s.time_s < to_s) {
+      s.lift_lbf += 60000;
+      s.airspeed_ft_s += 40;
+      s.flight_path_rad += 0.06;
+    }
+  return samples;
+}
+
+// Every sample restamped k + δ, δ uniform in ±amplitude_s (seeded): samples about 1 s
+// apart (0.4..1.6 s), each still the nearest to its own whole second.
+std::vector<TelemetrySample> Jittered(std::vector<TelemetrySample> samples, double amplitude_s) {
+  std::mt19937_64 random(42);
+  std::uniform_real_distribution<double> jitter(-amplitude_s, amplitude_s);
+  for (auto& s : samples) s.time_s += jitter(random);
+  return samples;
+}
+
+// A sample of the normal flight, restamped: for hand-made streams of a few samples.
+TelemetrySample SampleAt(double time_s, AircraftId aircraft = 0) {
+  TelemetrySample s = NormalFlight(200)[100];
+  s.time_s = time_s;
+  s.aircraft_id = aircraft;
+  return s;
+}
+
+// ---- Running a monitor --------------------------------------------------------------
 
 MonitorConfig ThesisMode() {
   MonitorConfig config;
   config.detector.mode = DecisionMode::kThesis;
   return config;
 }
+MonitorConfig AugurMode() { return MonitorConfig{}; }  // the default mode
+
+AircraftMonitor Monitor(const MonitorConfig& config, Snapshot library = Library(), AircraftId aircraft = 0) {
+  auto monitor = AircraftMonitor::Create(aircraft, std::move(library), config);
+  EXPECT_TRUE(monitor.ok()) << monitor.status().message();
+  return std::move(monitor).value();
+}
+
+struct MonitorRun {
+  std::vector<MonitorEvent> events;
+  std::vector<MonitorState> states;  // every state entered, in order
+
+  std::vector<const MonitorEvent*> Of(Kind kind) const {
+    std::vector<const MonitorEvent*> out;
+    for (const auto& e : events)
+      if (e.kind == kind) out.push_back(&e);
+    return out;
+  }
+  // The events at exactly time_s, in order.
+  std::vector<const MonitorEvent*> At(double time_s) const {
+    std::vector<const MonitorEvent*> out;
+    for (const auto& e : events)
+      if (e.time_s == time_s) out.push_back(&e);
+    return out;
+  }
+  const MonitorEvent* First(Kind kind, double after_s = -kInf) const {
+    for (const auto& e : events)
+      if (e.kind == kind && e.time_s > after_s) return &e;
+    return nullptr;
+  }
+  const MonitorEvent* Entered(MonitorState state, double after_s = -kInf) const {
+    for (const auto& e : events)
+      if (e.kind == Kind::kStateChanged && e.state == state && e.time_s > after_s) return &e;
+    return nullptr;
+  }
+};
+
+// Feeds the samples; `after_each` sees the monitor after every sample.
+MonitorRun Feed(AircraftMonitor& monitor, const std::vector<TelemetrySample>& samples,
+                const std::function<void(const TelemetrySample&, const AircraftMonitor&)>& after_each = {}) {
+  MonitorRun run;
+  for (const auto& sample : samples) {
+    auto events = monitor.Observe(sample);
+    EXPECT_TRUE(events.ok()) << "t = " << sample.time_s << ": " << events.status().message();
+    if (!events.ok()) break;
+    for (auto& e : *events) {
+      if (e.kind == Kind::kStateChanged) run.states.push_back(e.state);
+      run.events.push_back(std::move(e));
+    }
+    if (after_each) after_each(sample, monitor);
+  }
+  return run;
+}
+
+// The events as "kind state @time" lines, for comparing runs and readable failures.
+std::string Describe(const MonitorEvent& e) {
+  static const char* const kKinds[] = {"state", "alarm", "hypotheses", "rejected"};
+  std::string text = std::string(kKinds[static_cast<int>(e.kind)]) + " " + MonitorStateName(e.state) + " @" +
+                     std::to_string(e.time_s);
+  if (e.hypotheses) text += e.hypotheses->recognised ? " recognised " + *e.hypotheses->recognised : " none";
+  return text;
+}
+std::vector<std::string> Describe(const std::vector<const MonitorEvent*>& events) {
+  std::vector<std::string> out;
+  for (const auto* e : events) out.push_back(Describe(*e));
+  return out;
+}
+std::vector<Kind> KindsOf(const std::vector<const MonitorEvent*>& events) {
+  std::vector<Kind> out;
+  for (const auto* e : events) out.push_back(e->kind);
+  return out;
+}
+
+// The first grid instant k·interval at or after t.
+double FirstGridInstant(double t, double interval) { return std::ceil(t / interval) * interval; }
+
+// The time at which samples on whole seconds from `first_s` on give every model of the
+// library `rows` consecutive rows at its own interval (its grid anchored at t = 0).
+double RowsCompleteAt(const library::LibrarySnapshot& library, double first_s, int rows) {
+  double t = 0;
+  for (const auto& m : library.models) {
+    const double interval = m.model.sampling_interval_s();
+    t = std::max(t, FirstGridInstant(first_s, interval) + (rows - 1) * interval);
+  }
+  return std::ceil(t);
+}
+
+// The first of the Augur consultations at first_s + k·every_s that is at or after t.
+double ConsultationAtOrAfter(double t, double first_s, double every_s) {
+  return first_s + std::ceil((t - first_s) / every_s) * every_s;
+}
+
+// Thesis 5.6: B4 in normal flight (INPT=4, CINT=1 s) broken into B747 at 6000 s.
+std::vector<TelemetrySample> DetectionFlight(double duration_s) { return Accident("B747", duration_s); }
+
+// ---- The thesis's flight end to end, and the first checks ---------------------------
 
 TEST(AircraftMonitor, DetectsStabilisesCollectsAndConsultsOnTheThesisFlight) {
   auto monitor = *AircraftMonitor::Create(0, Library(), ThesisMode());
@@ -164,23 +350,873 @@ TEST(AircraftMonitor, ConfigurationAndLibraryAreChecked) {
   EXPECT_NE(monitor.status().message().find("'B99'"), std::string::npos);
 }
 
+// ---- The models' intervals, which every hand computation below uses -----------------
 
-TEST(AircraftMonitorExplore, Print) {
-  using clk = std::chrono::steady_clock;
-  auto t0 = clk::now();
-  auto f = DetectionFlight(10800);
-  auto t1 = clk::now();
-  auto monitor = *AircraftMonitor::Create(0, Library(), ThesisMode());
-  double worst = 0, worst_t = 0; double total = 0;
-  for (const auto& s : f) {
-    auto a = clk::now();
-    auto ev = monitor.Observe(s);
-    double d = std::chrono::duration<double>(clk::now() - a).count();
-    total += d;
-    if (d > worst) worst = d, worst_t = s.time_s;
-    for (auto& e : *ev) std::printf("%g kind %d state %s %s\n", e.time_s, (int)e.kind, MonitorStateName(e.state), e.detail.c_str());
+TEST(AircraftMonitorStateMachine, TheHandComputationsUseTheLibrarysIntervalsAndTheConfiguredSpans) {
+  const auto& library = *Library();
+  EXPECT_EQ(IntervalOf(library, "B4"), 6.0);
+  EXPECT_EQ(IntervalOf(library, "B747"), 11.0);
+  EXPECT_EQ(IntervalOf(library, "B5"), 19.0);
+  EXPECT_EQ(IntervalOf(library, "B13"), 16.0);
+  EXPECT_EQ(IntervalOf(library, "B14"), 12.0);
+  // The slowest model (B5) sets both spans: 40 rows and 200 + 10 rows of 19 s.
+  EXPECT_EQ(SpanForRows(library, AugurScoringConfig{}.min_rows), 19.0 * 40);
+  EXPECT_EQ(RequiredSpan_s(library, ConsultationConfig{}), 19.0 * 210);
+  EXPECT_EQ(SpanForRows(*OnlyB4(), AugurScoringConfig{}.min_rows), 6.0 * 40);
+  EXPECT_EQ(RequiredSpan_s(*OnlyB4(), ConsultationConfig{}), 6.0 * 210);
+  // The wait after an alarm follows the mode.
+  EXPECT_EQ(ThesisMode().stabilisation_s(), 600.0);
+  EXPECT_EQ(AugurMode().stabilisation_s(), 180.0);
+  MonitorConfig both = ThesisMode();
+  both.consultation.stabilisation_s = 300;
+  both.scoring.stabilisation_s = 120;
+  EXPECT_EQ(both.stabilisation_s(), 300.0);
+  both.detector.mode = DecisionMode::kAugur;
+  EXPECT_EQ(both.stabilisation_s(), 120.0);
+}
+
+// ---- warming up -> nominal ---------------------------------------------------------
+
+// The first sample at 1001 s: B4's first grid instant is 1002 s, its n-th row is at
+// 1002 + (n - 1)·6 s.
+void ExpectNominalAfterWarmupRows(const MonitorConfig& config, int warmup_rows) {
+  auto monitor = Monitor(config);
+  EXPECT_EQ(monitor.state(), MonitorState::kWarmingUp);
+  EXPECT_EQ(monitor.current_model(), "B4");
+  const double nominal_s = 1002 + (warmup_rows - 1) * 6.0;
+  // Up to one more row: thesis mode may raise a false alarm soon after a short warm-up.
+  const MonitorRun run = Feed(monitor, Between(NormalFlight(7200), 1001, nominal_s + 7),
+                              [&](const TelemetrySample& s, const AircraftMonitor& m) {
+                                EXPECT_EQ(m.state(), s.time_s < nominal_s ? MonitorState::kWarmingUp
+                                                                          : MonitorState::kNominal)
+                                    << "t = " << s.time_s;
+                              });
+  ASSERT_EQ(run.events.size(), 1u) << ::testing::PrintToString(Describe(run.Of(Kind::kStateChanged)));
+  EXPECT_EQ(run.events[0].kind, Kind::kStateChanged);
+  EXPECT_EQ(run.events[0].state, MonitorState::kNominal);
+  EXPECT_EQ(run.events[0].time_s, nominal_s);
+  EXPECT_EQ(monitor.current_model(), "B4");
+  EXPECT_EQ(monitor.samples_seen(), static_cast<std::int64_t>(nominal_s + 7 - 1001));
+}
+
+TEST(AircraftMonitorStateMachine, AugurModeIsNominalAfterExactlyWarmupRowsOfSixSeconds) {
+  MonitorConfig config = AugurMode();
+  ExpectNominalAfterWarmupRows(config, config.detector.augur.warmup_rows);  // 200 rows: 2196 s
+  config.detector.augur.warmup_rows = 50;
+  ExpectNominalAfterWarmupRows(config, 50);  // 1296 s
+}
+
+TEST(AircraftMonitorStateMachine, ThesisModeIsNominalAfterExactlyWarmupRowsOfSixSeconds) {
+  MonitorConfig config = ThesisMode();
+  config.detector.thesis.warmup_rows = 300;  // 2796 s (the thesis's 990 rows: below)
+  ExpectNominalAfterWarmupRows(config, 300);
+}
+
+TEST(AircraftMonitorStateMachine, ThesisModeFromTimeZeroIsNominalAt5934Seconds) {
+  // Thesis 5.6: the first 990 rows of 6 s are the past; rows at 0, 6, ..., 5934 s.
+  auto monitor = Monitor(ThesisMode());
+  const MonitorRun run = Feed(monitor, Between(NormalFlight(7200), 0, 5940));
+  ASSERT_EQ(run.events.size(), 1u);
+  EXPECT_EQ(run.events[0].state, MonitorState::kNominal);
+  EXPECT_EQ(run.events[0].time_s, (ThesisMode().detector.thesis.warmup_rows - 1) * 6.0);
+}
+
+// ---- nominal -> alarm -> stabilising ------------------------------------------------
+
+// Augur mode from 4501 s: nominal at 4506 + 199·6 = 5700 s.
+constexpr double kAugurStart_s = 4501, kAugurNominal_s = 5700;
+
+TEST(AircraftMonitorStateMachine, AugurModeAlarmsOnTheFirstRowOfASaturatingStepAndStabilises) {
+  auto monitor = Monitor(AugurMode());
+  // The step starts between samples: the first row after it is B4's 5802 s.
+  const auto samples = WithSaturatingStep(Between(NormalFlight(7200), kAugurStart_s, 5900), 5800.5);
+  const MonitorRun run = Feed(monitor, samples);
+  ASSERT_EQ(run.events.size(), 3u) << ::testing::PrintToString(Describe(run.Of(Kind::kStateChanged)));
+  EXPECT_EQ(run.events[0].state, MonitorState::kNominal);
+  EXPECT_EQ(run.events[0].time_s, kAugurNominal_s);
+  const MonitorEvent& alarm = run.events[1];
+  EXPECT_EQ(alarm.kind, Kind::kAlarm);
+  EXPECT_EQ(alarm.state, MonitorState::kAlarm);
+  EXPECT_EQ(alarm.time_s, 5802);
+  ASSERT_TRUE(alarm.alarm.has_value());
+  EXPECT_TRUE(alarm.alarm->alarm);
+  EXPECT_EQ(alarm.alarm->time_s, 5802);
+  EXPECT_EQ(alarm.alarm->saturation, (std::vector<int>{1, 1, 1}));  // l, v, γ above level n
+  EXPECT_EQ(alarm.alarm->surprise_bits.size(), 3u);
+  EXPECT_TRUE(alarm.alarm->errors.empty());  // no forecast errors in Augur mode
+  EXPECT_GE(alarm.alarm->evidence, AugurMode().detector.augur.threshold_bits);
+  EXPECT_EQ(alarm.detail, "saturated outputs under B4 (augur mode)");
+  EXPECT_EQ(run.events[2].kind, Kind::kStateChanged);
+  EXPECT_EQ(run.events[2].state, MonitorState::kStabilising);
+  EXPECT_EQ(run.events[2].time_s, 5802);
+  EXPECT_EQ(monitor.state(), MonitorState::kStabilising);
+  EXPECT_EQ(run.states, (std::vector<MonitorState>{MonitorState::kNominal, MonitorState::kStabilising}));
+}
+
+TEST(AircraftMonitorStateMachine, ThesisModeAlarmsOnTheFirstRowOfASaturatingStepAndStabilises) {
+  MonitorConfig config = ThesisMode();
+  auto monitor = Monitor(config);
+  // Nominal at 5934 s; the step from 5960.5 s: the first row after it is 5964 s.
+  const auto samples = WithSaturatingStep(Between(NormalFlight(7200), 0, 6000), 5960.5);
+  const MonitorRun run = Feed(monitor, samples);
+  ASSERT_EQ(run.events.size(), 3u) << ::testing::PrintToString(Describe(run.Of(Kind::kStateChanged)));
+  EXPECT_EQ(run.events[0].state, MonitorState::kNominal);
+  EXPECT_EQ(run.events[0].time_s, 5934);
+  const MonitorEvent& alarm = run.events[1];
+  EXPECT_EQ(alarm.kind, Kind::kAlarm);
+  EXPECT_EQ(alarm.state, MonitorState::kAlarm);
+  EXPECT_EQ(alarm.time_s, 5964);
+  ASSERT_TRUE(alarm.alarm.has_value());
+  EXPECT_TRUE(alarm.alarm->alarm);
+  EXPECT_EQ(alarm.alarm->saturation, (std::vector<int>{1, 1, 1}));
+  EXPECT_EQ(alarm.alarm->errors.size(), 3u);  // the thesis's forecast errors of l, v, γ
+  EXPECT_TRUE(alarm.alarm->surprise_bits.empty());
+  EXPECT_EQ(alarm.detail, "saturated outputs under B4 (thesis mode)");
+  EXPECT_EQ(run.events[2].state, MonitorState::kStabilising);
+  EXPECT_EQ(run.events[2].time_s, 5964);
+}
+
+TEST(AircraftMonitorStateMachine, TheB747AccidentAlarmsOnItsFirstRowInBothModesWithTheEvidence) {
+  for (const DecisionMode mode : {DecisionMode::kThesis, DecisionMode::kAugur}) {
+    SCOPED_TRACE(DecisionModeName(mode));
+    MonitorConfig config;
+    config.detector.mode = mode;
+    auto monitor = Monitor(config);
+    const double start = mode == DecisionMode::kThesis ? 0 : kAugurStart_s;
+    const MonitorRun run = Feed(monitor, Between(Accident("B747", 6100), start));
+    ASSERT_EQ(run.Of(Kind::kAlarm).size(), 1u);
+    // 6000 s is a grid instant whose sample is still B4's; B747's first row is 6006 s.
+    EXPECT_EQ(KindsOf(run.At(6006)), (std::vector<Kind>{Kind::kAlarm, Kind::kStateChanged}));
+    const MonitorEvent& alarm = *run.First(Kind::kAlarm);
+    EXPECT_EQ(alarm.time_s, 6006);
+    ASSERT_TRUE(alarm.alarm.has_value());
+    EXPECT_EQ(alarm.alarm->time_s, 6006);
+    EXPECT_EQ(alarm.alarm->saturation.size(), 3u);
+    if (mode == DecisionMode::kThesis) {
+      EXPECT_EQ(alarm.alarm->errors.size(), 3u);
+    } else {
+      EXPECT_EQ(alarm.alarm->surprise_bits.size(), 3u);
+      EXPECT_GE(alarm.alarm->evidence, config.detector.augur.threshold_bits);
+    }
+    EXPECT_EQ(run.states.back(), MonitorState::kStabilising);
   }
-  std::printf("flight %g s; monitor total %g s, worst %g s at %g\n", std::chrono::duration<double>(t1 - t0).count(), total, worst, worst_t);
+}
+
+// ---- stabilising -> collecting ------------------------------------------------------
+
+// The step at 5800.5 s (alarm at 5802 s in Augur mode, at the thesis's nominal row of
+// 5964 s from 5960.5 s) and collecting exactly stabilisation_s() after the alarm.
+void ExpectCollectingAfterStabilisation(const MonitorConfig& config) {
+  const bool thesis = config.detector.mode == DecisionMode::kThesis;
+  const double start = thesis ? 0 : kAugurStart_s, step = thesis ? 5960.5 : 5800.5;
+  const double alarm_s = thesis ? 5964 : 5802;
+  const double collecting_s = alarm_s + config.stabilisation_s();
+  auto monitor = Monitor(config);
+  std::int64_t seen_at_alarm = 0;
+  const auto samples = WithSaturatingStep(Between(NormalFlight(7200), start, collecting_s + 30), step);
+  const MonitorRun run = Feed(monitor, samples, [&](const TelemetrySample& s, const AircraftMonitor& m) {
+    if (s.time_s == alarm_s) seen_at_alarm = m.samples_seen();
+    if (s.time_s >= alarm_s) {
+      EXPECT_EQ(m.state(), s.time_s < collecting_s ? MonitorState::kStabilising : MonitorState::kCollecting)
+          << "t = " << s.time_s;
+    }
+  });
+  const MonitorEvent* collecting = run.Entered(MonitorState::kCollecting);
+  ASSERT_NE(collecting, nullptr);
+  EXPECT_EQ(collecting->time_s, collecting_s);
+  // Nothing happens in between; the samples are still counted.
+  for (const auto& e : run.events)
+    if (e.time_s > alarm_s) {
+      EXPECT_EQ(&e, collecting) << Describe(e);
+    }
+  EXPECT_EQ(monitor.samples_seen(), seen_at_alarm + static_cast<std::int64_t>(collecting_s + 30 - 1 - alarm_s));
+}
+
+TEST(AircraftMonitorStateMachine, ThesisModeCollectsExactlyConsultationStabilisationSAfterTheAlarm) {
+  ExpectCollectingAfterStabilisation(ThesisMode());  // 600 s
+  MonitorConfig config = ThesisMode();
+  config.consultation.stabilisation_s = 250;
+  config.scoring.stabilisation_s = 17;  // Augur's: not used in thesis mode
+  ExpectCollectingAfterStabilisation(config);
+}
+
+TEST(AircraftMonitorStateMachine, AugurModeCollectsExactlyScoringStabilisationSAfterTheAlarm) {
+  ExpectCollectingAfterStabilisation(AugurMode());  // 180 s
+  MonitorConfig config = AugurMode();
+  config.scoring.stabilisation_s = 75;
+  config.consultation.stabilisation_s = 17;  // the thesis's: not used in Augur mode
+  ExpectCollectingAfterStabilisation(config);
+}
+
+TEST(AircraftMonitorStateMachine, ZeroStabilisationCollectsFromTheSampleAfterTheAlarm) {
+  MonitorConfig config = AugurMode();
+  config.scoring.stabilisation_s = 0;
+  auto monitor = Monitor(config);
+  const MonitorRun run =
+      Feed(monitor, WithSaturatingStep(Between(NormalFlight(7200), kAugurStart_s, 5810), 5800.5));
+  const MonitorEvent* collecting = run.Entered(MonitorState::kCollecting);
+  ASSERT_NE(collecting, nullptr);
+  EXPECT_EQ(collecting->time_s, 5803);  // the alarm sample itself is not collected
+}
+
+// ---- Augur: collecting -> (provisional hypotheses) -> consulting -> recognised --------
+
+// B747 at 6000 s, watched from 4501 s: alarm at 6006 s, collecting at 6186 s, the first
+// consultation when the slowest model (B5, 19 s) has its 40 rows: 6186 + 760 = 6946 s,
+// then one every 60 s.
+constexpr double kB747Alarm_s = 6006, kB747Collecting_s = 6186, kB747FirstConsultation_s = 6946;
+
+const MonitorRun& AugurB747Run() {
+  static const MonitorRun run = [] {
+    auto monitor = Monitor(AugurMode());
+    MonitorRun r = Feed(monitor, Between(Accident("B747", 9000), kAugurStart_s));
+    EXPECT_EQ(monitor.current_model(), "B747");
+    return r;
+  }();
+  return run;
+}
+
+// With decisive_margin_bits out of reach no consultation ends early: a provisional
+// ranking every minute from 6946 s until every model has its 200 + 10 rows (B5's from
+// 6194 s by 6194 + 209·19 = 10165 s): the consultation of 10186 s decides.
+TEST(AircraftMonitorStateMachine, AugurModePublishesProvisionalHypothesesEveryMinuteUntilTheDataAreComplete) {
+  MonitorConfig config = AugurMode();
+  config.scoring.decisive_margin_bits = 1000;
+  auto monitor = Monitor(config);
+  const MonitorRun run = Feed(monitor, Between(Accident("B747", 10300), kAugurStart_s));
+  ASSERT_NE(run.Entered(MonitorState::kCollecting), nullptr);
+  EXPECT_EQ(run.Entered(MonitorState::kCollecting)->time_s, kB747Collecting_s);
+  const double decided_s = ConsultationAtOrAfter(RowsCompleteAt(*Library(), kB747Collecting_s, 210),
+                                                 kB747FirstConsultation_s, config.scoring.consult_every_s);
+  EXPECT_EQ(decided_s, 10186);
+  const auto hypotheses = run.Of(Kind::kHypotheses);
+  ASSERT_EQ(hypotheses.size(), static_cast<std::size_t>((decided_s - kB747FirstConsultation_s) / 60 + 1));
+  for (std::size_t i = 0; i < hypotheses.size(); ++i) {
+    const MonitorEvent& e = *hypotheses[i];
+    SCOPED_TRACE(Describe(e));
+    EXPECT_EQ(e.time_s, kB747FirstConsultation_s + static_cast<double>(i) * config.scoring.consult_every_s);
+    ASSERT_TRUE(e.hypotheses.has_value());
+    ASSERT_EQ(e.hypotheses->ranked.size(), 5u);
+    // Each model is scored on its rows so far at its own interval, at most 210.
+    for (const auto& m : e.hypotheses->ranked) {
+      const double interval = IntervalOf(*Library(), m.model);
+      const double first_row_s = FirstGridInstant(kB747Collecting_s, interval);
+      const int rows = static_cast<int>(std::floor((e.time_s - first_row_s) / interval)) + 1;
+      EXPECT_EQ(m.rows, std::min(rows, 210)) << m.model;
+      EXPECT_NE(m.verdict, Verdict::kNotTried) << m.model;
+    }
+    if (i + 1 < hypotheses.size()) {  // provisional: the state stays collecting
+      EXPECT_EQ(e.state, MonitorState::kCollecting);
+      EXPECT_FALSE(e.hypotheses->recognised.has_value());
+      EXPECT_FALSE(e.hypotheses->complete);
+      EXPECT_EQ(e.detail.rfind("provisional", 0), 0u) << e.detail;
+    } else {
+      EXPECT_EQ(e.state, MonitorState::kConsulting);
+      EXPECT_TRUE(e.hypotheses->complete);
+      EXPECT_EQ(e.hypotheses->recognised, "B747");
+    }
+  }
+  // Nothing else between collecting and the decision; then recognised, and the 4000 s
+  // collected hold B747's 200 rows of warm-up (by 8382 s): nominal at once.
+  for (const auto& e : run.events) {
+    if (e.time_s > kB747Collecting_s && e.time_s < decided_s) {
+      EXPECT_EQ(e.kind, Kind::kHypotheses) << Describe(e);
+    }
+  }
+  EXPECT_EQ(KindsOf(run.At(decided_s)),
+            (std::vector<Kind>{Kind::kStateChanged, Kind::kHypotheses, Kind::kStateChanged, Kind::kStateChanged}));
+  EXPECT_EQ(run.states, (std::vector<MonitorState>{MonitorState::kNominal, MonitorState::kStabilising,
+                                                   MonitorState::kCollecting, MonitorState::kConsulting,
+                                                   MonitorState::kRecognised, MonitorState::kNominal}));
+  EXPECT_EQ(run.Entered(MonitorState::kNominal, decided_s - 1)->time_s, decided_s);
+  EXPECT_EQ(monitor.current_model(), "B747");
+  EXPECT_EQ(monitor.state(), MonitorState::kNominal);
+}
+
+TEST(AircraftMonitorStateMachine, AugurModeRecognisesB747AndWatchesOnWithTheAdoptedModel) {
+  const MonitorRun& run = AugurB747Run();
+  const MonitorEvent* consulting = run.Entered(MonitorState::kConsulting);
+  ASSERT_NE(consulting, nullptr);
+  const double decided_s = consulting->time_s;
+  EXPECT_EQ(ConsultationAtOrAfter(decided_s, kB747FirstConsultation_s, 60), decided_s);
+  // consulting -> the ranking -> recognised -> warming up with the adopted model, at once.
+  const auto at = run.At(decided_s);
+  ASSERT_EQ(at.size(), 4u) << ::testing::PrintToString(Describe(at));
+  EXPECT_EQ(at[0]->kind, Kind::kStateChanged);
+  EXPECT_EQ(at[0]->state, MonitorState::kConsulting);
+  EXPECT_EQ(at[1]->kind, Kind::kHypotheses);
+  EXPECT_EQ(at[1]->state, MonitorState::kConsulting);
+  ASSERT_TRUE(at[1]->hypotheses.has_value());
+  EXPECT_EQ(at[1]->hypotheses->recognised, "B747");
+  EXPECT_EQ(at[1]->hypotheses->ranked.front().model, "B747");
+  EXPECT_EQ(at[1]->hypotheses->ranked.front().verdict, Verdict::kAccepted);
+  EXPECT_GT(at[1]->hypotheses->confidence, 0.0);
+  EXPECT_EQ(at[2]->kind, Kind::kStateChanged);
+  EXPECT_EQ(at[2]->state, MonitorState::kRecognised);
+  EXPECT_EQ(at[2]->detail, "adopting B747");
+  EXPECT_EQ(at[3]->kind, Kind::kStateChanged);
+  // The collected samples (from 6186 s) fill B747's warm-up: its rows at 11 s from
+  // 6193 s, 200 of them by 6193 + 199·11 = 8382 s, later than the decision.
+  ASSERT_LT(decided_s, 8382);
+  EXPECT_EQ(at[3]->state, MonitorState::kWarmingUp);
+  EXPECT_EQ(at[3]->detail, "watching with B747");
+  const MonitorEvent* nominal = run.Entered(MonitorState::kNominal, decided_s);
+  ASSERT_NE(nominal, nullptr);
+  EXPECT_EQ(nominal->time_s, FirstGridInstant(kB747Collecting_s, 11) + 199 * 11);
+  EXPECT_EQ(nominal->time_s, 8382);
+  // B747 watches its own accident without alarm up to 9000 s.
+  EXPECT_EQ(run.Of(Kind::kAlarm).size(), 1u);
+  EXPECT_EQ(run.states,
+            (std::vector<MonitorState>{MonitorState::kNominal, MonitorState::kStabilising, MonitorState::kCollecting,
+                                       MonitorState::kConsulting, MonitorState::kRecognised,
+                                       MonitorState::kWarmingUp, MonitorState::kNominal}));
+}
+
+// ---- thesis: one consultation ------------------------------------------------------
+
+TEST(AircraftMonitorStateMachine, ThesisModeConsultsOnceWhenRequiredSpanIsCollected) {
+  auto monitor = Monitor(ThesisMode());
+  // Alarm 6006 s, collecting 6606 s, consulting 6606 + 19·210 = 10596 s.
+  const MonitorRun run = Feed(monitor, Between(Accident("B747", 11000), 0));
+  const double consult_s = 6006 + 600 + RequiredSpan_s(*Library(), ThesisMode().consultation);
+  EXPECT_EQ(consult_s, 10596);
+  const auto hypotheses = run.Of(Kind::kHypotheses);
+  ASSERT_EQ(hypotheses.size(), 1u);
+  const MonitorEvent& h = *hypotheses[0];
+  EXPECT_EQ(h.time_s, consult_s);
+  EXPECT_EQ(h.state, MonitorState::kConsulting);
+  ASSERT_TRUE(h.hypotheses.has_value());
+  EXPECT_TRUE(h.hypotheses->complete);
+  ASSERT_EQ(h.hypotheses->ranked.size(), 5u);
+  for (const auto& e : h.hypotheses->ranked) {
+    EXPECT_NE(e.verdict, Verdict::kNotTried) << e.model;  // every model has its 210 rows
+    EXPECT_EQ(e.alarm_vector.size(), 10u) << e.model;
+  }
+  // consulting -> the ranking -> recognised (-> watching) or unrecognised, at once.
+  const auto at = run.At(consult_s);
+  ASSERT_GE(at.size(), 3u);
+  EXPECT_EQ(at[0]->state, MonitorState::kConsulting);
+  EXPECT_EQ(at[1]->kind, Kind::kHypotheses);
+  if (h.hypotheses->recognised) {
+    EXPECT_EQ(at[2]->state, MonitorState::kRecognised);
+    EXPECT_EQ(monitor.current_model(), *h.hypotheses->recognised);
+  } else {
+    EXPECT_EQ(at.size(), 3u);
+    EXPECT_EQ(at[2]->state, MonitorState::kUnrecognised);
+    EXPECT_EQ(monitor.current_model(), "B4");
+  }
+}
+
+// ---- consulting -> unrecognised -> collecting again --------------------------------
+
+TEST(AircraftMonitorStateMachine, AugurModeWithOnlyB4IsUnrecognisedOnB747AndConsultsAgainOnFreshData) {
+  auto monitor = Monitor(AugurMode(), OnlyB4());
+  const MonitorRun run = Feed(monitor, Between(Accident("B747", 9000), kAugurStart_s));
+  // Collecting at 6186 s; B4 is scored from 40 rows of 6 s: every minute from 6426 s on.
+  // Its 210 rows from 6186 s are there by 6186 + 209·6 = 7440 s: the consultation of
+  // 7446 s is complete and decides.
+  const double first_s = kB747Collecting_s + 40 * 6;
+  const double decided_s = ConsultationAtOrAfter(RowsCompleteAt(*OnlyB4(), kB747Collecting_s, 210), first_s, 60);
+  EXPECT_EQ(decided_s, 7446);
+  const MonitorEvent* unrecognised = run.Entered(MonitorState::kUnrecognised);
+  ASSERT_NE(unrecognised, nullptr);
+  EXPECT_EQ(unrecognised->time_s, decided_s);
+  const auto at = run.At(decided_s);
+  ASSERT_EQ(at.size(), 3u) << ::testing::PrintToString(Describe(at));
+  EXPECT_EQ(at[0]->state, MonitorState::kConsulting);
+  EXPECT_EQ(at[1]->kind, Kind::kHypotheses);
+  EXPECT_FALSE(at[1]->hypotheses->recognised.has_value());
+  EXPECT_TRUE(at[1]->hypotheses->complete);
+  ASSERT_EQ(at[1]->hypotheses->ranked.size(), 5u);  // B4 and the four disabled models
+  EXPECT_EQ(at[1]->hypotheses->ranked.front().model, "B4");
+  EXPECT_EQ(at[1]->hypotheses->ranked.front().verdict, Verdict::kRejected);
+  EXPECT_EQ(at[1]->hypotheses->ranked.front().rows, 210);
+  EXPECT_EQ(at[1]->detail, "no model accepted");
+  EXPECT_EQ(at[2]->state, MonitorState::kUnrecognised);
+  // Before: provisional rankings every minute from 6426 s, the state collecting.
+  for (const auto* e : run.Of(Kind::kHypotheses)) {
+    if (e->time_s >= decided_s) break;
+    EXPECT_EQ(e->state, MonitorState::kCollecting);
+    EXPECT_EQ(ConsultationAtOrAfter(e->time_s, first_s, 60), e->time_s);
+  }
+  EXPECT_EQ(run.Of(Kind::kHypotheses).front()->time_s, first_s);
+  // Fresh data from 7447 s: provisional at 7447 + 240 = 7687 s, then every minute; the
+  // state stays unrecognised. Complete again with B4's rows from 7452 s by 8706 s: 8707 s.
+  const MonitorEvent* again = run.First(Kind::kHypotheses, decided_s);
+  ASSERT_NE(again, nullptr);
+  EXPECT_EQ(again->time_s, decided_s + 1 + 40 * 6);
+  EXPECT_EQ(again->state, MonitorState::kUnrecognised);
+  EXPECT_EQ(again->hypotheses->ranked.front().rows, 40);
+  const double second_s = ConsultationAtOrAfter(RowsCompleteAt(*OnlyB4(), decided_s + 1, 210), again->time_s, 60);
+  EXPECT_EQ(second_s, 8707);
+  const MonitorEvent* second = run.Entered(MonitorState::kConsulting, decided_s);
+  ASSERT_NE(second, nullptr);
+  EXPECT_EQ(second->time_s, second_s);
+  EXPECT_EQ(KindsOf(run.At(second_s)),
+            (std::vector<Kind>{Kind::kStateChanged, Kind::kHypotheses, Kind::kStateChanged}));
+  EXPECT_EQ(run.At(second_s)[2]->state, MonitorState::kUnrecognised);
+  EXPECT_EQ(monitor.state(), MonitorState::kUnrecognised);
+  EXPECT_EQ(monitor.current_model(), "B4");
+  EXPECT_EQ(run.Of(Kind::kAlarm).size(), 1u);
+}
+
+TEST(AircraftMonitorStateMachine, ThesisModeWithOnlyB4IsUnrecognisedOnB747AndConsultsAgainOnFreshData) {
+  auto monitor = Monitor(ThesisMode(), OnlyB4());
+  const MonitorRun run = Feed(monitor, Between(Accident("B747", 9200), 0));
+  // Alarm 6006 s, collecting 6606 s, B4's 210 rows of 6 s: 6606 + 1260 = 7866 s; fresh
+  // data from 7867 s: again at 7867 + 1260 = 9127 s.
+  const auto hypotheses = run.Of(Kind::kHypotheses);
+  ASSERT_EQ(hypotheses.size(), 2u);
+  for (const double t : {7866.0, 9127.0}) {
+    SCOPED_TRACE(t);
+    const auto at = run.At(t);
+    ASSERT_EQ(at.size(), 3u) << ::testing::PrintToString(Describe(at));
+    EXPECT_EQ(at[0]->state, MonitorState::kConsulting);
+    EXPECT_EQ(at[1]->kind, Kind::kHypotheses);
+    EXPECT_FALSE(at[1]->hypotheses->recognised.has_value());
+    // Thesis 5.7: B4's recoding of γ saturates on B747 data.
+    EXPECT_EQ(at[1]->hypotheses->ranked.front().model, "B4");
+    EXPECT_EQ(at[1]->hypotheses->ranked.front().verdict, Verdict::kRejected);
+    EXPECT_EQ(at[2]->state, MonitorState::kUnrecognised);
+  }
+  EXPECT_EQ(monitor.state(), MonitorState::kUnrecognised);
+}
+
+TEST(AircraftMonitorStateMachine, AugurModeFindsFlapJamOutsideTheLibrary) {
+  auto monitor = Monitor(AugurMode());
+  const MonitorRun run = Feed(monitor, Between(Accident("FLAPJAM", 12000), kAugurStart_s));
+  const MonitorEvent* alarm = run.First(Kind::kAlarm);
+  ASSERT_NE(alarm, nullptr);
+  EXPECT_GT(alarm->time_s, 6000);
+  // Collecting from the alarm + 180 s; provisional rankings every minute from 760 s of
+  // data on; unrecognised on the first consultation with every model's 210 rows.
+  const double collecting_s = alarm->time_s + 180;
+  ASSERT_NE(run.Entered(MonitorState::kCollecting), nullptr);
+  EXPECT_EQ(run.Entered(MonitorState::kCollecting)->time_s, collecting_s);
+  const double first_s = collecting_s + 760;
+  const double decided_s = ConsultationAtOrAfter(RowsCompleteAt(*Library(), collecting_s, 210), first_s, 60);
+  const MonitorEvent* unrecognised = run.Entered(MonitorState::kUnrecognised);
+  ASSERT_NE(unrecognised, nullptr) << "recognised " << monitor.current_model();
+  EXPECT_EQ(unrecognised->time_s, decided_s);
+  const auto hypotheses = run.Of(Kind::kHypotheses);
+  ASSERT_FALSE(hypotheses.empty());
+  EXPECT_EQ(hypotheses.front()->time_s, first_s);
+  for (const auto* e : hypotheses) {
+    if (e->time_s >= decided_s) break;
+    EXPECT_EQ(e->state, MonitorState::kCollecting) << Describe(*e);
+    EXPECT_FALSE(e->hypotheses->recognised.has_value()) << Describe(*e);
+  }
+  // The next consultation, on fresh data from the sample after the decision.
+  const MonitorEvent* again = run.First(Kind::kHypotheses, decided_s);
+  ASSERT_NE(again, nullptr);
+  EXPECT_EQ(again->time_s, decided_s + 1 + 760);
+  EXPECT_EQ(again->state, MonitorState::kUnrecognised);
+  EXPECT_EQ(monitor.current_model(), "B4");
+}
+
+// ---- jitter -------------------------------------------------------------------------
+
+TEST(AircraftMonitorStateMachine, JitteredSamplesGiveTheDecisionsOfRegularOnes) {
+  const auto regular = Between(Accident("B747", 9000), kAugurStart_s);
+  const auto jittered = Jittered(regular, 0.3);
+  auto a = Monitor(AugurMode());
+  auto b = Monitor(AugurMode());
+  const MonitorRun ra = Feed(a, regular);
+  const MonitorRun rb = Feed(b, jittered);
+  ASSERT_EQ(ra.events.size(), rb.events.size());
+  for (std::size_t i = 0; i < ra.events.size(); ++i) {
+    const MonitorEvent &x = ra.events[i], &y = rb.events[i];
+    SCOPED_TRACE(Describe(x) + " | " + Describe(y));
+    EXPECT_EQ(x.kind, y.kind);
+    EXPECT_EQ(x.state, y.state);
+    // Row times (nominal, alarm) are grid instants; the others are sample times.
+    const bool row_time = x.kind == Kind::kAlarm || x.state == MonitorState::kNominal ||
+                          x.state == MonitorState::kStabilising;
+    if (row_time) {
+      EXPECT_EQ(x.time_s, y.time_s);
+    } else {
+      EXPECT_NEAR(x.time_s, y.time_s, 1.3);  // the first sample at or after the same instant
+    }
+    if (x.hypotheses && y.hypotheses) {
+      EXPECT_EQ(x.hypotheses->recognised, y.hypotheses->recognised);
+    }
+  }
+  EXPECT_EQ(a.current_model(), b.current_model());
+  EXPECT_EQ(b.rejected(RejectCause::kNotIncreasing), 0);
+}
+
+TEST(AircraftMonitorStateMachine, ThesisModeReadsJitteredSamplesOnItsGrid) {
+  auto regular = Monitor(ThesisMode());
+  auto jittered = Monitor(ThesisMode());
+  // From 1 s: jitter cannot move the first sample across the grid instant 0.
+  const auto samples = Between(Accident("B747", 6100), 1);
+  const MonitorRun ra = Feed(regular, samples);
+  const MonitorRun rb = Feed(jittered, Jittered(samples, 0.3));
+  EXPECT_EQ(Describe(rb.Of(Kind::kStateChanged)), Describe(ra.Of(Kind::kStateChanged)));
+  EXPECT_EQ(Describe(rb.Of(Kind::kAlarm)), Describe(ra.Of(Kind::kAlarm)));
+  ASSERT_NE(rb.Entered(MonitorState::kNominal), nullptr);
+  EXPECT_EQ(rb.Entered(MonitorState::kNominal)->time_s, 6 + 989 * 6);
+  ASSERT_NE(rb.First(Kind::kAlarm), nullptr);
+  EXPECT_EQ(rb.First(Kind::kAlarm)->time_s, 6006);
+}
+
+// ---- gaps ---------------------------------------------------------------------------
+
+TEST(AircraftMonitorStateMachine, AGapInNominalRaisesNoAlarmAndTheRowsGoOnAfterIt) {
+  // Nominal at 5700 s; the feed dead from 5760 s for 30 s, 200 s (the B747 accident of
+  // 6000 s after it still alarms on its first row, 6006 s) or an hour (normal flight).
+  for (const double gap_s : {30.0, 200.0, 3600.0}) {
+    SCOPED_TRACE(gap_s);
+    const bool accident = gap_s < 240;
+    const auto& flight = accident ? Accident("B747", 6100) : NormalFlight(9600);
+    auto monitor = Monitor(AugurMode());
+    const MonitorRun run =
+        Feed(monitor, WithGap(Between(flight, kAugurStart_s), 5760, 5760 + gap_s),
+             [&](const TelemetrySample& s, const AircraftMonitor& m) {
+               if (s.time_s >= kAugurNominal_s && s.time_s < 6006) {
+                 EXPECT_EQ(m.state(), MonitorState::kNominal);
+               }
+             });
+    std::vector<std::string> expected = {"state nominal @" + std::to_string(kAugurNominal_s)};
+    if (accident) {
+      expected.push_back("alarm alarm @" + std::to_string(kB747Alarm_s));
+      expected.push_back("state stabilising @" + std::to_string(kB747Alarm_s));
+    }
+    std::vector<const MonitorEvent*> all;
+    for (const auto& e : run.events) all.push_back(&e);
+    EXPECT_EQ(Describe(all), expected);
+  }
+}
+
+TEST(AircraftMonitorStateMachine, AfterAGapInNominalTheFirstRowsAreNotJudged) {
+  // One saturated row alarms (B4's 5802 s) ...
+  const auto flight = Between(NormalFlight(7200), kAugurStart_s, 5900);
+  auto plain = Monitor(AugurMode());
+  const MonitorRun alarmed = Feed(plain, WithSaturatingStep(flight, 5802, 5803));
+  ASSERT_NE(alarmed.First(Kind::kAlarm), nullptr);
+  EXPECT_EQ(alarmed.First(Kind::kAlarm)->time_s, 5802);
+  // ... but not as the first row after a gap: the masks' windows (depth 2) restart there.
+  auto gapped = Monitor(AugurMode());
+  const MonitorRun run = Feed(gapped, WithSaturatingStep(WithGap(flight, 5760, 5802), 5802, 5803));
+  EXPECT_EQ(run.First(Kind::kAlarm), nullptr) << Describe(*run.First(Kind::kAlarm));
+  EXPECT_EQ(gapped.state(), MonitorState::kNominal);
+}
+
+TEST(AircraftMonitorStateMachine, AGapWhileCollectingRestartsTheAugurRows) {
+  // Only B4, collecting from 6186 s, consultations every minute from 6426 s (as above);
+  // the feed dead from 7000 to 7100 s. The gap breaks the rows: the collection starts
+  // again at 7100 s, so the next consultation waits for B4's 40 rows after it (7104 ..
+  // 7338 s), at 7100 + 40·6 = 7340 s, then every minute; 210 rows by 7104 + 209·6 =
+  // 8358 s, decided at 8360 s (without the gap: 7446 s).
+  auto monitor = Monitor(AugurMode(), OnlyB4());
+  const MonitorRun run = Feed(monitor, WithGap(Between(Accident("B747", 9000), kAugurStart_s), 7000, 7100));
+  const double decided_s = ConsultationAtOrAfter(RowsCompleteAt(*OnlyB4(), 7100, 210), 7340, 60);
+  EXPECT_EQ(decided_s, 8360);
+  const MonitorEvent* after_gap = run.First(Kind::kHypotheses, 6999);
+  ASSERT_NE(after_gap, nullptr);
+  EXPECT_EQ(after_gap->time_s, 7340);
+  EXPECT_EQ(after_gap->hypotheses->ranked.front().rows, 40);
+  const MonitorEvent* consulting = run.Entered(MonitorState::kConsulting);
+  ASSERT_NE(consulting, nullptr);
+  EXPECT_EQ(consulting->time_s, decided_s);
+  const MonitorEvent* decision = run.First(Kind::kHypotheses, decided_s - 1);
+  ASSERT_NE(decision, nullptr);
+  EXPECT_EQ(decision->time_s, decided_s);
+  EXPECT_TRUE(decision->hypotheses->complete);
+  EXPECT_EQ(decision->hypotheses->ranked.front().rows, 210);
+  for (const auto* e : run.Of(Kind::kHypotheses)) {
+    if (e->time_s < decided_s) {
+      EXPECT_EQ(e->state, MonitorState::kCollecting) << Describe(*e);
+      EXPECT_FALSE(e->hypotheses->complete) << Describe(*e);
+    }
+  }
+}
+
+// A gap restarts the thesis's collection too: no consultation on broken rows. After
+// the gap at 7000-7100 s, B4's rows from 7104 s are complete at 8358 s, due at 7100 +
+// 1260 = 8360 s.
+TEST(AircraftMonitorStateMachine, AGapWhileCollectingRestartsTheThesisCollection) {
+  auto monitor = Monitor(ThesisMode(), OnlyB4());
+  const MonitorRun run = Feed(monitor, WithGap(Between(Accident("B747", 9200), 0), 7000, 7100));
+  const MonitorEvent* decision = run.First(Kind::kHypotheses);
+  ASSERT_NE(decision, nullptr);
+  EXPECT_EQ(decision->time_s, 7100 + 1260);  // fails: 7866 s, 6606 + 1260
+  EXPECT_NE(decision->hypotheses->ranked.front().verdict, Verdict::kNotTried);  // fails: B4 not tried
+}
+
+// ---- bad samples --------------------------------------------------------------------
+
+TEST(AircraftMonitorStateMachine, ANonFiniteChannelIsRejectedCountedAndChangesNothing) {
+  auto monitor = Monitor(AugurMode(), Library(), 7);
+  ASSERT_TRUE(monitor.Observe(SampleAt(10, 7)).ok());
+  int expected = 0;
+  const auto check = [&](TelemetrySample bad, const std::string& detail) {
+    SCOPED_TRACE(detail);
+    const MonitorState state = monitor.state();
+    const std::int64_t seen = monitor.samples_seen();
+    auto events = monitor.Observe(bad);
+    ASSERT_TRUE(events.ok());
+    ASSERT_EQ(events->size(), 1u);  // no other event
+    const MonitorEvent& e = events->front();
+    EXPECT_EQ(e.kind, Kind::kSampleRejected);
+    EXPECT_EQ(e.rejected, RejectCause::kNonFinite);
+    EXPECT_EQ(e.state, state);
+    EXPECT_FALSE(e.alarm.has_value());
+    EXPECT_FALSE(e.hypotheses.has_value());
+    EXPECT_EQ(e.detail, detail);
+    EXPECT_EQ(monitor.rejected(RejectCause::kNonFinite), ++expected);
+    EXPECT_EQ(monitor.state(), state);
+    EXPECT_EQ(monitor.samples_seen(), seen);
+    EXPECT_EQ(monitor.last_sample_time_s(), 10.0);
+  };
+  TelemetrySample s = SampleAt(11, 7);
+  s.lift_lbf = kNaN;
+  check(s, "lift_lbf is not finite");
+  s = SampleAt(11, 7);
+  s.airspeed_ft_s = -kInf;
+  check(s, "airspeed_ft_s is not finite");
+  s = SampleAt(11, 7);
+  s.pde = kInf;  // an input channel the models read too
+  check(s, "pde is not finite");
+  s = SampleAt(11, 7);
+  s.range_ft = kNaN;  // a channel no model reads: still rejected
+  check(s, "range_ft is not finite");
+  s = SampleAt(kNaN, 7);
+  check(s, "t_s is not finite");
+  EXPECT_EQ(monitor.rejected(RejectCause::kNotIncreasing), 0);
+  EXPECT_EQ(monitor.rejected(RejectCause::kWrongAircraft), 0);
+  // The time of a rejected sample is not taken: the good sample at 11 s is accepted.
+  auto good = monitor.Observe(SampleAt(11, 7));
+  ASSERT_TRUE(good.ok());
+  EXPECT_TRUE(good->empty());
+  EXPECT_EQ(monitor.samples_seen(), 2);
+  EXPECT_EQ(monitor.last_sample_time_s(), 11.0);
+}
+
+TEST(AircraftMonitorStateMachine, NonFiniteSamplesInEveryStateLeaveTheDecisionsUnchanged) {
+  // The B4-only run of above, with a NaN sample half a second after every sample of
+  // every 97th second: warming up, nominal, stabilising, collecting, unrecognised.
+  const auto clean = Between(Accident("B747", 8000), kAugurStart_s);
+  std::vector<TelemetrySample> dirty;
+  int injected = 0;
+  for (const auto& s : clean) {
+    dirty.push_back(s);
+    if (static_cast<long>(s.time_s) % 97 == 0) {
+      TelemetrySample bad = s;
+      bad.time_s += 0.5;
+      bad.flight_path_rad = kNaN;
+      dirty.push_back(bad);
+      ++injected;
+    }
+  }
+  auto a = Monitor(AugurMode(), OnlyB4());
+  auto b = Monitor(AugurMode(), OnlyB4());
+  const MonitorRun ra = Feed(a, clean);
+  const MonitorRun rb = Feed(b, dirty);
+  std::vector<const MonitorEvent*> kept;
+  std::set<MonitorState> states_rejected_in;
+  for (const auto& e : rb.events) {
+    if (e.kind == Kind::kSampleRejected) {
+      EXPECT_EQ(e.rejected, RejectCause::kNonFinite);
+      states_rejected_in.insert(e.state);
+    } else {
+      kept.push_back(&e);
+    }
+  }
+  std::vector<const MonitorEvent*> all;
+  for (const auto& e : ra.events) all.push_back(&e);
+  EXPECT_EQ(Describe(kept), Describe(all));
+  EXPECT_EQ(b.rejected(RejectCause::kNonFinite), injected);
+  EXPECT_EQ(b.samples_seen(), a.samples_seen());
+  EXPECT_EQ(b.samples_seen(), static_cast<std::int64_t>(clean.size()));
+  EXPECT_EQ(states_rejected_in, (std::set<MonitorState>{MonitorState::kWarmingUp, MonitorState::kNominal,
+                                                        MonitorState::kStabilising, MonitorState::kCollecting,
+                                                        MonitorState::kUnrecognised}));
+}
+
+TEST(AircraftMonitorStateMachine, TimeGoingBackwardsOrRepeatedIsRejectedAsNotIncreasing) {
+  auto monitor = Monitor(AugurMode());
+  ASSERT_TRUE(monitor.Observe(SampleAt(10)).ok());
+  ASSERT_TRUE(monitor.Observe(SampleAt(11)).ok());
+  int expected = 0;
+  for (const double t : {11.0, 10.0, 9.5, -3.0, 11.0, 10.999}) {
+    SCOPED_TRACE(t);
+    auto events = monitor.Observe(SampleAt(t));
+    ASSERT_TRUE(events.ok());
+    ASSERT_EQ(events->size(), 1u);
+    EXPECT_EQ(events->front().kind, Kind::kSampleRejected);
+    EXPECT_EQ(events->front().rejected, RejectCause::kNotIncreasing);
+    EXPECT_EQ(events->front().time_s, t);
+    EXPECT_EQ(events->front().state, MonitorState::kWarmingUp);
+    EXPECT_EQ(monitor.rejected(RejectCause::kNotIncreasing), ++expected);
+  }
+  EXPECT_EQ(monitor.samples_seen(), 2);
+  EXPECT_EQ(monitor.last_sample_time_s(), 11.0);
+  EXPECT_EQ(monitor.rejected(RejectCause::kNonFinite), 0);
+  // Time going on again is accepted.
+  auto events = monitor.Observe(SampleAt(11.001));
+  ASSERT_TRUE(events.ok());
+  EXPECT_TRUE(events->empty());
+  EXPECT_EQ(monitor.samples_seen(), 3);
+}
+
+TEST(AircraftMonitorStateMachine, TimeGoingBackwardsInNominalLeavesTheDecisionsUnchanged) {
+  // The flight replayed with a stale sample (5 s old) after every 50th: nominal at 5700
+  // s and the B747 alarm at 6006 s as without.
+  const auto clean = Between(Accident("B747", 6100), kAugurStart_s);
+  std::vector<TelemetrySample> dirty;
+  int stale = 0;
+  for (std::size_t i = 0; i < clean.size(); ++i) {
+    dirty.push_back(clean[i]);
+    if (i % 50 == 49) dirty.push_back(clean[i - 5]), ++stale;
+  }
+  auto monitor = Monitor(AugurMode());
+  const MonitorRun run = Feed(monitor, dirty);
+  EXPECT_EQ(monitor.rejected(RejectCause::kNotIncreasing), stale);
+  EXPECT_EQ(monitor.samples_seen(), static_cast<std::int64_t>(clean.size()));
+  EXPECT_EQ(run.Of(Kind::kSampleRejected).size(), static_cast<std::size_t>(stale));
+  ASSERT_NE(run.Entered(MonitorState::kNominal), nullptr);
+  EXPECT_EQ(run.Entered(MonitorState::kNominal)->time_s, kAugurNominal_s);
+  ASSERT_EQ(run.Of(Kind::kAlarm).size(), 1u);
+  EXPECT_EQ(run.Of(Kind::kAlarm)[0]->time_s, kB747Alarm_s);
+}
+
+TEST(AircraftMonitorStateMachine, AnotherAircraftsSampleIsRejectedWhateverElseIsWrongWithIt) {
+  auto monitor = Monitor(AugurMode(), Library(), 7);
+  ASSERT_TRUE(monitor.Observe(SampleAt(10, 7)).ok());
+  TelemetrySample other = SampleAt(12, 8);
+  TelemetrySample other_nan = SampleAt(13, 8);
+  other_nan.lift_lbf = kNaN;
+  TelemetrySample other_old = SampleAt(5, 0);
+  int expected = 0;
+  for (const auto& s : {other, other_nan, other_old}) {
+    auto events = monitor.Observe(s);
+    ASSERT_TRUE(events.ok());
+    ASSERT_EQ(events->size(), 1u);
+    EXPECT_EQ(events->front().rejected, RejectCause::kWrongAircraft);
+    EXPECT_EQ(events->front().detail, "sample of aircraft " + std::to_string(s.aircraft_id));
+    EXPECT_EQ(monitor.rejected(RejectCause::kWrongAircraft), ++expected);
+  }
+  EXPECT_EQ(monitor.rejected(RejectCause::kNonFinite), 0);
+  EXPECT_EQ(monitor.rejected(RejectCause::kNotIncreasing), 0);
+  EXPECT_EQ(monitor.samples_seen(), 1);
+  EXPECT_EQ(monitor.last_sample_time_s(), 10.0);
+  // Aircraft 7's own sample at 12 s is still in order.
+  auto events = monitor.Observe(SampleAt(12, 7));
+  ASSERT_TRUE(events.ok());
+  EXPECT_TRUE(events->empty());
+  EXPECT_EQ(monitor.aircraft(), 7);
+}
+
+// ---- configuration -----------------------------------------------------------------
+
+struct BadField {
+  const char* field;  // the name the error must carry
+  std::function<void(MonitorConfig&)> spoil;
+};
+
+TEST(AircraftMonitorStateMachine, TheDefaultConfigurationsAreValid) {
+  EXPECT_TRUE(AugurMode().Validate().ok());
+  EXPECT_TRUE(ThesisMode().Validate().ok());
+  EXPECT_TRUE(AugurScoringConfig{}.Validate().ok());
+}
+
+TEST(AircraftMonitorStateMachine, ConfigurationErrorsNameTheField) {
+  const std::vector<BadField> bad = {
+      {"initial model", [](MonitorConfig& c) { c.initial_model.clear(); }},
+      {"detector.thesis.warmup_rows", [](MonitorConfig& c) { c.detector.thesis.warmup_rows = 0; }},
+      {"detector.augur.warmup_rows", [](MonitorConfig& c) { c.detector.augur.warmup_rows = 2; }},
+      {"consultation.stabilisation_s", [](MonitorConfig& c) { c.consultation.stabilisation_s = -1; }},
+      {"consultation.stabilisation_s", [](MonitorConfig& c) { c.consultation.stabilisation_s = kNaN; }},
+      {"consultation.stabilisation_s", [](MonitorConfig& c) { c.consultation.stabilisation_s = kInf; }},
+      {"max_gap_s", [](MonitorConfig& c) { c.max_gap_s = 0; }},
+      {"max_gap_s", [](MonitorConfig& c) { c.max_gap_s = -6; }},
+      {"max_gap_s", [](MonitorConfig& c) { c.max_gap_s = kNaN; }},
+      {"scoring.floor", [](MonitorConfig& c) { c.scoring.floor = 0; }},
+      {"scoring.floor", [](MonitorConfig& c) { c.scoring.floor = 1; }},
+      {"scoring.level_weight", [](MonitorConfig& c) { c.scoring.level_weight = -1; }},
+      {"scoring.level_weight", [](MonitorConfig& c) { c.scoring.level_weight = kNaN; }},
+      {"scoring.accept_bits", [](MonitorConfig& c) { c.scoring.accept_bits = kInf; }},
+      {"scoring.early_accept_bits", [](MonitorConfig& c) { c.scoring.early_accept_bits = kNaN; }},
+      {"scoring.decisive_margin_bits", [](MonitorConfig& c) { c.scoring.decisive_margin_bits = -0.5; }},
+      {"scoring.min_rows", [](MonitorConfig& c) { c.scoring.min_rows = 2; }},
+      {"scoring.max_operating_shift", [](MonitorConfig& c) { c.scoring.max_operating_shift = 0; }},
+      {"scoring.stabilisation_s", [](MonitorConfig& c) { c.scoring.stabilisation_s = -1; }},
+      {"scoring.stabilisation_s", [](MonitorConfig& c) { c.scoring.stabilisation_s = kInf; }},
+      {"scoring.consult_every_s", [](MonitorConfig& c) { c.scoring.consult_every_s = 0; }},
+      {"scoring.consult_every_s", [](MonitorConfig& c) { c.scoring.consult_every_s = kInf; }},
+  };
+  for (const auto& [field, spoil] : bad) {
+    for (MonitorConfig config : {AugurMode(), ThesisMode()}) {
+      spoil(config);
+      SCOPED_TRACE(std::string(field) + " in " + DecisionModeName(config.detector.mode) + " mode");
+      const Status status = config.Validate();
+      ASSERT_FALSE(status.ok());
+      EXPECT_NE(status.message().find(field), std::string::npos) << status.message();
+      // The monitor refuses it with the same message.
+      auto monitor = AircraftMonitor::Create(0, Library(), config);
+      ASSERT_FALSE(monitor.ok());
+      EXPECT_EQ(monitor.status().message(), status.message());
+      // The scoring's own check names its fields the same way.
+      if (std::string(field).starts_with("scoring.")) {
+        const Status scoring = config.scoring.Validate();
+        ASSERT_FALSE(scoring.ok());
+        EXPECT_EQ(scoring.message(), status.message());
+      }
+    }
+  }
+}
+
+TEST(AircraftMonitorStateMachine, TheLibraryAndTheInitialModelAreChecked) {
+  EXPECT_FALSE(AircraftMonitor::Create(0, nullptr, AugurMode()).ok());
+  MonitorConfig config;
+  config.initial_model = "B99";
+  auto monitor = AircraftMonitor::Create(0, Library(), config);
+  ASSERT_FALSE(monitor.ok());
+  EXPECT_NE(monitor.status().message().find("'B99'"), std::string::npos);
+  config.initial_model = "B747";  // disabled in the B4-only library
+  EXPECT_FALSE(AircraftMonitor::Create(0, OnlyB4(), config).ok());
+  EXPECT_TRUE(AircraftMonitor::Create(0, Library(), config).ok());
+}
+
+// The consultation's row counts are checked by name.
+TEST(AircraftMonitorStateMachine, ConsultationRowErrorsNameTheField) {
+  MonitorConfig config;
+  config.consultation.past_rows = 2;
+  EXPECT_NE(config.Validate().message().find("consultation.past_rows"), std::string::npos)
+      << config.Validate().message();
+  config = MonitorConfig{};
+  config.consultation.future_rows = 0;
+  EXPECT_NE(config.Validate().message().find("consultation.future_rows"), std::string::npos)
+      << config.Validate().message();
+}
+
+// scoring.min_rows above the consultation's past + future rows (210) could never be
+// met: refused when the monitor is created, not at its first consultation.
+TEST(AircraftMonitorStateMachine, MinRowsAboveTheConsultationsRowsIsRefusedAtCreation) {
+  MonitorConfig config;
+  config.scoring.min_rows = 211;
+  const Status status = config.Validate();
+  ASSERT_FALSE(status.ok());
+  EXPECT_NE(status.message().find("scoring.min_rows"), std::string::npos) << status.message();
+}
+
+// The Augur detector's settings are checked by name; a NaN threshold or drift would
+// otherwise silence the detector.
+TEST(AircraftMonitorStateMachine, AugurDetectorErrorsNameTheField) {
+  const std::vector<BadField> bad = {
+      {"detector.augur.floor", [](MonitorConfig& c) { c.detector.augur.floor = 0; }},
+      {"detector.augur.prior_weight", [](MonitorConfig& c) { c.detector.augur.prior_weight = -1; }},
+      {"detector.augur.threshold_bits", [](MonitorConfig& c) { c.detector.augur.threshold_bits = kNaN; }},
+      {"detector.augur.drift_bits", [](MonitorConfig& c) { c.detector.augur.drift_bits = kNaN; }},
+  };
+  for (const auto& [field, spoil] : bad) {
+    MonitorConfig config;
+    spoil(config);
+    const Status status = config.Validate();
+    EXPECT_FALSE(status.ok()) << field;
+    EXPECT_NE(status.message().find(field), std::string::npos) << field << ": " << status.message();
+  }
 }
 
 }  // namespace

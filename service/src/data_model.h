@@ -1,0 +1,36 @@
+// A model's data model of collected samples (thesis 5.7): the rows at the model's own
+// interval, recoded as the model reads them. Shared by the thesis's consultation and
+// Augur's scoring.
+//
+// Thread safety: pure functions.
+#pragma once
+
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "augur/library/library_reader.h"
+#include "augur/reasoning/source_model.h"
+#include "augur/service/consultation.h"
+#include "augur/service/telemetry.h"
+#include "augur/status.h"
+
+namespace augur::service {
+
+struct RowRange {
+  int min_rows, max_rows;
+};
+
+// The model's data model of the collected samples: its first consecutive rows at its
+// own interval (at least `min_rows`, at most `max_rows`), deviations from their mean
+// (thesis 5.7: the post-accident mean), recoded with its landmarks and saturation
+// levels. With `scale_excitation` the outputs' deviations are first scaled to the
+// model's training excitation. None, with the reason in `evidence`, when the samples
+// do not give enough rows. `mean`, when given, receives the variables' mean.
+Result<std::optional<reasoning::QualitativeSeries>> DataModel(const library::LoadedModel& model,
+                                                              std::span<const TelemetrySample> collected,
+                                                              RowRange range, double max_gap_s, bool scale_excitation,
+                                                              ModelEvidence& evidence,
+                                                              std::vector<double>* mean_out = nullptr);
+
+}  // namespace augur::service

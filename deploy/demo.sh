@@ -36,7 +36,8 @@ echo "== The aircraft before and after the accident (linearized)"
 "$bin/augur-plant" linearize --after-accident "$broken" | grep -A5 eigenvalues
 echo
 echo "== The mask library, learned from the plant (thesis 5.5)"
-[ -f "$library" ] || "$bin/augur-library" bootstrap --db "$library" 2>/dev/null
+rm -f "$library" "$library-wal" "$library-shm"  # learned afresh: 1 s, and always of this build
+"$bin/augur-library" bootstrap --db "$library" 2>/dev/null
 "$bin/augur-library" list --db "$library"
 echo
 echo "== The monitor over the flight"
@@ -50,6 +51,6 @@ awk -v accident=6000 '
   END {
     if (alarm) printf "detected at %d s, %d s after the accident\n", alarm, alarm - accident
     else print "not detected"
-    if (recognised) printf "recognised %s at %d s, %.1f h after the accident, consultation %d\n", recognised, at, (at - accident) / 3600, consultations
+    if (recognised) printf "recognised %s at %d s, %.1f min after the accident, consultation %d\n", recognised, at, (at - accident) / 60, consultations
     else printf "not recognised in %d consultations\n", consultations
   }' "$trace"

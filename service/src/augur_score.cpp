@@ -1,5 +1,6 @@
 #include "augur_score.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -104,6 +105,12 @@ Result<ModelEvidence> ScoreModel(const library::LoadedModel& model, std::span<co
                         scoring.scale_excitation, evidence, &mean);
   if (!data.ok()) return data.status();
   if (!*data) return evidence;
+  // A library learned before schema 3 lacks the figures the score is built on.
+  const bool has_normal_counts = std::all_of(model.stored.masks().begin(), model.stored.masks().end(),
+                                             [](const auto& m) { return m.normal_counts_size() > 0; });
+  if (!has_normal_counts || model.stored.excitation().empty())
+    evidence.reasons.push_back("learned without its normal flight's behaviour counts or excitation: the score is "
+                               "rougher; relearn the model (augur-library learn or bootstrap)");
   auto excess = ExcessSurprise(model, **data, scoring.floor);
   if (!excess.ok()) return excess.status();
   evidence.excess_surprise_bits = *excess;

@@ -82,7 +82,7 @@ Result<AircraftMonitor> AircraftMonitor::Create(AircraftId aircraft,
   if (!library) return Status::InvalidArgument("a monitor needs a library");
   AircraftMonitor monitor(aircraft, std::move(library), config);
   std::vector<MonitorEvent> ignored;
-  AUGUR_RETURN_IF_ERROR(monitor.StartWatch(config.initial_model, {}, ignored));
+  AUGUR_RETURN_IF_ERROR(monitor.StartWatch(config.initial_model, {}, /*adopted=*/false, ignored));
   return monitor;
 }
 
@@ -96,12 +96,14 @@ void AircraftMonitor::Enter(MonitorState state, double time_s, std::string detai
 // Watches with `model`; `history` (the data collected after an accident) fills the
 // warm-up so an adopted model watches on at once.
 Status AircraftMonitor::StartWatch(const std::string& model, std::span<const TelemetrySample> history,
-                                   std::vector<MonitorEvent>& events) {
+                                   bool adopted, std::vector<MonitorEvent>& events) {
   const auto loaded = std::find_if(library_->models.begin(), library_->models.end(),
                                    [&](const auto& m) { return m.stored.name() == model; });
   if (loaded == library_->models.end())
     return Status::NotFound("model '" + model + "' is not an enabled model of the library");
-  auto watch = Detector::Create(*loaded, config_.detector);
+  DetectorConfig detector = config_.detector;
+  if (adopted) detector.augur.warmup_rows = config_.adopted_warmup_rows;
+  auto watch = Detector::Create(*loaded, detector);
   if (!watch.ok()) return watch.status();
   auto resampler = GridResampler::Create(loaded->model.sampling_interval_s(),
                                          std::max(config_.max_gap_s, loaded->model.sampling_interval_s()));
@@ -177,7 +179,7 @@ Status AircraftMonitor::Consult(double time_s, std::vector<MonitorEvent>& events
     const std::vector<TelemetrySample> history = std::move(collected_);
     collected_.clear();
     context_ = {};
-    return StartWatch(*result->recognised, history, events);
+    return StartWatch(*result->recognised, history, /*adopted=*/true, events);
   }
   // Unrecognised: collect fresh data and consult again, the verdicts now in the context.
   collected_.clear();

@@ -639,7 +639,7 @@ TEST(AircraftMonitorStateMachine, AugurModeRecognisesB747AndWatchesOnWithTheAdop
   ASSERT_NE(consulting, nullptr);
   const double decided_s = consulting->time_s;
   EXPECT_EQ(ConsultationAtOrAfter(decided_s, kB747FirstConsultation_s, 60), decided_s);
-  // consulting -> the ranking -> recognised -> warming up with the adopted model, at once.
+  // consulting -> the ranking -> recognised -> nominal with the adopted model, at once.
   const auto at = run.At(decided_s);
   ASSERT_EQ(at.size(), 4u) << ::testing::PrintToString(Describe(at));
   EXPECT_EQ(at[0]->kind, Kind::kStateChanged);
@@ -655,21 +655,19 @@ TEST(AircraftMonitorStateMachine, AugurModeRecognisesB747AndWatchesOnWithTheAdop
   EXPECT_EQ(at[2]->state, MonitorState::kRecognised);
   EXPECT_EQ(at[2]->detail, "adopting B747");
   EXPECT_EQ(at[3]->kind, Kind::kStateChanged);
-  // The collected samples (from 6186 s) fill B747's warm-up: its rows at 11 s from
-  // 6193 s, 200 of them by 6193 + 199·11 = 8382 s, later than the decision.
-  ASSERT_LT(decided_s, 8382);
-  EXPECT_EQ(at[3]->state, MonitorState::kWarmingUp);
+  // The collected samples (from 6186 s) fill B747's warm-up of adopted_warmup_rows
+  // (60): its rows at 11 s from 6193 s, 60 of them by 6193 + 59·11 = 6842 s, before
+  // the decision: it forecasts at once.
+  const double warm_s = FirstGridInstant(kB747Collecting_s, 11) + (MonitorConfig{}.adopted_warmup_rows - 1) * 11;
+  EXPECT_EQ(warm_s, 6842);
+  ASSERT_GT(decided_s, warm_s);
+  EXPECT_EQ(at[3]->state, MonitorState::kNominal);
   EXPECT_EQ(at[3]->detail, "watching with B747");
-  const MonitorEvent* nominal = run.Entered(MonitorState::kNominal, decided_s);
-  ASSERT_NE(nominal, nullptr);
-  EXPECT_EQ(nominal->time_s, FirstGridInstant(kB747Collecting_s, 11) + 199 * 11);
-  EXPECT_EQ(nominal->time_s, 8382);
   // B747 watches its own accident without alarm up to 9000 s.
   EXPECT_EQ(run.Of(Kind::kAlarm).size(), 1u);
   EXPECT_EQ(run.states,
             (std::vector<MonitorState>{MonitorState::kNominal, MonitorState::kStabilising, MonitorState::kCollecting,
-                                       MonitorState::kConsulting, MonitorState::kRecognised,
-                                       MonitorState::kWarmingUp, MonitorState::kNominal}));
+                                       MonitorState::kConsulting, MonitorState::kRecognised, MonitorState::kNominal}));
 }
 
 // ---- thesis: one consultation ------------------------------------------------------
@@ -829,8 +827,10 @@ TEST(AircraftMonitorStateMachine, JitteredSamplesGiveTheDecisionsOfRegularOnes) 
     SCOPED_TRACE(Describe(x) + " | " + Describe(y));
     EXPECT_EQ(x.kind, y.kind);
     EXPECT_EQ(x.state, y.state);
-    // Row times (nominal, alarm) are grid instants; the others are sample times.
-    const bool row_time = x.kind == Kind::kAlarm || x.state == MonitorState::kNominal ||
+    // Row times (nominal after a warm-up, alarm) are grid instants; the others, the
+    // adopted model's watch included, are sample times.
+    const bool adopted = x.detail.rfind("watching with", 0) == 0;
+    const bool row_time = x.kind == Kind::kAlarm || (x.state == MonitorState::kNominal && !adopted) ||
                           x.state == MonitorState::kStabilising;
     if (row_time) {
       EXPECT_EQ(x.time_s, y.time_s);

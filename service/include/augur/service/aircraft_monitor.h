@@ -56,6 +56,10 @@ struct MonitorConfig {
   ConsultationConfig consultation;   // the thesis's consultation (and the rows Augur's may use)
   AugurScoringConfig scoring;        // the consultation's scoring in Augur mode
   double max_gap_s = 6.0;            // samples further apart break the rows
+  // Augur: the warm-up of a model adopted after a consultation, which starts from the
+  // data collected for it (augur-eval: 0.08 false alarms an hour after 60 rows, 0.06
+  // after the 200 of a new aircraft's watch).
+  int adopted_warmup_rows = 60;
 
   Status Validate() const;
   // The wait after an alarm before collecting, in the detector's mode.
@@ -101,7 +105,7 @@ class AircraftMonitor {
                   MonitorConfig config)
       : aircraft_(aircraft), library_(std::move(library)), config_(std::move(config)) {}
 
-  Status StartWatch(const std::string& model, std::span<const TelemetrySample> history,
+  Status StartWatch(const std::string& model, std::span<const TelemetrySample> history, bool adopted,
                     std::vector<MonitorEvent>& events);
   Status Watch(const TelemetrySample& sample, std::vector<MonitorEvent>& events);
   Status Consult(double time_s, std::vector<MonitorEvent>& events);

@@ -49,7 +49,8 @@ std::vector<cli::Option> Options() {
       {"seeds", "A-B", "the seeds of the flights (default 1-20)"},
       {"mode", "thesis|augur", "decision rules: augur (the default) or thesis (chapter 5 literally)"},
       {"tune", "KNOB=VALUE",
-       "a monitor setting. Detector: prior_weight, floor, drift_bits, threshold_bits, warmup_rows. "
+       "a monitor setting. Detector: prior_weight, floor, drift_bits, threshold_bits, warmup_rows, "
+       "adopted_warmup_rows. "
        "Scoring: score_floor, level_weight, accept_bits, early_accept_bits, decisive_margin_bits, min_rows, "
        "max_operating_shift, stabilisation_s, consult_every_s. Thesis: past_rows, thesis_stabilisation_s",
        true},
@@ -78,7 +79,8 @@ Status Tune(MonitorConfig& config, const std::string& name, double value) {
       {"max_operating_shift", &r.max_operating_shift}, {"stabilisation_s", &r.stabilisation_s},
       {"consult_every_s", &r.consult_every_s},  {"thesis_stabilisation_s", &config.consultation.stabilisation_s}};
   const std::pair<const char*, int*> integers[] = {
-      {"warmup_rows", &d.warmup_rows}, {"min_rows", &r.min_rows}, {"past_rows", &config.consultation.past_rows}};
+      {"warmup_rows", &d.warmup_rows}, {"adopted_warmup_rows", &config.adopted_warmup_rows},
+      {"min_rows", &r.min_rows}, {"past_rows", &config.consultation.past_rows}};
   for (const auto& [knob, target] : reals)
     if (name == knob) return *target = value, Status::Ok();
   for (const auto& [knob, target] : integers)

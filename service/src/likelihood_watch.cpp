@@ -25,7 +25,7 @@ Status LikelihoodWatch::Start() {
     auto t = TransitionModel::Create(model, i, *past, config_.prior_weight, config_.floor);
     if (!t.ok()) return t.status();
     depth_ = std::max(depth_, t->depth());
-    expected_bits_ += t->training_entropy_bits();
+    expected_bits_ += t->normal_surprise_bits();
     outputs_.push_back(std::move(t).value());
   }
   // From here on the tables count each row as it comes, so the past need only hold the

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
+#include <vector>
 
 #include "plant_flights.h"
 
@@ -20,13 +22,36 @@ TelemetrySample Cruise(double lift_deviation) {
   return s;
 }
 
-TEST(LikelihoodWatch, ExpectsTheSurpriseOfTheMasksTrainingEntropy) {
-  auto watch = *LikelihoodWatch::Create(B4(), LikelihoodConfig{});
-  double hm = 0;
-  for (const auto& m : B4().stored.masks()) hm += m.mask().entropy_hm();
+// What a fitting model costs per row: its normal flight's windows scored by the
+// training behaviour alone, p = (1 − floor)·q(o | i) + floor / (n + 2), q the training
+// share of o among the windows of state i (1/n for a state training never saw).
+double NormalFlightSurpriseBits(const library::v1::OutputMasks& masks, int levels, double floor) {
+  std::map<std::vector<unsigned>, std::map<unsigned, double>> training;
+  for (const auto& c : masks.training_counts())
+    training[{c.input_levels().begin(), c.input_levels().end()}][c.output_level()] += static_cast<double>(c.count());
+  double bits = 0, windows = 0;
+  for (const auto& c : masks.normal_counts()) {
+    const auto state = training.find({c.input_levels().begin(), c.input_levels().end()});
+    double q = 1.0 / levels;
+    if (state != training.end()) {
+      double total = 0;
+      for (const auto& [level, count] : state->second) total += count;
+      q = state->second.count(c.output_level()) ? state->second.at(c.output_level()) / total : 0.0;
+    }
+    bits -= static_cast<double>(c.count()) * std::log2((1 - floor) * q + floor / (levels + 2));
+    windows += static_cast<double>(c.count());
+  }
+  return bits / windows;
+}
+
+TEST(LikelihoodWatch, ExpectsTheSurpriseOfTheModelsOwnNormalFlight) {
+  const LikelihoodConfig config;
+  auto watch = *LikelihoodWatch::Create(B4(), config);
+  double expected = 0;
+  for (const auto& m : B4().stored.masks()) expected += NormalFlightSurpriseBits(m, 3, config.floor);
   for (int i = 0; i < 200; ++i) ASSERT_TRUE(watch.Observe({i, 6.0 * i, Cruise(i % 2 ? 300 : -300), false}).ok());
   EXPECT_FALSE(watch.warming_up());
-  EXPECT_DOUBLE_EQ(watch.expected_bits(), hm);
+  EXPECT_NEAR(watch.expected_bits(), expected, 1e-9);
 }
 
 TEST(LikelihoodWatch, SaturationOfEveryOutputAlarmsAtOnceAnIsolatedSurpriseDoesNot) {

@@ -4,7 +4,7 @@
 // For each output the probability of the measured level comes from the mask's
 // behaviour on the flight so far with the model's training behaviour as prior
 // knowledge (TransitionModel). The row's surprise is Σ_outputs −log2 p(measured); minus what
-// a fitting model is expected to show (the masks' training H_m) and a drift, it feeds a
+// a fitting model is expected to show (its surprise on its own normal flight) and a drift, it feeds a
 // one-sided CUSUM: S = max(0, S + surprise − expected − drift), alarm when S exceeds the
 // threshold. An accident that saturates the recoding alarms on its first row; the
 // isolated surprises of a normal flight are absorbed by the drift.
@@ -26,15 +26,17 @@
 namespace augur::service {
 
 // The defaults were chosen with augur-eval over 100 seeds per case (library learned
-// from the plant with seed 555): 0.06 false alarm episodes per hour over 300 h of
+// from the plant with seed 555): 0.06 false alarm episodes per hour over 120 h of
 // normal flight; B747, B5, B13 detected a median of 1 row (6 s) after the accident, B14
-// 2 rows, none later than 4 rows. drift 3 / threshold 18 detects B747 and B13 always
-// on the first row but raises 0.18 episodes an hour.
+// 2 rows, none later than 4 rows. The expected surprise is the model's own on its
+// normal flight (the library's normal counts), not the training H_m: a model whose
+// normal flight costs more than H_m (B5, adopted after its accident) raised 1.8 alarm
+// episodes an hour against H_m with drift 3.5, and 0.46 now.
 struct LikelihoodConfig {
   int warmup_rows = 200;          // the flight's own past before judging starts
   double prior_weight = 20.0;     // pseudo-windows of training behaviour per input state
   double floor = 0.01;            // share of probability spread evenly over all levels
-  double drift_bits = 3.5;        // per row, beyond the expected surprise
+  double drift_bits = 2.0;        // per row, beyond the expected surprise
   double threshold_bits = 20.0;   // accumulated surprise that raises the alarm
 };
 

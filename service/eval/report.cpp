@@ -127,7 +127,8 @@ Status CheckReportData(const ReportData& data) {
 }
 
 // The confusion matrix: one cell per (true condition, top hypothesis), its count
-// written in it and shaded by its share of the row; the correct cells outlined.
+// written in it and shaded by its share of the row; the correct cells outlined (the
+// condition's own column, or "unrecognised" for one outside the library).
 
 // White to dark blue by `fraction` (0..1).
 std::string Shade(double fraction) {
@@ -176,9 +177,12 @@ std::optional<std::string> ConfusionFigure(const ReportData& data) {
     }
     svg.Text({left + grid_width + 28, y + cell_height / 2 + 4}, std::to_string(total),
              {.size = 10, .anchor = Anchor::kMiddle, .color = "#666"});
-    // Outlined last, so that no neighbour's edge covers it.
+    // Outlined last, so that no neighbour's edge covers it. A condition without a column
+    // of its own is outside the library: "unrecognised" is its right answer.
+    const bool known = std::find(data.columns.begin(), data.columns.end(), truth) != data.columns.end();
+    const std::string right = known ? truth : "unrecognised";
     for (std::size_t c = 0; c < counts.size(); ++c)
-      if (data.columns[c] == truth)
+      if (data.columns[c] == right)
         svg.Rect({left + cell_width * ToDouble(c) + 1, y + 1}, cell_width - 2, cell_height - 2,
                  {.stroke = "#222", .stroke_width = 2});
   }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <exception>
 #include <mutex>
 #include <thread>
 
@@ -38,21 +39,31 @@ Result<std::vector<TelemetrySample>> Fly(const EvalFlight& flight, std::uint64_t
   return samples;
 }
 
-// Runs `task(seed, slot)` for every seed on `threads` workers; the first error wins.
+// Runs `task(seed, slot)` for every seed on `threads` workers; the first error (or
+// exception, which must not escape a worker thread) wins and stops the others.
 template <class Task>
 Status ForEachSeed(const EvalOptions& options, const Progress& progress, Task task) {
   if (options.last_seed < options.first_seed) return Status::InvalidArgument("the seed range is empty");
-  const int total = static_cast<int>(options.last_seed - options.first_seed + 1);
-  std::atomic<int> next{0}, done{0};
+  const auto total = static_cast<std::int64_t>(options.last_seed - options.first_seed + 1);
+  std::atomic<std::int64_t> next{0};
+  std::atomic<bool> failed{false};
+  std::int64_t done = 0;
   std::mutex mutex;
   Status first_error = Status::Ok();
   const auto worker = [&] {
-    for (int i; (i = next++) < total;) {
-      Status status = task(options.first_seed + static_cast<std::uint64_t>(i), static_cast<std::size_t>(i));
+    for (std::int64_t i; !failed && (i = next++) < total;) {
+      const std::uint64_t seed = options.first_seed + static_cast<std::uint64_t>(i);
+      Status status = Status::Ok();
+      try {
+        status = task(seed, static_cast<std::size_t>(i));
+      } catch (const std::exception& e) {
+        status = Status::Internal(e.what());
+      }
       std::lock_guard lock(mutex);
-      if (!status.ok() && first_error.ok()) first_error = status.WithContext("seed " + std::to_string(options.first_seed + i));
+      if (!status.ok() && first_error.ok()) first_error = status.WithContext("seed " + std::to_string(seed));
+      if (!status.ok()) failed = true;
       ++done;
-      if (progress) progress(done, total);
+      if (progress) progress(static_cast<int>(done), static_cast<int>(total));
     }
   };
   std::vector<std::thread> workers;

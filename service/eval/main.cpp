@@ -85,7 +85,8 @@ Status Tune(MonitorConfig& config, const std::string& name, double value) {
     if (name == knob) return *target = value, Status::Ok();
   for (const auto& [knob, target] : integers)
     if (name == knob) {
-      if (value != std::floor(value)) return Status::InvalidArgument("--tune " + name + " must be an integer");
+      if (value != std::floor(value) || std::abs(value) > 1e9)
+        return Status::InvalidArgument("--tune " + name + " must be an integer of at most 1e9");
       return *target = static_cast<int>(value), Status::Ok();
     }
   return Status::InvalidArgument("--tune: unknown knob '" + name + "'");
@@ -101,6 +102,7 @@ Result<std::pair<std::uint64_t, std::uint64_t>> SeedRange(const std::string& tex
   };
   if (!parse(a, first) || !parse(b, last) || last < first)
     return Status::InvalidArgument("--seeds '" + text + "' is not A-B with A <= B");
+  if (last - first >= 1000000) return Status::InvalidArgument("--seeds '" + text + "': at most 1,000,000 flights");
   return std::pair{first, last};
 }
 
@@ -322,6 +324,7 @@ int Main(int argc, char** argv) {
       return Fail(Status::InvalidArgument("--threads must be an integer 1..256"), cli::kExitBadInput);
     options.threads = static_cast<int>(*n);
   }
+  if (Status s = options.monitor.Validate(); !s.ok()) return Fail(s.WithContext("--tune"), cli::kExitBadInput);
   auto library = LoadLibrary(*args);
   if (!library.ok()) return Fail(library.status(), cli::kExitBadInput);
   const int code = command == "detect"    ? RunDetect(*args, flight, *library, options)

@@ -33,7 +33,7 @@ std::vector<Method> Methods(const MonitorConfig& augur, bool compare) {
   methods.push_back({"thesis (chapter 5)", augur});
   methods.back().config.detector.mode = DecisionMode::kThesis;
   methods.push_back({"augur, one consultation on complete data", augur});
-  methods.back().config.scoring.decisive_margin_bits = std::numeric_limits<double>::infinity();
+  methods.back().config.scoring.early_accept_bits = std::numeric_limits<double>::lowest();  // never early
   methods.push_back({"augur, no excitation scaling", augur});
   methods.back().config.scoring.scale_excitation = false;
   methods.push_back({"augur, surprise only (no level divergence)", augur});
@@ -162,7 +162,8 @@ Status WriteRecognitionReport(const std::string& directory, const std::vector<st
     for (const auto& o : c.report.per_seed)
       report.detection_delay_s.push_back(o.alarm_s ? std::optional<double>(*o.alarm_s - c.report.accident_s)
                                                    : std::nullopt);
-    for (double t : c.report.time_to_recognition_s(c.right)) report.time_to_recognition_s.push_back(t);
+    if (c.right != "unrecognised")  // the time to recognise a library accident, as in the methods' medians
+      for (double t : c.report.time_to_recognition_s(c.right)) report.time_to_recognition_s.push_back(t);
   }
   for (const auto& [name, results] : others) {
     ReportData::Method method{name, {}, {}};

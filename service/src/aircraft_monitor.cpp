@@ -53,6 +53,7 @@ Status MonitorConfig::Validate() const {
   if (detector.thesis.warmup_rows < 1) return invalid("detector.thesis.warmup_rows must be at least 1");
   const auto& augur = detector.augur;
   if (augur.warmup_rows < 3) return invalid("detector.augur.warmup_rows must be at least 3");
+  if (adopted_warmup_rows < 3) return invalid("adopted_warmup_rows must be at least 3");
   if (!(augur.floor > 0 && augur.floor < 1)) return invalid("detector.augur.floor must be in (0, 1)");
   if (!(augur.prior_weight >= 0) || !std::isfinite(augur.prior_weight))
     return invalid("detector.augur.prior_weight must be finite and not negative");
@@ -179,7 +180,13 @@ Status AircraftMonitor::Consult(double time_s, std::vector<MonitorEvent>& events
     const std::vector<TelemetrySample> history = std::move(collected_);
     collected_.clear();
     context_ = {};
-    return StartWatch(*result->recognised, history, /*adopted=*/true, events);
+    if (Status started = StartWatch(*result->recognised, history, /*adopted=*/true, events); !started.ok()) {
+      // Never left in a transient state: the aircraft is unrecognised, and collects again.
+      Enter(MonitorState::kUnrecognised, time_s, "cannot watch with " + *result->recognised + "; collecting again",
+            events);
+      return started;
+    }
+    return Status::Ok();
   }
   // Unrecognised: collect fresh data and consult again, the verdicts now in the context.
   collected_.clear();

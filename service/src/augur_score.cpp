@@ -12,17 +12,19 @@ namespace augur::service {
 namespace {
 
 // The mean surprise per row of the data under the masks' training behaviour, minus
-// the same on the model's normal flight.
-Result<double> ExcessSurprise(const library::LoadedModel& model, const reasoning::QualitativeSeries& series,
+// the same on the model's normal flight; none when no row has the depth every mask reads.
+Result<std::optional<double>> ExcessSurprise(const library::LoadedModel& model, const reasoning::QualitativeSeries& series,
                               double floor) {
   const auto& source = model.model.source_model();
   auto past = reasoning::QualitativeSeries::Empty(source);
   std::vector<TransitionModel> masks;
   double baseline = 0;
+  int depth = 0;
   for (std::size_t i = 0; i < model.model.masks().size(); ++i) {
     auto t = TransitionModel::Create(model, i, past, 0.0, floor);
     if (!t.ok()) return t.status();
     baseline += t->normal_surprise_bits();
+    depth = std::max(depth, t->depth());
     masks.push_back(std::move(t).value());
   }
   double bits = 0;
@@ -30,7 +32,7 @@ Result<double> ExcessSurprise(const library::LoadedModel& model, const reasoning
   std::vector<int> row(static_cast<std::size_t>(source.size()));
   for (int r = 0; r < series.rows(); ++r) {
     for (int c = 0; c < source.size(); ++c) row[static_cast<std::size_t>(c)] = series.at(r, c);
-    if (past.rows() >= model.model.masks().front().depth()) {
+    if (past.rows() >= depth) {
       for (const auto& t : masks) {
         auto state = t.StateFor(past, row);
         if (!state.ok()) return state.status();
@@ -40,7 +42,8 @@ Result<double> ExcessSurprise(const library::LoadedModel& model, const reasoning
     }
     AUGUR_RETURN_IF_ERROR(past.Append(row));
   }
-  return (judged ? bits / judged : 0.0) - baseline;
+  if (judged == 0) return std::optional<double>();
+  return std::optional<double>(bits / judged - baseline);
 }
 
 // Σ_outputs KL(levels seen ‖ the normal flight's levels), bits, each bias-corrected for
@@ -72,7 +75,8 @@ double LevelDivergence(const library::LoadedModel& model, const reasoning::Quali
 }
 
 // The outputs whose mean moved from the watched model's operating point by more than
-// `max_shift` central-level widths (the span of the inner landmarks), as reasons.
+// `max_shift` central-level widths (the middle level's two landmarks; an output with
+// a single landmark has no middle level and is not checked), as reasons.
 std::vector<std::string> OperatingShifts(const library::LoadedModel& model, const std::vector<double>& before,
                                          const std::vector<double>& after, double factor, double max_shift) {
   std::vector<std::string> moved;
@@ -81,7 +85,8 @@ std::vector<std::string> OperatingShifts(const library::LoadedModel& model, cons
     if (v.role() != library::v1::ROLE_OUTPUT || v.preprocessing() != library::v1::PREPROCESSING_DEVIATION ||
         v.inner_landmarks_size() < 2 || static_cast<std::size_t>(c) >= before.size())
       continue;
-    const double width = v.inner_landmarks(v.inner_landmarks_size() - 1) - v.inner_landmarks(0);
+    const int middle = v.inner_landmarks_size() / 2;  // n - 1 landmarks; level n/2 + 1 is between these
+    const double width = v.inner_landmarks(middle) - v.inner_landmarks(middle - 1);
     const double shift = factor * (after[static_cast<std::size_t>(c)] - before[static_cast<std::size_t>(c)]) / width;
     if (std::abs(shift) > max_shift) {
       char text[160];
@@ -108,12 +113,19 @@ Result<ModelEvidence> ScoreModel(const library::LoadedModel& model, std::span<co
   // A library learned before schema 3 lacks the figures the score is built on.
   const bool has_normal_counts = std::all_of(model.stored.masks().begin(), model.stored.masks().end(),
                                              [](const auto& m) { return m.normal_counts_size() > 0; });
-  if (!has_normal_counts || model.stored.excitation().empty())
-    evidence.reasons.push_back("learned without its normal flight's behaviour counts or excitation: the score is "
-                               "rougher; relearn the model (augur-library learn or bootstrap)");
+  const bool has_level_counts = std::all_of(model.stored.variables().begin(), model.stored.variables().end(),
+                                            [](const auto& v) { return v.normal_level_counts_size() > 0; });
+  if (!has_normal_counts || !has_level_counts || model.stored.excitation().empty())
+    evidence.reasons.push_back("learned without its normal flight's behaviour or level counts or its excitation: "
+                               "the score is rougher; relearn the model (augur-library learn or bootstrap)");
   auto excess = ExcessSurprise(model, **data, scoring.floor);
   if (!excess.ok()) return excess.status();
-  evidence.excess_surprise_bits = *excess;
+  if (!*excess) {
+    evidence.verdict = Verdict::kNotTried;
+    evidence.reasons.push_back("no row has the past its masks read");
+    return evidence;
+  }
+  evidence.excess_surprise_bits = **excess;
   evidence.level_divergence_bits = LevelDivergence(model, **data, evidence);
   evidence.score_bits = evidence.excess_surprise_bits + scoring.level_weight * evidence.level_divergence_bits;
   char text[160];
@@ -121,9 +133,12 @@ Result<ModelEvidence> ScoreModel(const library::LoadedModel& model, std::span<co
                 evidence.score_bits, evidence.rows, evidence.excess_surprise_bits, evidence.level_divergence_bits);
   evidence.reasons.push_back(text);
   std::vector<std::string> moved;
-  if (watched && watched->model == model.stored.name())
-    moved = OperatingShifts(model, ModelReader::Create(model)->Values(watched->mean), mean, evidence.excitation_factor,
+  if (watched && watched->model == model.stored.name()) {
+    auto reader = ModelReader::Create(model);
+    if (!reader.ok()) return reader.status();
+    moved = OperatingShifts(model, reader->Values(watched->mean), mean, evidence.excitation_factor,
                             scoring.max_operating_shift);
+  }
   evidence.ruled_out = !moved.empty();
   evidence.verdict = evidence.score_bits <= scoring.accept_bits && !evidence.ruled_out ? Verdict::kAccepted : Verdict::kRejected;
   if (evidence.score_bits > scoring.accept_bits) {

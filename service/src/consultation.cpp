@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <cstdio>
 
 #include "augur/reasoning/alarm_filter.h"
@@ -119,6 +120,7 @@ Result<ConsultationResult> Consult(const library::LibrarySnapshot& library,
                                      [&](const auto& m) { return m.stored.name() == ranked.name; });
     if (loaded == library.models.end()) {
       result.ranked.push_back({ranked.name, position, Verdict::kNotTried, {"it did not load"}, 0, 0, {}, {}});
+      result.ranked.back().ruled_out = true;
       continue;
     }
     Result<ModelEvidence> evidence = judge(*loaded);
@@ -203,7 +205,8 @@ Result<ConsultationResult> ConsultAugur(std::span<const TelemetrySample> collect
   bool all_tried = true;
   result->complete = true;
   for (const auto& e : ranked) {
-    if (e.priority_position == 0) continue;  // excluded by a rule
+    const bool did_not_load = e.verdict == Verdict::kNotTried && e.ruled_out;
+    if (e.priority_position == 0 || did_not_load) continue;  // excluded by a rule, or it cannot be tried
     if (e.verdict == Verdict::kNotTried) all_tried = false;
     if (e.verdict == Verdict::kNotTried || e.rows < full_rows) result->complete = false;
   }
@@ -213,7 +216,7 @@ Result<ConsultationResult> ConsultAugur(std::span<const TelemetrySample> collect
     return e.verdict != Verdict::kNotTried && !e.ruled_out;
   });
   const double margin = runner_up != ranked.end() ? runner_up->score_bits - ranked.front().score_bits
-                                                  : scoring.decisive_margin_bits;
+                                                  : std::numeric_limits<double>::infinity();  // no competitor
   const bool early = margin >= scoring.decisive_margin_bits && ranked.front().score_bits <= scoring.early_accept_bits;
   if (early || result->complete) {
     result->recognised = ranked.front().model;

@@ -58,7 +58,8 @@ Result<std::optional<reasoning::QualitativeSeries>> DataModel(const library::Loa
     evidence.excitation_factor = scale.factor;
     for (auto& row : values)
       for (std::size_t c = 0; c < row.size(); ++c)
-        if (model.stored.variables(static_cast<int>(c)).role() == library::v1::ROLE_OUTPUT)
+        if (const auto& v = model.stored.variables(static_cast<int>(c));
+            v.role() == library::v1::ROLE_OUTPUT && v.preprocessing() == library::v1::PREPROCESSING_DEVIATION)
           row[c] = mean[c] + scale.factor * (row[c] - mean[c]);
   }
   if (mean_out) *mean_out = mean;

@@ -24,8 +24,8 @@ struct RowRange {
 // The model's data model of the collected samples: its first consecutive rows at its
 // own interval (at least `min_rows`, at most `max_rows`), deviations from their mean
 // (thesis 5.7: the post-accident mean), recoded with its landmarks and saturation
-// levels. With `scale_excitation` the outputs' deviations are first scaled to the
-// model's training excitation. None, with the reason in `evidence`, when the samples
+// levels. With `scale_excitation` the deviations of the outputs recoded as deviations
+// are first scaled to the model's training excitation. None, with the reason in `evidence`, when the samples
 // do not give enough rows. `mean`, when given, receives the variables' mean.
 Result<std::optional<reasoning::QualitativeSeries>> DataModel(const library::LoadedModel& model,
                                                               std::span<const TelemetrySample> collected,

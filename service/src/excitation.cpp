@@ -11,9 +11,13 @@ ExcitationScale MeasureExcitation(const library::v1::Model& model, std::span<con
   if (model.excitation().empty() || samples.size() < 2) return scale;
   double log_sum = 0;
   int channels = 0;
+  std::string unknown;
   for (const auto& e : model.excitation()) {
     const auto channel = FindChannel(e.telemetry_field());
-    if (!channel) continue;
+    if (!channel) {
+      unknown += (unknown.empty() ? "" : ", ") + e.telemetry_field();
+      continue;
+    }
     double sum = 0, squares = 0;
     for (const auto& s : samples) sum += s.**channel;
     const double mean = sum / static_cast<double>(samples.size());
@@ -24,7 +28,8 @@ ExcitationScale MeasureExcitation(const library::v1::Model& model, std::span<con
     ++channels;
   }
   if (channels == 0) {
-    scale.explanation = "no input excitation in the data: outputs unscaled";
+    scale.explanation = unknown.empty() ? "no input excitation in the data: outputs unscaled"
+                                        : "telemetry carries no " + unknown + ": outputs unscaled";
     return scale;
   }
   const double measured = std::exp(log_sum / channels);

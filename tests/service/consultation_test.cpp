@@ -51,5 +51,67 @@ TEST(ThesisConsultation, TooShortADataModelIsNotTried) {
   EXPECT_EQ(RequiredSpan_s(library, ConsultationConfig{}), 19.0 * 210);
 }
 
+// B4's operating point in its cruise: the mean of every channel over 20 minutes.
+OperatingPoint B4Cruise() {
+  plant::Scenario s;
+  s.settings.driving_function = 4;
+  s.settings.communication_interval_s = 1;
+  s.settings.duration_s = 1200;
+  OperatingPoint point{"B4", {}};
+  const auto samples = testing::Fly(s);
+  for (const auto& sample : samples)
+    for (const auto& channel : TelemetryChannels()) point.mean.*channel.member += sample.*channel.member;
+  for (const auto& channel : TelemetryChannels()) point.mean.*channel.member /= static_cast<double>(samples.size());
+  return point;
+}
+
+TEST(AugurConsultation, NamesB747OnItsDataAndRulesOutB4WhoseTrimMoved) {
+  // 4500 s of B747 data: every model has its 210 rows (B5: 19 s x 210 = 3990 s).
+  const auto samples = PostAccidentSamples("B747", 555);
+  auto result = ConsultAugur(samples, LearnedLibrary(), {}, ConsultationConfig{}, AugurScoringConfig{}, B4Cruise());
+  ASSERT_TRUE(result.ok()) << result.status().message();
+  EXPECT_TRUE(result->complete);
+  EXPECT_EQ(result->recognised, "B747");
+  EXPECT_EQ(result->ranked.front().model, "B747");
+  EXPECT_EQ(result->ranked.front().rows, 210);
+  // The B747 flies at 0.49 x B4's airspeed: B4 explains deviations, not that trim.
+  const auto& b4 = Find(*result, "B4");
+  EXPECT_TRUE(b4.ruled_out);
+  EXPECT_EQ(b4.verdict, Verdict::kRejected);
+  EXPECT_TRUE(std::any_of(b4.reasons.begin(), b4.reasons.end(),
+                          [](const std::string& r) { return r.starts_with("its operating point moved: v by -"); }));
+  // Without the operating point B4 is scored like any model, and not ruled out.
+  auto blind = ConsultAugur(samples, LearnedLibrary(), {}, ConsultationConfig{}, AugurScoringConfig{});
+  ASSERT_TRUE(blind.ok());
+  EXPECT_FALSE(Find(*blind, "B4").ruled_out);
+}
+
+TEST(AugurConsultation, UntilEveryModelHasItsFirstRowsTheRankingIsProvisional) {
+  auto samples = PostAccidentSamples("B747", 555);
+  samples.resize(600);  // 1000..1599 s: B5's grid instants 19·53 = 1007 .. 19·84 = 1596 s, 32 rows < 40
+  auto result = ConsultAugur(samples, LearnedLibrary(), {}, ConsultationConfig{}, AugurScoringConfig{});
+  ASSERT_TRUE(result.ok());
+  EXPECT_FALSE(result->recognised.has_value());
+  EXPECT_FALSE(result->complete);
+  const auto& b5 = Find(*result, "B5");
+  EXPECT_EQ(b5.verdict, Verdict::kNotTried);
+  EXPECT_EQ(b5.reasons.front(), "only 32 consecutive rows at 19 s; it needs 40");
+  EXPECT_EQ(result->ranked.back().model, "B5");  // not tried: ranked last
+}
+
+TEST(AugurConsultation, AModelThatDidNotLoadDoesNotBlockTheDecision) {
+  library::LibrarySnapshot library = LearnedLibrary();
+  library.all.push_back(library.all.front());
+  library.all.back().set_name("B99");  // in the library, but no generative model for it
+  auto result = ConsultAugur(PostAccidentSamples("B747", 555), library, {}, ConsultationConfig{},
+                             AugurScoringConfig{}, B4Cruise());
+  ASSERT_TRUE(result.ok()) << result.status().message();
+  const auto& b99 = Find(*result, "B99");
+  EXPECT_EQ(b99.verdict, Verdict::kNotTried);
+  EXPECT_EQ(b99.reasons, std::vector<std::string>{"it did not load"});
+  EXPECT_TRUE(result->complete);
+  EXPECT_EQ(result->recognised, "B747");
+}
+
 }  // namespace
 }  // namespace augur::service

@@ -62,15 +62,17 @@ TEST(ThesisModeEvaluation, RecognitionGivesOneTopHypothesisPerFlight) {
   EXPECT_EQ(report->per_seed.size(), 6u);
   // Thesis mode is weak, but never names a model outside the library, and decides only
   // on complete data: 200 + 10 rows of B5's 19 s after its 600 s of stabilisation.
+  int decided = 0;
   for (const auto& outcome : report->per_seed) {
     const std::string& top = outcome.top;
-    EXPECT_TRUE(top == "unrecognised" || top == "B4" || top == "B747" || top == "B5" || top == "B13" ||
-                top == "B14" || top == "undetected" || top == "undecided")
+    EXPECT_TRUE(top == "unrecognised" || top == "B4" || top == "B747" || top == "B5" || top == "B13" || top == "B14")
         << top;
-    if (outcome.decided_s) {
-      EXPECT_GE(*outcome.decided_s - *outcome.alarm_s, 600 + 209 * 19.0);
-    }
+    ASSERT_TRUE(outcome.alarm_s.has_value());
+    ASSERT_TRUE(outcome.decided_s.has_value());
+    EXPECT_GE(*outcome.decided_s - *outcome.alarm_s, 600 + 209 * 19.0);
+    ++decided;
   }
+  EXPECT_EQ(decided, 6);
 }
 
 TEST(ThesisModeEvaluation, RecognitionNeedsAnAccident) {

@@ -84,7 +84,8 @@ struct AugurScoringConfig {
 };
 
 // The model watching when the alarm came and the mean of every channel over the rows
-// it judged before: its operating point.
+// it read since it started watching (its warm-up included, the alarm's few rows after
+// the accident too, negligible against hours): its operating point.
 struct OperatingPoint {
   std::string model;
   TelemetrySample mean;
@@ -116,7 +117,8 @@ struct ModelEvidence {
   double level_divergence_bits = 0;
   double excitation_factor = 1;        // the outputs' scaling to the training excitation
   int rows = 0;                        // rows of the data model
-  bool ruled_out = false;              // rejected whatever its score (its operating point moved)
+  bool ruled_out = false;              // out of the question whatever its score: its operating
+                                       // point moved, or it did not load
 };
 
 struct ConsultationResult {

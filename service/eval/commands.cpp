@@ -44,8 +44,8 @@ Status AddExampleFlight(const EvalFlight& flight, const library::LibrarySnapshot
     if (e.kind == MonitorEvent::Kind::kHypotheses && e.hypotheses->recognised) end = std::max(end, e.time_s + 600);
   const double begin = flight.broken ? flight.accident_s - 1200 : end - 3600;
   report.output_names = example->outputs;
-  const auto* cruise = std::find_if(library.models.data(), library.models.data() + library.models.size(),
-                                    [&](const auto& m) { return m.stored.name() == config.initial_model; });
+  const library::LoadedModel* cruise = library.Find(config.initial_model);
+  if (!cruise) return Status::NotFound("the library has no enabled model '" + config.initial_model + "'");
   const auto outputs = cruise->model.source_model().output_columns();
   for (auto& row : example->rows) {
     if (row.time_s < begin || row.time_s > end) continue;

@@ -72,12 +72,6 @@ Status ForEachSeed(const EvalOptions& options, const Progress& progress, Task ta
   return first_error;
 }
 
-const library::LoadedModel* Find(const library::LibrarySnapshot& library, const std::string& name) {
-  for (const auto& m : library.models)
-    if (m.stored.name() == name) return &m;
-  return nullptr;
-}
-
 }  // namespace
 
 Result<std::vector<MonitorEvent>> TraceFlight(const EvalFlight& flight, const library::LibrarySnapshot& library,
@@ -89,7 +83,7 @@ Result<std::vector<MonitorEvent>> TraceFlight(const EvalFlight& flight, const li
 
 Result<ExampleFlight> FlyExample(const EvalFlight& flight, const library::LibrarySnapshot& library,
                                  std::uint64_t seed, const MonitorConfig& config) {
-  const library::LoadedModel* cruise = Find(library, config.initial_model);
+  const library::LoadedModel* cruise = library.Find(config.initial_model);
   if (!cruise) return Status::NotFound("the library has no enabled model '" + config.initial_model + "'");
   const double duration = flight.duration_s > 0 ? flight.duration_s
                                                 : flight.accident_s + config.stabilisation_s() +
@@ -121,7 +115,7 @@ Result<ExampleFlight> FlyExample(const EvalFlight& flight, const library::Librar
 
 Result<DetectionReport> EvaluateDetection(const EvalFlight& flight, const library::LibrarySnapshot& library,
                                           const EvalOptions& options, const Progress& progress) {
-  const library::LoadedModel* cruise = Find(library, options.monitor.initial_model);
+  const library::LoadedModel* cruise = library.Find(options.monitor.initial_model);
   if (!cruise) return Status::NotFound("the library has no enabled model '" + options.monitor.initial_model + "'");
   const double interval = cruise->model.sampling_interval_s();
   const auto& detector_config = options.monitor.detector;
@@ -179,7 +173,7 @@ std::vector<double> RecognitionReport::time_to_recognition_s(const std::string& 
 Result<RecognitionReport> EvaluateRecognition(const EvalFlight& flight, const library::LibrarySnapshot& library,
                                               const EvalOptions& options, const Progress& progress) {
   if (!flight.broken) return Status::InvalidArgument("recognition needs an accident (--true MODEL)");
-  const library::LoadedModel* cruise = Find(library, options.monitor.initial_model);
+  const library::LoadedModel* cruise = library.Find(options.monitor.initial_model);
   if (!cruise) return Status::NotFound("the library has no enabled model '" + options.monitor.initial_model + "'");
   const double interval = cruise->model.sampling_interval_s();
   const auto& detector = options.monitor.detector;

@@ -151,9 +151,9 @@ int RunDetect(const cli::Arguments& args, const EvalFlight& flight, const librar
   std::vector<double> delays;
   int missed = 0;
   for (const auto& d : report->delay_s) d ? delays.push_back(*d) : void(++missed);
-  const double interval = std::find_if(library.models.begin(), library.models.end(), [&](const auto& m) {
-                            return m.stored.name() == options.monitor.initial_model;
-                          })->model.sampling_interval_s();
+  const library::LoadedModel* cruise = library.Find(options.monitor.initial_model);
+  if (!cruise) return Fail(Status::NotFound("the library has no model '" + options.monitor.initial_model + "'"), 1);
+  const double interval = cruise->model.sampling_interval_s();
   if (auto directory = args.Value("report")) {
     ReportData data;
     data.title = "augur-eval detect --true " + flight.truth + ", seeds " + std::to_string(options.first_seed) + "-" +

@@ -15,9 +15,7 @@ namespace {
 // The decision that is right for `truth`: the model itself, or "unrecognised" for an
 // accident the library does not hold.
 std::string RightDecision(const std::string& truth, const library::LibrarySnapshot& library) {
-  const bool known = std::any_of(library.models.begin(), library.models.end(),
-                                 [&](const auto& m) { return m.stored.name() == truth; });
-  return known ? truth : "unrecognised";
+  return library.Find(truth) ? truth : "unrecognised";
 }
 
 struct Method {
@@ -176,9 +174,8 @@ Status WriteRecognitionReport(const std::string& directory, const std::vector<st
     if (!all.empty()) method.median_time_s = Summarise(all).median;
     report.methods.push_back(std::move(method));
   }
-  const auto* cruise = std::find_if(library.models.data(), library.models.data() + library.models.size(),
-                                    [&](const auto& m) { return m.stored.name() == options.monitor.initial_model; });
-  if (cruise != library.models.data() + library.models.size()) report.sample_interval_s = cruise->model.sampling_interval_s();
+  if (const auto* cruise = library.Find(options.monitor.initial_model))
+    report.sample_interval_s = cruise->model.sampling_interval_s();
   AUGUR_RETURN_IF_ERROR(AddExampleFlight(flights.front(), library, options.first_seed, options.monitor, report));
   return WriteReport(directory, report);
 }

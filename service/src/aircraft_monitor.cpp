@@ -98,9 +98,8 @@ void AircraftMonitor::Enter(MonitorState state, double time_s, std::string detai
 // warm-up so an adopted model watches on at once.
 Status AircraftMonitor::StartWatch(const std::string& model, std::span<const TelemetrySample> history,
                                    bool adopted, std::vector<MonitorEvent>& events) {
-  const auto loaded = std::find_if(library_->models.begin(), library_->models.end(),
-                                   [&](const auto& m) { return m.stored.name() == model; });
-  if (loaded == library_->models.end())
+  const library::LoadedModel* loaded = library_->Find(model);
+  if (!loaded)
     return Status::NotFound("model '" + model + "' is not an enabled model of the library");
   DetectorConfig detector = config_.detector;
   if (adopted) detector.augur.warmup_rows = config_.adopted_warmup_rows;

@@ -97,12 +97,7 @@ const char* VerdictName(Verdict verdict) {
 }
 
 double RequiredSpan_s(const library::LibrarySnapshot& library, const ConsultationConfig& config) {
-  // rows - 1 intervals between the rows, and up to one more before the first grid
-  // instant of the model's grid (anchored at t = 0) after the collection starts.
-  double span = 0;
-  for (const auto& model : library.models)
-    span = std::max(span, model.model.sampling_interval_s() * (config.past_rows + config.future_rows));
-  return span;
+  return SpanForRows(library, config.past_rows + config.future_rows);
 }
 
 namespace {
@@ -116,9 +111,8 @@ Result<ConsultationResult> Consult(const library::LibrarySnapshot& library,
   int position = 0;
   for (const auto& ranked : priority.order) {
     ++position;
-    const auto loaded = std::find_if(library.models.begin(), library.models.end(),
-                                     [&](const auto& m) { return m.stored.name() == ranked.name; });
-    if (loaded == library.models.end()) {
+    const library::LoadedModel* loaded = library.Find(ranked.name);
+    if (!loaded) {
       result.ranked.push_back({ranked.name, position, Verdict::kNotTried, {"it did not load"}, 0, 0, {}, {}});
       result.ranked.back().ruled_out = true;
       continue;
@@ -177,6 +171,8 @@ Status AugurScoringConfig::Validate() const {
 }
 
 double SpanForRows(const library::LibrarySnapshot& library, int rows) {
+  // rows - 1 intervals between the rows, and up to one more before the first grid
+  // instant of the model's grid (anchored at t = 0) after the collection starts.
   double span = 0;
   for (const auto& model : library.models) span = std::max(span, model.model.sampling_interval_s() * rows);
   return span;

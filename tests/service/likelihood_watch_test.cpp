@@ -24,7 +24,8 @@ TelemetrySample Cruise(double lift_deviation) {
 
 // What a fitting model costs per row: its normal flight's windows scored by the
 // training behaviour alone, p = (1 − floor)·q(o | i) + floor / (n + 2), q the training
-// share of o among the windows of state i (1/n for a state training never saw).
+// share of o among the windows of state i (for a state training never saw, 1/n for a
+// regular level and 0 for a saturation level).
 double NormalFlightSurpriseBits(const library::v1::OutputMasks& masks, int levels, double floor) {
   std::map<std::vector<unsigned>, std::map<unsigned, double>> training;
   for (const auto& c : masks.training_counts())
@@ -32,11 +33,12 @@ double NormalFlightSurpriseBits(const library::v1::OutputMasks& masks, int level
   double bits = 0, windows = 0;
   for (const auto& c : masks.normal_counts()) {
     const auto state = training.find({c.input_levels().begin(), c.input_levels().end()});
-    double q = 1.0 / levels;
+    const unsigned level = c.output_level();
+    double q = level >= 1 && level <= static_cast<unsigned>(levels) ? 1.0 / levels : 0.0;
     if (state != training.end()) {
       double total = 0;
-      for (const auto& [level, count] : state->second) total += count;
-      q = state->second.count(c.output_level()) ? state->second.at(c.output_level()) / total : 0.0;
+      for (const auto& [seen, count] : state->second) total += count;
+      q = state->second.count(level) ? state->second.at(level) / total : 0.0;
     }
     bits -= static_cast<double>(c.count()) * std::log2((1 - floor) * q + floor / (levels + 2));
     windows += static_cast<double>(c.count());

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "augur/idl/library.pb.h"
@@ -31,6 +32,13 @@ struct LibrarySnapshot {
   std::vector<v1::Model> all;        // every model, for the priority rules
   std::vector<v1::Rule> rules;
   std::vector<std::string> skipped;  // models that failed to load, with the reason
+
+  // The enabled, loaded model of that name; nullptr when there is none.
+  const LoadedModel* Find(std::string_view name) const {
+    for (const auto& m : models)
+      if (m.stored.name() == name) return &m;
+    return nullptr;
+  }
 };
 
 class LibraryReader {

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdio>
 
-#include "augur/service/model_reader.h"
 #include "augur/service/transition_model.h"
 #include "data_model.h"
 
@@ -77,17 +76,18 @@ double LevelDivergence(const library::LoadedModel& model, const reasoning::Quali
 // The outputs whose mean moved from the watched model's operating point by more than
 // `max_shift` central-level widths (the middle level's two landmarks; an output with
 // a single landmark has no middle level and is not checked), as reasons.
-std::vector<std::string> OperatingShifts(const library::LoadedModel& model, const std::vector<double>& before,
+std::vector<std::string> OperatingShifts(const library::LoadedModel& model, const TelemetrySample& before,
                                          const std::vector<double>& after, double factor, double max_shift) {
   std::vector<std::string> moved;
   for (int c = 0; c < model.stored.variables_size(); ++c) {
     const auto& v = model.stored.variables(c);
+    const auto channel = FindChannel(v.telemetry_field());
     if (v.role() != library::v1::ROLE_OUTPUT || v.preprocessing() != library::v1::PREPROCESSING_DEVIATION ||
-        v.inner_landmarks_size() < 2 || static_cast<std::size_t>(c) >= before.size())
+        v.inner_landmarks_size() < 2 || !channel)
       continue;
     const int middle = v.inner_landmarks_size() / 2;  // n - 1 landmarks; level n/2 + 1 is between these
     const double width = v.inner_landmarks(middle) - v.inner_landmarks(middle - 1);
-    const double shift = factor * (after[static_cast<std::size_t>(c)] - before[static_cast<std::size_t>(c)]) / width;
+    const double shift = factor * (after[static_cast<std::size_t>(c)] - before.**channel) / width;
     if (std::abs(shift) > max_shift) {
       char text[160];
       std::snprintf(text, sizeof text, "its operating point moved: %s by %+.1f central-level widths since the alarm",
@@ -133,12 +133,8 @@ Result<ModelEvidence> ScoreModel(const library::LoadedModel& model, std::span<co
                 evidence.score_bits, evidence.rows, evidence.excess_surprise_bits, evidence.level_divergence_bits);
   evidence.reasons.push_back(text);
   std::vector<std::string> moved;
-  if (watched && watched->model == model.stored.name()) {
-    auto reader = ModelReader::Create(model);
-    if (!reader.ok()) return reader.status();
-    moved = OperatingShifts(model, reader->Values(watched->mean), mean, evidence.excitation_factor,
-                            scoring.max_operating_shift);
-  }
+  if (watched && watched->model == model.stored.name())
+    moved = OperatingShifts(model, watched->mean, mean, evidence.excitation_factor, scoring.max_operating_shift);
   evidence.ruled_out = !moved.empty();
   evidence.verdict = evidence.score_bits <= scoring.accept_bits && !evidence.ruled_out ? Verdict::kAccepted : Verdict::kRejected;
   if (evidence.score_bits > scoring.accept_bits) {

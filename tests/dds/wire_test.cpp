@@ -504,21 +504,34 @@ TEST_F(WireTest, WriterExceedingASequenceBoundIsRefused) {
   EXPECT_LT(dds_write(writer, &alarm), 0) << "17 outputs in a sequence of at most 16";
 }
 
+// The QoS policies every topic sets, read back from a factory's QoS.
+struct TopicQos {
+  dds_reliability_kind_t reliability{};
+  dds_durability_kind_t durability{};
+  dds_history_kind_t history{};
+  std::int32_t depth = 0;
+  bool autodispose = true;
+};
+
+TopicQos Read(const dds_qos_t* qos) {
+  TopicQos read;
+  dds_duration_t max_blocking = 0;
+  EXPECT_TRUE(dds_qget_reliability(qos, &read.reliability, &max_blocking));
+  EXPECT_TRUE(dds_qget_durability(qos, &read.durability));
+  EXPECT_TRUE(dds_qget_history(qos, &read.history, &read.depth));
+  EXPECT_TRUE(dds_qget_writer_data_lifecycle(qos, &read.autodispose));
+  return read;
+}
+
 // DESIGN §6, as each factory makes it (and as both ends of a topic therefore ask).
 TEST(WireQos, TelemetryIsReliableVolatileBoundedWithDeadlineAndLivelinessAndNoAutodispose) {
   dds_qos_t* qos = augur_wire_telemetry_qos();
-  dds_reliability_kind_t reliability{};
-  dds_duration_t max_blocking = 0;
-  ASSERT_TRUE(dds_qget_reliability(qos, &reliability, &max_blocking));
-  EXPECT_EQ(reliability, DDS_RELIABILITY_RELIABLE);
-  dds_durability_kind_t durability{};
-  ASSERT_TRUE(dds_qget_durability(qos, &durability));
-  EXPECT_EQ(durability, DDS_DURABILITY_VOLATILE);
-  dds_history_kind_t history{};
-  std::int32_t depth = 0;
-  ASSERT_TRUE(dds_qget_history(qos, &history, &depth));
-  EXPECT_EQ(history, DDS_HISTORY_KEEP_LAST);
-  EXPECT_EQ(depth, AUGUR_WIRE_TELEMETRY_DEPTH);
+  const TopicQos read = Read(qos);
+  EXPECT_EQ(read.reliability, DDS_RELIABILITY_RELIABLE);
+  EXPECT_EQ(read.durability, DDS_DURABILITY_VOLATILE);
+  EXPECT_EQ(read.history, DDS_HISTORY_KEEP_LAST);
+  EXPECT_EQ(read.depth, AUGUR_WIRE_TELEMETRY_DEPTH);
+  EXPECT_FALSE(read.autodispose);  // a dead feed is not a finished flight
   dds_duration_t deadline = 0;
   ASSERT_TRUE(dds_qget_deadline(qos, &deadline));
   EXPECT_EQ(deadline, DDS_SECS(10));  // longer than the slowest feed's 6 s
@@ -527,9 +540,6 @@ TEST(WireQos, TelemetryIsReliableVolatileBoundedWithDeadlineAndLivelinessAndNoAu
   ASSERT_TRUE(dds_qget_liveliness(qos, &liveliness, &lease));
   EXPECT_EQ(liveliness, DDS_LIVELINESS_AUTOMATIC);
   EXPECT_EQ(lease, DDS_SECS(5));
-  bool autodispose = true;
-  ASSERT_TRUE(dds_qget_writer_data_lifecycle(qos, &autodispose));
-  EXPECT_FALSE(autodispose);  // a dead feed is not a finished flight
   dds_delete_qos(qos);
 }
 
@@ -537,27 +547,19 @@ TEST(WireQos, ServiceTopicsKeepTheLastSampleOfEachInstanceForLateJoiners) {
   for (QosFactory factory : {augur_wire_alarm_qos, augur_wire_hypotheses_qos, augur_wire_monitor_status_qos,
                              augur_wire_service_health_qos}) {
     dds_qos_t* qos = factory();
-    dds_reliability_kind_t reliability{};
-    dds_duration_t max_blocking = 0;
-    ASSERT_TRUE(dds_qget_reliability(qos, &reliability, &max_blocking));
-    EXPECT_EQ(reliability, DDS_RELIABILITY_RELIABLE);
-    dds_durability_kind_t durability{};
-    ASSERT_TRUE(dds_qget_durability(qos, &durability));
-    EXPECT_EQ(durability, DDS_DURABILITY_TRANSIENT_LOCAL);
-    dds_history_kind_t history{};
-    std::int32_t depth = 0;
-    ASSERT_TRUE(dds_qget_history(qos, &history, &depth));
-    EXPECT_EQ(history, DDS_HISTORY_KEEP_LAST);
-    EXPECT_EQ(depth, 1);
+    const TopicQos read = Read(qos);
+    EXPECT_EQ(read.reliability, DDS_RELIABILITY_RELIABLE);
+    EXPECT_EQ(read.durability, DDS_DURABILITY_TRANSIENT_LOCAL);
+    EXPECT_EQ(read.history, DDS_HISTORY_KEEP_LAST);
+    EXPECT_EQ(read.depth, 1);
+    EXPECT_FALSE(read.autodispose);
     dds_duration_t cleanup_delay = 0;
-    std::int32_t max_samples = 0, max_instances = 0, max_per_instance = 0;
+    dds_history_kind_t history{};
+    std::int32_t depth = 0, max_samples = 0, max_instances = 0, max_per_instance = 0;
     ASSERT_TRUE(dds_qget_durability_service(qos, &cleanup_delay, &history, &depth, &max_samples, &max_instances,
                                             &max_per_instance));
     EXPECT_EQ(history, DDS_HISTORY_KEEP_LAST);
     EXPECT_EQ(depth, 1);  // what Cyclone keeps for late joiners
-    bool autodispose = true;
-    ASSERT_TRUE(dds_qget_writer_data_lifecycle(qos, &autodispose));
-    EXPECT_FALSE(autodispose);
     dds_delete_qos(qos);
   }
 }

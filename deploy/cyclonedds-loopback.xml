@@ -37,5 +37,14 @@
       <Verbosity>warning</Verbosity>
       <OutputFile>stderr</OutputFile>
     </Tracing>
+    <Internal>
+      <!-- A reliable writer asks its readers for acknowledgements this often while it
+           has unacknowledged samples (Cyclone's default is 100 ms). The publishers wait
+           for acknowledgements every 60 samples so a KEEP_LAST 64 history never drops
+           one a reader has not got (augur-plant publish); on loopback a round trip is
+           well under a millisecond, so asking every 5 ms lets an accelerated flight
+           run at thousands of samples a second instead of ~400. -->
+      <HeartbeatInterval min="1ms" minsched="1ms">5ms</HeartbeatInterval>
+    </Internal>
   </Domain>
 </CycloneDDS>

@@ -23,3 +23,4 @@ target_link_libraries(augur_library_learning PUBLIC augur::library augur::plant)
 
 add_executable(augur-library tool/main.cpp tool/store_commands.cpp tool/learning_commands.cpp)
 target_link_libraries(augur-library PRIVATE augur::library augur::library_learning)
+install(TARGETS augur-library RUNTIME DESTINATION bin)

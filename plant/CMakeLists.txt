@@ -35,5 +35,10 @@ add_library(augur::plant ALIAS augur_plant)
 target_include_directories(augur_plant PUBLIC include PRIVATE src)
 target_link_libraries(augur_plant PUBLIC augur::status Eigen3::Eigen)
 
-add_executable(augur-plant tool/main.cpp tool/scenario_options.cpp)
-target_link_libraries(augur-plant PRIVATE augur::plant)
+# The tool: the DDS publisher lives here, at the edge (augur_plant stays DDS-free).
+add_executable(augur-plant
+  tool/main.cpp
+  tool/scenario_options.cpp
+  tool/publish_command.cpp
+  tool/telemetry_writer.cpp)
+target_link_libraries(augur-plant PRIVATE augur::plant augur::wire)

@@ -14,7 +14,8 @@ add_library(augur_monitor
   src/data_model.cpp
   src/augur_score.cpp
   src/excitation.cpp
-  src/aircraft_monitor.cpp)
+  src/aircraft_monitor.cpp
+  src/monitor_settings.cpp)
 add_library(augur::monitor ALIAS augur_monitor)
 target_include_directories(augur_monitor PUBLIC include PRIVATE src)
 target_link_libraries(augur_monitor PUBLIC augur::status augur::reasoning augur::library)
@@ -27,3 +28,15 @@ target_include_directories(augur_evaluation PUBLIC eval)
 target_link_libraries(augur_evaluation PUBLIC augur::monitor augur::library_learning augur::plant Threads::Threads)
 add_executable(augur-eval eval/main.cpp eval/commands.cpp eval/recognize_command.cpp)
 target_link_libraries(augur-eval PRIVATE augur::evaluation)
+
+# augur-service: the DDS node around the monitor (service/node): configuration, the
+# fleet of monitors, the wire messages, the ingest loop. DDS stays in this folder.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
+add_library(augur_node node/service_config.cpp node/fleet.cpp node/wire_messages.cpp node/service_node.cpp)
+add_library(augur::node ALIAS augur_node)
+target_include_directories(augur_node PUBLIC node)
+target_link_libraries(augur_node PUBLIC augur::monitor augur::wire augur::service_config_proto)
+add_executable(augur-service node/main.cpp)
+target_link_libraries(augur-service PRIVATE augur::node PkgConfig::SYSTEMD Threads::Threads)
+install(TARGETS augur-service RUNTIME DESTINATION bin)

@@ -1,35 +1,19 @@
 #include "augur/library/exchange.h"
 
 #include <google/protobuf/io/coded_stream.h>
-#include <google/protobuf/io/tokenizer.h>
-#include <google/protobuf/io/zero_copy_stream_impl_lite.h>
 #include <google/protobuf/text_format.h>
 
 #include <filesystem>
 #include <fstream>
 
 #include "augur/atomic_file.h"
+#include "augur/text_proto.h"
 
 namespace augur::library {
 namespace {
 
 // Deeper than the schema ever nests (LibraryFile > Rule > Clause > FeatureTest).
 constexpr int kMaxNesting = 16;
-
-class ErrorCollector : public google::protobuf::io::ErrorCollector {
- public:
-  explicit ErrorCollector(std::string_view origin) : origin_(origin) {}
-  void AddError(int line, int column, const std::string& message) override {
-    if (first_.empty())
-      first_ = origin_ + ":" + std::to_string(line + 1) + ":" + std::to_string(column + 1) + ": " +
-               message;
-  }
-  const std::string& first() const { return first_; }
-
- private:
-  std::string origin_;
-  std::string first_;
-};
 
 }  // namespace
 
@@ -46,14 +30,9 @@ Result<v1::LibraryFile> ParseLibraryFile(std::string_view bytes, FileFormat form
                                    std::to_string(kMaxExchangeFileBytes >> 20) + " MiB");
   v1::LibraryFile file;
   if (format == FileFormat::kText) {
-    google::protobuf::TextFormat::Parser parser;
-    ErrorCollector errors(origin);
-    parser.RecordErrorsTo(&errors);
-    parser.SetRecursionLimit(kMaxNesting);
-    google::protobuf::io::ArrayInputStream input(bytes.data(), static_cast<int>(bytes.size()));
-    if (!parser.Parse(&input, &file))
-      return Status::InvalidArgument(errors.first().empty() ? std::string(origin) + ": not a library text file"
-                                                            : errors.first());
+    auto parsed = ParseTextProto<v1::LibraryFile>(bytes, origin, "library text file", kMaxNesting);
+    if (!parsed.ok()) return parsed.status();
+    file = std::move(parsed).value();
   } else {
     google::protobuf::io::CodedInputStream input(reinterpret_cast<const std::uint8_t*>(bytes.data()),
                                                  static_cast<int>(bytes.size()));

@@ -10,6 +10,7 @@
 #include "augur/plant/aircraft_catalog.h"
 #include "augur/plant/linearization.h"
 #include "augur/plant/recording.h"
+#include "publish_command.h"
 #include "scenario_options.h"
 
 namespace augur::plant::tool {
@@ -21,6 +22,7 @@ usage: augur-plant COMMAND [options]
 
 commands:
   simulate    fly a scenario and write its recording (CSV, one row per CINT)
+  publish     fly a scenario and publish each record as a DDS Telemetry sample
   linearize   Jacobian of (GA, Q, TH, V), eigenvalues, time constants, sampling interval
   trim        print the trim iteration that runs before every flight
   params      print a complete aircraft parameter set, to start a file of your own from
@@ -68,6 +70,14 @@ int RunSimulate(const cli::Arguments& args) {
     std::cout << csv;
     if (Status s = FlushStandardOutput(); !s.ok()) return Fail(s, cli::kExitFailure);
   }
+  return cli::kExitOk;
+}
+
+int RunPublish(const cli::Arguments& args) {
+  auto settings = PublishSettingsFromArguments(args);
+  if (!settings.ok()) return BadInput(settings.status());
+  NoteLateAccident(settings->named);
+  if (Status s = Publish(*settings, std::cerr); !s.ok()) return Fail(s, cli::kExitFailure);
   return cli::kExitOk;
 }
 
@@ -204,6 +214,8 @@ std::vector<Command> Commands() {
       {"simulate", "fly a scenario and write its recording",
        with(ScenarioOptions(), {{"output", "FILE", "write the CSV here (default: stdout)"}}),
        RunSimulate},
+      {"publish", "fly a scenario and publish each record as a DDS Telemetry sample (SIGINT or SIGTERM ends it early)",
+       with(ScenarioOptions(), PublishOptions()), RunPublish},
       {"linearize", "linearize at t = 0 or after an accident",
        with(without_broken,
             {{"after-accident", "NAME|FILE", "linearize this broken model at its settled equilibrium"},

@@ -17,6 +17,7 @@
 #include "augur/library/library_reader.h"
 #include "augur/library/model_validation.h"
 #include "augur/plant/aircraft_catalog.h"
+#include "augur/service/monitor_settings.h"
 #include "commands.h"
 
 namespace augur::service::eval {
@@ -48,12 +49,7 @@ std::vector<cli::Option> Options() {
       {"at", "SECONDS", "time of the accident (default 6000, thesis 5.6)"},
       {"seeds", "A-B", "the seeds of the flights (default 1-20)"},
       {"mode", "thesis|augur", "decision rules: augur (the default) or thesis (chapter 5 literally)"},
-      {"tune", "KNOB=VALUE",
-       "a monitor setting. Detector: prior_weight, floor, drift_bits, threshold_bits, warmup_rows, "
-       "adopted_warmup_rows. "
-       "Scoring: score_floor, level_weight, accept_bits, early_accept_bits, decisive_margin_bits, min_rows, "
-       "max_operating_shift, stabilisation_s, consult_every_s. Thesis: past_rows, thesis_stabilisation_s",
-       true},
+      {"tune", "KNOB=VALUE", "a monitor setting; the knobs are listed below", true},
       {"db", "FILE", "the library (default: learn the thesis's from the plant)"},
       {"threads", "N", "flights flown at once (default 2)"},
       {"duration", "SECONDS", "length of each flight (default: as long as the evaluation needs)"},
@@ -64,32 +60,6 @@ std::vector<cli::Option> Options() {
       {"json", "", "print the results as JSON"},
       {"help", "", "show this help"},
   };
-}
-
-// The settings --tune reaches, by name.
-Status Tune(MonitorConfig& config, const std::string& name, double value) {
-  auto& d = config.detector.augur;
-  auto& r = config.scoring;
-  const std::pair<const char*, double*> reals[] = {
-      {"prior_weight", &d.prior_weight},        {"floor", &d.floor},
-      {"drift_bits", &d.drift_bits},            {"threshold_bits", &d.threshold_bits},
-      {"score_floor", &r.floor},                {"level_weight", &r.level_weight},
-      {"accept_bits", &r.accept_bits},          {"early_accept_bits", &r.early_accept_bits},
-      {"decisive_margin_bits", &r.decisive_margin_bits},
-      {"max_operating_shift", &r.max_operating_shift}, {"stabilisation_s", &r.stabilisation_s},
-      {"consult_every_s", &r.consult_every_s},  {"thesis_stabilisation_s", &config.consultation.stabilisation_s}};
-  const std::pair<const char*, int*> integers[] = {
-      {"warmup_rows", &d.warmup_rows}, {"adopted_warmup_rows", &config.adopted_warmup_rows},
-      {"min_rows", &r.min_rows}, {"past_rows", &config.consultation.past_rows}};
-  for (const auto& [knob, target] : reals)
-    if (name == knob) return *target = value, Status::Ok();
-  for (const auto& [knob, target] : integers)
-    if (name == knob) {
-      if (value != std::floor(value) || std::abs(value) > 1e9)
-        return Status::InvalidArgument("--tune " + name + " must be an integer of at most 1e9");
-      return *target = static_cast<int>(value), Status::Ok();
-    }
-  return Status::InvalidArgument("--tune: unknown knob '" + name + "'");
 }
 
 Result<std::pair<std::uint64_t, std::uint64_t>> SeedRange(const std::string& text) {
@@ -254,10 +224,15 @@ int RunTrace(const EvalFlight& flight, const library::LibrarySnapshot& library, 
   return cli::kExitOk;
 }
 
+void PrintHelp() {
+  std::cout << kUsage << "\noptions:\n" << cli::FormatOptions(Options()) << "\nknobs of --tune: " << MonitorKnobList()
+            << "\n";
+}
+
 int Main(int argc, char** argv) {
   const std::string_view command = argc > 1 ? argv[1] : "";
   if (command.empty() || command == "--help" || command == "-h") {
-    std::cout << kUsage << "\noptions:\n" << cli::FormatOptions(Options());
+    PrintHelp();
     return command.empty() ? cli::kExitBadInput : cli::kExitOk;
   }
   if (command != "detect" && command != "recognize" && command != "trace")
@@ -266,7 +241,7 @@ int Main(int argc, char** argv) {
   auto args = cli::Arguments::Parse(Options(), argc, argv, 2);
   if (!args.ok()) return Fail(args.status(), cli::kExitBadInput);
   if (args->Has("help")) {
-    std::cout << kUsage << "\noptions:\n" << cli::FormatOptions(Options());
+    PrintHelp();
     return cli::kExitOk;
   }
   const std::string mode = args->Value("mode").value_or("augur");
@@ -313,11 +288,8 @@ int Main(int argc, char** argv) {
   options.first_seed = seeds->first;
   options.last_seed = seeds->second;
   options.monitor.detector.mode = mode == "augur" ? DecisionMode::kAugur : DecisionMode::kThesis;
-  for (const auto& text : args->Values("tune")) {
-    auto assignment = plant::ParseAssignment(text);
-    if (!assignment.ok()) return Fail(assignment.status().WithContext("--tune"), cli::kExitBadInput);
-    if (Status s = Tune(options.monitor, assignment->name, assignment->value); !s.ok()) return Fail(s, cli::kExitBadInput);
-  }
+  for (const auto& text : args->Values("tune"))
+    if (Status s = TuneMonitor(options.monitor, text); !s.ok()) return Fail(s.WithContext("--tune"), cli::kExitBadInput);
   if (auto threads = args->Value("threads")) {
     auto n = plant::ParseNumber(*threads);
     if (!n.ok() || *n < 1 || *n > 256 || *n != std::floor(*n))

@@ -75,6 +75,42 @@ TEST_F(PlantTool, BadInputIsOneLineNamingTheOffenderExitTwoAndNothingWritten) {
   }
 }
 
+// Checked before any DDS entity exists: no domain is joined, nothing is published.
+TEST_F(PlantTool, PublishBadFlagIsOneLineNamingTheFlagExitTwo) {
+  struct Case {
+    std::string arguments;
+    std::string named;
+  };
+  const Case cases[] = {
+      {"--domain 233", "--domain must be an integer in 0..232"},
+      {"--domain -1", "--domain must be an integer in 0..232"},
+      {"--domain 1.5", "--domain"},
+      {"--aircraft-id 2147483648", "--aircraft-id must be an integer"},
+      {"--aircraft-id seven", "--aircraft-id: 'seven' is not a number"},
+      {"--speed 0", "--speed must be a number > 0 or 'max'"},
+      {"--speed -100", "--speed"},
+      {"--speed fast", "--speed"},
+      {"--wait-for-service -1", "--wait-for-service must be a number of seconds"},
+      {"--linger soon", "--linger: 'soon' is not a number"},
+      {"--progress=yes", "--progress takes no value"},
+      {"--tmx -1", "TMX must not be negative"},
+  };
+  for (const Case& c : cases) {
+    const ToolRun run = Plant("publish " + c.arguments);
+    EXPECT_EQ(run.exit_code, 2) << c.arguments;
+    EXPECT_NE(run.output.find(c.named), std::string::npos) << c.arguments << ": " << run.output;
+    EXPECT_EQ(std::count(run.output.begin(), run.output.end(), '\n'), 1) << run.output;
+  }
+}
+
+TEST_F(PlantTool, PublishHelpListsItsOptions) {
+  const ToolRun run = Plant("publish --help", false);
+  ASSERT_EQ(run.exit_code, 0);
+  for (const char* option : {"--aircraft-id N", "--domain N", "--partition NAME", "--speed X|max",
+                             "--wait-for-service SECONDS", "--linger SECONDS", "--progress", "--tmx SECONDS"})
+    EXPECT_NE(run.output.find(option), std::string::npos) << option << " in " << run.output;
+}
+
 TEST_F(PlantTool, MalformedParameterFileIsNamedWithItsLine) {
   const std::string file = Path("broken.params");
   std::ofstream(file) << "# my model\nCLAL = 4.0\nKTH 0.2\n";
@@ -111,7 +147,7 @@ TEST_F(PlantTool, TrimPrintsTheAcceptedPass) {
 }
 
 TEST_F(PlantTool, EveryCommandHasHelp) {
-  for (const char* command : {"simulate", "linearize", "trim", "params", "aircraft"}) {
+  for (const char* command : {"simulate", "publish", "linearize", "trim", "params", "aircraft"}) {
     const ToolRun run = Plant(std::string(command) + " --help");
     EXPECT_EQ(run.exit_code, 0) << command;
     EXPECT_NE(run.output.find("usage: augur-plant"), std::string::npos) << command;

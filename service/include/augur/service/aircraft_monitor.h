@@ -93,6 +93,10 @@ class AircraftMonitor {
   // failure of the monitor itself (e.g. a model that cannot read the telemetry).
   Result<std::vector<MonitorEvent>> Observe(const TelemetrySample& sample);
 
+  // A reloaded library: the next watch and consultation use it; the running watch
+  // goes on with the model it started with.
+  void SetLibrary(std::shared_ptr<const library::LibrarySnapshot> library) { library_ = std::move(library); }
+
   AircraftId aircraft() const { return aircraft_; }
   MonitorState state() const { return state_; }
   const std::string& current_model() const { return watch_model_; }

@@ -1,0 +1,186 @@
+#include "fleet.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace augur::service::node {
+namespace {
+
+// 1, 10, 100, ...: the occurrences of a rejection worth a log line.
+bool PowerOfTen(std::int64_t n) {
+  while (n >= 10 && n % 10 == 0) n /= 10;
+  return n == 1;
+}
+
+std::string Ordinal(std::int64_t n) { return std::to_string(n) + (n == 1 ? "st" : "th"); }
+
+std::string Prefix(AircraftId aircraft) { return "aircraft " + std::to_string(aircraft) + ": "; }
+
+std::string Seconds(double s) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.0f s", s);
+  return text;
+}
+
+}  // namespace
+
+const char* FeedStateName(FeedState feed) {
+  switch (feed) {
+    case FeedState::kLive: return "live";
+    case FeedState::kStale: return "stale";
+    case FeedState::kLost: return "lost";
+  }
+  return "?";
+}
+
+bool RateLimit::Admit(MonotonicTime now) {
+  const double capacity = std::max(1.0, rate_hz_);
+  if (last_) tokens_ = std::min(capacity, tokens_ + std::chrono::duration<double>(now - *last_).count() * rate_hz_);
+  last_ = now;
+  if (tokens_ < 1.0) return false;
+  tokens_ -= 1.0;
+  return true;
+}
+
+const AircraftRecord* Fleet::Find(AircraftId aircraft) const {
+  const auto it = aircraft_.find(aircraft);
+  return it == aircraft_.end() ? nullptr : &it->second;
+}
+
+void Fleet::SetLibrary(std::shared_ptr<const library::LibrarySnapshot> library) {
+  library_ = std::move(library);
+  for (auto& [id, record] : aircraft_) record.monitor.SetLibrary(library_);
+}
+
+// The record of the sample's aircraft, created for a new one; nullptr when refused.
+AircraftRecord* Fleet::Admit(const TelemetrySample& sample, MonotonicTime arrived, FleetOutcome& outcome) {
+  const AircraftId id = sample.aircraft_id;
+  auto it = aircraft_.find(id);
+  if (it == aircraft_.end()) {
+    if (static_cast<int>(aircraft_.size()) >= config_.max_aircraft) {
+      ++samples_rejected_;
+      if (PowerOfTen(++refused_fleet_full_))
+        outcome.log.push_back(Prefix(id) + "refused: already monitoring max_aircraft = " +
+                              std::to_string(config_.max_aircraft) + " aircraft (" + Ordinal(refused_fleet_full_) +
+                              " sample refused so)");
+      return nullptr;
+    }
+    auto monitor = AircraftMonitor::Create(id, library_, config_.monitor);
+    if (!monitor.ok()) {
+      ++samples_rejected_;
+      outcome.error = monitor.status().WithContext(Prefix(id) + "cannot start monitoring");
+      return nullptr;
+    }
+    it = aircraft_.try_emplace(id, std::move(monitor).value(), config_.max_aircraft_rate_hz, arrived, sample.time_s)
+             .first;
+    order_.push_back(id);
+    outcome.log.push_back(Prefix(id) + "new aircraft, watching with " + config_.monitor.initial_model + " (" +
+                          std::to_string(aircraft_.size()) + " monitored)");
+    outcome.publish.push_back({Publication::Topic::kAlarm, id});
+    outcome.publish.push_back({Publication::Topic::kStatus, id});
+  }
+  AircraftRecord& record = it->second;
+  if (!record.rate.Admit(arrived)) {
+    ++samples_rejected_;
+    if (PowerOfTen(++record.refused_rate))
+      outcome.log.push_back(Prefix(id) + "refused a sample: faster than max_aircraft_rate_hz = " +
+                            std::to_string(config_.max_aircraft_rate_hz) + " (" + Ordinal(record.refused_rate) + ")");
+    return nullptr;
+  }
+  return &record;
+}
+
+FleetOutcome Fleet::Ingest(const TelemetrySample& sample, MonotonicTime arrived) {
+  FleetOutcome outcome;
+  AircraftRecord* record = Admit(sample, arrived, outcome);
+  if (!record) return outcome;
+  record->last_arrival = arrived;
+  if (record->feed != FeedState::kLive) {
+    outcome.log.push_back(Prefix(sample.aircraft_id) + "feed live again after being " + FeedStateName(record->feed));
+    record->feed = FeedState::kLive;
+    outcome.publish.push_back({Publication::Topic::kStatus, sample.aircraft_id});
+  }
+  AircraftMonitor& monitor = record->monitor;
+  const std::optional<double> previous_s = monitor.last_sample_time_s();
+  const std::int64_t seen = monitor.samples_seen();
+  auto events = monitor.Observe(sample);
+  if (!events.ok()) {
+    outcome.error = events.status().WithContext(Prefix(sample.aircraft_id) + "the monitor failed");
+    return outcome;
+  }
+  if (monitor.samples_seen() > seen && previous_s && sample.time_s - *previous_s > config_.monitor.max_gap_s)
+    ++record->gaps;
+  for (const auto& event : *events) Apply(*record, event, outcome);
+  return outcome;
+}
+
+// What one monitor event changes in the published state.
+void Fleet::Apply(AircraftRecord& record, const MonitorEvent& event, FleetOutcome& outcome) {
+  const AircraftId id = record.monitor.aircraft();
+  AlarmRecord& alarm = record.alarm;
+  switch (event.kind) {
+    case MonitorEvent::Kind::kSampleRejected: {
+      ++samples_rejected_;
+      const std::int64_t n = record.monitor.rejected(*event.rejected);
+      if (PowerOfTen(n))
+        outcome.log.push_back(Prefix(id) + "refused a sample (" + RejectCauseName(*event.rejected) + ", " +
+                              Ordinal(n) + "): " + event.detail);
+      return;
+    }
+    case MonitorEvent::Kind::kAlarm:
+      alarm = {AlarmState::kRaised, event.time_s, event.time_s, record.monitor.current_model(), event.alarm, "", 0};
+      outcome.publish.push_back({Publication::Topic::kAlarm, id});
+      outcome.log.push_back(Prefix(id) + "ALARM at " + Seconds(event.time_s) + ": " + event.detail);
+      return;
+    case MonitorEvent::Kind::kHypotheses: {
+      ++record.consultations;
+      record.hypotheses = event.hypotheses;
+      record.hypotheses_time_s = event.time_s;
+      outcome.publish.push_back({Publication::Topic::kHypotheses, id});
+      outcome.log.push_back(Prefix(id) + "hypotheses #" + std::to_string(record.consultations) + " at " +
+                            Seconds(event.time_s) + ": " + event.detail);
+      return;
+    }
+    case MonitorEvent::Kind::kStateChanged:
+      record.state_since_s = event.time_s;
+      if (event.state == MonitorState::kRecognised || event.state == MonitorState::kUnrecognised) {
+        const bool recognised = event.state == MonitorState::kRecognised && record.hypotheses &&
+                                record.hypotheses->recognised;
+        alarm.state = recognised ? AlarmState::kRecognised : AlarmState::kUnrecognised;
+        alarm.since_s = event.time_s;
+        alarm.recognised_model = recognised ? *record.hypotheses->recognised : "";
+        alarm.confidence = recognised ? record.hypotheses->confidence : 0;
+        outcome.publish.push_back({Publication::Topic::kAlarm, id});
+      }
+      outcome.publish.push_back({Publication::Topic::kStatus, id});
+      outcome.log.push_back(Prefix(id) + MonitorStateName(event.state) + " at " + Seconds(event.time_s) + ": " +
+                            event.detail);
+      return;
+  }
+}
+
+FleetOutcome Fleet::CheckFeeds(MonotonicTime now) {
+  FleetOutcome outcome;
+  const auto stale_after = std::chrono::duration<double>(config_.stale_after_s);
+  for (auto& [id, record] : aircraft_) {
+    if (record.feed != FeedState::kLive || now - record.last_arrival <= stale_after) continue;
+    record.feed = FeedState::kStale;
+    outcome.publish.push_back({Publication::Topic::kStatus, id});
+    outcome.log.push_back(Prefix(id) + "STALE: no sample for " +
+                          Seconds(std::chrono::duration<double>(now - record.last_arrival).count()) + " (stale_after_s " +
+                          Seconds(config_.stale_after_s) + ")");
+  }
+  return outcome;
+}
+
+FleetOutcome Fleet::FeedLost(AircraftId aircraft) {
+  FleetOutcome outcome;
+  const auto it = aircraft_.find(aircraft);
+  if (it == aircraft_.end() || it->second.feed == FeedState::kLost) return outcome;
+  it->second.feed = FeedState::kLost;
+  outcome.publish.push_back({Publication::Topic::kStatus, aircraft});
+  outcome.log.push_back(Prefix(aircraft) + "feed LOST: no live publisher");
+  return outcome;
+}
+
+}  // namespace augur::service::node

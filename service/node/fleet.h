@@ -1,0 +1,143 @@
+// The aircraft one service instance monitors: an AircraftMonitor per aircraft id it
+// hears, what the Alarm, Hypotheses and MonitorStatus topics say about each, and the
+// service's own rules for bad feeds. DDS-free and clock-free: the node hands in each
+// sample with the monotonic time it arrived, and publishes what Ingest says changed.
+//
+// Rules (README "Bad input"):
+// - an aircraft id never heard before gets a monitor watching with the initial model,
+//   up to max_aircraft; samples of further aircraft are refused and counted;
+// - an aircraft's samples beyond max_aircraft_rate_hz (a token bucket holding one
+//   second of samples) are refused and counted as REJECT_RATE, so one flooding
+//   publisher cannot starve the others; its monitor sees the gap;
+// - a NaN or infinite channel, a time that does not increase: the monitor refuses and
+//   counts them (AircraftMonitor);
+// - a gap longer than the monitor's max gap: accepted, the rows restart, counted;
+// - no sample for stale_after_s: the feed is STALE; no live writer: LOST; the
+//   monitor's state is kept, and the next sample makes the feed LIVE again.
+// Rejections are logged at their 1st, 10th, 100th, ... occurrence per aircraft and
+// cause, so a flood does not flood the log.
+//
+// Thread safety: one thread (the node's ingest thread) owns a Fleet.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "augur/library/library_reader.h"
+#include "augur/service/aircraft_monitor.h"
+#include "augur/status.h"
+
+namespace augur::service::node {
+
+using MonotonicTime = std::chrono::steady_clock::time_point;
+
+enum class FeedState { kLive, kStale, kLost };
+const char* FeedStateName(FeedState feed);
+
+enum class AlarmState { kClear, kRaised, kRecognised, kUnrecognised };
+
+// The service's refusals, beside the monitor's RejectCause.
+enum class FleetReject { kRate };
+
+struct FleetConfig {
+  MonitorConfig monitor;
+  int max_aircraft = 20000;
+  double max_aircraft_rate_hz = 5000;
+  double stale_after_s = 10;
+};
+
+// Where an aircraft's alarm stands: the Alarm topic's content.
+struct AlarmRecord {
+  AlarmState state = AlarmState::kClear;
+  double since_s = 0;                    // sample time the state began
+  double raised_s = 0;                   // sample time of the row that raised the alarm
+  std::string watching_model;            // whose forecasts failed
+  std::optional<Judgement> evidence;     // that row
+  std::string recognised_model;
+  double confidence = 0;
+};
+
+// Refuses what comes faster than `rate_hz`, allowing a burst of one second's samples.
+class RateLimit {
+ public:
+  explicit RateLimit(double rate_hz) : rate_hz_(rate_hz), tokens_(std::max(1.0, rate_hz)) {}
+  bool Admit(MonotonicTime now);
+
+ private:
+  double rate_hz_;
+  double tokens_;
+  std::optional<MonotonicTime> last_;
+};
+
+struct AircraftRecord {
+  AircraftRecord(AircraftMonitor m, double rate_hz, MonotonicTime arrived, double time_s)
+      : monitor(std::move(m)), rate(rate_hz), last_arrival(arrived), state_since_s(time_s) {}
+
+  AircraftMonitor monitor;
+  RateLimit rate;
+  MonotonicTime last_arrival;
+  double state_since_s = 0;              // sample time the monitor's state began
+  FeedState feed = FeedState::kLive;
+  AlarmRecord alarm;
+  int consultations = 0;                 // Hypotheses published, numbered 1, 2, ...
+  std::optional<ConsultationResult> hypotheses;  // the last
+  double hypotheses_time_s = 0;
+  std::int64_t refused_rate = 0;
+  std::int64_t gaps = 0;
+};
+
+// One thing to publish about one aircraft.
+struct Publication {
+  enum class Topic { kAlarm, kHypotheses, kStatus };
+  Topic topic;
+  AircraftId aircraft;
+};
+
+// What one call changed: the publications in order, the log lines, and a failure of
+// the monitor itself (counted by the node as a service error).
+struct FleetOutcome {
+  std::vector<Publication> publish;
+  std::vector<std::string> log;
+  std::optional<Status> error;
+};
+
+class Fleet {
+ public:
+  Fleet(std::shared_ptr<const library::LibrarySnapshot> library, FleetConfig config)
+      : library_(std::move(library)), config_(std::move(config)) {}
+
+  FleetOutcome Ingest(const TelemetrySample& sample, MonotonicTime arrived);
+  // Feeds without a sample for stale_after_s become STALE.
+  FleetOutcome CheckFeeds(MonotonicTime now);
+  // The aircraft's publisher is gone (no live writer).
+  FleetOutcome FeedLost(AircraftId aircraft);
+  // A reloaded library for new monitors and every monitor's next watch and consultation.
+  void SetLibrary(std::shared_ptr<const library::LibrarySnapshot> library);
+
+  const std::unordered_map<AircraftId, AircraftRecord>& aircraft() const { return aircraft_; }
+  const AircraftRecord* Find(AircraftId aircraft) const;
+  // The aircraft ids in the order they were first heard.
+  const std::vector<AircraftId>& order() const { return order_; }
+  std::int64_t refused_fleet_full() const { return refused_fleet_full_; }
+  std::int64_t samples_rejected() const { return samples_rejected_; }
+  const FleetConfig& config() const { return config_; }
+
+ private:
+  AircraftRecord* Admit(const TelemetrySample& sample, MonotonicTime arrived, FleetOutcome& outcome);
+  void Apply(AircraftRecord& record, const MonitorEvent& event, FleetOutcome& outcome);
+
+  std::shared_ptr<const library::LibrarySnapshot> library_;
+  FleetConfig config_;
+  std::unordered_map<AircraftId, AircraftRecord> aircraft_;
+  std::vector<AircraftId> order_;
+  std::int64_t refused_fleet_full_ = 0;
+  std::int64_t samples_rejected_ = 0;
+};
+
+}  // namespace augur::service::node

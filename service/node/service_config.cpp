@@ -1,0 +1,266 @@
+#include "service_config.h"
+
+#include <google/protobuf/text_format.h>
+
+#include <charconv>
+#include <cmath>
+#include <deque>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include "augur/service/monitor_settings.h"
+#include "augur/text_proto.h"
+#include "augur/wire_qos.h"
+
+extern char** environ;
+
+namespace augur::service::node {
+namespace {
+
+using google::protobuf::FieldDescriptor;
+
+constexpr std::uintmax_t kMaxConfigBytes = 1 << 20;
+constexpr int kMaxNesting = 4;  // the file is flat
+
+std::string FlagName(const FieldDescriptor* field) {
+  std::string name = field->name();
+  for (char& c : name)
+    if (c == '_') c = '-';
+  return name;
+}
+
+std::vector<std::string_view> SplitCommas(std::string_view text) {
+  std::vector<std::string_view> parts;
+  for (std::size_t start = 0;;) {
+    const auto comma = text.find(',', start);
+    parts.push_back(text.substr(start, comma - start));
+    if (comma == std::string_view::npos) return parts;
+    start = comma + 1;
+  }
+}
+
+// Sets (or, for a repeated field, adds) one value given as text by `source`.
+Status SetFromText(ServiceConfig& config, const FieldDescriptor* field, std::string_view text,
+                   const std::string& source) {
+  const auto* reflection = config.GetReflection();
+  const auto bad = [&](const char* what) {
+    return Status::InvalidArgument(source + ": '" + std::string(text) + "' is not " + what);
+  };
+  switch (field->cpp_type()) {
+    case FieldDescriptor::CPPTYPE_STRING:
+      if (field->is_repeated())
+        reflection->AddString(&config, field, std::string(text));
+      else
+        reflection->SetString(&config, field, std::string(text));
+      return Status::Ok();
+    case FieldDescriptor::CPPTYPE_INT32: {
+      std::int32_t value = 0;
+      const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+      if (text.empty() || error != std::errc() || end != text.data() + text.size()) return bad("an integer");
+      reflection->SetInt32(&config, field, value);
+      return Status::Ok();
+    }
+    case FieldDescriptor::CPPTYPE_DOUBLE: {
+      double value = 0;
+      const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+      if (text.empty() || error != std::errc() || end != text.data() + text.size() || !std::isfinite(value))
+        return bad("a number");
+      reflection->SetDouble(&config, field, value);
+      return Status::Ok();
+    }
+    default:
+      return Status::Internal(source + ": the field's type has no text reading");
+  }
+}
+
+// A layer's repeated fields replace the earlier ones'; its set fields override them.
+void Overlay(ServiceConfig& base, const ServiceConfig& layer) {
+  const auto* descriptor = ServiceConfig::descriptor();
+  const auto* reflection = base.GetReflection();
+  for (int i = 0; i < descriptor->field_count(); ++i) {
+    const FieldDescriptor* field = descriptor->field(i);
+    if (field->is_repeated() && reflection->FieldSize(layer, field) > 0) reflection->ClearField(&base, field);
+  }
+  base.MergeFrom(layer);
+}
+
+Result<ServiceConfig> ReadConfigFile(const std::string& path) {
+  std::error_code error;
+  const auto size = std::filesystem::file_size(path, error);
+  if (error) return Status::NotFound(path + ": cannot read the configuration file (" + error.message() + ")");
+  if (size > kMaxConfigBytes) return Status::InvalidArgument(path + ": larger than 1 MiB, not a configuration file");
+  std::ifstream in(path, std::ios::binary);
+  const std::string text(std::istreambuf_iterator<char>(in), {});
+  if (!in.good() && !in.eof()) return Status::DataLoss(path + ": read failed");
+  return ParseTextProto<ServiceConfig>(text, path, "service configuration (text format)", kMaxNesting);
+}
+
+std::string Number(double value) {
+  char buffer[32];
+  const auto [end, error] = std::to_chars(buffer, buffer + sizeof buffer, value);
+  return std::string(buffer, end);
+}
+
+// `value` of `field` within low..high.
+Status InRange(const char* field, double value, double low, double high, std::string_view unit = "") {
+  if (value >= low && value <= high) return Status::Ok();
+  return Status::InvalidArgument(std::string(field) + " must be " + Number(low) + ".." + Number(high) +
+                                 std::string(unit) + " (is " + Number(value) + ")");
+}
+
+}  // namespace
+
+ServiceConfig DefaultServiceConfig() {
+  ServiceConfig config;
+  config.set_domain(0);
+  config.set_service_id(1);
+  config.set_mode("augur");
+  config.set_initial_model("B4");
+  config.set_stale_after_s(10);
+  config.set_status_period_s(5);
+  config.set_health_period_s(2);
+  config.set_library_poll_s(2);
+  config.set_max_aircraft(20000);
+  config.set_max_aircraft_rate_hz(5000);
+  return config;
+}
+
+const std::vector<cli::Option>& ConfigOptions() {
+  static std::deque<std::string> texts;  // cli::Option holds views into these
+  static const std::vector<cli::Option> options = [] {
+    std::vector<cli::Option> list;
+    const auto* descriptor = ServiceConfig::descriptor();
+    for (int i = 0; i < descriptor->field_count(); ++i) {
+      const FieldDescriptor* field = descriptor->field(i);
+      const auto type = field->cpp_type();
+      const std::string& name = texts.emplace_back(FlagName(field));
+      const std::string& value_name = texts.emplace_back(type == FieldDescriptor::CPPTYPE_INT32    ? "N"
+                                                         : type == FieldDescriptor::CPPTYPE_DOUBLE ? "X"
+                                                         : field->is_repeated()                   ? "A,B"
+                                                                                                  : "TEXT");
+      const std::string& help =
+          texts.emplace_back(field->options().GetExtension(v1::help) + " [" + EnvironmentName(field->name()) + "]");
+      list.push_back({name, value_name, help, field->is_repeated()});
+    }
+    return list;
+  }();
+  return options;
+}
+
+std::string EnvironmentName(const std::string& field) {
+  std::string name = "AUGUR_";
+  for (char c : field) name += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return name;
+}
+
+std::map<std::string, std::string> AugurEnvironment() {
+  std::map<std::string, std::string> found;
+  for (char** entry = environ; *entry; ++entry) {
+    const std::string_view text = *entry;
+    const auto eq = text.find('=');
+    if (text.starts_with("AUGUR_") && eq != std::string_view::npos)
+      found.emplace(std::string(text.substr(0, eq)), std::string(text.substr(eq + 1)));
+  }
+  return found;
+}
+
+Result<ServiceConfig> LoadServiceConfig(const ConfigSources& sources) {
+  ServiceConfig config = DefaultServiceConfig();
+  if (sources.file) {
+    auto file = ReadConfigFile(*sources.file);
+    if (!file.ok()) return file.status();
+    Overlay(config, *file);
+  }
+  const auto* descriptor = ServiceConfig::descriptor();
+  const auto layer = [&](auto values_of) -> Status {
+    ServiceConfig overrides;
+    for (int i = 0; i < descriptor->field_count(); ++i) {
+      const FieldDescriptor* field = descriptor->field(i);
+      for (const auto& [source, text] : values_of(field)) {
+        if (!field->is_repeated()) {
+          AUGUR_RETURN_IF_ERROR(SetFromText(overrides, field, text, source));
+          continue;
+        }
+        for (std::string_view part : SplitCommas(text))
+          if (!part.empty()) AUGUR_RETURN_IF_ERROR(SetFromText(overrides, field, part, source));
+      }
+    }
+    Overlay(config, overrides);
+    return Status::Ok();
+  };
+  using Values = std::vector<std::pair<std::string, std::string>>;
+  AUGUR_RETURN_IF_ERROR(layer([&](const FieldDescriptor* field) {
+    const std::string name = EnvironmentName(field->name());
+    const auto it = sources.environment.find(name);
+    return it == sources.environment.end() ? Values{} : Values{{name, it->second}};
+  }));
+  if (sources.flags)
+    AUGUR_RETURN_IF_ERROR(layer([&](const FieldDescriptor* field) {
+      Values values;
+      for (const auto& text : sources.flags->Values(FlagName(field))) values.emplace_back("--" + FlagName(field), text);
+      return values;
+    }));
+  AUGUR_RETURN_IF_ERROR(ValidateServiceConfig(config));
+  return config;
+}
+
+Status ValidateServiceConfig(const ServiceConfig& config) {
+  if (config.library().empty())
+    return Status::InvalidArgument("library is required: the mask library's file (--library, AUGUR_LIBRARY or "
+                                   "`library:` in the configuration file)");
+  AUGUR_RETURN_IF_ERROR(InRange("domain", config.domain(), 0, 232));
+  AUGUR_RETURN_IF_ERROR(InRange("service_id", config.service_id(), 0, 2147483647));
+  for (const auto& partition : config.partitions())
+    if (partition.empty() || partition.size() > 256)
+      return Status::InvalidArgument("partitions: a partition name has 1..256 characters");
+  const double deadline_s = static_cast<double>(AUGUR_WIRE_TELEMETRY_DEADLINE) / 1e9;
+  if (config.stale_after_s() < deadline_s)
+    return Status::InvalidArgument("stale_after_s must be at least the Telemetry deadline the publishers offer, " +
+                                   Number(deadline_s) + " s (is " + Number(config.stale_after_s()) + ")");
+  AUGUR_RETURN_IF_ERROR(InRange("stale_after_s", config.stale_after_s(), deadline_s, 86400, " s"));
+  AUGUR_RETURN_IF_ERROR(InRange("status_period_s", config.status_period_s(), 0.05, 3600, " s"));
+  AUGUR_RETURN_IF_ERROR(InRange("health_period_s", config.health_period_s(), 0.05, 3600, " s"));
+  AUGUR_RETURN_IF_ERROR(InRange("library_poll_s", config.library_poll_s(), 0.05, 3600, " s"));
+  AUGUR_RETURN_IF_ERROR(InRange("max_aircraft", config.max_aircraft(), 1, 1000000));
+  AUGUR_RETURN_IF_ERROR(InRange("max_aircraft_rate_hz", config.max_aircraft_rate_hz(), 0.01, 1e9, " Hz"));
+  auto monitor = MonitorConfigFrom(config);
+  return monitor.ok() ? Status::Ok() : monitor.status();
+}
+
+Result<MonitorConfig> MonitorConfigFrom(const ServiceConfig& config) {
+  MonitorConfig monitor;
+  if (config.mode() == "augur")
+    monitor.detector.mode = DecisionMode::kAugur;
+  else if (config.mode() == "thesis")
+    monitor.detector.mode = DecisionMode::kThesis;
+  else
+    return Status::InvalidArgument("mode must be augur or thesis (is '" + config.mode() + "')");
+  if (config.initial_model().empty()) return Status::InvalidArgument("initial_model must name a library model");
+  monitor.initial_model = config.initial_model();
+  for (const auto& assignment : config.tune())
+    AUGUR_RETURN_IF_ERROR(TuneMonitor(monitor, assignment).WithContext("tune"));
+  AUGUR_RETURN_IF_ERROR(monitor.Validate().WithContext("tune"));
+  return monitor;
+}
+
+std::string FormatServiceConfig(const ServiceConfig& config) {
+  google::protobuf::TextFormat::Printer printer;
+  const auto* descriptor = ServiceConfig::descriptor();
+  const auto* reflection = config.GetReflection();
+  std::string out;
+  for (int i = 0; i < descriptor->field_count(); ++i) {
+    const FieldDescriptor* field = descriptor->field(i);
+    out += "# " + field->options().GetExtension(v1::help) + "\n";
+    const int count = field->is_repeated() ? reflection->FieldSize(config, field) : reflection->HasField(config, field);
+    if (count == 0) out += "# " + field->name() + ": (none)\n";
+    for (int k = 0; k < count; ++k) {
+      std::string value;
+      printer.PrintFieldValueToString(config, field, field->is_repeated() ? k : -1, &value);
+      out += field->name() + ": " + value + "\n";
+    }
+  }
+  return out;
+}
+
+}  // namespace augur::service::node

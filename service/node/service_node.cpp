@@ -1,0 +1,369 @@
+#include "service_node.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <vector>
+
+#include "augur.h"
+#include "augur/wire_qos.h"
+#include "fleet.h"
+#include "wire_messages.h"
+
+namespace augur::service::node {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Samples taken per loan, and loans per turn of the loop before the periodic work
+// gets its turn, so a flood cannot starve the feed checks and the health.
+constexpr int kTakeBatch = 256;
+constexpr int kBatchesPerTurn = 16;
+// How often feeds are checked besides the reader's missed deadlines.
+constexpr auto kFeedCheckPeriod = std::chrono::milliseconds(500);
+// Every aircraft's status is republished once per status_period_s, a slice every
+// kStatusSlice, so a large fleet's republishing never holds up an alarm in one burst.
+constexpr auto kStatusSlice = std::chrono::milliseconds(100);
+// How long the final status may wait for the readers' acknowledgements.
+constexpr dds_duration_t kFinalAckWait = DDS_SECS(1);
+
+double WallSeconds() {
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+
+Clock::duration Seconds(double s) { return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s)); }
+
+// A Cyclone return code as a Status naming the call.
+Status DdsError(const std::string& what, dds_return_t code) {
+  return Status::Internal(what + ": " + dds_strretcode(code));
+}
+
+Result<dds_entity_t> Entity(dds_entity_t entity, const std::string& what) {
+  if (entity < 0) return DdsError(what, entity);
+  return entity;
+}
+
+// A QoS from wire_qos.h, freed when it goes out of scope.
+struct Qos {
+  dds_qos_t* qos;
+  ~Qos() { dds_delete_qos(qos); }
+};
+
+}  // namespace
+
+void LogLine(std::string_view line) {
+  const std::time_t now = std::time(nullptr);
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  char stamp[32];
+  std::strftime(stamp, sizeof stamp, "%Y-%m-%dT%H:%M:%SZ", &utc);
+  std::fprintf(stderr, "%s augur-service: %.*s\n", stamp, static_cast<int>(line.size()), line.data());
+}
+
+struct ServiceNode::Impl {
+  ServiceConfig config;
+  DecisionMode mode;
+  library::LibraryReader library;
+  Fleet fleet;
+
+  dds_entity_t participant = 0;
+  dds_entity_t reader = 0, telemetry_condition = 0, stop_guard = 0, waitset = 0;
+  dds_entity_t alarm_writer = 0, hypotheses_writer = 0, status_writer = 0, health_writer = 0;
+
+  double up_since_utc_s = WallSeconds();
+  std::size_t status_cursor = 0;  // into fleet.order(): the next aircraft to republish
+  std::int64_t taken_since_health = 0;
+  Clock::time_point last_health = Clock::now();
+  double ingest_samples_per_s = 0;
+  std::int64_t errors = 0;
+  std::string last_error;
+  double last_error_utc_s = 0;
+
+  Impl(ServiceConfig c, DecisionMode m, library::LibraryReader l, FleetConfig f)
+      : config(std::move(c)), mode(m), library(std::move(l)), fleet(library.snapshot(), std::move(f)) {}
+  ~Impl() {
+    if (participant > 0) dds_delete(participant);  // and every entity in it
+  }
+
+  Status CreateEntities();
+  void TakeTelemetry();
+  void Publish(const FleetOutcome& outcome);
+  void WriteStatus(const AircraftRecord& record, Clock::time_point now);
+  void WriteHealth(Clock::time_point now);
+  void RepublishStatusSlice(Clock::time_point now);
+  void PollLibrary();
+  void Error(const Status& status);
+  void Write(dds_entity_t writer, const void* sample, const char* topic);
+};
+
+void ServiceNode::Impl::Error(const Status& status) {
+  ++errors;
+  last_error = status.message();
+  last_error_utc_s = WallSeconds();
+  LogLine("error: " + status.message());
+}
+
+void ServiceNode::Impl::Write(dds_entity_t writer, const void* sample, const char* topic) {
+  if (const dds_return_t rc = dds_write(writer, sample); rc < 0) Error(DdsError(std::string("writing ") + topic, rc));
+}
+
+Status ServiceNode::Impl::CreateEntities() {
+  auto p = Entity(dds_create_participant(static_cast<dds_domainid_t>(config.domain()), nullptr, nullptr),
+                  "creating the DDS participant on domain " + std::to_string(config.domain()) +
+                      " (is CYCLONEDDS_URI a valid configuration?)");
+  if (!p.ok()) return p.status();
+  participant = *p;
+  const auto topic = [&](const dds_topic_descriptor_t* type, const char* name, dds_qos_t* q) -> Result<dds_entity_t> {
+    Qos qos{q};
+    return Entity(dds_create_topic(participant, type, name, qos.qos, nullptr), std::string("creating topic ") + name);
+  };
+  const auto writer = [&](dds_entity_t publisher, const dds_topic_descriptor_t* type, const char* name,
+                          dds_qos_t* (*qos_of)()) -> Result<dds_entity_t> {
+    auto t = topic(type, name, qos_of());
+    if (!t.ok()) return t.status();
+    Qos qos{qos_of()};
+    return Entity(dds_create_writer(publisher, *t, qos.qos, nullptr), std::string("creating the writer of ") + name);
+  };
+
+  // Telemetry: from the configured partitions, with the deadline after which a feed is stale.
+  Qos subscriber_qos{dds_create_qos()};
+  std::vector<const char*> partitions;
+  for (const auto& name : config.partitions()) partitions.push_back(name.c_str());
+  if (!partitions.empty())
+    dds_qset_partition(subscriber_qos.qos, static_cast<std::uint32_t>(partitions.size()), partitions.data());
+  auto subscriber = Entity(dds_create_subscriber(participant, subscriber_qos.qos, nullptr), "creating the subscriber");
+  if (!subscriber.ok()) return subscriber.status();
+  auto telemetry = topic(&augur_wire_Telemetry_desc, AUGUR_WIRE_TELEMETRY_TOPIC, augur_wire_telemetry_qos());
+  if (!telemetry.ok()) return telemetry.status();
+  Qos reader_qos{augur_wire_telemetry_qos()};
+  dds_qset_deadline(reader_qos.qos, static_cast<dds_duration_t>(config.stale_after_s() * 1e9));
+  auto r = Entity(dds_create_reader(*subscriber, *telemetry, reader_qos.qos, nullptr), "creating the Telemetry reader");
+  if (!r.ok()) return r.status();
+  reader = *r;
+
+  // Alarm, Hypotheses, MonitorStatus, ServiceHealth: in the default partition, where
+  // every console finds every instance's aircraft.
+  auto publisher = Entity(dds_create_publisher(participant, nullptr, nullptr), "creating the publisher");
+  if (!publisher.ok()) return publisher.status();
+  for (auto [entity, type, name, qos_of] :
+       {std::tuple{&alarm_writer, &augur_wire_Alarm_desc, AUGUR_WIRE_ALARM_TOPIC, &augur_wire_alarm_qos},
+        std::tuple{&hypotheses_writer, &augur_wire_Hypotheses_desc, AUGUR_WIRE_HYPOTHESES_TOPIC, &augur_wire_hypotheses_qos},
+        std::tuple{&status_writer, &augur_wire_MonitorStatus_desc, AUGUR_WIRE_MONITOR_STATUS_TOPIC,
+                   &augur_wire_monitor_status_qos},
+        std::tuple{&health_writer, &augur_wire_ServiceHealth_desc, AUGUR_WIRE_SERVICE_HEALTH_TOPIC,
+                   &augur_wire_service_health_qos}}) {
+    auto w = writer(*publisher, type, name, qos_of);
+    if (!w.ok()) return w.status();
+    *entity = *w;
+  }
+
+  auto ws = Entity(dds_create_waitset(participant), "creating the waitset");
+  if (!ws.ok()) return ws.status();
+  waitset = *ws;
+  auto condition = Entity(dds_create_readcondition(reader, DDS_ANY_STATE), "creating the read condition");
+  auto guard = Entity(dds_create_guardcondition(participant), "creating the stop guard");
+  if (!condition.ok()) return condition.status();
+  if (!guard.ok()) return guard.status();
+  telemetry_condition = *condition;
+  stop_guard = *guard;
+  if (dds_return_t rc = dds_set_status_mask(reader, DDS_REQUESTED_DEADLINE_MISSED_STATUS); rc < 0)
+    return DdsError("setting the reader's status mask", rc);
+  for (auto [entity, what] : {std::pair{reader, "the reader's deadline status"},
+                              std::pair{telemetry_condition, "the read condition"}, std::pair{stop_guard, "the stop guard"}})
+    if (dds_return_t rc = dds_waitset_attach(waitset, entity, entity); rc < 0)
+      return DdsError(std::string("attaching ") + what + " to the waitset", rc);
+  return Status::Ok();
+}
+
+// Takes what the reader holds, as loans, a bounded number of batches per turn.
+void ServiceNode::Impl::TakeTelemetry() {
+  std::array<void*, kTakeBatch> samples{};
+  std::array<dds_sample_info_t, kTakeBatch> infos{};
+  for (int batch = 0; batch < kBatchesPerTurn; ++batch) {
+    samples[0] = nullptr;  // ask for a loan
+    const dds_return_t n = dds_take(reader, samples.data(), infos.data(), kTakeBatch, kTakeBatch);
+    if (n < 0) return Error(DdsError("taking Telemetry", n));
+    if (n == 0) return;
+    const Clock::time_point arrived = Clock::now();
+    for (dds_return_t i = 0; i < n; ++i) {
+      const auto& wire = *static_cast<const augur_wire_Telemetry*>(samples[i]);
+      if (infos[i].valid_data) {
+        ++taken_since_health;
+        Publish(fleet.Ingest(FromWire(wire), arrived));
+      } else if (infos[i].instance_state == DDS_NOT_ALIVE_NO_WRITERS_INSTANCE_STATE) {
+        Publish(fleet.FeedLost(wire.aircraft_id));  // the invalid sample carries the key
+      }
+    }
+    if (dds_return_t rc = dds_return_loan(reader, samples.data(), n); rc < 0)
+      return Error(DdsError("returning the Telemetry loan", rc));
+    if (n < kTakeBatch) return;
+  }
+}
+
+void ServiceNode::Impl::Publish(const FleetOutcome& outcome) {
+  for (const auto& line : outcome.log) LogLine(line);
+  if (outcome.error) Error(*outcome.error);
+  for (const Publication& p : outcome.publish) {
+    const AircraftRecord* record = fleet.Find(p.aircraft);
+    if (!record) continue;
+    switch (p.topic) {
+      case Publication::Topic::kAlarm: {
+        const AlarmMessage message(p.aircraft, record->alarm, mode, *library.snapshot());
+        Write(alarm_writer, &message.sample(), "Alarm");
+        break;
+      }
+      case Publication::Topic::kHypotheses: {
+        const HypothesesMessage message(p.aircraft, record->consultations, record->hypotheses_time_s,
+                                        *record->hypotheses, mode, *library.snapshot());
+        Write(hypotheses_writer, &message.sample(), "Hypotheses");
+        // Only the latest consultation stays an instance: late consoles get it alone.
+        if (record->consultations > 1) {
+          augur_wire_Hypotheses older{};
+          older.aircraft_id = p.aircraft;
+          older.consultation = record->consultations - 1;
+          if (dds_return_t rc = dds_unregister_instance(hypotheses_writer, &older); rc < 0)
+            Error(DdsError("unregistering an older Hypotheses instance", rc));
+        }
+        break;
+      }
+      case Publication::Topic::kStatus:
+        WriteStatus(*record, Clock::now());
+        break;
+    }
+  }
+}
+
+void ServiceNode::Impl::WriteStatus(const AircraftRecord& record, Clock::time_point now) {
+  const StatusMessage message(record, config.service_id(), mode, now);
+  Write(status_writer, &message.sample(), "MonitorStatus");
+}
+
+void ServiceNode::Impl::RepublishStatusSlice(Clock::time_point now) {
+  const auto& order = fleet.order();
+  const double share = std::chrono::duration<double>(kStatusSlice).count() / config.status_period_s();
+  const auto count = std::min(order.size(), static_cast<std::size_t>(std::ceil(share * static_cast<double>(order.size()))));
+  for (std::size_t k = 0; k < count; ++k, ++status_cursor) {
+    if (status_cursor >= order.size()) status_cursor = 0;
+    WriteStatus(*fleet.Find(order[status_cursor]), now);
+  }
+}
+
+void ServiceNode::Impl::WriteHealth(Clock::time_point now) {
+  const double elapsed_s = std::chrono::duration<double>(now - last_health).count();
+  if (elapsed_s > 0) ingest_samples_per_s = static_cast<double>(taken_since_health) / elapsed_s;
+  taken_since_health = 0;
+  last_health = now;
+  const auto& snapshot = *library.snapshot();
+  const augur_wire_ServiceHealth health = HealthSample(
+      {config.service_id(), static_cast<std::int32_t>(::getpid()), up_since_utc_s, WallSeconds(), snapshot.version,
+       static_cast<std::int32_t>(snapshot.models.size()), static_cast<std::int32_t>(snapshot.skipped.size()),
+       static_cast<std::int32_t>(fleet.aircraft().size()), ingest_samples_per_s, fleet.samples_rejected(), errors,
+       last_error, last_error_utc_s});
+  Write(health_writer, &health, "ServiceHealth");
+}
+
+void ServiceNode::Impl::PollLibrary() {
+  auto changed = library.Poll();
+  if (!changed.ok()) return Error(changed.status().WithContext("reloading the library (the previous one stays)"));
+  if (!*changed) return;
+  const auto& snapshot = library.snapshot();
+  fleet.SetLibrary(snapshot);
+  LogLine("library reloaded: version " + std::to_string(snapshot->version) + ", " +
+          std::to_string(snapshot->models.size()) + " models enabled, " + std::to_string(snapshot->skipped.size()) +
+          " skipped");
+  for (const auto& why : snapshot->skipped) LogLine("library: skipped " + why);
+}
+
+Result<std::unique_ptr<ServiceNode>> ServiceNode::Create(const ServiceConfig& config) {
+  auto monitor = MonitorConfigFrom(config);
+  if (!monitor.ok()) return monitor.status();
+  auto library = library::LibraryReader::Open(config.library());
+  if (!library.ok()) return library.status().WithContext("opening the library " + config.library());
+  const auto& snapshot = *library->snapshot();
+  for (const auto& why : snapshot.skipped) LogLine("library: skipped " + why);
+  if (!snapshot.Find(monitor->initial_model)) {
+    std::string enabled;
+    for (const auto& m : snapshot.models) enabled += (enabled.empty() ? "" : ", ") + m.stored.name();
+    return Status::NotFound("initial_model " + monitor->initial_model + " is not an enabled model of the library " +
+                            config.library() + " (enabled: " + (enabled.empty() ? "none" : enabled) + ")");
+  }
+  const DecisionMode mode = monitor->detector.mode;
+  FleetConfig fleet{std::move(monitor).value(), config.max_aircraft(), config.max_aircraft_rate_hz(),
+                    config.stale_after_s()};
+  auto impl = std::make_unique<Impl>(config, mode, std::move(library).value(), std::move(fleet));
+  AUGUR_RETURN_IF_ERROR(impl->CreateEntities());
+  return std::unique_ptr<ServiceNode>(new ServiceNode(std::move(impl)));
+}
+
+ServiceNode::ServiceNode(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+ServiceNode::~ServiceNode() = default;
+
+void ServiceNode::Stop() { dds_set_guardcondition(impl_->stop_guard, true); }
+
+std::string ServiceNode::Summary() const {
+  const auto& snapshot = *impl_->library.snapshot();
+  char rate[32];
+  std::snprintf(rate, sizeof rate, "%.0f", impl_->ingest_samples_per_s);
+  return std::to_string(impl_->fleet.aircraft().size()) + " aircraft, " + rate + " samples/s, library version " +
+         std::to_string(snapshot.version) + " (" + std::to_string(snapshot.models.size()) + " models), " +
+         std::to_string(impl_->errors) + " errors";
+}
+
+Status ServiceNode::Run() {
+  Impl& s = *impl_;
+  auto now = Clock::now();
+  auto next_feed_check = now + kFeedCheckPeriod;
+  auto next_status = now + kStatusSlice;
+  auto next_health = now;  // at once: a supervisor sees the service up
+  auto next_poll = now + Seconds(s.config.library_poll_s());
+  std::array<dds_attach_t, 3> triggered{};
+  for (;;) {
+    now = Clock::now();
+    const auto due = std::min({next_feed_check, next_status, next_health, next_poll});
+    const dds_duration_t timeout = std::max<dds_duration_t>(
+        0, std::chrono::duration_cast<std::chrono::nanoseconds>(due - now).count());
+    const dds_return_t n = dds_waitset_wait(s.waitset, triggered.data(), triggered.size(), timeout);
+    if (n < 0) return DdsError("waiting on the waitset", n);
+    bool stop = false;
+    if (dds_return_t rc = dds_read_guardcondition(s.stop_guard, &stop); rc < 0)
+      return DdsError("reading the stop guard", rc);
+    if (stop) break;
+    s.TakeTelemetry();
+    now = Clock::now();
+    if (std::find(triggered.begin(), triggered.begin() + std::max(0, n), s.reader) != triggered.begin() + std::max(0, n)) {
+      dds_requested_deadline_missed_status_t missed;
+      dds_get_requested_deadline_missed_status(s.reader, &missed);  // resets the status
+      next_feed_check = now;
+    }
+    if (now >= next_feed_check) {
+      s.Publish(s.fleet.CheckFeeds(now));
+      next_feed_check = now + kFeedCheckPeriod;
+    }
+    if (now >= next_status) {
+      s.RepublishStatusSlice(now);
+      next_status = now + kStatusSlice;
+    }
+    if (now >= next_poll) {
+      s.PollLibrary();
+      next_poll = now + Seconds(s.config.library_poll_s());
+    }
+    if (now >= next_health) {
+      s.WriteHealth(now);
+      next_health = now + Seconds(s.config.health_period_s());
+    }
+  }
+  // Stopping: every aircraft's last word, and the health, acknowledged if readers are there.
+  now = Clock::now();
+  for (const auto& [id, record] : s.fleet.aircraft()) s.WriteStatus(record, now);
+  s.WriteHealth(now);
+  for (dds_entity_t writer : {s.alarm_writer, s.hypotheses_writer, s.status_writer, s.health_writer})
+    (void)dds_wait_for_acks(writer, kFinalAckWait);
+  return Status::Ok();
+}
+
+}  // namespace augur::service::node

@@ -1,0 +1,51 @@
+// The DDS node of augur-service (DESIGN §2, §6): takes Telemetry from any publisher
+// in its partitions, runs the fleet's monitors, and publishes Alarm, Hypotheses,
+// MonitorStatus and ServiceHealth.
+//
+// One ingest thread (the one that calls Run) waits on a waitset for telemetry, the
+// reader's missed deadlines, the stop guard and the periodic work (feed checks, status
+// republishing, health, library reloads), and takes the samples as loans. Everything
+// the service knows lives in that thread; there are no locks.
+//
+// Thread safety: Run on one thread; Stop from any thread (a signal-waiting thread).
+#pragma once
+
+#include <dds/dds.h>
+
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "augur/library/library_reader.h"
+#include "augur/status.h"
+#include "service_config.h"
+
+namespace augur::service::node {
+
+// One line on stderr with the wall-clock time in front.
+void LogLine(std::string_view line);
+
+class ServiceNode {
+ public:
+  // Opens the library (a start-up error when it cannot be opened or lacks the initial
+  // model) and creates the DDS entities.
+  static Result<std::unique_ptr<ServiceNode>> Create(const ServiceConfig& config);
+  ~ServiceNode();
+  ServiceNode(const ServiceNode&) = delete;
+  ServiceNode& operator=(const ServiceNode&) = delete;
+
+  // Ingests until Stop(); then publishes every aircraft's final status and the health.
+  // An error is a failure of DDS itself.
+  Status Run();
+  void Stop();
+
+  // One line for systemd's STATUS= and the log.
+  std::string Summary() const;
+
+ private:
+  struct Impl;
+  explicit ServiceNode(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace augur::service::node

@@ -1,0 +1,351 @@
+// augur-service as its users run it: a separate process on the loopback-only Cyclone
+// configuration in a domain id of its own, fed by the real `augur-plant publish` (or by
+// this process as a third-party publisher), watched through the output topics as a
+// console would (service_observer.h). The library is bootstrapped afresh per test.
+#include <dds/dds.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/socket.h>
+#include <sys/un.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "augur.h"
+#include "augur/wire_qos.h"
+#include "child_process.h"
+#include "process.h"
+#include "service_observer.h"
+
+namespace augur::testing {
+namespace {
+
+using std::chrono::seconds;
+
+// B4's sampling interval: the monitor judges one row every 6 s (thesis 5.5).
+constexpr double kB4Interval_s = 6.0;
+// The thesis's accident: at the first sampling instant after t = 6000 s.
+constexpr double kAccident_s = 6006.0;
+
+// 1..230, away from the other DDS tests' choice for the same process id.
+dds_domainid_t TestDomain() { return 1 + static_cast<dds_domainid_t>((getpid() + 97) % 230); }
+
+class ServiceTest : public TempDirTest {
+ protected:
+  void SetUp() override {
+    TempDirTest::SetUp();
+    setenv("CYCLONEDDS_URI", "file://" AUGUR_LOOPBACK_CONFIG, 1);
+    const ToolRun bootstrap = RunTool(AUGUR_LIBRARY_BIN, "bootstrap --db " + Library());
+    ASSERT_EQ(bootstrap.exit_code, 0) << bootstrap.output;
+  }
+
+  std::string Library() const { return Path("library.db"); }
+  std::string Domain() const { return std::to_string(TestDomain()); }
+
+  ChildProcess Service(std::vector<std::string> settings, const std::string& log = "service.log") {
+    std::vector<std::string> arguments = {"--library", Library(), "--domain", Domain(), "--status-period-s", "0.5",
+                                          "--health-period-s", "0.5", "--library-poll-s", "0.5"};
+    arguments.insert(arguments.end(), settings.begin(), settings.end());
+    return ChildProcess(AUGUR_SERVICE_BIN, arguments, {}, Path(log));
+  }
+
+  // One B4 flight of the plant, as augur-eval flies it (INPT 4, CINT 1 s), published.
+  ChildProcess Publisher(int aircraft, std::vector<std::string> flight, const std::string& log = "publisher.log") {
+    std::vector<std::string> arguments = {"publish", "--domain", Domain(), "--aircraft-id", std::to_string(aircraft),
+                                          "--inpt", "4", "--cint", "1", "--seed", "555", "--wait-for-service", "20"};
+    arguments.insert(arguments.end(), flight.begin(), flight.end());
+    return ChildProcess(AUGUR_PLANT_BIN, arguments, {}, Path(log));
+  }
+
+  // Waits for the service to report itself (its first ServiceHealth).
+  void AwaitUp(ServiceObserver& observer, const ChildProcess& service) {
+    const int pid = service.pid();
+    ASSERT_TRUE(observer.Health([&](const SeenHealth& h) { return h.process_id == pid; }, seconds(15)))
+        << "the service never reported: " << service.Output();
+  }
+};
+
+TEST_F(ServiceTest, AccidentFlightRaisesTheAlarmAndRanksB747FirstAndLateConsolesSeeIt) {
+  ChildProcess service = Service({});
+  ServiceObserver console(TestDomain());
+  AwaitUp(console, service);
+  ChildProcess publisher =
+      Publisher(1, {"--broken", "B747", "--tbreak", "6000", "--tmx", "7600", "--speed", "3000", "--linger", "2"});
+
+  const auto alarm = console.Alarm([](const SeenAlarm& a) { return a.state == augur_wire_ALARM_RAISED; }, seconds(60));
+  ASSERT_TRUE(alarm) << service.Output();
+  EXPECT_EQ(alarm->aircraft, 1);
+  EXPECT_EQ(alarm->watching_model, "B4");
+  EXPECT_GE(alarm->raised_s, kAccident_s);
+  EXPECT_LE(alarm->raised_s, kAccident_s + 3 * kB4Interval_s);  // within 3 of B4's samples
+  EXPECT_GT(alarm->outputs, 0u);                                   // with the evidence per output
+
+  const auto decided = console.Hypotheses([](const SeenHypotheses& h) { return h.recognised; }, seconds(60));
+  ASSERT_TRUE(decided) << service.Output();
+  EXPECT_EQ(decided->first, "B747");
+  EXPECT_EQ(decided->recognised_model, "B747");
+  EXPECT_EQ(decided->models_consulted, 5);  // the thesis's library
+  const auto recognised =
+      console.Alarm([](const SeenAlarm& a) { return a.state == augur_wire_ALARM_RECOGNISED; }, seconds(10));
+  ASSERT_TRUE(recognised);
+  EXPECT_EQ(recognised->recognised_model, "B747");
+  EXPECT_EQ(publisher.Wait(std::chrono::seconds(60)), 0) << publisher.Output();
+
+  // A console that starts now receives the current state of the aircraft: the alarm as
+  // it stands, the last consultation only, the status with the adopted model.
+  ServiceObserver late(TestDomain());
+  const auto now = late.Alarm([](const SeenAlarm& a) { return a.aircraft == 1; }, seconds(10));
+  ASSERT_TRUE(now);
+  EXPECT_EQ(now->state, augur_wire_ALARM_RECOGNISED);
+  ASSERT_TRUE(late.Hypotheses([](const SeenHypotheses& h) { return h.recognised; }, seconds(10)));
+  EXPECT_EQ(late.hypotheses.size(), 1u) << "older consultations are unregistered";
+  EXPECT_EQ(late.hypotheses.front().consultation, decided->consultation);
+  const auto status = late.Status([](const SeenStatus& s) { return s.aircraft == 1; }, seconds(10));
+  ASSERT_TRUE(status);
+  EXPECT_EQ(status->current_model, "B747");
+
+  ASSERT_TRUE(service.Signal(SIGTERM));
+  EXPECT_EQ(service.Wait(std::chrono::seconds(15)), 0);
+  EXPECT_NE(service.Output().find("stopped: 1 aircraft"), std::string::npos) << service.Output();
+}
+
+TEST_F(ServiceTest, AKilledPublisherTurnsTheAircraftStaleWithinTheDeadlineAndKeepsItsState) {
+  ChildProcess service = Service({});
+  ServiceObserver console(TestDomain());
+  AwaitUp(console, service);
+  ChildProcess publisher = Publisher(7, {"--tmx", "100000", "--speed", "100"});
+  const auto live = console.Status([](const SeenStatus& s) { return s.aircraft == 7 && s.samples_seen > 50; },
+                                   seconds(30));
+  ASSERT_TRUE(live) << publisher.Output();
+  ASSERT_TRUE(publisher.Signal(SIGKILL));
+  // The deadline is stale_after_s = 10 s (the default); the feed checks run every 0.5 s.
+  const auto stale = console.Status([](const SeenStatus& s) { return s.aircraft == 7 && s.feed != augur_wire_FEED_LIVE; },
+                                    seconds(11));
+  ASSERT_TRUE(stale) << service.Output();
+  EXPECT_EQ(stale->state, live->state == augur_wire_MONITOR_WARMING_UP ? stale->state : live->state)
+      << "a dead feed is not a finished flight: the monitor's state stays";
+  EXPECT_EQ(stale->current_model, "B4");
+  EXPECT_NE(service.Output().find("aircraft 7: "), std::string::npos);
+}
+
+// This process is the publisher: a third party that sends every kind of bad input.
+class BadInputTest : public ServiceTest {
+ protected:
+  dds_entity_t Writer(dds_entity_t participant) {
+    dds_qos_t* qos = augur_wire_telemetry_qos();
+    dds_qset_history(qos, DDS_HISTORY_KEEP_ALL, 0);  // nothing lost on our side
+    const dds_entity_t topic =
+        dds_create_topic(participant, &augur_wire_Telemetry_desc, AUGUR_WIRE_TELEMETRY_TOPIC, qos, nullptr);
+    const dds_entity_t writer = dds_create_writer(participant, topic, qos, nullptr);
+    dds_delete_qos(qos);
+    EXPECT_GT(writer, 0);
+    return writer;
+  }
+  static augur_wire_Telemetry Sample(int aircraft, double time_s) {
+    augur_wire_Telemetry t{};
+    t.aircraft_id = aircraft;
+    t.time_s = time_s;
+    t.lift_lbf = 10000;  // any finite values: the counts are what is checked
+    t.airspeed_ft_s = 800;
+    return t;
+  }
+};
+
+TEST_F(BadInputTest, EachKindOfBadInputIsCountedAndTheOtherAircraftIsUnaffected) {
+  // A bucket of 30 samples (max_aircraft_rate_hz 30 holds one second's) and room for 3 aircraft.
+  ChildProcess service = Service({"--max-aircraft-rate-hz", "30", "--max-aircraft", "3"});
+  ServiceObserver console(TestDomain());
+  AwaitUp(console, service);
+  const dds_entity_t writer = Writer(console.participant());
+  std::int64_t sent_good = 0, sent_bad = 0;
+  const auto write = [&](const augur_wire_Telemetry& t) { ASSERT_EQ(dds_write(writer, &t), 0); };
+  const auto settled = [&](int aircraft, std::int64_t total) {
+    return console.Status(
+        [&](const SeenStatus& s) {
+          std::int64_t rejected = 0;
+          for (const auto& [cause, n] : s.rejected) rejected += n;
+          return s.aircraft == aircraft && s.samples_seen + rejected == total;
+        },
+        seconds(10));
+  };
+
+  // 20 good samples each, 1 s apart: within both buckets.
+  for (int k = 0; k < 20; ++k) {
+    write(Sample(1, k));
+    write(Sample(2, k));
+  }
+  sent_good = 20;
+  ASSERT_TRUE(settled(2, 20));
+  // Aircraft 2: a NaN, a time that goes back, one that repeats, a 40 s gap.
+  augur_wire_Telemetry nan = Sample(2, 20);
+  nan.lift_lbf = std::numeric_limits<double>::quiet_NaN();
+  write(nan);
+  write(Sample(2, 10));   // backwards
+  write(Sample(2, 21));
+  write(Sample(2, 21));   // repeats
+  write(Sample(2, 61));   // 40 s after the last: a gap longer than 6 s
+  sent_bad = 5;
+  ASSERT_TRUE(settled(2, 25));
+  sleep(1);  // the bucket refills: 30 tokens
+  // A burst of 60 samples at once: about 30 pass, the rest are refused.
+  for (int k = 0; k < 60; ++k) write(Sample(2, 62 + k));
+  const auto after = settled(2, 85);
+  ASSERT_TRUE(after) << service.Output();
+  EXPECT_EQ(after->rejected.at(augur_wire_REJECT_NON_FINITE), 1);
+  EXPECT_EQ(after->rejected.at(augur_wire_REJECT_NOT_INCREASING), 2);
+  EXPECT_GE(after->rejected.at(augur_wire_REJECT_RATE), 25);  // 60 − 30 tokens − the refill while writing
+  EXPECT_LE(after->rejected.at(augur_wire_REJECT_RATE), 30);
+  EXPECT_EQ(after->gaps, 1);
+  (void)sent_bad;
+
+  // Aircraft 1 saw none of it.
+  const auto one = console.Status([&](const SeenStatus& s) { return s.aircraft == 1 && s.samples_seen == sent_good; },
+                                  seconds(5));
+  ASSERT_TRUE(one);
+  EXPECT_TRUE(one->rejected.empty());
+  EXPECT_EQ(one->gaps, 0);
+
+  // A new aircraft gets the initial model; a fourth is beyond max_aircraft: refused, counted.
+  write(Sample(3, 0));
+  const auto three = console.Status([](const SeenStatus& s) { return s.aircraft == 3; }, seconds(5));
+  ASSERT_TRUE(three);
+  EXPECT_EQ(three->current_model, "B4");
+  EXPECT_EQ(three->state, augur_wire_MONITOR_WARMING_UP);
+  write(Sample(4, 0));
+  const std::int64_t expected_rejected = 1 + 2 + after->rejected.at(augur_wire_REJECT_RATE) + 1;
+  const auto health = console.Health(
+      [&](const SeenHealth& h) { return h.process_id == service.pid() && h.samples_rejected == expected_rejected; },
+      seconds(5));
+  ASSERT_TRUE(health) << service.Output();
+  EXPECT_EQ(health->aircraft, 3);
+  EXPECT_EQ(health->errors, 0);
+  for (const auto& s : console.statuses) EXPECT_NE(s.aircraft, 4);
+  EXPECT_NE(service.Output().find("aircraft 4: refused: already monitoring max_aircraft = 3"), std::string::npos);
+}
+
+TEST_F(ServiceTest, ARestartedServiceResumesMonitoringTheFlight) {
+  ServiceObserver console(TestDomain());
+  std::optional<ChildProcess> first(Service({}, "first.log"));
+  AwaitUp(console, *first);
+  ChildProcess publisher = Publisher(3, {"--tmx", "100000", "--speed", "300"});
+  ASSERT_TRUE(console.Status([](const SeenStatus& s) { return s.aircraft == 3 && s.state == augur_wire_MONITOR_NOMINAL; },
+                             seconds(30)))
+      << first->Output();
+  ASSERT_TRUE(first->Signal(SIGTERM));
+  ASSERT_EQ(first->Wait(std::chrono::seconds(15)), 0) << first->Output();
+
+  ChildProcess second = Service({}, "second.log");
+  AwaitUp(console, second);
+  // The new instance starts the aircraft afresh (its count restarts), warms up on the
+  // live feed and forecasts again.
+  ASSERT_TRUE(console.Status([](const SeenStatus& s) { return s.aircraft == 3 && s.state == augur_wire_MONITOR_WARMING_UP; },
+                             seconds(20)))
+      << second.Output();
+  const auto resumed = console.Status(
+      [](const SeenStatus& s) { return s.aircraft == 3 && s.state == augur_wire_MONITOR_NOMINAL; }, seconds(30));
+  ASSERT_TRUE(resumed) << second.Output();
+  EXPECT_EQ(resumed->feed, augur_wire_FEED_LIVE);
+  EXPECT_TRUE(publisher.Running()) << "the publisher never noticed";
+}
+
+TEST_F(BadInputTest, TwoInstancesOnTwoPartitionsSplitTheFleetWithoutOverlap) {
+  ChildProcess a = Service({"--partitions", "fleet-a", "--service-id", "1"}, "a.log");
+  ChildProcess b = Service({"--partitions", "fleet-b", "--service-id", "2"}, "b.log");
+  ServiceObserver console(TestDomain());
+  AwaitUp(console, a);
+  AwaitUp(console, b);
+  // Publishers in each partition: aircraft 1, 2 in fleet-a, 3, 4 in fleet-b.
+  const auto writer_in = [&](const char* partition) {
+    dds_qos_t* qos = dds_create_qos();
+    dds_qset_partition1(qos, partition);
+    const dds_entity_t publisher = dds_create_publisher(console.participant(), qos, nullptr);
+    dds_delete_qos(qos);
+    dds_qos_t* telemetry = augur_wire_telemetry_qos();
+    dds_qset_history(telemetry, DDS_HISTORY_KEEP_ALL, 0);
+    const dds_entity_t topic =
+        dds_create_topic(console.participant(), &augur_wire_Telemetry_desc, AUGUR_WIRE_TELEMETRY_TOPIC, telemetry, nullptr);
+    const dds_entity_t writer = dds_create_writer(publisher, topic, telemetry, nullptr);
+    dds_delete_qos(telemetry);
+    return writer;
+  };
+  const dds_entity_t fleet_a = writer_in("fleet-a"), fleet_b = writer_in("fleet-b");
+  for (int k = 0; k < 20; ++k)
+    for (int aircraft = 1; aircraft <= 4; ++aircraft) {
+      const auto t = Sample(aircraft, k);
+      ASSERT_EQ(dds_write(aircraft <= 2 ? fleet_a : fleet_b, &t), 0);
+    }
+  for (int aircraft = 1; aircraft <= 4; ++aircraft)
+    ASSERT_TRUE(console.Status([&](const SeenStatus& s) { return s.aircraft == aircraft && s.samples_seen == 20; },
+                               seconds(10)))
+        << "aircraft " << aircraft;
+  for (const auto& s : console.statuses) EXPECT_EQ(s.service_id, s.aircraft <= 2 ? 1 : 2) << "aircraft " << s.aircraft;
+  for (int id : {1, 2})
+    EXPECT_TRUE(console.Health([&](const SeenHealth& h) { return h.service_id == id && h.aircraft == 2; }, seconds(5)))
+        << "service " << id;
+}
+
+TEST_F(ServiceTest, AChangedLibraryIsReloadedWithoutARestart) {
+  ChildProcess service = Service({});
+  ServiceObserver console(TestDomain());
+  AwaitUp(console, service);
+  const ToolRun disable = RunTool(AUGUR_LIBRARY_BIN, "disable B13 --db " + Library());
+  ASSERT_EQ(disable.exit_code, 0) << disable.output;
+  const auto health = console.Health(
+      [](const SeenHealth& h) { return h.library_version == 2; }, seconds(10));
+  ASSERT_TRUE(health) << service.Output();
+  EXPECT_EQ(health->models_enabled, 4);  // the thesis's five, B13 disabled
+  EXPECT_NE(service.Output().find("library reloaded: version 2, 4 models enabled"), std::string::npos);
+}
+
+TEST_F(ServiceTest, UnderSystemdItReportsReadyOnTheNotifySocket) {
+  const std::string socket_path = Path("notify.sock");
+  const int fd = socket(AF_UNIX, SOCK_DGRAM | SOCK_CLOEXEC, 0);
+  sockaddr_un address{};
+  address.sun_family = AF_UNIX;
+  std::snprintf(address.sun_path, sizeof address.sun_path, "%s", socket_path.c_str());
+  ASSERT_EQ(bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof address), 0);
+  timeval patience{15, 0};
+  setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &patience, sizeof patience);
+  ChildProcess service(AUGUR_SERVICE_BIN, {"--library", Library(), "--domain", Domain()}, {{"NOTIFY_SOCKET", socket_path}});
+  char message[256] = {};
+  const ssize_t n = recv(fd, message, sizeof message - 1, 0);
+  close(fd);
+  ASSERT_GT(n, 0) << service.Output();
+  EXPECT_NE(std::string(message).find("READY=1"), std::string::npos) << message;
+}
+
+TEST_F(ServiceTest, StartUpErrorsSayWhatAndExitWithTheDocumentedCodes) {
+  EXPECT_EQ(RunTool(AUGUR_SERVICE_BIN, "--help").exit_code, 0);
+  const ToolRun unknown = RunTool(AUGUR_SERVICE_BIN, "--library x --frobnicate");
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_NE(unknown.output.find("--frobnicate"), std::string::npos) << unknown.output;
+  const ToolRun missing = RunTool(AUGUR_SERVICE_BIN, "--library " + Path("none.db") + " --domain " + Domain());
+  EXPECT_EQ(missing.exit_code, 3);
+  EXPECT_NE(missing.output.find("none.db"), std::string::npos) << missing.output;
+  const ToolRun no_model = RunTool(AUGUR_SERVICE_BIN, "--library " + Library() + " --initial-model B9 --domain " + Domain());
+  EXPECT_EQ(no_model.exit_code, 3);
+  EXPECT_NE(no_model.output.find("initial_model B9 is not an enabled model"), std::string::npos) << no_model.output;
+  {
+    std::ofstream file(Path("augur.conf"));
+    file << "library: \"" << Library() << "\"\nservice_id: 7\nstale_after_s: 30\n";
+  }
+  const ToolRun check =
+      RunTool("AUGUR_SERVICE_ID=8 " + std::string(AUGUR_SERVICE_BIN), "--config " + Path("augur.conf") + " --check-config");
+  EXPECT_EQ(check.exit_code, 0) << check.output;
+  EXPECT_NE(check.output.find("service_id: 8"), std::string::npos) << "the environment overrides the file";
+  EXPECT_NE(check.output.find("stale_after_s: 30"), std::string::npos) << check.output;
+  {
+    std::ofstream file(Path("bad.conf"));
+    file << "library: \"x\"\nstale_after: 30\n";
+  }
+  const ToolRun bad = RunTool(AUGUR_SERVICE_BIN, "--config " + Path("bad.conf") + " --check-config");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.output.find("bad.conf:2:"), std::string::npos) << bad.output;
+}
+
+}  // namespace
+}  // namespace augur::testing

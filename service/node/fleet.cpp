@@ -16,6 +16,12 @@ std::string Ordinal(std::int64_t n) { return std::to_string(n) + (n == 1 ? "st" 
 
 std::string Prefix(AircraftId aircraft) { return "aircraft " + std::to_string(aircraft) + ": "; }
 
+std::string Number(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", value);
+  return text;
+}
+
 std::string Seconds(double s) {
   char text[32];
   std::snprintf(text, sizeof text, "%.0f s", s);
@@ -73,6 +79,7 @@ AircraftRecord* Fleet::Admit(const TelemetrySample& sample, MonotonicTime arrive
     }
     it = aircraft_.try_emplace(id, std::move(monitor).value(), config_.max_aircraft_rate_hz, arrived, sample.time_s)
              .first;
+    it->second.alarm.since_s = sample.time_s;  // clear since the aircraft was first heard
     order_.push_back(id);
     outcome.log.push_back(Prefix(id) + "new aircraft, watching with " + config_.monitor.initial_model + " (" +
                           std::to_string(aircraft_.size()) + " monitored)");
@@ -84,7 +91,7 @@ AircraftRecord* Fleet::Admit(const TelemetrySample& sample, MonotonicTime arrive
     ++samples_rejected_;
     if (PowerOfTen(++record.refused_rate))
       outcome.log.push_back(Prefix(id) + "refused a sample: faster than max_aircraft_rate_hz = " +
-                            std::to_string(config_.max_aircraft_rate_hz) + " (" + Ordinal(record.refused_rate) + ")");
+                            Number(config_.max_aircraft_rate_hz) + " Hz (" + Ordinal(record.refused_rate) + ")");
     return nullptr;
   }
   return &record;
@@ -146,11 +153,16 @@ void Fleet::Apply(AircraftRecord& record, const MonitorEvent& event, FleetOutcom
       if (event.state == MonitorState::kRecognised || event.state == MonitorState::kUnrecognised) {
         const bool recognised = event.state == MonitorState::kRecognised && record.hypotheses &&
                                 record.hypotheses->recognised;
-        alarm.state = recognised ? AlarmState::kRecognised : AlarmState::kUnrecognised;
-        alarm.since_s = event.time_s;
-        alarm.recognised_model = recognised ? *record.hypotheses->recognised : "";
-        alarm.confidence = recognised ? record.hypotheses->confidence : 0;
-        outcome.publish.push_back({Publication::Topic::kAlarm, id});
+        const AlarmState state = recognised ? AlarmState::kRecognised : AlarmState::kUnrecognised;
+        const std::string model = recognised ? *record.hypotheses->recognised : "";
+        // Unrecognised again after fresh data is the same condition: it keeps its start.
+        if (state != alarm.state || model != alarm.recognised_model) {
+          alarm.state = state;
+          alarm.since_s = event.time_s;
+          alarm.recognised_model = model;
+          alarm.confidence = recognised ? record.hypotheses->confidence : 0;
+          outcome.publish.push_back({Publication::Topic::kAlarm, id});
+        }
       }
       outcome.publish.push_back({Publication::Topic::kStatus, id});
       outcome.log.push_back(Prefix(id) + MonitorStateName(event.state) + " at " + Seconds(event.time_s) + ": " +

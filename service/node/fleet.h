@@ -15,7 +15,8 @@
 // - no sample for stale_after_s: the feed is STALE; no live writer: LOST; the
 //   monitor's state is kept, and the next sample makes the feed LIVE again.
 // Rejections are logged at their 1st, 10th, 100th, ... occurrence per aircraft and
-// cause, so a flood does not flood the log.
+// cause (refusals of a full fleet: over the whole fleet, since the refused aircraft
+// are not kept), so a flood does not flood the log.
 //
 // Thread safety: one thread (the node's ingest thread) owns a Fleet.
 #pragma once

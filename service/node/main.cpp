@@ -69,7 +69,10 @@ int Main(int argc, char** argv) {
   }
   if (!args->positional().empty())
     return BadInput(Status::InvalidArgument("unexpected argument '" + args->positional().front() + "'"));
-  auto config = LoadServiceConfig({args->Value("config"), AugurEnvironment(), &*args});
+  const auto environment = AugurEnvironment();
+  for (const auto& name : UnknownEnvironment(environment))
+    std::cerr << "augur-service: warning: " << name << " names no setting (see --help); ignored\n";
+  auto config = LoadServiceConfig({args->Value("config"), environment, &*args});
   if (!config.ok()) return BadInput(config.status());
   if (args->Has("check-config")) {
     std::cout << FormatServiceConfig(*config);

@@ -167,17 +167,22 @@ std::map<std::string, std::string> AugurEnvironment() {
 
 Result<ServiceConfig> LoadServiceConfig(const ConfigSources& sources) {
   ServiceConfig config = DefaultServiceConfig();
+  const auto* descriptor = ServiceConfig::descriptor();
+  std::map<std::string, std::string> origin;  // field -> the source that set it last
   if (sources.file) {
     auto file = ReadConfigFile(*sources.file);
     if (!file.ok()) return file.status();
     Overlay(config, *file);
+    std::vector<const FieldDescriptor*> set;
+    file->GetReflection()->ListFields(*file, &set);
+    for (const FieldDescriptor* field : set) origin[field->name()] = *sources.file;
   }
-  const auto* descriptor = ServiceConfig::descriptor();
   const auto layer = [&](auto values_of) -> Status {
     ServiceConfig overrides;
     for (int i = 0; i < descriptor->field_count(); ++i) {
       const FieldDescriptor* field = descriptor->field(i);
       for (const auto& [source, text] : values_of(field)) {
+        origin[field->name()] = source;
         if (!field->is_repeated()) {
           AUGUR_RETURN_IF_ERROR(SetFromText(overrides, field, text, source));
           continue;
@@ -201,8 +206,27 @@ Result<ServiceConfig> LoadServiceConfig(const ConfigSources& sources) {
       for (const auto& text : sources.flags->Values(FlagName(field))) values.emplace_back("--" + FlagName(field), text);
       return values;
     }));
-  AUGUR_RETURN_IF_ERROR(ValidateServiceConfig(config));
+  // A setting's error names where the setting came from.
+  if (Status valid = ValidateServiceConfig(config); !valid.ok()) {
+    const std::string& message = valid.message();
+    for (const auto& [field, source] : origin)
+      if (message.starts_with(field + " ") || message.starts_with(field + ":"))
+        return Status::InvalidArgument(message + " [set by " + source + "]");
+    return valid;
+  }
   return config;
+}
+
+std::vector<std::string> UnknownEnvironment(const std::map<std::string, std::string>& environment) {
+  std::vector<std::string> unknown;
+  const auto* descriptor = ServiceConfig::descriptor();
+  for (const auto& [name, value] : environment) {
+    bool known = false;
+    for (int i = 0; i < descriptor->field_count() && !known; ++i)
+      known = EnvironmentName(descriptor->field(i)->name()) == name;
+    if (!known) unknown.push_back(name);
+  }
+  return unknown;
 }
 
 Status ValidateServiceConfig(const ServiceConfig& config) {

@@ -37,11 +37,14 @@ struct ConfigSources {
 };
 
 // The defaults, overridden by the file, the environment and the flags; validated.
-// Errors name the source and the field ("AUGUR_DOMAIN: 'x' is not an integer").
+// Errors name the field and the source ("AUGUR_DOMAIN: 'x' is not an integer",
+// "domain must be 0..232 (is 233) [set by AUGUR_DOMAIN]").
 Result<ServiceConfig> LoadServiceConfig(const ConfigSources& sources);
 
 // The AUGUR_* variables of this process's environment.
 std::map<std::string, std::string> AugurEnvironment();
+// Those that name no setting (a typo, or another tool's), for a warning.
+std::vector<std::string> UnknownEnvironment(const std::map<std::string, std::string>& environment);
 
 Status ValidateServiceConfig(const ServiceConfig& config);
 

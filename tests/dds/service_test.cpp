@@ -227,6 +227,29 @@ TEST_F(BadInputTest, EachKindOfBadInputIsCountedAndTheOtherAircraftIsUnaffected)
   EXPECT_NE(service.Output().find("aircraft 4: refused: already monitoring max_aircraft = 3"), std::string::npos);
 }
 
+TEST_F(BadInputTest, AFeedThatFallsSilentWithItsPublisherAliveIsStaleAfterTheDeadlineAndLiveAgainOnItsNextSample) {
+  ChildProcess service = Service({});  // stale_after_s 10, the Telemetry deadline
+  ServiceObserver console(TestDomain());
+  AwaitUp(console, service);
+  const dds_entity_t writer = Writer(console.participant());
+  for (int k = 0; k < 5; ++k) {
+    const auto t = Sample(9, k);
+    ASSERT_EQ(dds_write(writer, &t), 0);
+  }
+  ASSERT_TRUE(console.Status([](const SeenStatus& s) { return s.aircraft == 9 && s.samples_seen == 5; }, seconds(5)));
+  const auto silent_since = std::chrono::steady_clock::now();
+  const auto stale = console.Status([](const SeenStatus& s) { return s.aircraft == 9 && s.feed == augur_wire_FEED_STALE; },
+                                    seconds(12));
+  ASSERT_TRUE(stale) << service.Output();
+  EXPECT_GE(std::chrono::steady_clock::now() - silent_since, std::chrono::seconds(9))
+      << "stale only once the 10 s deadline passed";
+  EXPECT_EQ(stale->samples_seen, 5);
+  const auto t = Sample(9, 5);
+  ASSERT_EQ(dds_write(writer, &t), 0);
+  ASSERT_TRUE(console.Status([](const SeenStatus& s) { return s.aircraft == 9 && s.feed == augur_wire_FEED_LIVE && s.samples_seen == 6; },
+                             seconds(5)));
+}
+
 TEST_F(ServiceTest, ARestartedServiceResumesMonitoringTheFlight) {
   ServiceObserver console(TestDomain());
   std::optional<ChildProcess> first(Service({}, "first.log"));

@@ -34,6 +34,7 @@ add_subdirectory(reasoning)
 add_subdirectory(plant)
 add_subdirectory(library-db)
 add_subdirectory(service)
+add_subdirectory(clients)
 
 if(AUGUR_BUILD_TESTS)
   enable_testing()

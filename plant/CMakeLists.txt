@@ -35,10 +35,18 @@ add_library(augur::plant ALIAS augur_plant)
 target_include_directories(augur_plant PUBLIC include PRIVATE src)
 target_link_libraries(augur_plant PUBLIC augur::status Eigen3::Eigen)
 
-# The tool: the DDS publisher lives here, at the edge (augur_plant stays DDS-free).
+# The Telemetry feed every Augur publisher shares (augur-plant publish, augur-replay in
+# clients/): the writer with its flow control, the pacing, the signals, the shared
+# flags. DDS stays at the edge: it needs augur::wire only, and augur_plant stays
+# DDS-free.
+add_library(augur_telemetry_writer STATIC tool/publishing/telemetry_writer.cpp tool/publishing/telemetry_feed.cpp)
+add_library(augur::telemetry_writer ALIAS augur_telemetry_writer)
+target_include_directories(augur_telemetry_writer PUBLIC tool/publishing/include)
+target_link_libraries(augur_telemetry_writer PUBLIC augur::status augur::wire)
+
+# The tool.
 add_executable(augur-plant
   tool/main.cpp
   tool/scenario_options.cpp
-  tool/publish_command.cpp
-  tool/telemetry_writer.cpp)
-target_link_libraries(augur-plant PRIVATE augur::plant augur::wire)
+  tool/publish_command.cpp)
+target_link_libraries(augur-plant PRIVATE augur::plant augur::telemetry_writer)

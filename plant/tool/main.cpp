@@ -22,7 +22,7 @@ usage: augur-plant COMMAND [options]
 
 commands:
   simulate    fly a scenario and write its recording (CSV, one row per CINT)
-  publish     fly a scenario and publish each record as a DDS Telemetry sample
+  publish     fly a scenario, or a fleet (--fleet), and publish each record as a DDS Telemetry sample
   linearize   Jacobian of (GA, Q, TH, V), eigenvalues, time constants, sampling interval
   trim        print the trim iteration that runs before every flight
   params      print a complete aircraft parameter set, to start a file of your own from
@@ -48,10 +48,11 @@ int Fail(const Status& status, int code) {
 }
 int BadInput(const Status& status) { return Fail(status, cli::kExitBadInput); }
 
-void NoteLateAccident(const NamedScenario& named) {
+void NoteLateAccident(const NamedScenario& named, const std::string& who = "") {
   const auto& s = named.scenario.settings;
   if (named.scenario.broken && s.accident_time_s > s.duration_s)
-    std::cerr << "augur-plant: note: the accident at TBREAK=" << FormatNumber(s.accident_time_s)
+    std::cerr << "augur-plant: note: " << who << (who.empty() ? "" : ": ") << "the accident at TBREAK="
+              << FormatNumber(s.accident_time_s)
               << " s comes after the end of the flight (TMX=" << FormatNumber(s.duration_s)
               << " s); give --tbreak\n";
 }
@@ -76,7 +77,8 @@ int RunSimulate(const cli::Arguments& args) {
 int RunPublish(const cli::Arguments& args) {
   auto settings = PublishSettingsFromArguments(args);
   if (!settings.ok()) return BadInput(settings.status());
-  NoteLateAccident(settings->named);
+  for (const auto& aircraft : settings->fleet)
+    NoteLateAccident(aircraft.named, aircraft.entry.empty() ? "" : aircraft.Name());
   if (Status s = Publish(*settings, std::cerr); !s.ok()) return Fail(s, cli::kExitFailure);
   return cli::kExitOk;
 }
@@ -214,7 +216,16 @@ std::vector<Command> Commands() {
       {"simulate", "fly a scenario and write its recording",
        with(ScenarioOptions(), {{"output", "FILE", "write the CSV here (default: stdout)"}}),
        RunSimulate},
-      {"publish", "fly a scenario and publish each record as a DDS Telemetry sample (SIGINT or SIGTERM ends it early)",
+      {"publish",
+       "fly a scenario, or a fleet on one writer (--fleet, repeated), and publish each record as a DDS Telemetry\n"
+       "sample, the aircraft interleaved in sample-time order (SIGINT or SIGTERM ends it early)\n\n"
+       "  augur-plant publish --inpt 4 --tmx 8000 --cint 1 --aircraft-id 7 --speed 100\n"
+       "  augur-plant publish --inpt 4 --tmx 8000 --cint 1 --tbreak 6000 --speed 100 \\\n"
+       "      --fleet 1:broken=B747 --fleet 2:seed=7 --fleet 3:broken=B13,seed=9,inpt=2\n\n"
+       "In a --fleet entry, NAME=VALUE items are separated by commas (a value cannot hold one) and\n"
+       "named as the scenario flags; an item replaces the flag's default, or adds to it for set,\n"
+       "set-broken and step. A shared --tbreak or --set-broken applies to the aircraft that have a\n"
+       "broken model. Errors name the entry.",
        with(ScenarioOptions(), PublishOptions()), RunPublish},
       {"linearize", "linearize at t = 0 or after an accident",
        with(without_broken,

@@ -1,216 +1,221 @@
 #include "publish_command.h"
 
-#include <atomic>
-#include <chrono>
+#include <algorithm>
 #include <cmath>
-#include <csignal>
 #include <limits>
-#include <thread>
+#include <map>
+#include <optional>
+#include <set>
 
 #include "augur/plant/parameters.h"
-#include "telemetry_writer.h"
 
 namespace augur::plant::tool {
 namespace {
 
-using Clock = std::chrono::steady_clock;
+using publishing::Feed;
+using publishing::WaitOutcome;
 
-// Set by the SIGINT / SIGTERM handler, read by the flight loop and the waits. Nothing
-// else happens in the handler (no DDS call, no output).
-static_assert(std::atomic<bool>::is_always_lock_free, "the stop flag is set from a signal handler");
-std::atomic<bool> g_stop{false};
-volatile std::sig_atomic_t g_signal = 0;
-
-extern "C" void OnStopSignal(int signal) {
-  g_signal = signal;
-  g_stop.store(true);
+// The Telemetry sample of one recording row: the same channels, t_s as time_s.
+augur_wire_Telemetry ToTelemetry(const Record& record, std::int32_t aircraft_id) {
+  augur_wire_Telemetry sample{};
+  sample.aircraft_id = aircraft_id;
+  sample.time_s = record.t_s;
+  sample.pde = record.pde;
+  sample.ptr = record.ptr;
+  sample.elevator_rad = record.elevator_rad;
+  sample.elevator_trim_rad = record.elevator_trim_rad;
+  sample.thrust_lbf = record.thrust_lbf;
+  sample.thrust_trim_lbf = record.thrust_trim_lbf;
+  sample.lift_lbf = record.lift_lbf;
+  sample.drag_lbf = record.drag_lbf;
+  sample.airspeed_ft_s = record.airspeed_ft_s;
+  sample.flight_path_rad = record.flight_path_rad;
+  sample.pitch_rad = record.pitch_rad;
+  sample.pitch_rate_rad_s = record.pitch_rate_rad_s;
+  sample.alpha_rad = record.alpha_rad;
+  sample.altitude_ft = record.altitude_ft;
+  sample.range_ft = record.range_ft;
+  return sample;
 }
 
-// Installs OnStopSignal for SIGINT and SIGTERM while it lives. SA_RESETHAND: a second
-// signal takes the default action, so a stuck linger can still be interrupted.
-class StopOnSignals {
- public:
-  StopOnSignals() {
-    g_stop.store(false);
-    g_signal = 0;
-    struct sigaction action {};
-    action.sa_handler = OnStopSignal;
-    sigemptyset(&action.sa_mask);
-    action.sa_flags = SA_RESETHAND;
-    sigaction(SIGINT, &action, &previous_int_);
-    sigaction(SIGTERM, &action, &previous_term_);
+std::vector<std::string_view> Split(std::string_view text, char separator) {
+  std::vector<std::string_view> parts;
+  if (text.empty()) return parts;
+  for (std::size_t start = 0;;) {
+    const std::size_t end = text.find(separator, start);
+    parts.push_back(text.substr(start, end - start));
+    if (end == std::string_view::npos) return parts;
+    start = end + 1;
   }
-  ~StopOnSignals() {
-    sigaction(SIGINT, &previous_int_, nullptr);
-    sigaction(SIGTERM, &previous_term_, nullptr);
-  }
-  StopOnSignals(const StopOnSignals&) = delete;
-  StopOnSignals& operator=(const StopOnSignals&) = delete;
+}
 
- private:
-  struct sigaction previous_int_ {};
-  struct sigaction previous_term_ {};
+// One `--fleet ID[:NAME=VALUE,...]` entry: the command line's scenario options with the
+// entry's own in place of (single-valued) or after (repeatable) them, read by the same
+// ScenarioFromArguments as a single aircraft.
+Result<PublishedAircraft> FleetEntry(const cli::Arguments& args, const std::string& text) {
+  PublishedAircraft aircraft;
+  aircraft.entry = "--fleet " + text;
+  const auto fail = [&](const std::string& message) { return Status::InvalidArgument(aircraft.entry + ": " + message); };
+  const std::size_t colon = text.find(':');
+  const std::string_view id_text = std::string_view(text).substr(0, colon);
+  auto id = publishing::ParseInt32(id_text);
+  if (!id.ok()) return fail("the aircraft id must be an int32 before the ':', not '" + std::string(id_text) + "'");
+  aircraft.aircraft_id = *id;
+
+  const std::vector<cli::Option> options = ScenarioOptions();
+  std::map<std::string, std::vector<std::string>, std::less<>> values;
+  for (const auto& option : options) values[std::string(option.name)] = args.Values(option.name);
+  std::set<std::string, std::less<>> own;  // the options the entry sets
+  const std::string_view items = colon == std::string::npos ? std::string_view() : std::string_view(text).substr(colon + 1);
+  for (std::string_view item : Split(items, ',')) {
+    const std::size_t eq = item.find('=');
+    if (eq == std::string_view::npos || eq == 0) return fail("'" + std::string(item) + "' is not NAME=VALUE");
+    const std::string_view name = item.substr(0, eq);
+    const auto option = std::find_if(options.begin(), options.end(), [&](const cli::Option& o) { return o.name == name; });
+    if (option == options.end()) {
+      std::string known;
+      for (const auto& o : options) known += (known.empty() ? "" : ", ") + std::string(o.name);
+      return fail("unknown scenario option '" + std::string(name) + "' (one of " + known + ")");
+    }
+    const std::string value(item.substr(eq + 1));
+    const bool first = own.insert(std::string(name)).second;
+    std::vector<std::string>& list = values.find(name)->second;
+    if (option->repeatable) {
+      list.push_back(value);
+    } else {
+      if (!first) return fail(std::string(name) + " is given more than once");
+      list = {value};
+    }
+  }
+  // A shared --tbreak or --set-broken is for the aircraft that have a broken model.
+  if (values["broken"].empty())
+    for (const char* name : {"tbreak", "set-broken"})
+      if (!own.contains(name)) values[name].clear();
+
+  std::vector<std::string> words = {"augur-plant"};
+  for (const auto& [name, list] : values)
+    for (const auto& value : list) words.push_back("--" + name + "=" + value);
+  std::vector<const char*> argv;
+  for (const auto& word : words) argv.push_back(word.c_str());
+  auto entry_args = cli::Arguments::Parse(options, static_cast<int>(argv.size()), argv.data(), 1);
+  if (!entry_args.ok()) return entry_args.status().WithContext(aircraft.entry);
+  auto named = ScenarioFromArguments(*entry_args);
+  if (!named.ok()) return named.status().WithContext(aircraft.entry);
+  aircraft.named = std::move(*named);
+  return aircraft;
+}
+
+// A flying aircraft and what it has published.
+struct Flying {
+  const PublishedAircraft* aircraft;
+  Flight flight;
+  bool landed = false;  // its last record is written
+  std::int64_t written = 0;
+  double first_s = 0, last_s = 0;
 };
-
-Result<double> NumberOf(const cli::Arguments& args, std::string_view option, double fallback) {
-  const auto text = args.Value(option);
-  if (!text) return fallback;
-  auto value = ParseNumber(*text);
-  if (!value.ok()) return value.status().WithContext("--" + std::string(option));
-  return *value;
-}
-
-Result<std::int64_t> IntegerOf(const cli::Arguments& args, std::string_view option, std::int64_t fallback,
-                               std::int64_t low, std::int64_t high) {
-  auto value = NumberOf(args, option, static_cast<double>(fallback));
-  if (!value.ok()) return value.status();
-  if (*value != std::floor(*value) || *value < static_cast<double>(low) || *value > static_cast<double>(high))
-    return Status::InvalidArgument("--" + std::string(option) + " must be an integer in " + std::to_string(low) +
-                                   ".." + std::to_string(high) + ", not " + *args.Value(option));
-  return static_cast<std::int64_t>(*value);
-}
-
-Result<double> SecondsOf(const cli::Arguments& args, std::string_view option, double fallback) {
-  auto value = NumberOf(args, option, fallback);
-  if (!value.ok()) return value.status();
-  if (*value < 0 || *value > PublishSettings::kMaxWait_s)
-    return Status::InvalidArgument("--" + std::string(option) + " must be a number of seconds in 0.." +
-                                   std::to_string(static_cast<long>(PublishSettings::kMaxWait_s)) + ", not " +
-                                   *args.Value(option));
-  return *value;
-}
-
-std::chrono::nanoseconds Nanoseconds(double seconds) {
-  // Clamped far beyond any flight, so the conversion cannot overflow.
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(
-      std::chrono::duration<double>(std::min(seconds, 1e9)));
-}
-
-std::string Where(const PublishSettings& settings) {
-  return "domain " + std::to_string(settings.domain) + " partition '" + settings.partition + "'" +
-         (settings.partition.empty() ? " (the default)" : "");
-}
-
-std::string SignalName(int signal) {
-  if (signal == SIGINT) return "SIGINT";
-  if (signal == SIGTERM) return "SIGTERM";
-  return "signal " + std::to_string(signal);
-}
-
-// Sleeps until `due` unless `stop` is set first (looked at every kStopCheck).
-bool SleepUntil(Clock::time_point due) {
-  for (;;) {
-    if (g_stop.load()) return false;
-    const Clock::time_point now = Clock::now();
-    if (now >= due) return true;
-    std::this_thread::sleep_until(std::min(due, now + TelemetryWriter::kStopCheck));
-  }
-}
 
 }  // namespace
 
+std::string PublishedAircraft::Name() const {
+  return "aircraft " + std::to_string(aircraft_id) + (entry.empty() ? "" : " (" + entry + ")");
+}
+
 std::vector<cli::Option> PublishOptions() {
-  return {
-      {"aircraft-id", "N", "the aircraft's Telemetry key, an int32 (default 1)"},
-      {"domain", "N", "DDS domain id, 0..232 (default 0)"},
-      {"partition", "NAME", "the publisher's DDS partition (default: the default partition)"},
-      {"speed", "X|max", "sample seconds per wall second, 100 = 100x real time (default max: as fast as the readers acknowledge)"},
-      {"wait-for-service", "SECONDS", "wait for a Telemetry reader before the first sample, 0 = do not (default 10)"},
-      {"linger", "SECONDS", "after the last sample, wait for every reader to acknowledge (default 5)"},
-      {"progress", "", "one line on stderr per 1000 s of flight: time, samples written"},
+  std::vector<cli::Option> options = {
+      {"aircraft-id", "N", "the aircraft's Telemetry key, an int32 (default 1); without --fleet"},
+      {"fleet", "ID[:NAME=VALUE,...]",
+       "one aircraft of a fleet: its key and its own scenario options (2:broken=B747,seed=7); the flags are the defaults",
+       true},
   };
+  for (const auto& option : publishing::FeedOptions()) options.push_back(option);
+  options.push_back({"progress", "", "one line on stderr per 1000 s of flight: time, samples written"});
+  return options;
 }
 
 Result<PublishSettings> PublishSettingsFromArguments(const cli::Arguments& args) {
   PublishSettings settings;
-  auto named = ScenarioFromArguments(args);
-  if (!named.ok()) return named.status();
-  settings.named = std::move(*named);
-
-  auto aircraft_id = IntegerOf(args, "aircraft-id", settings.aircraft_id, std::numeric_limits<std::int32_t>::min(),
-                               std::numeric_limits<std::int32_t>::max());
-  if (!aircraft_id.ok()) return aircraft_id.status();
-  settings.aircraft_id = static_cast<std::int32_t>(*aircraft_id);
-  auto domain = IntegerOf(args, "domain", settings.domain, 0, PublishSettings::kMaxDomain);
-  if (!domain.ok()) return domain.status();
-  settings.domain = static_cast<std::uint32_t>(*domain);
-  settings.partition = args.Value("partition").value_or("");
-
-  if (auto text = args.Value("speed"); text && *text != "max") {
-    auto speed = ParseNumber(*text);
-    if (!speed.ok() || *speed <= 0)
-      return Status::InvalidArgument("--speed must be a number > 0 or 'max', not " + *text);
-    settings.speed = *speed;
+  if (!args.Has("fleet")) {
+    PublishedAircraft aircraft;
+    auto named = ScenarioFromArguments(args);
+    if (!named.ok()) return named.status();
+    aircraft.named = std::move(*named);
+    auto id = publishing::IntegerOption(args, "aircraft-id", aircraft.aircraft_id,
+                                        std::numeric_limits<std::int32_t>::min(),
+                                        std::numeric_limits<std::int32_t>::max());
+    if (!id.ok()) return id.status();
+    aircraft.aircraft_id = static_cast<std::int32_t>(*id);
+    settings.fleet.push_back(std::move(aircraft));
+  } else {
+    if (args.Has("aircraft-id"))
+      return Status::InvalidArgument("--aircraft-id and --fleet exclude each other: give each aircraft's id in its --fleet entry");
+    std::set<std::int32_t> ids;
+    for (const auto& text : args.Values("fleet")) {
+      auto aircraft = FleetEntry(args, text);
+      if (!aircraft.ok()) return aircraft.status();
+      if (!ids.insert(aircraft->aircraft_id).second)
+        return Status::InvalidArgument(aircraft->entry + ": aircraft " + std::to_string(aircraft->aircraft_id) +
+                                       " is already in the fleet");
+      settings.fleet.push_back(std::move(*aircraft));
+    }
   }
-  auto wait = SecondsOf(args, "wait-for-service", settings.wait_for_service_s);
-  if (!wait.ok()) return wait.status();
-  settings.wait_for_service_s = *wait;
-  auto linger = SecondsOf(args, "linger", settings.linger_s);
-  if (!linger.ok()) return linger.status();
-  settings.linger_s = *linger;
+  auto feed = publishing::FeedSettingsFromArguments(args);
+  if (!feed.ok()) return feed.status();
+  settings.feed = std::move(*feed);
   settings.progress = args.Has("progress");
   return settings;
 }
 
 Status Publish(const PublishSettings& settings, std::ostream& log) {
-  auto flight = Flight::Start(settings.named.scenario);
-  if (!flight.ok()) return flight.status();
-
-  const StopOnSignals stop_on_signals;
-  auto writer = TelemetryWriter::Open(settings.domain, settings.partition, g_stop);
-  if (!writer.ok()) return writer.status();
-
-  if (settings.wait_for_service_s > 0) {
-    auto waited = writer->WaitForReader(Nanoseconds(settings.wait_for_service_s));
-    if (!waited.ok()) return waited.status();
-    if (*waited == WaitOutcome::kTimedOut)
-      return Status::FailedPrecondition("no subscriber matched on " + Where(settings) + " within " +
-                                        FormatNumber(settings.wait_for_service_s) + " s");
+  // Every aircraft is trimmed before the first DDS call: a scenario that cannot fly
+  // publishes nothing.
+  std::vector<Flying> fleet;
+  for (const auto& aircraft : settings.fleet) {
+    auto flight = Flight::Start(aircraft.named.scenario);
+    if (!flight.ok()) return flight.status().WithContext(aircraft.Name());
+    fleet.push_back({&aircraft, std::move(*flight)});
   }
+  auto feed = Feed::Open(settings.feed);
+  if (!feed.ok()) return feed.status();
 
-  // Sample k is due at start + (t_k - t_0) / speed: every due time from the first, so
-  // a late write (a slow reader, a busy machine) is caught up, never accumulated.
-  const Clock::time_point start = Clock::now();
-  const double t0_s = flight->record().t_s;
-  double t1_s = t0_s;
   std::int64_t written = 0;
-  double next_progress_s = 1000.0 * (std::floor(t0_s / 1000.0) + 1.0);
+  std::optional<double> next_progress_s;
   Status flight_status = Status::Ok();
-  while (!g_stop.load()) {
-    const Record& record = flight->record();
-    if (settings.speed && !SleepUntil(start + Nanoseconds((record.t_s - t0_s) / *settings.speed))) break;
-    auto wrote = writer->Write(ToTelemetry(record, settings.aircraft_id));
-    if (!wrote.ok()) return wrote.status();
-    if (*wrote == WaitOutcome::kStopped) break;
+  for (;;) {
+    // The next sample in sample-time order: the earliest current record, ties in the
+    // order the aircraft were given.
+    Flying* next = nullptr;
+    for (auto& f : fleet)
+      if (!f.landed && (next == nullptr || f.flight.record().t_s < next->flight.record().t_s)) next = &f;
+    if (next == nullptr) break;
+    const Record& record = next->flight.record();
+    auto sent = feed->Send(ToTelemetry(record, next->aircraft->aircraft_id));
+    if (!sent.ok()) return sent.status();
+    if (*sent == WaitOutcome::kStopped) break;
+    if (next->written++ == 0) next->first_s = record.t_s;
+    next->last_s = record.t_s;
     ++written;
-    t1_s = record.t_s;
-    if (settings.progress && record.t_s >= next_progress_s) {
+    if (!next_progress_s) next_progress_s = 1000.0 * (std::floor(record.t_s / 1000.0) + 1.0);
+    if (settings.progress && record.t_s >= *next_progress_s) {
       log << "augur-plant publish: t = " << FormatNumber(record.t_s) << " s, " << written << " samples written\n";
       next_progress_s = 1000.0 * (std::floor(record.t_s / 1000.0) + 1.0);
     }
-    if (flight->finished()) break;
-    if (flight_status = flight->Advance(); !flight_status.ok()) break;
+    if (next->flight.finished()) {
+      next->landed = true;
+    } else if (flight_status = next->flight.Advance(); !flight_status.ok()) {
+      flight_status = flight_status.WithContext(next->aircraft->Name());
+      break;
+    }
   }
 
   // The participant (and with it the writer) lives on until the readers have the last
   // samples, or the linger is over.
-  Status linger_status = Status::Ok();
-  if (settings.linger_s > 0) {
-    auto acked = writer->WaitForAcks(Nanoseconds(settings.linger_s));
-    if (!acked.ok()) return acked.status();
-    if (*acked == WaitOutcome::kTimedOut) {
-      auto readers = writer->MatchedReaders();
-      linger_status = Status::Internal(
-          "dds_wait_for_acks: " + std::string(dds_strretcode(DDS_RETCODE_TIMEOUT)) + ": " +
-          (readers.ok() ? std::to_string(*readers) : std::string("the")) +
-          " matched reader(s) did not acknowledge the last samples within --linger " +
-          FormatNumber(settings.linger_s) + " s");
-    }
+  const Status linger_status = feed->Finish();
+  if (feed->stopped()) log << "augur-plant publish: stopped by " << feed->StoppedBy() << "\n";
+  for (const auto& f : fleet) {
+    log << "augur-plant publish: aircraft " << f.aircraft->aircraft_id << ", " << f.written << " samples, ";
+    if (f.written > 0) log << FormatNumber(f.first_s) << ".." << FormatNumber(f.last_s) << " s, ";
+    log << "domain " << settings.feed.domain << "\n";
   }
-  if (g_stop.load()) log << "augur-plant publish: stopped by " << SignalName(g_signal) << "\n";
-  log << "augur-plant publish: aircraft " << settings.aircraft_id << ", " << written << " samples, ";
-  if (written > 0) log << FormatNumber(t0_s) << ".." << FormatNumber(t1_s) << " s, ";
-  log << "domain " << settings.domain << "\n";
   if (!flight_status.ok()) return flight_status;
   return linger_status;
 }

@@ -142,6 +142,13 @@ Status ServiceNode::Impl::CreateEntities() {
   if (!telemetry.ok()) return telemetry.status();
   Qos reader_qos{augur_wire_telemetry_qos()};
   dds_qset_deadline(reader_qos.qos, static_cast<dds_duration_t>(config.stale_after_s() * 1e9));
+  // KEEP_ALL with room for one writer history per aircraft: when the ingest thread falls
+  // behind, a full aircraft's next sample is refused and stays unacknowledged, so a
+  // publisher that waits for acknowledgements (augur-plant publish, augur-replay) waits
+  // instead of losing it; KEEP_LAST would overwrite the oldest without a word. History
+  // is not a matched policy: publishers are unaffected.
+  dds_qset_history(reader_qos.qos, DDS_HISTORY_KEEP_ALL, 0);
+  dds_qset_resource_limits(reader_qos.qos, DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED, AUGUR_WIRE_TELEMETRY_DEPTH);
   auto r = Entity(dds_create_reader(*subscriber, *telemetry, reader_qos.qos, nullptr), "creating the Telemetry reader");
   if (!r.ok()) return r.status();
   reader = *r;

@@ -109,6 +109,7 @@ Status AircraftMonitor::StartWatch(const std::string& model, std::span<const Tel
                                          std::max(config_.max_gap_s, loaded->model.sampling_interval_s()));
   if (!resampler.ok()) return resampler.status();
   watch_.emplace(std::move(watch).value());
+  watch_library_ = library_;
   resampler_.emplace(std::move(resampler).value());
   watch_model_ = model;
   state_ = MonitorState::kWarmingUp;

@@ -29,7 +29,7 @@ Result<ModelReader> ModelReader::Create(const library::LoadedModel& model) {
       recodings.push_back(std::nullopt);
     }
   }
-  return ModelReader(model, std::move(channels), std::move(recodings), std::move(deviation));
+  return ModelReader(&model, std::move(channels), std::move(recodings), std::move(deviation));
 }
 
 std::vector<double> ModelReader::Values(const TelemetrySample& sample) const {
@@ -59,9 +59,9 @@ Status ModelReader::Recode(std::span<const double> values, std::span<const doubl
       levels[c] = *level;
       continue;
     }
-    const int n = model_.model.source_model().variable(static_cast<int>(c)).levels;
+    const int n = model_->model.source_model().variable(static_cast<int>(c)).levels;
     if (x != std::floor(x) || x < 0 || x > n + 1)
-      return Status::InvalidArgument("'" + model_.stored.variables(static_cast<int>(c)).telemetry_field() +
+      return Status::InvalidArgument("'" + model_->stored.variables(static_cast<int>(c)).telemetry_field() +
                                      "' = " + std::to_string(x) + " is not a level 0.." + std::to_string(n + 1));
     levels[c] = static_cast<int>(x);
   }
@@ -70,7 +70,7 @@ Status ModelReader::Recode(std::span<const double> values, std::span<const doubl
 
 Result<reasoning::QualitativeSeries> ModelReader::RecodeRows(const std::vector<std::vector<double>>& rows,
                                                              const std::vector<double>& mean) const {
-  auto series = reasoning::QualitativeSeries::Empty(model_.model.source_model());
+  auto series = reasoning::QualitativeSeries::Empty(model_->model.source_model());
   for (const auto& row : rows) {
     auto levels = Recode(row, mean);
     if (!levels.ok()) return levels.status();

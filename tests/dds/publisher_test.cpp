@@ -4,7 +4,8 @@
 // with every channel equal to the row `augur-plant simulate` writes for the same
 // scenario; the publisher waits for its first reader; a flight longer than the writer's
 // history arrives complete at full speed; --speed paces on the clock; a partition keeps
-// the flight from readers elsewhere; SIGINT / SIGTERM end a flight cleanly.
+// the flight from readers elsewhere; SIGINT / SIGTERM end a flight cleanly; a fleet on
+// one writer arrives complete, each aircraft equal to its own simulation.
 //
 // Like wire_test.cpp, each test runs on the loopback-only configuration in a domain id
 // derived from the process id (offset from wire_test's, so the two executables' tests
@@ -13,6 +14,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdint>
@@ -309,6 +311,73 @@ TEST_F(PublisherTest, SigintAndSigtermEndTheFlightCleanlyAfterTheLinger) {
     received.insert(received.end(), rest.begin(), rest.end());
     EXPECT_EQ(Times(received), Instants(0, static_cast<int>(*written) - 1)) << output;
     dds_delete(reader);
+  }
+}
+
+TEST_F(PublisherTest, TwoAircraftOfAFleetArriveCompleteEachEqualToItsOwnSimulation) {
+  // One writer, two aircraft: aircraft 1 (the command line's normal steps, seed 555) has
+  // B747's accident at 60 s; aircraft 2 is shaken (INPT 2, seed 7) and sampled every 2 s.
+  // 121 + 61 samples at full speed: past the writer's history of 64 per aircraft.
+  struct Member {
+    std::int32_t id;
+    std::string entry, alone;  // its --fleet entry; the same flight for `augur-plant simulate`
+    std::size_t samples;
+  };
+  const std::string shared = "--inpt 4 --tmx 120 --cint 1 --seed 555";
+  const Member fleet[] = {
+      {1, "1:broken=B747,tbreak=60", shared + " --broken B747 --tbreak 60", 121},
+      {2, "2:inpt=2,seed=7,cint=2", "--inpt 2 --tmx 120 --cint 2 --seed 7", 61},
+  };
+  const dds_entity_t reader = Reader(nullptr, /*keep_all=*/true);
+  ChildProcess publisher = Publish(Split(shared + " --fleet " + fleet[0].entry + " --fleet " + fleet[1].entry));
+  std::vector<Received> received = TakeUntil(reader, fleet[0].samples + fleet[1].samples);
+  ASSERT_EQ(publisher.Wait(kPatience), 0) << publisher.Output();
+  ASSERT_EQ(received.size(), fleet[0].samples + fleet[1].samples) << publisher.Output();
+
+  for (const Member& member : fleet) {
+    SCOPED_TRACE("aircraft " + std::to_string(member.id));
+    const auto simulated = Simulated(member.alone);
+    ASSERT_TRUE(simulated.ok()) << simulated.status().message();
+    ASSERT_EQ(simulated->rows(), member.samples);
+    std::vector<augur_wire_Telemetry> own;
+    for (const Received& r : received)
+      if (r.sample.aircraft_id == member.id) own.push_back(r.sample);
+    ASSERT_EQ(own.size(), member.samples);
+    for (std::size_t row = 0; row < own.size(); ++row)
+      for (const Channel& channel : kChannels)
+        ASSERT_EQ(own[row].*channel.field, (*simulated->Column(channel.column))[row])
+            << channel.column << " at row " << row << " (t = " << own[row].time_s << " s)";
+    EXPECT_NE(publisher.Output().find("augur-plant publish: aircraft " + std::to_string(member.id) + ", " +
+                                      std::to_string(member.samples) + " samples, 0..120 s"),
+              std::string::npos)
+        << publisher.Output();
+  }
+  // In the order written (the publisher's timestamps), the sample times never go back:
+  // the two flights are interleaved in sample-time order.
+  std::stable_sort(received.begin(), received.end(),
+                   [](const Received& a, const Received& b) { return a.written_at < b.written_at; });
+  for (std::size_t i = 1; i < received.size(); ++i)
+    ASSERT_LE(received[i - 1].sample.time_s, received[i].sample.time_s) << "write " << i;
+}
+
+TEST_F(PublisherTest, AFleetEntryThatCannotFlyIsRefusedNamingTheEntry) {
+  struct Case {
+    std::string flags, message;
+  };
+  const Case cases[] = {
+      {"--fleet 1 --fleet 1:seed=3", "--fleet 1:seed=3: aircraft 1 is already in the fleet"},
+      {"--fleet 1 --fleet 2:sed=7", "--fleet 2:sed=7: unknown scenario option 'sed' (one of aircraft, broken,"},
+      {"--fleet 3:seed=x", "--fleet 3:seed=x: --seed: 'x' is not a number"},
+      {"--fleet 4:broken=B9", "--fleet 4:broken=B9: --broken: "},
+      {"--fleet x:seed=1", "--fleet x:seed=1: the aircraft id must be an int32"},
+      {"--fleet 5:seed", "--fleet 5:seed: 'seed' is not NAME=VALUE"},
+      {"--aircraft-id 1 --fleet 2", "--aircraft-id and --fleet exclude each other"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.flags);
+    const auto run = augur::testing::RunTool(AUGUR_PLANT_BIN, "publish --tmx 10 --wait-for-service 0 " + c.flags);
+    EXPECT_EQ(run.exit_code, 2) << run.output;
+    EXPECT_NE(run.output.find("augur-plant: " + c.message), std::string::npos) << run.output;
   }
 }
 

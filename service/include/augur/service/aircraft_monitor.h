@@ -121,6 +121,7 @@ class AircraftMonitor {
   MonitorConfig config_;
   MonitorState state_ = MonitorState::kWarmingUp;
   std::string watch_model_;
+  std::shared_ptr<const library::LibrarySnapshot> watch_library_;  // the watch reads its model
   std::optional<Detector> watch_;
   std::optional<GridResampler> resampler_;
   double alarm_time_s_ = 0.0;

@@ -46,6 +46,8 @@ struct Judgement {
 class Detector {
  public:
   static Result<Detector> Create(const library::LoadedModel& model, const DetectorConfig& config);
+  // `model` must outlive the watch (ModelReader).
+  static Result<Detector> Create(const library::LoadedModel&& model, const DetectorConfig& config) = delete;
   // Nothing while warming up or right after a gap.
   Result<std::optional<Judgement>> Observe(const GridRow& row);
   bool warming_up() const { return thesis_ ? thesis_->warming_up() : augur_->warming_up(); }

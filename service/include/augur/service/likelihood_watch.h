@@ -53,6 +53,8 @@ struct LikelihoodStep {
 class LikelihoodWatch {
  public:
   static Result<LikelihoodWatch> Create(const library::LoadedModel& model, const LikelihoodConfig& config);
+  // `model` must outlive the watch (ModelReader).
+  static Result<LikelihoodWatch> Create(const library::LoadedModel&& model, const LikelihoodConfig& config) = delete;
 
   // One row at the model's interval; nothing while warming up or right after a gap.
   Result<std::optional<LikelihoodStep>> Observe(const GridRow& row);

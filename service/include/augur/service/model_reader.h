@@ -19,7 +19,10 @@ namespace augur::service {
 class ModelReader {
  public:
   // Every variable must read a channel the telemetry carries.
+  // The reader refers to `model`, which must outlive it (a monitor keeps alive the
+  // library snapshot its watch reads): one copy per library, not per aircraft.
   static Result<ModelReader> Create(const library::LoadedModel& model);
+  static Result<ModelReader> Create(const library::LoadedModel&& model) = delete;
 
   // The variables' raw values in one sample.
   std::vector<double> Values(const TelemetrySample& sample) const;
@@ -37,17 +40,17 @@ class ModelReader {
   std::vector<double> MeanOf(const std::vector<std::vector<double>>& rows) const;
 
   int variables() const { return static_cast<int>(channels_.size()); }
-  const library::LoadedModel& model() const { return model_; }
+  const library::LoadedModel& model() const { return *model_; }
 
  private:
-  ModelReader(library::LoadedModel model, std::vector<double TelemetrySample::*> channels,
+  ModelReader(const library::LoadedModel* model, std::vector<double TelemetrySample::*> channels,
               std::vector<std::optional<reasoning::Recoding>> recodings, std::vector<bool> deviation)
-      : model_(std::move(model)),
+      : model_(model),
         channels_(std::move(channels)),
         recodings_(std::move(recodings)),
         deviation_(std::move(deviation)) {}
 
-  library::LoadedModel model_;
+  const library::LoadedModel* model_;
   std::vector<double TelemetrySample::*> channels_;
   std::vector<std::optional<reasoning::Recoding>> recodings_;
   std::vector<bool> deviation_;

@@ -41,6 +41,8 @@ struct WatchStep {
 class NominalWatch {
  public:
   static Result<NominalWatch> Create(const library::LoadedModel& model, const WatchConfig& config);
+  // `model` must outlive the watch (ModelReader).
+  static Result<NominalWatch> Create(const library::LoadedModel&& model, const WatchConfig& config) = delete;
 
   // One row at the model's interval. Nothing while warming up or right after a gap.
   Result<std::optional<WatchStep>> Observe(const GridRow& row);

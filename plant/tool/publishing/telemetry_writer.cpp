@@ -1,9 +1,9 @@
-#include "telemetry_writer.h"
+#include "augur/publishing/telemetry_writer.h"
 
 #include <algorithm>
 #include <utility>
 
-namespace augur::plant::tool {
+namespace augur::publishing {
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -21,28 +21,6 @@ dds_duration_t Slice(Clock::time_point deadline) {
 }
 
 }  // namespace
-
-augur_wire_Telemetry ToTelemetry(const Record& record, std::int32_t aircraft_id) {
-  augur_wire_Telemetry sample{};
-  sample.aircraft_id = aircraft_id;
-  sample.time_s = record.t_s;
-  sample.pde = record.pde;
-  sample.ptr = record.ptr;
-  sample.elevator_rad = record.elevator_rad;
-  sample.elevator_trim_rad = record.elevator_trim_rad;
-  sample.thrust_lbf = record.thrust_lbf;
-  sample.thrust_trim_lbf = record.thrust_trim_lbf;
-  sample.lift_lbf = record.lift_lbf;
-  sample.drag_lbf = record.drag_lbf;
-  sample.airspeed_ft_s = record.airspeed_ft_s;
-  sample.flight_path_rad = record.flight_path_rad;
-  sample.pitch_rad = record.pitch_rad;
-  sample.pitch_rate_rad_s = record.pitch_rate_rad_s;
-  sample.alpha_rad = record.alpha_rad;
-  sample.altitude_ft = record.altitude_ft;
-  sample.range_ft = record.range_ft;
-  return sample;
-}
 
 Result<TelemetryWriter> TelemetryWriter::Open(dds_domainid_t domain, const std::string& partition,
                                               const std::atomic<bool>& stop) {
@@ -159,4 +137,4 @@ Result<WaitOutcome> TelemetryWriter::Write(const augur_wire_Telemetry& sample) {
   return WaitOutcome::kDone;
 }
 
-}  // namespace augur::plant::tool
+}  // namespace augur::publishing

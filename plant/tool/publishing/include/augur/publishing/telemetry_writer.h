@@ -1,9 +1,10 @@
-// The plant's end of the DDS "Telemetry" topic (idl/augur.idl): one participant on a
-// domain, a publisher in one partition, the topic and a writer, owned together and
-// deleted together (the participant's deletion deletes everything in it). The topic and
-// the writer take the QoS of augur_wire_telemetry_qos() unchanged, so a reader that asks
-// for the shared QoS (the service) matches; the partition is set on the publisher, not
-// on the writer.
+// A publisher's end of the DDS "Telemetry" topic (idl/augur.idl), shared by Augur's
+// publishers (augur-plant publish, augur-replay) as the target augur::telemetry_writer,
+// which needs only augur::wire. One participant on a domain, a publisher in one
+// partition, the topic and a writer, owned together and deleted together (the
+// participant's deletion deletes everything in it). The topic and the writer take the
+// QoS of augur_wire_telemetry_qos() unchanged, so a reader that asks for the shared QoS
+// (the service) matches; the partition is set on the publisher, not on the writer.
 //
 // Cyclone's writer keeps at most AUGUR_WIRE_TELEMETRY_DEPTH samples per aircraft
 // (KEEP_LAST) and never blocks: the 65th sample pushes out the oldest even when a reader
@@ -11,10 +12,12 @@
 // moment after the writer discovered it, or a datagram was lost) then gets a gap.
 // Write() therefore waits for every matched reader to acknowledge before the history
 // could overflow (kAckEvery), so a flight published as fast as possible arrives
-// complete. Acknowledgements answer the writer's heartbeats, which Cyclone sends every
-// 100 ms by default (Internal/HeartbeatInterval): at full speed that wait, not the
-// plant, sets the pace (some 400 samples/s on loopback); paced at 100x real time or
-// slower it costs nothing.
+// complete. It counts the samples of every aircraft the writer carries: the history is
+// per aircraft, so a fleet on one writer waits at least as often as one aircraft needs.
+// Acknowledgements answer the writer's heartbeats, which Cyclone sends every 100 ms by
+// default (Internal/HeartbeatInterval): at full speed that wait, not the plant, sets
+// the pace (some 400 samples/s on loopback); paced at 100x real time or slower it costs
+// nothing.
 //
 // WaitForReader() and Write()'s wait for acknowledgements return early when `stop`
 // becomes true; they look at it every kStopCheck, so a signal handler may set it. The
@@ -31,14 +34,10 @@
 #include <string>
 
 #include "augur.h"
-#include "augur/plant/flight.h"
-#include "augur/wire_qos.h"
 #include "augur/status.h"
+#include "augur/wire_qos.h"
 
-namespace augur::plant::tool {
-
-// The Telemetry sample of one recording row: the same channels, t_s as time_s.
-augur_wire_Telemetry ToTelemetry(const Record& record, std::int32_t aircraft_id);
+namespace augur::publishing {
 
 // How a wait ended.
 enum class WaitOutcome { kDone, kTimedOut, kStopped };
@@ -88,4 +87,4 @@ class TelemetryWriter {
   std::uint32_t unacknowledged_ = 0;  // written since the last wait for acknowledgements
 };
 
-}  // namespace augur::plant::tool
+}  // namespace augur::publishing

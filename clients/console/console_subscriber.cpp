@@ -1,0 +1,172 @@
+#include "console_subscriber.h"
+
+#include <dds/dds.h>
+
+#include <algorithm>
+#include <array>
+#include <tuple>
+
+#include "augur.h"
+#include "augur/wire_qos.h"
+#include "wire_copy.h"
+
+namespace augur::console {
+namespace {
+
+// Samples per loan, and loans per reader per Poll.
+constexpr int kTakeBatch = 64;
+constexpr int kBatchesPerPoll = 16;
+
+Status DdsError(const std::string& what, dds_return_t code) { return Status::Internal(what + ": " + dds_strretcode(code)); }
+
+Result<dds_entity_t> Entity(dds_entity_t entity, const std::string& what) {
+  if (entity < 0) return DdsError(what, entity);
+  return entity;
+}
+
+// A QoS from wire_qos.h, freed when it goes out of scope.
+struct Qos {
+  dds_qos_t* qos;
+  ~Qos() { dds_delete_qos(qos); }
+};
+
+bool WriterGone(const dds_sample_info_t& info) {
+  return !info.valid_data && (info.instance_state == DDS_NOT_ALIVE_NO_WRITERS_INSTANCE_STATE ||
+                              info.instance_state == DDS_NOT_ALIVE_DISPOSED_INSTANCE_STATE);
+}
+
+Arrival Now() { return {std::chrono::steady_clock::now(), std::chrono::system_clock::now()}; }
+
+}  // namespace
+
+struct ConsoleSubscriber::Impl {
+  dds_entity_t participant = 0;
+  dds_entity_t alarm = 0, hypotheses = 0, status = 0, health = 0, telemetry = 0;
+  dds_entity_t waitset = 0;
+
+  ~Impl() {
+    if (participant > 0) dds_delete(participant);  // and every entity in it
+  }
+
+  Result<dds_entity_t> Reader(dds_entity_t subscriber, const dds_topic_descriptor_t* type, const char* name,
+                              dds_qos_t* (*qos_of)()) {
+    Qos qos{qos_of()};
+    auto topic = Entity(dds_create_topic(participant, type, name, qos.qos, nullptr), std::string("creating topic ") + name);
+    if (!topic.ok()) return topic.status();
+    auto reader = Entity(dds_create_reader(subscriber, *topic, qos.qos, nullptr), std::string("creating the reader of ") + name);
+    if (!reader.ok()) return reader.status();
+    auto condition = Entity(dds_create_readcondition(*reader, DDS_ANY_STATE), std::string("creating the read condition of ") + name);
+    if (!condition.ok()) return condition.status();
+    if (dds_return_t rc = dds_waitset_attach(waitset, *condition, *reader); rc < 0)
+      return DdsError(std::string("attaching the reader of ") + name + " to the waitset", rc);
+    return *reader;
+  }
+
+  // Takes up to kBatchesPerPoll loans from `reader`, handing each sample and its info
+  // to `handle`.
+  template <typename Wire, typename Handle>
+  Status Take(dds_entity_t reader, const char* name, Handle&& handle) {
+    std::array<void*, kTakeBatch> samples{};
+    std::array<dds_sample_info_t, kTakeBatch> infos{};
+    for (int batch = 0; batch < kBatchesPerPoll; ++batch) {
+      samples[0] = nullptr;  // ask for a loan
+      const dds_return_t n = dds_take(reader, samples.data(), infos.data(), kTakeBatch, kTakeBatch);
+      if (n < 0) return DdsError(std::string("taking ") + name, n);
+      if (n == 0) return Status::Ok();
+      const Arrival arrival = Now();
+      for (dds_return_t i = 0; i < n; ++i) handle(*static_cast<const Wire*>(samples[i]), infos[i], arrival);
+      if (dds_return_t rc = dds_return_loan(reader, samples.data(), n); rc < 0)
+        return DdsError(std::string("returning the loan of ") + name, rc);
+      if (n < kTakeBatch) return Status::Ok();
+    }
+    return Status::Ok();
+  }
+};
+
+ConsoleSubscriber::ConsoleSubscriber(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+ConsoleSubscriber::~ConsoleSubscriber() = default;
+
+Result<std::unique_ptr<ConsoleSubscriber>> ConsoleSubscriber::Create(const SubscriberOptions& options) {
+  auto impl = std::make_unique<Impl>();
+  auto participant = Entity(dds_create_participant(options.domain, nullptr, nullptr),
+                            "creating the DDS participant on domain " + std::to_string(options.domain) +
+                                " (is CYCLONEDDS_URI a valid configuration?)");
+  if (!participant.ok()) return participant.status();
+  impl->participant = *participant;
+  auto waitset = Entity(dds_create_waitset(impl->participant), "creating the waitset");
+  if (!waitset.ok()) return waitset.status();
+  impl->waitset = *waitset;
+  auto outputs = Entity(dds_create_subscriber(impl->participant, nullptr, nullptr), "creating the subscriber");
+  if (!outputs.ok()) return outputs.status();
+  for (auto [entity, type, name, qos_of] :
+       {std::tuple{&impl->alarm, &augur_wire_Alarm_desc, AUGUR_WIRE_ALARM_TOPIC, &augur_wire_alarm_qos},
+        std::tuple{&impl->hypotheses, &augur_wire_Hypotheses_desc, AUGUR_WIRE_HYPOTHESES_TOPIC, &augur_wire_hypotheses_qos},
+        std::tuple{&impl->status, &augur_wire_MonitorStatus_desc, AUGUR_WIRE_MONITOR_STATUS_TOPIC,
+                   &augur_wire_monitor_status_qos},
+        std::tuple{&impl->health, &augur_wire_ServiceHealth_desc, AUGUR_WIRE_SERVICE_HEALTH_TOPIC,
+                   &augur_wire_service_health_qos}}) {
+    auto reader = impl->Reader(*outputs, type, name, qos_of);
+    if (!reader.ok()) return reader.status();
+    *entity = *reader;
+  }
+  if (options.telemetry) {
+    Qos subscriber_qos{dds_create_qos()};
+    std::vector<const char*> partitions;
+    for (const auto& p : options.telemetry_partitions) partitions.push_back(p.c_str());
+    if (!partitions.empty())
+      dds_qset_partition(subscriber_qos.qos, static_cast<std::uint32_t>(partitions.size()), partitions.data());
+    auto subscriber = Entity(dds_create_subscriber(impl->participant, subscriber_qos.qos, nullptr),
+                             "creating the Telemetry subscriber");
+    if (!subscriber.ok()) return subscriber.status();
+    auto reader = impl->Reader(*subscriber, &augur_wire_Telemetry_desc, AUGUR_WIRE_TELEMETRY_TOPIC, &augur_wire_telemetry_qos);
+    if (!reader.ok()) return reader.status();
+    impl->telemetry = *reader;
+  }
+  return std::unique_ptr<ConsoleSubscriber>(new ConsoleSubscriber(std::move(impl)));
+}
+
+Result<std::vector<Event>> ConsoleSubscriber::Poll(FleetView& fleet, std::chrono::milliseconds timeout) {
+  Impl& s = *impl_;
+  const dds_return_t woke = dds_waitset_wait(s.waitset, nullptr, 0, DDS_MSECS(std::max<long long>(0, timeout.count())));
+  if (woke < 0) return DdsError("waiting on the waitset", woke);
+  std::vector<Event> events;
+  const auto keep = [&](std::optional<Event> event) {
+    if (event) events.push_back(std::move(*event));
+  };
+  AUGUR_RETURN_IF_ERROR(s.Take<augur_wire_MonitorStatus>(
+      s.status, "MonitorStatus", [&](const augur_wire_MonitorStatus& w, const dds_sample_info_t& info, const Arrival& at) {
+        if (WriterGone(info)) return keep(fleet.StatusGone(w.aircraft_id, at));
+        if (!info.valid_data) return;
+        auto record = Copy(w);
+        if (!record.ok()) return fleet.CountUnreadable();
+        keep(fleet.Observe(*record, at));
+      }));
+  AUGUR_RETURN_IF_ERROR(s.Take<augur_wire_Alarm>(
+      s.alarm, "Alarm", [&](const augur_wire_Alarm& w, const dds_sample_info_t& info, const Arrival& at) {
+        if (!info.valid_data) return;  // the status says when the service is gone
+        auto record = Copy(w);
+        if (!record.ok()) return fleet.CountUnreadable();
+        keep(fleet.Observe(*record, at));
+      }));
+  AUGUR_RETURN_IF_ERROR(s.Take<augur_wire_Hypotheses>(
+      s.hypotheses, "Hypotheses", [&](const augur_wire_Hypotheses& w, const dds_sample_info_t& info, const Arrival& at) {
+        if (WriterGone(info)) return fleet.HypothesesGone(w.aircraft_id, w.consultation);
+        if (!info.valid_data) return;
+        auto record = Copy(w);
+        if (!record.ok()) return fleet.CountUnreadable();
+        keep(fleet.Observe(*record, at));
+      }));
+  AUGUR_RETURN_IF_ERROR(s.Take<augur_wire_ServiceHealth>(
+      s.health, "ServiceHealth", [&](const augur_wire_ServiceHealth& w, const dds_sample_info_t& info, const Arrival& at) {
+        if (WriterGone(info)) return keep(fleet.ServiceGone(w.service_id, at));
+        if (info.valid_data) keep(fleet.Observe(Copy(w), at));
+      }));
+  if (s.telemetry > 0)
+    AUGUR_RETURN_IF_ERROR(s.Take<augur_wire_Telemetry>(
+        s.telemetry, "Telemetry", [&](const augur_wire_Telemetry& w, const dds_sample_info_t& info, const Arrival&) {
+          if (info.valid_data) fleet.Observe(Copy(w));
+        }));
+  return events;
+}
+
+}  // namespace augur::console

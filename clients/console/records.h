@@ -1,0 +1,156 @@
+// What the console reads off the wire, as plain C++ values: one record per sample of
+// Alarm, Hypotheses, MonitorStatus, ServiceHealth and Telemetry (idl/augur.idl, whose
+// comments define every field). DDS-free: wire_copy.h converts the generated C structs
+// into these, so the model (fleet_view.h), the views and the tests never see DDS.
+//
+// The enums follow the wire's enumerators in order (wire_copy.cpp checks it), and each
+// has the one lowercase name the console prints for it (--follow, --json, the views).
+//
+// Thread safety: plain values.
+#pragma once
+
+#include <array>
+#include <chrono>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+namespace augur::console {
+
+using AircraftId = std::int32_t;
+using ServiceId = std::int32_t;
+
+// The console's two clocks (DESIGN §7): when a sample arrived, by the console's
+// monotonic clock (data ages), and by the wall clock (what the operator reads).
+using MonotonicTime = std::chrono::steady_clock::time_point;
+using WallTime = std::chrono::system_clock::time_point;
+struct Arrival {
+  MonotonicTime monotonic;
+  WallTime wall;
+};
+
+enum class DecisionMode { kThesis, kAugur };
+enum class MonitorState { kWarmingUp, kNominal, kAlarm, kStabilising, kCollecting, kConsulting, kRecognised, kUnrecognised };
+enum class RejectCause { kNonFinite, kNotIncreasing, kWrongAircraft, kRate };
+enum class Verdict { kAccepted, kPutAside, kRejected, kNotTried };
+enum class AlarmState { kClear, kRaised, kRecognised, kUnrecognised };
+enum class FeedState { kLive, kStale, kLost };
+
+// "thesis", "augur"; "warming_up", "nominal", ...; "non_finite", ...; "accepted",
+// "put_aside", ...; "clear", "raised", ...; "live", "stale", "lost".
+std::string_view Name(DecisionMode mode);
+std::string_view Name(MonitorState state);
+std::string_view Name(RejectCause cause);
+std::string_view Name(Verdict verdict);
+std::string_view Name(AlarmState state);
+std::string_view Name(FeedState feed);
+
+// One output's share of the evidence behind an alarm (wire AlarmOutput).
+struct AlarmOutputRecord {
+  std::string output;              // a Telemetry field name, e.g. lift_lbf
+  int measured_level = 0;          // 1..n; 0 / n+1 the saturation levels
+  int saturation = 0;              // -1 below, 0 within, +1 above the learned range
+  int forecast_error_levels = 0;   // MODE_THESIS
+  bool guessed_forecast = false;   // MODE_THESIS
+  double surprise_bits = 0;        // MODE_AUGUR
+};
+
+struct AlarmRecord {
+  AircraftId aircraft = 0;
+  AlarmState state = AlarmState::kClear;
+  double since_s = 0;              // sample time
+  double raised_s = 0;             // sample time; 0 while clear
+  DecisionMode mode = DecisionMode::kAugur;
+  std::string watching_model;
+  bool saturation_alarm = false;        // MODE_THESIS
+  double filter_average_levels = 0;     // MODE_THESIS
+  double surprise_cusum_bits = 0;       // MODE_AUGUR
+  std::vector<AlarmOutputRecord> outputs;
+  std::string recognised_model;
+  double recognition_confidence = 0;    // 0..1
+};
+
+struct HypothesisRecord {
+  std::string model;
+  int priority_position = 0;            // 1-based
+  Verdict verdict = Verdict::kNotTried;
+  std::vector<std::string> reasons;
+  bool ruled_out = false;
+  int rows = 0;
+  double score_bits = 0;                // MODE_AUGUR, bits per row
+  double excess_surprise_bits = 0;      // MODE_AUGUR
+  double level_divergence_bits = 0;     // MODE_AUGUR
+  double excitation_factor = 0;         // MODE_AUGUR, dimensionless
+  int alarms = 0;                       // MODE_THESIS
+  int error_sum_levels = 0;             // MODE_THESIS
+  std::string strategy;                 // empty when the library has none
+};
+
+struct HypothesesRecord {
+  AircraftId aircraft = 0;
+  int consultation = 0;                 // 1, 2, ... per aircraft since the service started
+  double time_s = 0;                    // sample time
+  DecisionMode mode = DecisionMode::kAugur;
+  bool complete = false;
+  bool recognised = false;
+  std::string recognised_model;
+  double confidence = 0;                // 0..1
+  int models_consulted = 0;
+  std::vector<HypothesisRecord> ranked; // best first
+};
+
+struct StatusRecord {
+  AircraftId aircraft = 0;
+  ServiceId service_id = 0;
+  MonitorState state = MonitorState::kWarmingUp;
+  double state_since_s = 0;             // sample time
+  DecisionMode mode = DecisionMode::kAugur;
+  std::string current_model;
+  std::int64_t samples_seen = 0;
+  std::vector<std::pair<RejectCause, std::int64_t>> rejected;  // causes never seen are left out
+  std::int64_t gaps = 0;
+  double last_sample_time_s = 0;        // sample time
+  FeedState feed = FeedState::kLive;
+  double data_age_s = 0;                // the service's monotonic clock, when it published
+};
+
+struct HealthRecord {
+  ServiceId service_id = 0;
+  std::int32_t process_id = 0;
+  double up_since_utc_s = 0;            // wall time
+  double reported_utc_s = 0;            // wall time
+  std::string software_version;
+  std::int64_t library_snapshot_version = 0;
+  std::int32_t library_models_enabled = 0;
+  std::int32_t library_models_skipped = 0;
+  std::int32_t aircraft_monitored = 0;
+  double ingest_samples_per_s = 0;
+  std::int64_t samples_rejected = 0;
+  std::int64_t errors = 0;
+  std::string last_error;
+  double last_error_utc_s = 0;          // wall time; 0 when none
+};
+
+// The Telemetry channels, in the wire's field order (time_s apart).
+enum class Channel {
+  kPde, kPtr, kElevator, kElevatorTrim, kThrust, kThrustTrim, kLift, kDrag, kAirspeed,
+  kFlightPath, kPitch, kPitchRate, kAlpha, kAltitude, kRange
+};
+inline constexpr std::size_t kChannelCount = 15;
+inline constexpr std::array<std::string_view, kChannelCount> kChannelNames = {
+    "pde",      "ptr",           "elevator_rad",     "elevator_trim_rad", "thrust_lbf",
+    "thrust_trim_lbf", "lift_lbf", "drag_lbf",       "airspeed_ft_s",     "flight_path_rad",
+    "pitch_rad", "pitch_rate_rad_s", "alpha_rad",    "altitude_ft",       "range_ft"};
+// The channel of a Telemetry field name ("lift_lbf"); nullopt for any other name.
+std::optional<Channel> ChannelNamed(std::string_view field);
+
+struct TelemetryRecord {
+  AircraftId aircraft = 0;
+  double time_s = 0;                              // sample time
+  std::array<double, kChannelCount> values{};     // indexed by Channel
+};
+
+}  // namespace augur::console

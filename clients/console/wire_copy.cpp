@@ -1,0 +1,151 @@
+#include "wire_copy.h"
+
+#include <cstring>
+
+namespace augur::console {
+namespace {
+
+// The console's enums follow the wire's enumerators in order (records.h).
+static_assert(augur_wire_MODE_THESIS == static_cast<int>(DecisionMode::kThesis));
+static_assert(augur_wire_MODE_AUGUR == static_cast<int>(DecisionMode::kAugur));
+static_assert(augur_wire_MONITOR_WARMING_UP == static_cast<int>(MonitorState::kWarmingUp));
+static_assert(augur_wire_MONITOR_UNRECOGNISED == static_cast<int>(MonitorState::kUnrecognised));
+static_assert(augur_wire_REJECT_NON_FINITE == static_cast<int>(RejectCause::kNonFinite));
+static_assert(augur_wire_REJECT_RATE == static_cast<int>(RejectCause::kRate));
+static_assert(augur_wire_VERDICT_ACCEPTED == static_cast<int>(Verdict::kAccepted));
+static_assert(augur_wire_VERDICT_NOT_TRIED == static_cast<int>(Verdict::kNotTried));
+static_assert(augur_wire_ALARM_CLEAR == static_cast<int>(AlarmState::kClear));
+static_assert(augur_wire_ALARM_UNRECOGNISED == static_cast<int>(AlarmState::kUnrecognised));
+static_assert(augur_wire_FEED_LIVE == static_cast<int>(FeedState::kLive));
+static_assert(augur_wire_FEED_LOST == static_cast<int>(FeedState::kLost));
+
+template <std::size_t N>
+std::string Text(const char (&bounded)[N]) {
+  return std::string(bounded, strnlen(bounded, N));
+}
+
+// `value` as the console's enum whose last enumerator is `last`. The field's bytes are
+// read as an integer: loading a C++ enum that holds a value outside its enumerators'
+// range is undefined, and a newer service may send one.
+template <typename Enum, typename Wire>
+Result<Enum> EnumOf(const Wire& value, Enum last, const char* field) {
+  std::int32_t raw = 0;
+  static_assert(sizeof value == sizeof raw, "the generated enums are 32-bit");
+  std::memcpy(&raw, &value, sizeof raw);
+  const auto n = static_cast<long long>(raw);
+  if (n < 0 || n > static_cast<long long>(last))
+    return Status::InvalidArgument(std::string(field) + " has the unknown value " + std::to_string(n));
+  return static_cast<Enum>(n);
+}
+
+// Each enum field of a sample, checked; the first unknown one refuses the sample.
+#define AUGUR_COPY_ENUM(to, wire_value, last, field)              \
+  do {                                                            \
+    auto checked = EnumOf(wire_value, last, field);               \
+    if (!checked.ok()) return checked.status();                   \
+    to = *checked;                                                \
+  } while (false)
+
+}  // namespace
+
+Result<StatusRecord> Copy(const augur_wire_MonitorStatus& w) {
+  StatusRecord s;
+  s.aircraft = w.aircraft_id;
+  s.service_id = w.service_id;
+  AUGUR_COPY_ENUM(s.state, w.state, MonitorState::kUnrecognised, "MonitorStatus.state");
+  s.state_since_s = w.state_since_s;
+  AUGUR_COPY_ENUM(s.mode, w.mode, DecisionMode::kAugur, "MonitorStatus.mode");
+  s.current_model = Text(w.current_model);
+  s.samples_seen = w.samples_seen;
+  for (std::uint32_t i = 0; i < w.rejected._length; ++i) {
+    RejectCause cause{};
+    AUGUR_COPY_ENUM(cause, w.rejected._buffer[i].cause, RejectCause::kRate, "MonitorStatus.rejected.cause");
+    s.rejected.emplace_back(cause, w.rejected._buffer[i].samples);
+  }
+  s.gaps = w.gaps;
+  s.last_sample_time_s = w.last_sample_time_s;
+  AUGUR_COPY_ENUM(s.feed, w.feed, FeedState::kLost, "MonitorStatus.feed");
+  s.data_age_s = w.data_age_s;
+  return s;
+}
+
+Result<AlarmRecord> Copy(const augur_wire_Alarm& w) {
+  AlarmRecord a;
+  a.aircraft = w.aircraft_id;
+  AUGUR_COPY_ENUM(a.state, w.state, AlarmState::kUnrecognised, "Alarm.state");
+  a.since_s = w.since_s;
+  a.raised_s = w.raised_s;
+  AUGUR_COPY_ENUM(a.mode, w.mode, DecisionMode::kAugur, "Alarm.mode");
+  a.watching_model = Text(w.watching_model);
+  a.saturation_alarm = w.saturation_alarm;
+  a.filter_average_levels = w.filter_average_levels;
+  a.surprise_cusum_bits = w.surprise_cusum_bits;
+  for (std::uint32_t i = 0; i < w.outputs._length; ++i) {
+    const augur_wire_AlarmOutput& o = w.outputs._buffer[i];
+    a.outputs.push_back({Text(o.output), o.measured_level, o.saturation, o.forecast_error_levels, o.guessed_forecast,
+                         o.surprise_bits});
+  }
+  a.recognised_model = Text(w.recognised_model);
+  a.recognition_confidence = w.recognition_confidence;
+  return a;
+}
+
+Result<HypothesesRecord> Copy(const augur_wire_Hypotheses& w) {
+  HypothesesRecord h;
+  h.aircraft = w.aircraft_id;
+  h.consultation = w.consultation;
+  h.time_s = w.time_s;
+  AUGUR_COPY_ENUM(h.mode, w.mode, DecisionMode::kAugur, "Hypotheses.mode");
+  h.complete = w.complete;
+  h.recognised = w.recognised;
+  h.recognised_model = Text(w.recognised_model);
+  h.confidence = w.confidence;
+  h.models_consulted = w.models_consulted;
+  for (std::uint32_t i = 0; i < w.ranked._length; ++i) {
+    const augur_wire_Hypothesis& m = w.ranked._buffer[i];
+    HypothesisRecord r;
+    r.model = Text(m.model);
+    r.priority_position = m.priority_position;
+    AUGUR_COPY_ENUM(r.verdict, m.verdict, Verdict::kNotTried, "Hypotheses.ranked.verdict");
+    for (std::uint32_t k = 0; k < m.reasons._length; ++k) r.reasons.push_back(Text(m.reasons._buffer[k]));
+    r.ruled_out = m.ruled_out;
+    r.rows = m.rows;
+    r.score_bits = m.score_bits;
+    r.excess_surprise_bits = m.excess_surprise_bits;
+    r.level_divergence_bits = m.level_divergence_bits;
+    r.excitation_factor = m.excitation_factor;
+    r.alarms = m.alarms;
+    r.error_sum_levels = m.error_sum_levels;
+    r.strategy = Text(m.strategy);
+    h.ranked.push_back(std::move(r));
+  }
+  return h;
+}
+
+HealthRecord Copy(const augur_wire_ServiceHealth& w) {
+  return {w.service_id,
+          w.process_id,
+          w.up_since_utc_s,
+          w.reported_utc_s,
+          Text(w.software_version),
+          w.library_snapshot_version,
+          w.library_models_enabled,
+          w.library_models_skipped,
+          w.aircraft_monitored,
+          w.ingest_samples_per_s,
+          w.samples_rejected,
+          w.errors,
+          Text(w.last_error),
+          w.last_error_utc_s};
+}
+
+TelemetryRecord Copy(const augur_wire_Telemetry& w) {
+  // In Channel's order (records.h kChannelNames).
+  return {w.aircraft_id,
+          w.time_s,
+          {w.pde, w.ptr, w.elevator_rad, w.elevator_trim_rad, w.thrust_lbf, w.thrust_trim_lbf, w.lift_lbf, w.drag_lbf,
+           w.airspeed_ft_s, w.flight_path_rad, w.pitch_rad, w.pitch_rate_rad_s, w.alpha_rad, w.altitude_ft,
+           w.range_ft}};
+}
+
+}  // namespace augur::console

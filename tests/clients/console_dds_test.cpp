@@ -1,0 +1,130 @@
+// augur-console as operators run it: a separate process beside the real augur-service
+// and the real `augur-plant publish`, on the loopback-only Cyclone configuration in a
+// domain id of its own. A console started before the flight follows it line by line;
+// one started after the publisher finished (a late joiner) still gets the aircraft's
+// current state; the service's end is seen as its writers going.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "child_process.h"
+#include "process.h"
+
+namespace augur::testing {
+namespace {
+
+using std::chrono::seconds;
+
+// 1..230, away from the other DDS tests' choices for the same process id.
+int TestDomain() { return 1 + (static_cast<int>(getpid()) + 191) % 230; }
+
+class ConsoleDdsTest : public TempDirTest {
+ protected:
+  void SetUp() override {
+    TempDirTest::SetUp();
+    setenv("CYCLONEDDS_URI", "file://" AUGUR_LOOPBACK_CONFIG, 1);
+    unsetenv("AUGUR_DOMAIN");
+    const ToolRun bootstrap = RunTool(AUGUR_LIBRARY_BIN, "bootstrap --db " + Path("library.db"));
+    ASSERT_EQ(bootstrap.exit_code, 0) << bootstrap.output;
+  }
+  std::string Domain() const { return std::to_string(TestDomain()); }
+
+  ChildProcess Service() {
+    return ChildProcess(AUGUR_SERVICE_BIN,
+                        {"--library", Path("library.db"), "--domain", Domain(), "--status-period-s", "0.5",
+                         "--health-period-s", "0.5"},
+                        {}, Path("service.log"));
+  }
+  ChildProcess Console(std::vector<std::string> arguments, const std::string& log) {
+    arguments.insert(arguments.end(), {"--domain", Domain()});
+    return ChildProcess(AUGUR_CONSOLE_BIN, arguments, {}, Path(log));
+  }
+  // A short B4 flight in normal flight (INPT 4, CINT 1 s): nominal after B4's 200 rows
+  // of warm-up at 6 s, about 1200 s of flight.
+  ChildProcess ShortFlight(int aircraft) {
+    return ChildProcess(AUGUR_PLANT_BIN,
+                        {"publish", "--domain", Domain(), "--aircraft-id", std::to_string(aircraft), "--inpt", "4",
+                         "--cint", "1", "--tmx", "1500", "--seed", "555", "--wait-for-service", "15", "--linger", "5"},
+                        {}, Path("publisher.log"));
+  }
+
+  // Waits until `process`'s output holds `text`.
+  static bool AwaitOutput(const ChildProcess& process, const std::string& text, seconds patience) {
+    const auto deadline = std::chrono::steady_clock::now() + patience;
+    while (std::chrono::steady_clock::now() < deadline) {
+      if (process.Output().find(text) != std::string::npos) return true;
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    return false;
+  }
+};
+
+TEST_F(ConsoleDdsTest, AFollowingConsoleSeesTheFlightAndALateConsoleItsCurrentState) {
+  ChildProcess service = Service();
+  ChildProcess follow = Console({"--follow", "--wait", "30"}, "follow.txt");
+  ASSERT_TRUE(AwaitOutput(follow, " service id=1 up pid=" + std::to_string(service.pid()), seconds(10)))
+      << follow.Output() << service.Output();
+
+  ChildProcess publisher = ShortFlight(5);
+  ASSERT_EQ(publisher.Wait(seconds(15)), 0) << publisher.Output();
+  // Warming up from the first sample, nominal once B4 has its 200 rows: one line each,
+  // however often the service republishes the status.
+  ASSERT_TRUE(AwaitOutput(follow, " status aircraft=5 service=1 state=nominal ", seconds(5))) << follow.Output();
+  const std::string followed = follow.Output();
+  EXPECT_NE(followed.find(" status aircraft=5 service=1 state=warming_up since_s=0 feed=live model=B4 samples=1"),
+            std::string::npos)
+      << followed;
+  std::size_t nominal_lines = 0;
+  for (std::size_t at = 0; (at = followed.find("state=nominal", at)) != std::string::npos; ++at) ++nominal_lines;
+  EXPECT_LE(nominal_lines, 2u) << "live, then lost when the publisher ended: " << followed;
+
+  // A console that starts after the publisher finished: the late-joiner history.
+  const ToolRun late = RunTool(AUGUR_CONSOLE_BIN, "--once --json --wait 3 --domain " + Domain(), /*with_stderr=*/false);
+  ASSERT_EQ(late.exit_code, 0) << late.output;
+  EXPECT_EQ(late.output.rfind("{\"aircraft\": [{\"id\": 5, \"service_id\": 1, \"gone\": false, ", 0), 0u) << late.output;
+  EXPECT_NE(late.output.find("\"state\": \"nominal\""), std::string::npos) << late.output;
+  EXPECT_NE(late.output.find("\"current_model\": \"B4\", \"samples_seen\": 1501"), std::string::npos) << late.output;
+  EXPECT_NE(late.output.find("\"feed\": \"lost\""), std::string::npos) << "the publisher is gone: " << late.output;
+  EXPECT_NE(late.output.find("\"alarm\": {\"state\": \"clear\""), std::string::npos) << late.output;
+  EXPECT_NE(late.output.find("\"services\": [{\"service_id\": 1, \"gone\": false, \"process_id\": " +
+                             std::to_string(service.pid())),
+            std::string::npos)
+      << late.output;
+
+  // The service stops: its writers go, and the following console says so.
+  ASSERT_TRUE(service.Signal(SIGTERM));
+  EXPECT_EQ(service.Wait(seconds(10)), 0) << service.Output();
+  EXPECT_TRUE(AwaitOutput(follow, " status aircraft=5 gone service=1 state=nominal model=B4", seconds(5)))
+      << follow.Output();
+  EXPECT_TRUE(AwaitOutput(follow, " service id=1 gone pid=" + std::to_string(service.pid()), seconds(5)))
+      << follow.Output();
+  ASSERT_TRUE(follow.Signal(SIGTERM));
+  EXPECT_EQ(follow.Wait(seconds(5)), 0) << "SIGTERM ends --follow cleanly";
+}
+
+TEST_F(ConsoleDdsTest, BadFlagsAndAMissingTerminalExitTwoSayingWhatToDo) {
+  const ToolRun no_terminal = RunTool(AUGUR_CONSOLE_BIN, "--domain " + Domain() + " < /dev/null");
+  EXPECT_EQ(no_terminal.exit_code, 2);
+  EXPECT_NE(no_terminal.output.find("use --follow"), std::string::npos) << no_terminal.output;
+  for (const char* bad : {"--domain 233", "--domain x", "--json", "--once --follow", "--wait -1 --once",
+                                 "--aircraft 1.5 --once", "--frobnicate", "--wait 2", "extra"}) {
+    const ToolRun run = RunTool(AUGUR_CONSOLE_BIN, bad);
+    EXPECT_EQ(run.exit_code, 2) << bad << ": " << run.output;
+    EXPECT_EQ(run.output.rfind("augur-console: ", 0), 0u) << bad << ": " << run.output;
+  }
+  const ToolRun help = RunTool(AUGUR_CONSOLE_BIN, "--help");
+  EXPECT_EQ(help.exit_code, 0);
+  EXPECT_NE(help.output.find("status aircraft=A service=S state="), std::string::npos) << "--help documents --follow";
+  EXPECT_EQ(RunTool(AUGUR_CONSOLE_BIN, "--version").output, "augur-console 0.1.0\n");
+  const ToolRun empty = RunTool(AUGUR_CONSOLE_BIN, "--once --json --wait 0.2 --domain " + Domain(), false);
+  EXPECT_EQ(empty.exit_code, 0);
+  EXPECT_EQ(empty.output, "{\"aircraft\": [], \"services\": [], \"unreadable_samples\": 0}\n");
+}
+
+}  // namespace
+}  // namespace augur::testing

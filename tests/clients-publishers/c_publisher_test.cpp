@@ -13,17 +13,13 @@
 #include <string>
 #include <vector>
 
-#include "child_process.h"
-#include "process.h"
+#include "augur_system.h"
 #include "service_observer.h"
 
 namespace augur::testing {
 namespace {
 
 using std::chrono::seconds;
-
-// 1..230, away from the other DDS tests' choice for the same process id.
-dds_domainid_t TestDomain() { return 1 + static_cast<dds_domainid_t>((getpid() + 171) % 230); }
 
 // "published N samples" from the C program's last line.
 std::optional<long> Published(const std::string& output) {
@@ -33,26 +29,11 @@ std::optional<long> Published(const std::string& output) {
   return std::stol(match[1].str());
 }
 
-class CPublisherTest : public TempDirTest {
+class CPublisherTest : public AugurSystemTest {
  protected:
-  void SetUp() override {
-    TempDirTest::SetUp();
-    setenv("CYCLONEDDS_URI", "file://" AUGUR_LOOPBACK_CONFIG, 1);
-    const ToolRun bootstrap = RunTool(AUGUR_LIBRARY_BIN, "bootstrap --db " + Path("library.db"));
-    ASSERT_EQ(bootstrap.exit_code, 0) << bootstrap.output;
-  }
-  std::string Domain() const { return std::to_string(TestDomain()); }
-
-  ChildProcess Service() {
-    return ChildProcess(AUGUR_SERVICE_BIN,
-                        {"--library", Path("library.db"), "--domain", Domain(), "--status-period-s", "0.5",
-                         "--health-period-s", "0.5"},
-                        {}, Path("service.log"));
-  }
+  int DomainSalt() const override { return 171; }
   void AwaitUp(ServiceObserver& observer, const ChildProcess& service) {
-    const int pid = service.pid();
-    ASSERT_TRUE(observer.Health([&](const SeenHealth& h) { return h.process_id == pid; }, seconds(15)))
-        << "the service never reported: " << service.Output();
+    ASSERT_TRUE(observer.ServiceUp(service.pid(), seconds(15))) << "the service never reported: " << service.Output();
   }
   // The service's view of `aircraft` once it has seen `samples`.
   std::optional<SeenStatus> Seen(ServiceObserver& observer, int aircraft, long samples) {
@@ -63,7 +44,7 @@ class CPublisherTest : public TempDirTest {
 
 TEST_F(CPublisherTest, TheServiceMonitorsTheAircraftWithEverySampleItPublishedAndNoneRefused) {
   ChildProcess service = Service();
-  ServiceObserver console(TestDomain());
+  ServiceObserver console(DomainId());
   AwaitUp(console, service);
   // 300 samples of a steady B4 cruise at 100 Hz: 3 s.
   ChildProcess publisher(AUGUR_C_PUBLISHER_BIN, {"-d", Domain(), "-a", "21", "-n", "300", "-r", "100"}, {},
@@ -82,7 +63,7 @@ TEST_F(CPublisherTest, TheServiceMonitorsTheAircraftWithEverySampleItPublishedAn
 
 TEST_F(CPublisherTest, SigintEndsThePublisherCleanlyWithEverySampleItCountedDelivered) {
   ChildProcess service = Service();
-  ServiceObserver console(TestDomain());
+  ServiceObserver console(DomainId());
   AwaitUp(console, service);
   // The domain from the environment this time; a cruise far longer than the test.
   ChildProcess publisher(AUGUR_C_PUBLISHER_BIN, {"-a", "22", "-n", "1000000", "-r", "50"}, {{"AUGUR_DOMAIN", Domain()}},

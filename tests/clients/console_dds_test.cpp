@@ -12,56 +12,23 @@
 #include <thread>
 #include <vector>
 
-#include "child_process.h"
-#include "process.h"
+#include "augur_system.h"
 
 namespace augur::testing {
 namespace {
 
 using std::chrono::seconds;
 
-// 1..230, away from the other DDS tests' choices for the same process id.
-int TestDomain() { return 1 + (static_cast<int>(getpid()) + 191) % 230; }
-
-class ConsoleDdsTest : public TempDirTest {
+class ConsoleDdsTest : public AugurSystemTest {
  protected:
+  int DomainSalt() const override { return 191; }
   void SetUp() override {
-    TempDirTest::SetUp();
-    setenv("CYCLONEDDS_URI", "file://" AUGUR_LOOPBACK_CONFIG, 1);
+    AugurSystemTest::SetUp();
     unsetenv("AUGUR_DOMAIN");
-    const ToolRun bootstrap = RunTool(AUGUR_LIBRARY_BIN, "bootstrap --db " + Path("library.db"));
-    ASSERT_EQ(bootstrap.exit_code, 0) << bootstrap.output;
   }
-  std::string Domain() const { return std::to_string(TestDomain()); }
-
-  ChildProcess Service() {
-    return ChildProcess(AUGUR_SERVICE_BIN,
-                        {"--library", Path("library.db"), "--domain", Domain(), "--status-period-s", "0.5",
-                         "--health-period-s", "0.5"},
-                        {}, Path("service.log"));
-  }
-  ChildProcess Console(std::vector<std::string> arguments, const std::string& log) {
-    arguments.insert(arguments.end(), {"--domain", Domain()});
-    return ChildProcess(AUGUR_CONSOLE_BIN, arguments, {}, Path(log));
-  }
-  // A short B4 flight in normal flight (INPT 4, CINT 1 s): nominal after B4's 200 rows
-  // of warm-up at 6 s, about 1200 s of flight.
-  ChildProcess ShortFlight(int aircraft) {
-    return ChildProcess(AUGUR_PLANT_BIN,
-                        {"publish", "--domain", Domain(), "--aircraft-id", std::to_string(aircraft), "--inpt", "4",
-                         "--cint", "1", "--tmx", "1500", "--seed", "555", "--wait-for-service", "15", "--linger", "5"},
-                        {}, Path("publisher.log"));
-  }
-
-  // Waits until `process`'s output holds `text`.
-  static bool AwaitOutput(const ChildProcess& process, const std::string& text, seconds patience) {
-    const auto deadline = std::chrono::steady_clock::now() + patience;
-    while (std::chrono::steady_clock::now() < deadline) {
-      if (process.Output().find(text) != std::string::npos) return true;
-      std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    }
-    return false;
-  }
+  // A short B4 flight in normal flight: nominal after B4's 200 rows of warm-up at 6 s,
+  // about 1200 s of flight.
+  ChildProcess ShortFlight(int aircraft) { return Publisher(aircraft, {"--tmx", "1500", "--linger", "5"}); }
 };
 
 TEST_F(ConsoleDdsTest, AFollowingConsoleSeesTheFlightAndALateConsoleItsCurrentState) {

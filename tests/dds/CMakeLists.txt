@@ -12,12 +12,6 @@ gtest_discover_tests(augur_dds_tests TEST_PREFIX "dds." DISCOVERY_TIMEOUT 60 PRO
 
 # augur-service as a separate process, fed by augur-plant publish or by this process.
 add_executable(augur_service_dds_tests service_test.cpp)
-target_include_directories(augur_service_dds_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
-target_compile_definitions(augur_service_dds_tests PRIVATE
-  AUGUR_LOOPBACK_CONFIG="${PROJECT_SOURCE_DIR}/deploy/cyclonedds-loopback.xml"
-  AUGUR_PLANT_BIN="$<TARGET_FILE:augur-plant>"
-  AUGUR_SERVICE_BIN="$<TARGET_FILE:augur-service>"
-  AUGUR_LIBRARY_BIN="$<TARGET_FILE:augur-library>")
 target_link_libraries(augur_service_dds_tests PRIVATE augur::wire GTest::gtest_main)
-add_dependencies(augur_service_dds_tests augur-plant augur-service augur-library)
+augur_test_uses_processes(augur_service_dds_tests)
 gtest_discover_tests(augur_service_dds_tests TEST_PREFIX "dds.service." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 90)

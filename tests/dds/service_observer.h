@@ -99,6 +99,11 @@ class ServiceObserver {
     return Await<augur_wire_ServiceHealth>(health_, healths, wanted, patience);
   }
 
+  // Whether the service process `pid` reported itself (its ServiceHealth) in time.
+  bool ServiceUp(int pid, std::chrono::seconds patience) {
+    return Health([&](const SeenHealth& h) { return h.process_id == pid; }, patience).has_value();
+  }
+
   std::vector<SeenAlarm> alarms;
   std::vector<SeenHypotheses> hypotheses;
   std::vector<SeenStatus> statuses;

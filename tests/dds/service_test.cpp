@@ -17,8 +17,7 @@
 
 #include "augur.h"
 #include "augur/wire_qos.h"
-#include "child_process.h"
-#include "process.h"
+#include "augur_system.h"
 #include "service_observer.h"
 
 namespace augur::testing {
@@ -31,47 +30,16 @@ constexpr double kB4Interval_s = 6.0;
 // The thesis's accident: at the first sampling instant after t = 6000 s.
 constexpr double kAccident_s = 6006.0;
 
-// 1..230, away from the other DDS tests' choice for the same process id.
-dds_domainid_t TestDomain() { return 1 + static_cast<dds_domainid_t>((getpid() + 97) % 230); }
-
-class ServiceTest : public TempDirTest {
+class ServiceTest : public AugurSystemTest {
  protected:
-  void SetUp() override {
-    TempDirTest::SetUp();
-    setenv("CYCLONEDDS_URI", "file://" AUGUR_LOOPBACK_CONFIG, 1);
-    const ToolRun bootstrap = RunTool(AUGUR_LIBRARY_BIN, "bootstrap --db " + Library());
-    ASSERT_EQ(bootstrap.exit_code, 0) << bootstrap.output;
-  }
-
-  std::string Library() const { return Path("library.db"); }
-  std::string Domain() const { return std::to_string(TestDomain()); }
-
-  ChildProcess Service(std::vector<std::string> settings, const std::string& log = "service.log") {
-    std::vector<std::string> arguments = {"--library", Library(), "--domain", Domain(), "--status-period-s", "0.5",
-                                          "--health-period-s", "0.5", "--library-poll-s", "0.5"};
-    arguments.insert(arguments.end(), settings.begin(), settings.end());
-    return ChildProcess(AUGUR_SERVICE_BIN, arguments, {}, Path(log));
-  }
-
-  // One B4 flight of the plant, as augur-eval flies it (INPT 4, CINT 1 s), published.
-  ChildProcess Publisher(int aircraft, std::vector<std::string> flight, const std::string& log = "publisher.log") {
-    std::vector<std::string> arguments = {"publish", "--domain", Domain(), "--aircraft-id", std::to_string(aircraft),
-                                          "--inpt", "4", "--cint", "1", "--seed", "555", "--wait-for-service", "20"};
-    arguments.insert(arguments.end(), flight.begin(), flight.end());
-    return ChildProcess(AUGUR_PLANT_BIN, arguments, {}, Path(log));
-  }
-
-  // Waits for the service to report itself (its first ServiceHealth).
   void AwaitUp(ServiceObserver& observer, const ChildProcess& service) {
-    const int pid = service.pid();
-    ASSERT_TRUE(observer.Health([&](const SeenHealth& h) { return h.process_id == pid; }, seconds(15)))
-        << "the service never reported: " << service.Output();
+    ASSERT_TRUE(observer.ServiceUp(service.pid(), seconds(15))) << "the service never reported: " << service.Output();
   }
 };
 
 TEST_F(ServiceTest, AccidentFlightRaisesTheAlarmAndRanksB747FirstAndLateConsolesSeeIt) {
   ChildProcess service = Service({});
-  ServiceObserver console(TestDomain());
+  ServiceObserver console(DomainId());
   AwaitUp(console, service);
   ChildProcess publisher =
       Publisher(1, {"--broken", "B747", "--tbreak", "6000", "--tmx", "7600", "--speed", "3000", "--linger", "2"});
@@ -97,7 +65,7 @@ TEST_F(ServiceTest, AccidentFlightRaisesTheAlarmAndRanksB747FirstAndLateConsoles
 
   // A console that starts now receives the current state of the aircraft: the alarm as
   // it stands, the last consultation only, the status with the adopted model.
-  ServiceObserver late(TestDomain());
+  ServiceObserver late(DomainId());
   const auto now = late.Alarm([](const SeenAlarm& a) { return a.aircraft == 1; }, seconds(10));
   ASSERT_TRUE(now);
   EXPECT_EQ(now->state, augur_wire_ALARM_RECOGNISED);
@@ -115,7 +83,7 @@ TEST_F(ServiceTest, AccidentFlightRaisesTheAlarmAndRanksB747FirstAndLateConsoles
 
 TEST_F(ServiceTest, AKilledPublisherTurnsTheAircraftStaleWithinTheDeadlineAndKeepsItsState) {
   ChildProcess service = Service({});
-  ServiceObserver console(TestDomain());
+  ServiceObserver console(DomainId());
   AwaitUp(console, service);
   ChildProcess publisher = Publisher(7, {"--tmx", "100000", "--speed", "100"});
   const auto live = console.Status([](const SeenStatus& s) { return s.aircraft == 7 && s.samples_seen > 50; },
@@ -158,7 +126,7 @@ class BadInputTest : public ServiceTest {
 TEST_F(BadInputTest, EachKindOfBadInputIsCountedAndTheOtherAircraftIsUnaffected) {
   // A bucket of 30 samples (max_aircraft_rate_hz 30 holds one second's) and room for 3 aircraft.
   ChildProcess service = Service({"--max-aircraft-rate-hz", "30", "--max-aircraft", "3"});
-  ServiceObserver console(TestDomain());
+  ServiceObserver console(DomainId());
   AwaitUp(console, service);
   const dds_entity_t writer = Writer(console.participant());
   std::int64_t sent_good = 0, sent_bad = 0;
@@ -229,7 +197,7 @@ TEST_F(BadInputTest, EachKindOfBadInputIsCountedAndTheOtherAircraftIsUnaffected)
 
 TEST_F(BadInputTest, AFeedThatFallsSilentWithItsPublisherAliveIsStaleAfterTheDeadlineAndLiveAgainOnItsNextSample) {
   ChildProcess service = Service({});  // stale_after_s 10, the Telemetry deadline
-  ServiceObserver console(TestDomain());
+  ServiceObserver console(DomainId());
   AwaitUp(console, service);
   const dds_entity_t writer = Writer(console.participant());
   for (int k = 0; k < 5; ++k) {
@@ -251,7 +219,7 @@ TEST_F(BadInputTest, AFeedThatFallsSilentWithItsPublisherAliveIsStaleAfterTheDea
 }
 
 TEST_F(ServiceTest, ARestartedServiceResumesMonitoringTheFlight) {
-  ServiceObserver console(TestDomain());
+  ServiceObserver console(DomainId());
   std::optional<ChildProcess> first(Service({}, "first.log"));
   AwaitUp(console, *first);
   ChildProcess publisher = Publisher(3, {"--tmx", "100000", "--speed", "300"});
@@ -278,7 +246,7 @@ TEST_F(ServiceTest, ARestartedServiceResumesMonitoringTheFlight) {
 TEST_F(BadInputTest, TwoInstancesOnTwoPartitionsSplitTheFleetWithoutOverlap) {
   ChildProcess a = Service({"--partitions", "fleet-a", "--service-id", "1"}, "a.log");
   ChildProcess b = Service({"--partitions", "fleet-b", "--service-id", "2"}, "b.log");
-  ServiceObserver console(TestDomain());
+  ServiceObserver console(DomainId());
   AwaitUp(console, a);
   AwaitUp(console, b);
   // Publishers in each partition: aircraft 1, 2 in fleet-a, 3, 4 in fleet-b.
@@ -313,7 +281,7 @@ TEST_F(BadInputTest, TwoInstancesOnTwoPartitionsSplitTheFleetWithoutOverlap) {
 
 TEST_F(ServiceTest, AChangedLibraryIsReloadedWithoutARestart) {
   ChildProcess service = Service({});
-  ServiceObserver console(TestDomain());
+  ServiceObserver console(DomainId());
   AwaitUp(console, service);
   const ToolRun disable = RunTool(AUGUR_LIBRARY_BIN, "disable B13 --db " + Library());
   ASSERT_EQ(disable.exit_code, 0) << disable.output;

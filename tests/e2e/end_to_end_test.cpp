@@ -10,7 +10,6 @@
 #include <functional>
 #include <optional>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "augur_system.h"
@@ -34,14 +33,13 @@ class EndToEndTest : public AugurSystemTest, public ::testing::WithParamInterfac
 
   // Runs the flight fed by `publish` through the service with a following console; the
   // console's lines once the service has taken every sample and the console has shown
-  // `last` (its output is looked at every 50 ms).
+  // `last`.
   std::vector<FollowLine> Fly(const std::function<ChildProcess()>& publish, const std::string& last) {
     // A flight replayed at full speed is tens of thousands of samples a second: not a
     // flood here, so the per-aircraft limit (default 5000) is raised.
     ChildProcess service = Service({"--max-aircraft-rate-hz", "1e6"});
     ServiceObserver observer(DomainId());
-    const int pid = service.pid();
-    EXPECT_TRUE(observer.Health([&](const SeenHealth& h) { return h.process_id == pid; }, seconds(15)));
+    EXPECT_TRUE(observer.ServiceUp(service.pid(), seconds(15))) << service.Output();
     ChildProcess console = Console({"--follow"});
     ChildProcess publisher = publish();
     EXPECT_EQ(publisher.Wait(std::chrono::seconds(120)), 0) << publisher.Output();
@@ -49,9 +47,7 @@ class EndToEndTest : public AugurSystemTest, public ::testing::WithParamInterfac
                                 seconds(20)))
         << "last status: " << (observer.statuses.empty() ? -1 : observer.statuses.back().samples_seen) << "\n"
         << service.Output();
-    const auto deadline = std::chrono::steady_clock::now() + seconds(10);
-    while (console.Output().find(last) == std::string::npos && std::chrono::steady_clock::now() < deadline)
-      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    EXPECT_TRUE(AwaitOutput(console, last, seconds(10))) << console.Output();
     console.Signal(SIGTERM);
     EXPECT_EQ(console.Wait(std::chrono::seconds(10)), 0);
     return ParseFollow(console.Output());

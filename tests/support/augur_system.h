@@ -12,9 +12,11 @@
 #include <dds/dds.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <map>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "child_process.h"
@@ -60,6 +62,17 @@ class AugurSystemTest : public TempDirTest {
     return ChildProcess(AUGUR_CONSOLE_BIN, arguments, {}, Path(log));
   }
 };
+
+// Waits until `process`'s output holds `text` (looked at every 50 ms: the output is a
+// file the child writes).
+inline bool AwaitOutput(const ChildProcess& process, const std::string& text, std::chrono::seconds patience) {
+  const auto deadline = std::chrono::steady_clock::now() + patience;
+  for (;;) {
+    if (process.Output().find(text) != std::string::npos) return true;
+    if (std::chrono::steady_clock::now() >= deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+}
 
 // One `augur-console --follow` line: "<time> <topic> key=value ...", values bare or
 // "quoted" with \" and \\ escaped.

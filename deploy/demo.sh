@@ -78,7 +78,7 @@ publisher=$!
 pids+=($publisher)
 # Until every aircraft has a decision (or the flight ends).
 while kill -0 "$publisher" 2>/dev/null; do
-  decided=$(grep -cE '^[^ ]+ alarm .*state=(recognised|unrecognised)' "$console" || true)
+  decided=$(grep -E '^[^ ]+ alarm .*state=(recognised|unrecognised)' "$console" | grep -oE 'aircraft=[0-9]+' | sort -u | wc -l)
   [ "$decided" -ge "$aircraft" ] && break
   sleep 0.5
 done

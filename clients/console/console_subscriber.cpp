@@ -30,9 +30,20 @@ struct Qos {
   ~Qos() { dds_delete_qos(qos); }
 };
 
+// Every sample, with data or not, says its instance's state: a writer that left while
+// a sample of it was still unread brings no sample of its own.
 bool WriterGone(const dds_sample_info_t& info) {
-  return !info.valid_data && (info.instance_state == DDS_NOT_ALIVE_NO_WRITERS_INSTANCE_STATE ||
-                              info.instance_state == DDS_NOT_ALIVE_DISPOSED_INSTANCE_STATE);
+  return info.instance_state == DDS_NOT_ALIVE_NO_WRITERS_INSTANCE_STATE ||
+         info.instance_state == DDS_NOT_ALIVE_DISPOSED_INSTANCE_STATE;
+}
+
+// The sparklines' Telemetry: BEST_EFFORT, so a console never takes part in a
+// publisher's acknowledgements (a suspended console must not stall a flight) and a
+// publisher's wait for the service is not satisfied by a console.
+dds_qos_t* SparklineTelemetryQos() {
+  dds_qos_t* qos = augur_wire_telemetry_qos();
+  dds_qset_reliability(qos, DDS_RELIABILITY_BEST_EFFORT, 0);
+  return qos;
 }
 
 Arrival Now() { return {std::chrono::steady_clock::now(), std::chrono::system_clock::now()}; }
@@ -118,7 +129,7 @@ Result<std::unique_ptr<ConsoleSubscriber>> ConsoleSubscriber::Create(const Subsc
     auto subscriber = Entity(dds_create_subscriber(impl->participant, subscriber_qos.qos, nullptr),
                              "creating the Telemetry subscriber");
     if (!subscriber.ok()) return subscriber.status();
-    auto reader = impl->Reader(*subscriber, &augur_wire_Telemetry_desc, AUGUR_WIRE_TELEMETRY_TOPIC, &augur_wire_telemetry_qos);
+    auto reader = impl->Reader(*subscriber, &augur_wire_Telemetry_desc, AUGUR_WIRE_TELEMETRY_TOPIC, &SparklineTelemetryQos);
     if (!reader.ok()) return reader.status();
     impl->telemetry = *reader;
   }
@@ -135,11 +146,12 @@ Result<std::vector<Event>> ConsoleSubscriber::Poll(FleetView& fleet, std::chrono
   };
   AUGUR_RETURN_IF_ERROR(s.Take<augur_wire_MonitorStatus>(
       s.status, "MonitorStatus", [&](const augur_wire_MonitorStatus& w, const dds_sample_info_t& info, const Arrival& at) {
-        if (WriterGone(info)) return keep(fleet.StatusGone(w.aircraft_id, at));
-        if (!info.valid_data) return;
-        auto record = Copy(w);
-        if (!record.ok()) return fleet.CountUnreadable();
-        keep(fleet.Observe(*record, at));
+        if (info.valid_data) {
+          auto record = Copy(w);
+          if (!record.ok()) return fleet.CountUnreadable();
+          keep(fleet.Observe(*record, at));
+        }
+        if (WriterGone(info)) keep(fleet.StatusGone(w.aircraft_id, at));
       }));
   AUGUR_RETURN_IF_ERROR(s.Take<augur_wire_Alarm>(
       s.alarm, "Alarm", [&](const augur_wire_Alarm& w, const dds_sample_info_t& info, const Arrival& at) {
@@ -150,16 +162,17 @@ Result<std::vector<Event>> ConsoleSubscriber::Poll(FleetView& fleet, std::chrono
       }));
   AUGUR_RETURN_IF_ERROR(s.Take<augur_wire_Hypotheses>(
       s.hypotheses, "Hypotheses", [&](const augur_wire_Hypotheses& w, const dds_sample_info_t& info, const Arrival& at) {
-        if (WriterGone(info)) return fleet.HypothesesGone(w.aircraft_id, w.consultation);
-        if (!info.valid_data) return;
-        auto record = Copy(w);
-        if (!record.ok()) return fleet.CountUnreadable();
-        keep(fleet.Observe(*record, at));
+        if (info.valid_data) {
+          auto record = Copy(w);
+          if (!record.ok()) return fleet.CountUnreadable();
+          keep(fleet.Observe(*record, at));
+        }
+        if (WriterGone(info)) fleet.HypothesesGone(w.aircraft_id, w.consultation);
       }));
   AUGUR_RETURN_IF_ERROR(s.Take<augur_wire_ServiceHealth>(
       s.health, "ServiceHealth", [&](const augur_wire_ServiceHealth& w, const dds_sample_info_t& info, const Arrival& at) {
-        if (WriterGone(info)) return keep(fleet.ServiceGone(w.service_id, at));
         if (info.valid_data) keep(fleet.Observe(Copy(w), at));
+        if (WriterGone(info)) keep(fleet.ServiceGone(w.service_id, at));
       }));
   if (s.telemetry > 0)
     AUGUR_RETURN_IF_ERROR(s.Take<augur_wire_Telemetry>(

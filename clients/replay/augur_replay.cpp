@@ -10,10 +10,13 @@
 #include <string>
 #include <vector>
 
+#include <span>
+
 #include "augur/cli.h"
 #include "augur/plant/parameters.h"
 #include "augur/plant/recording.h"
 #include "augur/publishing/telemetry_feed.h"
+#include "augur/wire_columns.h"
 
 namespace augur::replay {
 namespace {
@@ -38,29 +41,9 @@ Exit codes: 0 done (or stopped by SIGINT / SIGTERM), 1 DDS failed or no reader c
 2 bad input.
 )";
 
-// The Telemetry channels a column can feed (time_s has --time-column, aircraft_id
-// --aircraft-id).
-struct Field {
-  std::string_view name;
-  double augur_wire_Telemetry::*member;
-};
-constexpr Field kFields[] = {
-    {"pde", &augur_wire_Telemetry::pde},
-    {"ptr", &augur_wire_Telemetry::ptr},
-    {"elevator_rad", &augur_wire_Telemetry::elevator_rad},
-    {"elevator_trim_rad", &augur_wire_Telemetry::elevator_trim_rad},
-    {"thrust_lbf", &augur_wire_Telemetry::thrust_lbf},
-    {"thrust_trim_lbf", &augur_wire_Telemetry::thrust_trim_lbf},
-    {"lift_lbf", &augur_wire_Telemetry::lift_lbf},
-    {"drag_lbf", &augur_wire_Telemetry::drag_lbf},
-    {"airspeed_ft_s", &augur_wire_Telemetry::airspeed_ft_s},
-    {"flight_path_rad", &augur_wire_Telemetry::flight_path_rad},
-    {"pitch_rad", &augur_wire_Telemetry::pitch_rad},
-    {"pitch_rate_rad_s", &augur_wire_Telemetry::pitch_rate_rad_s},
-    {"alpha_rad", &augur_wire_Telemetry::alpha_rad},
-    {"altitude_ft", &augur_wire_Telemetry::altitude_ft},
-    {"range_ft", &augur_wire_Telemetry::range_ft},
-};
+// The Telemetry channels a column can feed: every one but the time (--time-column);
+// aircraft_id comes from --aircraft-id.
+constexpr std::span<const wire::RecordingColumn> kFields = std::span(wire::kRecordingColumns).subspan(1);
 
 std::vector<cli::Option> Options() {
   std::vector<cli::Option> options = {
@@ -116,7 +99,7 @@ Result<Replay> Load(const std::string& path, const cli::Arguments& args) {
     wanted.emplace_back(text.substr(0, eq), text.substr(eq + 1));
   }
   if (wanted.empty())
-    for (const Field& field : kFields) wanted.emplace_back(field.name, field.name);
+    for (const wire::RecordingColumn& field : kFields) wanted.emplace_back(field.name, field.name);
   const std::string time_column = args.Value("time-column").value_or("t_s");
   auto time = table->Column(time_column);
   if (!time.ok()) return time.status().WithContext(path + ": the time column");
@@ -124,20 +107,20 @@ Result<Replay> Load(const std::string& path, const cli::Arguments& args) {
   for (const auto& [name, column] : wanted) {
     const std::string where = args.Has("map") ? "--map " + name + "=" + column : path;
     if (name == "time_s") return Status::InvalidArgument(where + ": the time's column is --time-column");
-    const Field* field = nullptr;
-    for (const Field& f : kFields)
+    const wire::RecordingColumn* field = nullptr;
+    for (const wire::RecordingColumn& f : kFields)
       if (f.name == name) field = &f;
     if (field == nullptr) {
       std::string known;
-      for (const Field& f : kFields) known += (known.empty() ? "" : ", ") + std::string(f.name);
+      for (const wire::RecordingColumn& f : kFields) known += (known.empty() ? "" : ", ") + std::string(f.name);
       return Status::InvalidArgument(where + ": no Telemetry field '" + name + "' (one of " + known + ")");
     }
     for (const Mapped& m : replay.mapped)
-      if (m.member == field->member) return Status::InvalidArgument(where + ": " + name + " is mapped twice");
+      if (m.member == field->field) return Status::InvalidArgument(where + ": " + name + " is mapped twice");
     auto values = table->Column(column);
     if (!values.ok())
       return values.status().WithContext(args.Has("map") ? where : path + " (not the plant's format? give --map)");
-    replay.mapped.push_back({field->member, std::vector<double>(values->begin(), values->end())});
+    replay.mapped.push_back({field->field, std::vector<double>(values->begin(), values->end())});
   }
 
   if (replay.time_s.empty()) return Status::InvalidArgument(path + ": no rows after the header");

@@ -48,6 +48,15 @@ bool RateLimit::Admit(MonotonicTime now) {
   return true;
 }
 
+// The output variables' telemetry fields of a library model, in output order.
+std::vector<std::string> Fleet::OutputFields(const std::string& model) const {
+  std::vector<std::string> fields;
+  if (const auto* loaded = library_->Find(model))
+    for (const auto& v : loaded->stored.variables())
+      if (v.role() == library::v1::ROLE_OUTPUT) fields.push_back(v.telemetry_field());
+  return fields;
+}
+
 const AircraftRecord* Fleet::Find(AircraftId aircraft) const {
   const auto it = aircraft_.find(aircraft);
   return it == aircraft_.end() ? nullptr : &it->second;
@@ -72,9 +81,11 @@ AircraftRecord* Fleet::Admit(const TelemetrySample& sample, MonotonicTime arrive
       return nullptr;
     }
     auto monitor = AircraftMonitor::Create(id, library_, config_.monitor);
-    if (!monitor.ok()) {
+    if (!monitor.ok()) {  // the initial model cannot read the telemetry: every new aircraft fails alike
       ++samples_rejected_;
-      outcome.error = monitor.status().WithContext(Prefix(id) + "cannot start monitoring");
+      if (PowerOfTen(++failed_starts_))
+        outcome.error = monitor.status().WithContext(Prefix(id) + "cannot start monitoring (" +
+                                                     Ordinal(failed_starts_) + " sample refused so)");
       return nullptr;
     }
     it = aircraft_.try_emplace(id, std::move(monitor).value(), config_.max_aircraft_rate_hz, arrived, sample.time_s)
@@ -110,12 +121,13 @@ FleetOutcome Fleet::Ingest(const TelemetrySample& sample, MonotonicTime arrived)
   AircraftMonitor& monitor = record->monitor;
   const std::optional<double> previous_s = monitor.last_sample_time_s();
   const std::int64_t seen = monitor.samples_seen();
+  const double gap_s = monitor.watch_gap_s();  // of the watch that reads this sample
   auto events = monitor.Observe(sample);
   if (!events.ok()) {
     outcome.error = events.status().WithContext(Prefix(sample.aircraft_id) + "the monitor failed");
     return outcome;
   }
-  if (monitor.samples_seen() > seen && previous_s && sample.time_s - *previous_s > config_.monitor.max_gap_s)
+  if (monitor.samples_seen() > seen && previous_s && sample.time_s - *previous_s > gap_s)
     ++record->gaps;
   for (const auto& event : *events) Apply(*record, event, outcome);
   return outcome;
@@ -135,7 +147,7 @@ void Fleet::Apply(AircraftRecord& record, const MonitorEvent& event, FleetOutcom
       return;
     }
     case MonitorEvent::Kind::kAlarm:
-      alarm = {AlarmState::kRaised, event.time_s, event.time_s, record.monitor.current_model(), event.alarm, "", 0};
+      alarm = {AlarmState::kRaised, event.time_s, event.time_s, record.monitor.current_model(), OutputFields(record.monitor.current_model()), event.alarm, "", 0};
       outcome.publish.push_back({Publication::Topic::kAlarm, id});
       outcome.log.push_back(Prefix(id) + "ALARM at " + Seconds(event.time_s) + ": " + event.detail);
       return;

@@ -11,9 +11,11 @@
 //   publisher cannot starve the others; its monitor sees the gap;
 // - a NaN or infinite channel, a time that does not increase: the monitor refuses and
 //   counts them (AircraftMonitor);
-// - a gap longer than the monitor's max gap: accepted, the rows restart, counted;
+// - a gap longer than the watch's (max_gap_s, or the model's interval if longer):
+//   accepted, the rows restart, counted;
 // - no sample for stale_after_s: the feed is STALE; no live writer: LOST; the
-//   monitor's state is kept, and the next sample makes the feed LIVE again.
+//   monitor's state is kept, and the next sample makes the feed LIVE again;
+// - an aircraft once heard is kept (max_aircraft bounds the memory), LOST or not.
 // Rejections are logged at their 1st, 10th, 100th, ... occurrence per aircraft and
 // cause (refusals of a full fleet: over the whole fleet, since the refused aircraft
 // are not kept), so a flood does not flood the log.
@@ -59,6 +61,7 @@ struct AlarmRecord {
   double since_s = 0;                    // sample time the state began
   double raised_s = 0;                   // sample time of the row that raised the alarm
   std::string watching_model;            // whose forecasts failed
+  std::vector<std::string> output_fields;  // its outputs' telemetry fields, as when it raised
   std::optional<Judgement> evidence;     // that row
   std::string recognised_model;
   double confidence = 0;
@@ -128,16 +131,19 @@ class Fleet {
   std::int64_t refused_fleet_full() const { return refused_fleet_full_; }
   std::int64_t samples_rejected() const { return samples_rejected_; }
   const FleetConfig& config() const { return config_; }
+  const std::shared_ptr<const library::LibrarySnapshot>& library() const { return library_; }
 
  private:
   AircraftRecord* Admit(const TelemetrySample& sample, MonotonicTime arrived, FleetOutcome& outcome);
   void Apply(AircraftRecord& record, const MonitorEvent& event, FleetOutcome& outcome);
+  std::vector<std::string> OutputFields(const std::string& model) const;
 
   std::shared_ptr<const library::LibrarySnapshot> library_;
   FleetConfig config_;
   std::unordered_map<AircraftId, AircraftRecord> aircraft_;
   std::vector<AircraftId> order_;
   std::int64_t refused_fleet_full_ = 0;
+  std::int64_t failed_starts_ = 0;
   std::int64_t samples_rejected_ = 0;
 };
 

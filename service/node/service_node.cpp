@@ -77,6 +77,7 @@ struct ServiceNode::Impl {
 
   double up_since_utc_s = WallSeconds();
   std::size_t status_cursor = 0;  // into fleet.order(): the next aircraft to republish
+  double status_budget = 0;       // statuses due but not yet republished
   std::int64_t taken_since_health = 0;
   Clock::time_point last_health = Clock::now();
   double ingest_samples_per_s = 0;
@@ -202,9 +203,10 @@ void ServiceNode::Impl::TakeTelemetry() {
       if (infos[i].valid_data) {
         ++taken_since_health;
         Publish(fleet.Ingest(FromWire(wire), arrived));
-      } else if (infos[i].instance_state == DDS_NOT_ALIVE_NO_WRITERS_INSTANCE_STATE) {
-        Publish(fleet.FeedLost(wire.aircraft_id));  // the invalid sample carries the key
       }
+      // Every sample says its instance's state: a writer that left while samples of it
+      // were still waiting brings no sample of its own (the invalid one carries the key).
+      if (infos[i].instance_state == DDS_NOT_ALIVE_NO_WRITERS_INSTANCE_STATE) Publish(fleet.FeedLost(wire.aircraft_id));
     }
     if (dds_return_t rc = dds_return_loan(reader, samples.data(), n); rc < 0)
       return Error(DdsError("returning the Telemetry loan", rc));
@@ -220,13 +222,13 @@ void ServiceNode::Impl::Publish(const FleetOutcome& outcome) {
     if (!record) continue;
     switch (p.topic) {
       case Publication::Topic::kAlarm: {
-        const AlarmMessage message(p.aircraft, record->alarm, mode, *library.snapshot());
+        const AlarmMessage message(p.aircraft, record->alarm, mode);
         Write(alarm_writer, &message.sample(), "Alarm");
         break;
       }
       case Publication::Topic::kHypotheses: {
         const HypothesesMessage message(p.aircraft, record->consultations, record->hypotheses_time_s,
-                                        *record->hypotheses, mode, *library.snapshot());
+                                        *record->hypotheses, mode, *fleet.library());
         Write(hypotheses_writer, &message.sample(), "Hypotheses");
         // Only the latest consultation stays an instance: late consoles get it alone.
         if (record->consultations > 1) {
@@ -252,8 +254,11 @@ void ServiceNode::Impl::WriteStatus(const AircraftRecord& record, Clock::time_po
 
 void ServiceNode::Impl::RepublishStatusSlice(Clock::time_point now) {
   const auto& order = fleet.order();
-  const double share = std::chrono::duration<double>(kStatusSlice).count() / config.status_period_s();
-  const auto count = std::min(order.size(), static_cast<std::size_t>(std::ceil(share * static_cast<double>(order.size()))));
+  // The share of the fleet due in this slice, its fraction carried to the next.
+  status_budget += std::chrono::duration<double>(kStatusSlice).count() / config.status_period_s() *
+                   static_cast<double>(order.size());
+  const auto count = std::min(order.size(), static_cast<std::size_t>(status_budget));
+  status_budget -= static_cast<double>(count);
   for (std::size_t k = 0; k < count; ++k, ++status_cursor) {
     if (status_cursor >= order.size()) status_cursor = 0;
     WriteStatus(*fleet.Find(order[status_cursor]), now);
@@ -265,7 +270,8 @@ void ServiceNode::Impl::WriteHealth(Clock::time_point now) {
   if (elapsed_s > 0) ingest_samples_per_s = static_cast<double>(taken_since_health) / elapsed_s;
   taken_since_health = 0;
   last_health = now;
-  const auto& snapshot = *library.snapshot();
+  const auto in_use = fleet.library();  // the snapshot the monitors use
+  const auto& snapshot = *in_use;
   const augur_wire_ServiceHealth health = HealthSample(
       {config.service_id(), static_cast<std::int32_t>(::getpid()), up_since_utc_s, WallSeconds(), snapshot.version,
        static_cast<std::int32_t>(snapshot.models.size()), static_cast<std::int32_t>(snapshot.skipped.size()),
@@ -278,7 +284,11 @@ void ServiceNode::Impl::PollLibrary() {
   auto changed = library.Poll();
   if (!changed.ok()) return Error(changed.status().WithContext("reloading the library (the previous one stays)"));
   if (!*changed) return;
-  const auto& snapshot = library.snapshot();
+  const auto snapshot = library.snapshot();
+  if (!snapshot->Find(fleet.config().monitor.initial_model))
+    return Error(Status::FailedPrecondition("the reloaded library (version " + std::to_string(snapshot->version) +
+                                            ") has no enabled " + fleet.config().monitor.initial_model +
+                                            ", the initial model: the service goes on with the previous one"));
   fleet.SetLibrary(snapshot);
   LogLine("library reloaded: version " + std::to_string(snapshot->version) + ", " +
           std::to_string(snapshot->models.size()) + " models enabled, " + std::to_string(snapshot->skipped.size()) +
@@ -313,7 +323,8 @@ ServiceNode::~ServiceNode() = default;
 void ServiceNode::Stop() { dds_set_guardcondition(impl_->stop_guard, true); }
 
 std::string ServiceNode::Summary() const {
-  const auto& snapshot = *impl_->library.snapshot();
+  const auto in_use = impl_->fleet.library();
+  const auto& snapshot = *in_use;
   char rate[32];
   std::snprintf(rate, sizeof rate, "%.0f", impl_->ingest_samples_per_s);
   return std::to_string(impl_->fleet.aircraft().size()) + " aircraft, " + rate + " samples/s, library version " +

@@ -39,7 +39,7 @@ class ServiceNode {
   Status Run();
   void Stop();
 
-  // One line for systemd's STATUS= and the log.
+  // One line for the log when the service stops.
   std::string Summary() const;
 
  private:

@@ -52,16 +52,6 @@ augur_wire_DecisionMode WireMode(DecisionMode mode) {
   return mode == DecisionMode::kThesis ? augur_wire_MODE_THESIS : augur_wire_MODE_AUGUR;
 }
 
-// The output variables' telemetry fields of a model, in output order; empty when the
-// library no longer has it.
-std::vector<std::string> OutputFields(const library::LibrarySnapshot& library, const std::string& model) {
-  std::vector<std::string> fields;
-  if (const auto* loaded = library.Find(model))
-    for (const auto& v : loaded->stored.variables())
-      if (v.role() == library::v1::ROLE_OUTPUT) fields.push_back(v.telemetry_field());
-  return fields;
-}
-
 }  // namespace
 
 TelemetrySample FromWire(const augur_wire_Telemetry& w) {
@@ -73,8 +63,7 @@ TelemetrySample FromWire(const augur_wire_Telemetry& w) {
           w.altitude_ft,      w.range_ft};
 }
 
-AlarmMessage::AlarmMessage(AircraftId aircraft, const AlarmRecord& alarm, DecisionMode mode,
-                           const library::LibrarySnapshot& library) {
+AlarmMessage::AlarmMessage(AircraftId aircraft, const AlarmRecord& alarm, DecisionMode mode) {
   sample_.aircraft_id = aircraft;
   sample_.state = static_cast<augur_wire_AlarmState>(alarm.state);
   sample_.since_s = alarm.since_s;
@@ -86,7 +75,7 @@ AlarmMessage::AlarmMessage(AircraftId aircraft, const AlarmRecord& alarm, Decisi
   if (const auto& j = alarm.evidence) {
     sample_.saturation_alarm = j->saturation_alarm;
     (mode == DecisionMode::kThesis ? sample_.filter_average_levels : sample_.surprise_cusum_bits) = j->evidence;
-    const std::vector<std::string> fields = OutputFields(library, alarm.watching_model);
+    const std::vector<std::string>& fields = alarm.output_fields;
     const std::size_t outputs = std::min<std::size_t>(j->saturation.size(), augur_wire_MAX_OUTPUTS);
     const std::size_t first_output = j->levels.size() - j->saturation.size();  // inputs come first
     outputs_.resize(outputs);

@@ -23,8 +23,7 @@ TelemetrySample FromWire(const augur_wire_Telemetry& wire);
 
 class AlarmMessage {
  public:
-  AlarmMessage(AircraftId aircraft, const AlarmRecord& alarm, DecisionMode mode,
-               const library::LibrarySnapshot& library);
+  AlarmMessage(AircraftId aircraft, const AlarmRecord& alarm, DecisionMode mode);
   AlarmMessage(const AlarmMessage&) = delete;
   AlarmMessage& operator=(const AlarmMessage&) = delete;
   const augur_wire_Alarm& sample() const { return sample_; }

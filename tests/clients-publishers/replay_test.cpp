@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "augur.h"
+#include "augur/wire_columns.h"
 #include "augur/plant/recording.h"
 #include "child_process.h"
 #include "process.h"
@@ -25,29 +26,6 @@ constexpr auto kPatience = std::chrono::seconds(10);
 // 1..230, away from the other DDS tests' choice for the same process id.
 dds_domainid_t TestDomain() { return 1 + static_cast<dds_domainid_t>((getpid() + 53) % 230); }
 
-// The recording's columns and the Telemetry fields they become (t_s is time_s).
-struct Channel {
-  const char* column;
-  double augur_wire_Telemetry::*field;
-};
-constexpr Channel kChannels[] = {
-    {"t_s", &augur_wire_Telemetry::time_s},
-    {"pde", &augur_wire_Telemetry::pde},
-    {"ptr", &augur_wire_Telemetry::ptr},
-    {"elevator_rad", &augur_wire_Telemetry::elevator_rad},
-    {"elevator_trim_rad", &augur_wire_Telemetry::elevator_trim_rad},
-    {"thrust_lbf", &augur_wire_Telemetry::thrust_lbf},
-    {"thrust_trim_lbf", &augur_wire_Telemetry::thrust_trim_lbf},
-    {"lift_lbf", &augur_wire_Telemetry::lift_lbf},
-    {"drag_lbf", &augur_wire_Telemetry::drag_lbf},
-    {"airspeed_ft_s", &augur_wire_Telemetry::airspeed_ft_s},
-    {"flight_path_rad", &augur_wire_Telemetry::flight_path_rad},
-    {"pitch_rad", &augur_wire_Telemetry::pitch_rad},
-    {"pitch_rate_rad_s", &augur_wire_Telemetry::pitch_rate_rad_s},
-    {"alpha_rad", &augur_wire_Telemetry::alpha_rad},
-    {"altitude_ft", &augur_wire_Telemetry::altitude_ft},
-    {"range_ft", &augur_wire_Telemetry::range_ft},
-};
 
 class ReplayTest : public TempDirTest {
  protected:
@@ -83,9 +61,9 @@ TEST_F(ReplayTest, ASimulatedRecordingArrivesCompleteWithEveryChannelEqual) {
   ASSERT_EQ(received.size(), expected->rows()) << replay.Output();
   for (std::size_t row = 0; row < expected->rows(); ++row) {
     EXPECT_EQ(received[row].aircraft_id, 7);
-    for (const Channel& channel : kChannels)
-      ASSERT_EQ(received[row].*channel.field, (*expected->Column(channel.column))[row])
-          << channel.column << " at row " << row;
+    for (const auto& channel : wire::kRecordingColumns)
+      ASSERT_EQ(received[row].*channel.field, (*expected->Column(channel.name))[row])
+          << channel.name << " at row " << row;
   }
   EXPECT_NE(replay.Output().find("augur-replay: aircraft 7, 601 samples, 0..600 s, domain " +
                                  std::to_string(TestDomain()) + "\n"),

@@ -33,7 +33,7 @@ class ConsoleDdsTest : public AugurSystemTest {
 
 TEST_F(ConsoleDdsTest, AFollowingConsoleSeesTheFlightAndALateConsoleItsCurrentState) {
   ChildProcess service = Service();
-  ChildProcess follow = Console({"--follow", "--wait", "30"}, "follow.txt");
+  ChildProcess follow = Console({"--follow"}, "follow.txt");
   ASSERT_TRUE(AwaitOutput(follow, " service id=1 up pid=" + std::to_string(service.pid()), seconds(10)))
       << follow.Output() << service.Output();
 

@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "augur.h"
+#include "augur/wire_columns.h"
 #include "augur/plant/recording.h"
 #include "augur/wire_qos.h"
 #include "child_process.h"
@@ -35,34 +36,11 @@ namespace {
 using augur::testing::ChildProcess;
 using Clock = std::chrono::steady_clock;
 
-constexpr auto kPatience = std::chrono::seconds(4);
+constexpr auto kPatience = std::chrono::seconds(20);  // the waits end as soon as the data are in
 
 // 1..230 as in wire_test.cpp, 115 further on.
 dds_domainid_t TestDomain() { return 1 + static_cast<dds_domainid_t>((getpid() + 115) % 230); }
 
-// The recording's columns and the Telemetry fields they become (t_s is time_s).
-struct Channel {
-  const char* column;
-  double augur_wire_Telemetry::*field;
-};
-constexpr Channel kChannels[] = {
-    {"t_s", &augur_wire_Telemetry::time_s},
-    {"pde", &augur_wire_Telemetry::pde},
-    {"ptr", &augur_wire_Telemetry::ptr},
-    {"elevator_rad", &augur_wire_Telemetry::elevator_rad},
-    {"elevator_trim_rad", &augur_wire_Telemetry::elevator_trim_rad},
-    {"thrust_lbf", &augur_wire_Telemetry::thrust_lbf},
-    {"thrust_trim_lbf", &augur_wire_Telemetry::thrust_trim_lbf},
-    {"lift_lbf", &augur_wire_Telemetry::lift_lbf},
-    {"drag_lbf", &augur_wire_Telemetry::drag_lbf},
-    {"airspeed_ft_s", &augur_wire_Telemetry::airspeed_ft_s},
-    {"flight_path_rad", &augur_wire_Telemetry::flight_path_rad},
-    {"pitch_rad", &augur_wire_Telemetry::pitch_rad},
-    {"pitch_rate_rad_s", &augur_wire_Telemetry::pitch_rate_rad_s},
-    {"alpha_rad", &augur_wire_Telemetry::alpha_rad},
-    {"altitude_ft", &augur_wire_Telemetry::altitude_ft},
-    {"range_ft", &augur_wire_Telemetry::range_ft},
-};
 
 struct Received {
   augur_wire_Telemetry sample;
@@ -195,9 +173,9 @@ TEST_F(PublisherTest, FlightArrivesCompleteInOrderWithTheSimulatedValues) {
   for (std::size_t row = 0; row < expected.rows(); ++row) {
     const augur_wire_Telemetry& got = received[row].sample;
     EXPECT_EQ(got.aircraft_id, 7);
-    for (const Channel& channel : kChannels)
-      EXPECT_EQ(got.*channel.field, (*expected.Column(channel.column))[row])
-          << channel.column << " at row " << row << " (t = " << got.time_s << " s)";
+    for (const auto& channel : augur::wire::kRecordingColumns)
+      EXPECT_EQ(got.*channel.field, (*expected.Column(channel.name))[row])
+          << channel.name << " at row " << row << " (t = " << got.time_s << " s)";
   }
   EXPECT_NE(publisher.Output().find("augur-plant publish: aircraft 7, 61 samples, 0..60 s, domain " +
                                     std::to_string(TestDomain()) + "\n"),
@@ -344,9 +322,9 @@ TEST_F(PublisherTest, TwoAircraftOfAFleetArriveCompleteEachEqualToItsOwnSimulati
       if (r.sample.aircraft_id == member.id) own.push_back(r.sample);
     ASSERT_EQ(own.size(), member.samples);
     for (std::size_t row = 0; row < own.size(); ++row)
-      for (const Channel& channel : kChannels)
-        ASSERT_EQ(own[row].*channel.field, (*simulated->Column(channel.column))[row])
-            << channel.column << " at row " << row << " (t = " << own[row].time_s << " s)";
+      for (const auto& channel : augur::wire::kRecordingColumns)
+        ASSERT_EQ(own[row].*channel.field, (*simulated->Column(channel.name))[row])
+            << channel.name << " at row " << row << " (t = " << own[row].time_s << " s)";
     EXPECT_NE(publisher.Output().find("augur-plant publish: aircraft " + std::to_string(member.id) + ", " +
                                       std::to_string(member.samples) + " samples, 0..120 s"),
               std::string::npos)

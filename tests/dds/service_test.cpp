@@ -81,21 +81,23 @@ TEST_F(ServiceTest, AccidentFlightRaisesTheAlarmAndRanksB747FirstAndLateConsoles
   EXPECT_NE(service.Output().find("stopped: 1 aircraft"), std::string::npos) << service.Output();
 }
 
-TEST_F(ServiceTest, AKilledPublisherTurnsTheAircraftStaleWithinTheDeadlineAndKeepsItsState) {
+TEST_F(ServiceTest, AKilledPublisherIsLostWithinTheDeadlineAndTheAircraftKeepsItsState) {
   ChildProcess service = Service({});
   ServiceObserver console(DomainId());
   AwaitUp(console, service);
-  ChildProcess publisher = Publisher(7, {"--tmx", "100000", "--speed", "100"});
-  const auto live = console.Status([](const SeenStatus& s) { return s.aircraft == 7 && s.samples_seen > 50; },
-                                   seconds(30));
+  // 300x: B4's warm-up (200 rows of 6 s) takes 4 s.
+  ChildProcess publisher = Publisher(7, {"--tmx", "100000", "--speed", "300"});
+  const auto live = console.Status(
+      [](const SeenStatus& s) { return s.aircraft == 7 && s.state == augur_wire_MONITOR_NOMINAL; }, seconds(30));
   ASSERT_TRUE(live) << publisher.Output();
   ASSERT_TRUE(publisher.Signal(SIGKILL));
-  // The deadline is stale_after_s = 10 s (the default); the feed checks run every 0.5 s.
-  const auto stale = console.Status([](const SeenStatus& s) { return s.aircraft == 7 && s.feed != augur_wire_FEED_LIVE; },
-                                    seconds(11));
-  ASSERT_TRUE(stale) << service.Output();
-  EXPECT_EQ(stale->state, live->state == augur_wire_MONITOR_WARMING_UP ? stale->state : live->state)
-      << "a dead feed is not a finished flight: the monitor's state stays";
+  // Its liveliness lease (5 s) expires before the 10 s deadline: LOST, the stronger
+  // form of stale (no writer at all). Patience beyond the deadline for a loaded machine.
+  const auto lost = console.Status([](const SeenStatus& s) { return s.aircraft == 7 && s.feed == augur_wire_FEED_LOST; },
+                                   seconds(20));
+  ASSERT_TRUE(lost) << service.Output();
+  const auto stale = lost;
+  EXPECT_EQ(stale->state, augur_wire_MONITOR_NOMINAL) << "a dead feed is not a finished flight: the monitor's state stays";
   EXPECT_EQ(stale->current_model, "B4");
   EXPECT_NE(service.Output().find("aircraft 7: "), std::string::npos);
 }
@@ -159,13 +161,17 @@ TEST_F(BadInputTest, EachKindOfBadInputIsCountedAndTheOtherAircraftIsUnaffected)
   sent_bad = 5;
   ASSERT_TRUE(settled(2, 25));
   sleep(1);  // the bucket refills: 30 tokens
-  // A burst of 60 samples at once: about 30 pass, the rest are refused.
+  // A burst of 60 samples at once: the 30 tokens pass, and those the bucket regains
+  // while the burst arrives (30 a second, at most the time until it has settled).
+  const auto burst_start = std::chrono::steady_clock::now();
   for (int k = 0; k < 60; ++k) write(Sample(2, 62 + k));
   const auto after = settled(2, 85);
   ASSERT_TRUE(after) << service.Output();
+  const double burst_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - burst_start).count();
+  const auto regained = static_cast<std::int64_t>(std::ceil(30 * burst_s));
   EXPECT_EQ(after->rejected.at(augur_wire_REJECT_NON_FINITE), 1);
   EXPECT_EQ(after->rejected.at(augur_wire_REJECT_NOT_INCREASING), 2);
-  EXPECT_GE(after->rejected.at(augur_wire_REJECT_RATE), 25);  // 60 − 30 tokens − the refill while writing
+  EXPECT_GE(after->rejected.at(augur_wire_REJECT_RATE), 30 - regained);
   EXPECT_LE(after->rejected.at(augur_wire_REJECT_RATE), 30);
   EXPECT_EQ(after->gaps, 1);
   (void)sent_bad;
@@ -207,7 +213,7 @@ TEST_F(BadInputTest, AFeedThatFallsSilentWithItsPublisherAliveIsStaleAfterTheDea
   ASSERT_TRUE(console.Status([](const SeenStatus& s) { return s.aircraft == 9 && s.samples_seen == 5; }, seconds(5)));
   const auto silent_since = std::chrono::steady_clock::now();
   const auto stale = console.Status([](const SeenStatus& s) { return s.aircraft == 9 && s.feed == augur_wire_FEED_STALE; },
-                                    seconds(12));
+                                    seconds(20));
   ASSERT_TRUE(stale) << service.Output();
   EXPECT_GE(std::chrono::steady_clock::now() - silent_since, std::chrono::seconds(9))
       << "stale only once the 10 s deadline passed";

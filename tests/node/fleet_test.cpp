@@ -151,7 +151,7 @@ TEST(Fleet, ANewAircraftsClearAlarmBeginsAtItsFirstSample) {
   Fleet fleet(Library(), Config());
   Ingest(fleet, At(100, 7), ManualClock{}.now);
   EXPECT_EQ(Record(fleet, 7).alarm.state, AlarmState::kClear);
-  EXPECT_EQ(Record(fleet, 7).alarm.since_s, 100.0);  // fails: 0, the record's default
+  EXPECT_EQ(Record(fleet, 7).alarm.since_s, 100.0);  // the first sample
 }
 
 TEST(Fleet, TheConfiguredInitialModelWatchesNewAircraft) {
@@ -169,7 +169,7 @@ TEST(Fleet, AMonitorThatCannotStartIsAnErrorAndTheSampleIsCountedRejected) {
   Fleet fleet(Library(), config);
   const FleetOutcome outcome = fleet.Ingest(At(100, 3), ManualClock{}.now);
   ASSERT_TRUE(outcome.error.has_value());
-  EXPECT_EQ(outcome.error->message().rfind("aircraft 3: cannot start monitoring: ", 0), 0u)
+  EXPECT_EQ(outcome.error->message().rfind("aircraft 3: cannot start monitoring (1st sample refused so): ", 0), 0u)
       << outcome.error->message();
   EXPECT_TRUE(outcome.publish.empty());
   EXPECT_EQ(fleet.Find(3), nullptr);
@@ -480,7 +480,7 @@ TEST(Fleet, AnAccidentIsRaisedConsultedAndRecognisedAsB747) {
   EXPECT_TRUE(logged_line("aircraft 11: recognised at "));
 
   // The records are what the wire messages need: B4's three outputs by field name.
-  AlarmMessage message(kId, raised, DecisionMode::kAugur, *Library());
+  AlarmMessage message(kId, raised, DecisionMode::kAugur);
   ASSERT_EQ(message.sample().outputs._length, 3u);
   EXPECT_STREQ(message.sample().outputs._buffer[0].output, "lift_lbf");
   EXPECT_STREQ(message.sample().outputs._buffer[2].output, "flight_path_rad");
@@ -518,7 +518,7 @@ TEST(Fleet, AnUnrecognisedAlarmKeepsTheTimeItBecameUnrecognised) {
   EXPECT_EQ(alarms[2].since_s, 7446);
   const AlarmRecord& now = Record(fleet, kId).alarm;
   EXPECT_EQ(now.state, AlarmState::kUnrecognised);
-  EXPECT_EQ(now.since_s, 7446);  // fails: 8707, the second decision
+  EXPECT_EQ(now.since_s, 7446);  // the first decision, not the second (8707 s)
   EXPECT_EQ(now.raised_s, alarms[1].raised_s);
   EXPECT_TRUE(now.recognised_model.empty());
 }

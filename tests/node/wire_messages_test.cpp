@@ -129,12 +129,15 @@ AlarmRecord Raised(const std::string& model, Judgement row) {
   alarm.since_s = row.time_s;
   alarm.raised_s = row.time_s;
   alarm.watching_model = model;
+  if (const auto* loaded = ThesisLibrary()->Find(model))  // as the fleet records them when the alarm is raised
+    for (const auto& v : loaded->stored.variables())
+      if (v.role() == library::v1::ROLE_OUTPUT) alarm.output_fields.push_back(v.telemetry_field());
   alarm.evidence = std::move(row);
   return alarm;
 }
 
 TEST(WireMessages, ARaisedAlarmListsTheWatchingModelsOutputsByFieldNameWithTheirEvidence) {
-  const AlarmMessage message(7, Raised("B4", AugurRow(6006)), DecisionMode::kAugur, *ThesisLibrary());
+  const AlarmMessage message(7, Raised("B4", AugurRow(6006)), DecisionMode::kAugur);
   const augur_wire_Alarm& a = message.sample();
   EXPECT_EQ(a.aircraft_id, 7);
   EXPECT_EQ(a.state, augur_wire_ALARM_RAISED);
@@ -170,7 +173,7 @@ TEST(WireMessages, ARaisedAlarmListsTheWatchingModelsOutputsByFieldNameWithTheir
 
 TEST(WireMessages, TheAlarmsOutputsFollowTheModelsOutputOrderNotTheTelemetrys) {
   // B4-reordered lists its outputs γ, l, v: the row's output columns are in that order.
-  const AlarmMessage message(7, Raised("B4-reordered", AugurRow(6006)), DecisionMode::kAugur, *ThesisLibrary());
+  const AlarmMessage message(7, Raised("B4-reordered", AugurRow(6006)), DecisionMode::kAugur);
   const auto& outputs = message.sample().outputs;
   ASSERT_EQ(outputs._length, 3u);
   EXPECT_EQ(Text(outputs._buffer[0].output), "flight_path_rad");
@@ -189,7 +192,7 @@ TEST(WireMessages, AThesisModeAlarmCarriesTheForecastErrorsAndTheFilterAverage) 
   j.guessed = {false, true, false};
   j.evidence = 1.6666666666666667;  // (2 + 1 + 2) / 3
   j.saturation_alarm = true;
-  const AlarmMessage message(3, Raised("B4", j), DecisionMode::kThesis, *ThesisLibrary());
+  const AlarmMessage message(3, Raised("B4", j), DecisionMode::kThesis);
   const augur_wire_Alarm& a = message.sample();
   EXPECT_EQ(a.mode, augur_wire_MODE_THESIS);
   EXPECT_EQ(a.filter_average_levels, 1.6666666666666667);
@@ -206,7 +209,7 @@ TEST(WireMessages, AThesisModeAlarmCarriesTheForecastErrorsAndTheFilterAverage) 
 
 TEST(WireMessages, AClearAlarmHasNoRaisedTimeAndNoOutputs) {
   AlarmRecord clear;  // a newly heard aircraft's
-  const AlarmMessage fresh(9, clear, DecisionMode::kAugur, *ThesisLibrary());
+  const AlarmMessage fresh(9, clear, DecisionMode::kAugur);
   EXPECT_EQ(fresh.sample().state, augur_wire_ALARM_CLEAR);
   EXPECT_EQ(fresh.sample().raised_s, 0);
   EXPECT_EQ(fresh.sample().outputs._length, 0u);
@@ -214,7 +217,7 @@ TEST(WireMessages, AClearAlarmHasNoRaisedTimeAndNoOutputs) {
   // raised_s is 0 while CLEAR whatever the record holds.
   clear.raised_s = 4000;
   clear.since_s = 3000;
-  const AlarmMessage message(9, clear, DecisionMode::kAugur, *ThesisLibrary());
+  const AlarmMessage message(9, clear, DecisionMode::kAugur);
   EXPECT_EQ(message.sample().raised_s, 0);
   EXPECT_EQ(message.sample().since_s, 3000);
   EXPECT_EQ(message.sample().outputs._length, 0u);
@@ -226,7 +229,7 @@ TEST(WireMessages, ARecognisedAlarmNamesTheModelAndKeepsTheRaisingRow) {
   alarm.since_s = 7486;
   alarm.recognised_model = "B747";
   alarm.confidence = 0.875;
-  const AlarmMessage message(7, alarm, DecisionMode::kAugur, *ThesisLibrary());
+  const AlarmMessage message(7, alarm, DecisionMode::kAugur);
   EXPECT_EQ(message.sample().state, augur_wire_ALARM_RECOGNISED);
   EXPECT_EQ(message.sample().since_s, 7486);
   EXPECT_EQ(message.sample().raised_s, 6006);
@@ -236,7 +239,7 @@ TEST(WireMessages, ARecognisedAlarmNamesTheModelAndKeepsTheRaisingRow) {
 }
 
 TEST(WireMessages, AWatchingModelGoneFromTheLibraryStillListsItsOutputsByNumber) {
-  const AlarmMessage message(7, Raised("B13-retired", AugurRow(6006)), DecisionMode::kAugur, *ThesisLibrary());
+  const AlarmMessage message(7, Raised("B13-retired", AugurRow(6006)), DecisionMode::kAugur);
   const auto& outputs = message.sample().outputs;
   ASSERT_EQ(outputs._length, 3u);
   EXPECT_EQ(Text(outputs._buffer[0].output), "output 1");
@@ -247,10 +250,10 @@ TEST(WireMessages, AWatchingModelGoneFromTheLibraryStillListsItsOutputsByNumber)
 TEST(WireMessages, ALongModelNameIsCutToTheBoundWithDots) {
   // A name of 70 characters in a string<64>: 61 of them and "...".
   const std::string name(70, 'M');
-  const AlarmMessage message(7, Raised(name, AugurRow(6006)), DecisionMode::kAugur, *ThesisLibrary());
+  const AlarmMessage message(7, Raised(name, AugurRow(6006)), DecisionMode::kAugur);
   EXPECT_EQ(Text(message.sample().watching_model), std::string(61, 'M') + "...");
   // 64 characters fit as they are.
-  const AlarmMessage fits(7, Raised(std::string(64, 'N'), AugurRow(6006)), DecisionMode::kAugur, *ThesisLibrary());
+  const AlarmMessage fits(7, Raised(std::string(64, 'N'), AugurRow(6006)), DecisionMode::kAugur);
   EXPECT_EQ(Text(fits.sample().watching_model), std::string(64, 'N'));
 }
 

@@ -940,8 +940,8 @@ TEST(AircraftMonitorStateMachine, AGapWhileCollectingRestartsTheThesisCollection
   const MonitorRun run = Feed(monitor, WithGap(Between(Accident("B747", 9200), 0), 7000, 7100));
   const MonitorEvent* decision = run.First(Kind::kHypotheses);
   ASSERT_NE(decision, nullptr);
-  EXPECT_EQ(decision->time_s, 7100 + 1260);  // fails: 7866 s, 6606 + 1260
-  EXPECT_NE(decision->hypotheses->ranked.front().verdict, Verdict::kNotTried);  // fails: B4 not tried
+  EXPECT_EQ(decision->time_s, 7100 + 1260);  // not 6606 + 1260: counted from the gap
+  EXPECT_NE(decision->hypotheses->ranked.front().verdict, Verdict::kNotTried);
 }
 
 // ---- bad samples --------------------------------------------------------------------

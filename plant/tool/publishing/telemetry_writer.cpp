@@ -1,6 +1,7 @@
 #include "augur/publishing/telemetry_writer.h"
 
 #include <algorithm>
+#include <array>
 #include <utility>
 
 namespace augur::publishing {
@@ -87,13 +88,32 @@ Result<std::uint32_t> TelemetryWriter::MatchedReaders() const {
   return status.current_count;
 }
 
+Result<std::uint32_t> TelemetryWriter::ReliableReaders() const {
+  std::array<dds_instance_handle_t, 64> handles{};
+  const dds_return_t n = dds_get_matched_subscriptions(writer_, handles.data(), handles.size());
+  if (n < 0) return DdsError("dds_get_matched_subscriptions", n);
+  std::uint32_t reliable = 0;
+  for (dds_return_t i = 0; i < std::min<dds_return_t>(n, static_cast<dds_return_t>(handles.size())); ++i) {
+    dds_builtintopic_endpoint_t* reader = dds_get_matched_subscription_data(writer_, handles[static_cast<std::size_t>(i)]);
+    if (!reader) continue;  // gone meanwhile
+    dds_reliability_kind_t kind{};
+    dds_duration_t blocking = 0;
+    if (dds_qget_reliability(reader->qos, &kind, &blocking) && kind == DDS_RELIABILITY_RELIABLE) ++reliable;
+    dds_builtintopic_free_endpoint(reader);
+  }
+  return reliable;
+}
+
 Result<WaitOutcome> TelemetryWriter::WaitForReader(std::chrono::nanoseconds patience) {
   const Clock::time_point deadline = Clock::now() + patience;
   for (;;) {
     // Reading the status resets its trigger, so the waitset wakes on the next change.
+    // Only a RELIABLE reader is a service: a console's sparklines read best-effort.
     auto matched = MatchedReaders();
     if (!matched.ok()) return matched.status();
-    if (*matched >= 1) return WaitOutcome::kDone;
+    auto reliable = *matched > 0 ? ReliableReaders() : Result<std::uint32_t>(0u);
+    if (!reliable.ok()) return reliable.status();
+    if (*reliable >= 1) return WaitOutcome::kDone;
     if (stop_->load()) return WaitOutcome::kStopped;
     if (Clock::now() >= deadline) return WaitOutcome::kTimedOut;
     if (const dds_return_t rc = dds_waitset_wait(waitset_, nullptr, 0, Slice(deadline)); rc < 0)

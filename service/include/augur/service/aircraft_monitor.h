@@ -100,6 +100,9 @@ class AircraftMonitor {
   AircraftId aircraft() const { return aircraft_; }
   MonitorState state() const { return state_; }
   const std::string& current_model() const { return watch_model_; }
+  // Samples further apart than this break the watch's rows (max_gap_s, or the watched
+  // model's interval when that is longer).
+  double watch_gap_s() const { return resampler_->max_gap_s(); }
   std::int64_t samples_seen() const { return samples_seen_; }
   std::int64_t rejected(RejectCause cause) const;
   std::optional<double> last_sample_time_s() const { return last_time_s_; }

@@ -37,6 +37,7 @@ class GridResampler {
   std::vector<GridRow> Push(const TelemetrySample& sample);
 
   double interval_s() const { return interval_s_; }
+  double max_gap_s() const { return max_gap_s_; }
   std::int64_t gaps() const { return gaps_; }
 
  private:

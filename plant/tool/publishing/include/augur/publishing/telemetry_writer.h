@@ -74,6 +74,8 @@ class TelemetryWriter {
   Result<WaitOutcome> WaitForAcks(std::chrono::nanoseconds patience);
   // The readers matched now.
   Result<std::uint32_t> MatchedReaders() const;
+  // Those that ask for RELIABLE delivery: services, not consoles.
+  Result<std::uint32_t> ReliableReaders() const;
 
  private:
   TelemetryWriter(dds_entity_t participant, const std::atomic<bool>& stop)

@@ -54,8 +54,8 @@ Result<BehaviourTable> BehaviourTable::Build(const Mask& mask, const Qualitative
   if (states * static_cast<std::uint64_t>(output_radix) > kMaxTableEntries)
     return Status::InvalidArgument("behaviour table is too large (too many levels or inputs)");
   BehaviourTable table(mask, std::move(radix), output_radix, series.columns());
-  table.input_counts_.assign(states, 0);
-  table.counts_.assign(states * static_cast<std::uint64_t>(output_radix), 0);
+  table.row_of_.assign(states, -1);
+  table.zeros_.assign(static_cast<std::size_t>(output_radix), 0);
   AUGUR_RETURN_IF_ERROR(table.Extend(series));
   return table;
 }
@@ -78,8 +78,7 @@ Status BehaviourTable::Extend(const QualitativeSeries& series) {
   for (int last = std::max(rows_counted_, mask_.depth()); last < series.rows(); ++last) {
     const InputState state = StateEndingAt(series, last);
     const Level out = series.at(last, mask_.output().column);
-    ++counts_[static_cast<std::size_t>(state) * output_radix_ + out];
-    ++input_counts_[state];
+    Add(state, static_cast<std::size_t>(out));
     ++windows_;
   }
   rows_counted_ = series.rows();
@@ -87,13 +86,23 @@ Status BehaviourTable::Extend(const QualitativeSeries& series) {
 }
 
 Status BehaviourTable::Count(InputState state, int output) {
-  if (state >= input_counts_.size() || output < 0 || output >= output_radix_)
+  if (state >= row_of_.size() || output < 0 || output >= output_radix_)
     return Status::InvalidArgument("window with input state " + std::to_string(state) + " and output level " +
                                    std::to_string(output) + " is outside the table");
-  ++counts_[static_cast<std::size_t>(state) * output_radix_ + static_cast<std::size_t>(output)];
-  ++input_counts_[state];
+  Add(state, static_cast<std::size_t>(output));
   ++windows_;
   return Status::Ok();
+}
+
+void BehaviourTable::Add(InputState state, std::size_t output) {
+  std::int32_t& row = row_of_[state];
+  if (row < 0) {
+    row = static_cast<std::int32_t>(input_counts_.size());
+    input_counts_.push_back(0);
+    counts_.resize(counts_.size() + static_cast<std::size_t>(output_radix_), 0);
+  }
+  ++counts_[static_cast<std::size_t>(row) * static_cast<std::size_t>(output_radix_) + output];
+  ++input_counts_[static_cast<std::size_t>(row)];
 }
 
 Result<BehaviourTable::InputState> BehaviourTable::InputStateFor(const QualitativeSeries& past,
@@ -134,13 +143,15 @@ std::vector<int> BehaviourTable::DecodeInput(InputState state) const {
 
 std::vector<StateTransition> BehaviourTable::Transitions() const {
   std::vector<StateTransition> out;
-  for (std::size_t s = 0; s < input_counts_.size(); ++s) {
-    if (input_counts_[s] == 0) continue;
-    const auto counts = OutputCounts(static_cast<InputState>(s));
+  for (std::size_t s = 0; s < row_of_.size(); ++s) {
+    if (row_of_[s] < 0) continue;
+    const auto state = static_cast<InputState>(s);
+    const auto counts = OutputCounts(state);
+    const std::uint32_t seen = InputCount(state);
     for (int o = 0; o < output_radix_; ++o) {
       if (counts[o] == 0) continue;
-      out.push_back({DecodeInput(static_cast<InputState>(s)), o, counts[o], input_counts_[s],
-                     static_cast<double>(counts[o]) / static_cast<double>(input_counts_[s])});
+      out.push_back({DecodeInput(state), o, counts[o], seen,
+                     static_cast<double>(counts[o]) / static_cast<double>(seen)});
     }
   }
   return out;

@@ -59,13 +59,17 @@ class BehaviourTable {
 
   // Counts per output level 0..n+1 for an input state.
   std::span<const std::uint32_t> OutputCounts(InputState state) const {
-    return {counts_.data() + static_cast<std::size_t>(state) * output_radix_,
+    const std::int32_t row = row_of_[state];
+    return {row < 0 ? zeros_.data() : counts_.data() + static_cast<std::size_t>(row) * output_radix_,
             static_cast<std::size_t>(output_radix_)};
   }
-  std::uint32_t InputCount(InputState state) const { return input_counts_[state]; }
+  std::uint32_t InputCount(InputState state) const {
+    const std::int32_t row = row_of_[state];
+    return row < 0 ? 0 : input_counts_[static_cast<std::size_t>(row)];
+  }
   std::int64_t windows() const { return windows_; }
   int output_radix() const { return output_radix_; }
-  std::size_t input_states() const { return input_counts_.size(); }
+  std::size_t input_states() const { return row_of_.size(); }
   std::vector<int> DecodeInput(InputState state) const;
 
   // Every observed (input, output) pair with its conditional probability, ordered by
@@ -77,13 +81,18 @@ class BehaviourTable {
  private:
   BehaviourTable(Mask mask, std::vector<int> input_radix, int output_radix, int series_columns);
   InputState StateEndingAt(const QualitativeSeries& series, int last_row) const;
+  void Add(InputState state, std::size_t output);
 
   Mask mask_;
   std::vector<int> input_radix_;  // per input: levels + 2
   int output_radix_;
   int series_columns_;
-  std::vector<std::uint32_t> counts_;        // [input state][output level]
-  std::vector<std::uint32_t> input_counts_;  // [input state]
+  // Rows only for the input states seen, in the order first seen: data visit few of the
+  // states a mask can read, and the monitor keeps a table per mask and aircraft.
+  std::vector<std::int32_t> row_of_;         // [input state]: its row, −1 when unseen
+  std::vector<std::uint32_t> counts_;        // [row][output level]
+  std::vector<std::uint32_t> input_counts_;  // [row]
+  std::vector<std::uint32_t> zeros_;         // the counts of an unseen state
   std::int64_t windows_ = 0;
   int rows_counted_ = 0;  // rows of the series already seen by Build/Extend
 };

@@ -78,7 +78,8 @@ publisher=$!
 pids+=($publisher)
 # Until every aircraft has a decision (or the flight ends).
 while kill -0 "$publisher" 2>/dev/null; do
-  decided=$(grep -E '^[^ ]+ alarm .*state=(recognised|unrecognised)' "$console" | grep -oE 'aircraft=[0-9]+' | sort -u | wc -l)
+  decided=$(grep -E '^[^ ]+ alarm .*state=(recognised|unrecognised)' "$console" |
+            grep -oE 'aircraft=[0-9]+' | sort -u | wc -l || true)
   [ "$decided" -ge "$aircraft" ] && break
   sleep 0.5
 done
@@ -108,7 +109,9 @@ awk -v accident=6000 '
   }
   END {
     for (a in seen) {
-      if (a in raised) printf "aircraft %s: detected at %s s, %d s after the accident", a, raised[a], raised[a] - accident
+      if ((a in raised) && raised[a] + 0 < accident)
+        printf "aircraft %s: alarm at %s s, %d s before the accident (a false alarm)", a, raised[a], accident - raised[a]
+      else if (a in raised) printf "aircraft %s: detected at %s s, %d s after the accident", a, raised[a], raised[a] - accident
       else printf "aircraft %s: not detected", a
       if (decided[a] == "recognised")
         printf "; recognised %s at %d s (%.1f min after the accident); score margin over the runner-up %.2f bits/row\n",

@@ -27,7 +27,8 @@
 #include "augur/wire_qos.h" /* augur_wire_telemetry_qos(), AUGUR_WIRE_TELEMETRY_TOPIC */
 
 /* Set by SIGINT / SIGTERM. The handler may run on any thread (Cyclone has its own), so
- * the waits below sleep in slices of at most 100 ms and look at it in between. */
+ * the wait for a reader and the pacing look at it at least every 100 ms; a wait for
+ * acknowledgements (instant while the service keeps up) is not cut short. */
 static volatile sig_atomic_t stop = 0;
 static void on_signal(int signal_number) {
   (void)signal_number;
@@ -84,8 +85,12 @@ static int usage(void) {
   return 2;
 }
 
+/* The participant, deleted on every way out: deleting it deletes all it holds. */
+static dds_entity_t participant = 0;
+
 static int fail(const char* call, dds_return_t rc) {
   fprintf(stderr, "augur-c-publisher: %s: %s\n", call, dds_strretcode(rc));
+  if (participant > 0) dds_delete(participant);
   return 1;
 }
 
@@ -119,8 +124,7 @@ int main(int argc, char** argv) {
   sigaction(SIGTERM, &action, NULL);
 
   /* 1. A participant on the domain. Deleting it at the end deletes everything in it. */
-  const dds_entity_t participant =
-      dds_create_participant(domain < 0 ? DDS_DOMAIN_DEFAULT : (dds_domainid_t)domain, NULL, NULL);
+  participant = dds_create_participant(domain < 0 ? DDS_DOMAIN_DEFAULT : (dds_domainid_t)domain, NULL, NULL);
   if (participant < 0) return fail("dds_create_participant", participant);
   /* 2. The topic and 4. the writer take the shared Telemetry QoS unchanged (RELIABLE,
    * KEEP_LAST 64, deadline 10 s, liveliness 5 s): the service never matches a writer that
@@ -128,13 +132,19 @@ int main(int argc, char** argv) {
   dds_qos_t* qos = augur_wire_telemetry_qos();
   const dds_entity_t topic =
       dds_create_topic(participant, &augur_wire_Telemetry_desc, AUGUR_WIRE_TELEMETRY_TOPIC, qos, NULL);
-  if (topic < 0) return fail("dds_create_topic", topic);
+  if (topic < 0) {
+    dds_delete_qos(qos);
+    return fail("dds_create_topic", topic);
+  }
   /* 3. A publisher in the partition, if one is given (the service's --partitions). */
   dds_qos_t* publisher_qos = dds_create_qos();
   if (partition != NULL) dds_qset_partition1(publisher_qos, partition);
   const dds_entity_t publisher = dds_create_publisher(participant, publisher_qos, NULL);
   dds_delete_qos(publisher_qos);
-  if (publisher < 0) return fail("dds_create_publisher", publisher);
+  if (publisher < 0) {
+    dds_delete_qos(qos);
+    return fail("dds_create_publisher", publisher);
+  }
   const dds_entity_t writer = dds_create_writer(publisher, topic, qos, NULL);
   dds_delete_qos(qos);
   if (writer < 0) return fail("dds_create_writer", writer);

@@ -206,28 +206,17 @@ std::string FollowValue(std::string_view value) {
   return out + "\"";
 }
 
-std::string_view Words(MonitorState state) {
-  switch (state) {
-    case MonitorState::kWarmingUp: return "warming up";
-    case MonitorState::kNominal: return "nominal";
-    case MonitorState::kAlarm: return "alarm";
-    case MonitorState::kStabilising: return "stabilising";
-    case MonitorState::kCollecting: return "collecting";
-    case MonitorState::kConsulting: return "consulting";
-    case MonitorState::kRecognised: return "recognised";
-    case MonitorState::kUnrecognised: return "unrecognised";
-  }
-  return "?";
+namespace {
+// A record's name in words: "warming_up" -> "warming up".
+std::string Spaced(std::string_view name) {
+  std::string words(name);
+  for (char& c : words)
+    if (c == '_') c = ' ';
+  return words;
 }
+}  // namespace
 
-std::string_view Words(Verdict verdict) {
-  switch (verdict) {
-    case Verdict::kAccepted: return "accepted";
-    case Verdict::kPutAside: return "put aside";
-    case Verdict::kRejected: return "rejected";
-    case Verdict::kNotTried: return "not tried";
-  }
-  return "?";
-}
+std::string Words(MonitorState state) { return Spaced(Name(state)); }
+std::string Words(Verdict verdict) { return Spaced(Name(verdict)); }
 
 }  // namespace augur::console

@@ -52,7 +52,7 @@ WallTime FromUtcSeconds(double utc_s);
 std::string FollowValue(std::string_view value);
 
 // People's words for the enums: "warming up", "put aside", "STALE", ...
-std::string_view Words(MonitorState state);
-std::string_view Words(Verdict verdict);
+std::string Words(MonitorState state);
+std::string Words(Verdict verdict);
 
 }  // namespace augur::console

@@ -41,34 +41,8 @@ Snapshot Library() {
   return library;
 }
 
-// The learned library with only B4 enabled: every accident is outside it.
-Snapshot OnlyB4() {
-  static const Snapshot library = [] {
-    library::LibrarySnapshot s = testing::LearnedLibrary();
-    for (auto& model : s.all) model.set_enabled(model.name() == "B4");
-    std::erase_if(s.models, [](const library::LoadedModel& m) { return m.stored.name() != "B4"; });
-    return std::make_shared<const library::LibrarySnapshot>(std::move(s));
-  }();
-  return library;
-}
 
-// B4 in normal flight (INPT=4, CINT=1 s), broken into `broken` at `accident_s` if
-// given; samples on whole seconds 0..duration_s, cached per program.
-const std::vector<TelemetrySample>& Flight(const std::string& broken, double accident_s, double duration_s) {
-  static std::map<std::tuple<std::string, double, double>, std::vector<TelemetrySample>> cache;
-  auto& samples = cache[{broken, accident_s, duration_s}];
-  if (samples.empty()) {
-    plant::Scenario s;
-    if (!broken.empty()) s.broken = *plant::LoadAircraft(broken);
-    s.settings.driving_function = 4;
-    s.settings.communication_interval_s = 1;
-    s.settings.accident_time_s = broken.empty() ? 1e9 : accident_s;
-    s.settings.duration_s = duration_s;
-    samples = testing::Fly(s);
-  }
-  return samples;
-}
-const std::vector<TelemetrySample>& NormalFlight() { return Flight("", 0, 1400); }
+const std::vector<TelemetrySample>& NormalFlight() { return testing::Flight("", 0, 1400); }
 
 // The normal flight's sample at whole second `time_s` (0..1400), of `aircraft`.
 TelemetrySample At(double time_s, AircraftId aircraft) {
@@ -408,7 +382,7 @@ TEST(Fleet, AnAccidentIsRaisedConsultedAndRecognisedAsB747) {
   std::vector<double> hypotheses_times;
   Lines logged;
   double last_time_s = 0;
-  for (TelemetrySample sample : Flight("B747", 6000, 9000)) {
+  for (TelemetrySample sample : testing::Flight("B747", 6000, 9000)) {
     if (sample.time_s < 4501) continue;
     sample.aircraft_id = kId;
     const FleetOutcome outcome = Ingest(fleet, sample, clock.now);
@@ -495,12 +469,12 @@ TEST(Fleet, AnAccidentIsRaisedConsultedAndRecognisedAsB747) {
 // at 7446 s and at 8707 s). The alarm stays UNRECOGNISED since the first decision: its
 // since_s, "the sample time `state` began" (idl/augur.idl), does not move.
 TEST(Fleet, AnUnrecognisedAlarmKeepsTheTimeItBecameUnrecognised) {
-  Fleet fleet(OnlyB4(), Config());
+  Fleet fleet(testing::OnlyB4(), Config());
   ManualClock clock;
   constexpr AircraftId kId = 12;
   std::vector<AlarmRecord> alarms;
   int unrecognised_decisions = 0;
-  for (TelemetrySample sample : Flight("B747", 6000, 8800)) {
+  for (TelemetrySample sample : testing::Flight("B747", 6000, 8800)) {
     if (sample.time_s < 4501) continue;
     sample.aircraft_id = kId;
     const FleetOutcome outcome = Ingest(fleet, sample, clock.now);

@@ -37,6 +37,8 @@ namespace {
 
 using testing::Fly;
 using testing::LearnedLibrary;
+using testing::Flight;
+using testing::OnlyB4;
 using Kind = MonitorEvent::Kind;
 using Snapshot = std::shared_ptr<const library::LibrarySnapshot>;
 
@@ -51,17 +53,6 @@ Snapshot Library() {
   return library;
 }
 
-// The thesis's library with only B4 enabled: every accident is outside it.
-Snapshot OnlyB4() {
-  static const Snapshot library = [] {
-    library::LibrarySnapshot s = LearnedLibrary();
-    for (auto& model : s.all) model.set_enabled(model.name() == "B4");
-    std::erase_if(s.models, [](const library::LoadedModel& m) { return m.stored.name() != "B4"; });
-    return std::make_shared<const library::LibrarySnapshot>(std::move(s));
-  }();
-  return library;
-}
-
 double IntervalOf(const library::LibrarySnapshot& library, const std::string& model) {
   for (const auto& m : library.models)
     if (m.stored.name() == model) return m.model.sampling_interval_s();
@@ -71,22 +62,6 @@ double IntervalOf(const library::LibrarySnapshot& library, const std::string& mo
 
 // ---- Streams ----------------------------------------------------------------------
 
-// B4 in normal flight (INPT=4, CINT=1 s), broken into `broken` at `accident_s` if
-// given; samples on whole seconds 0..duration_s. Flights are cached per program.
-const std::vector<TelemetrySample>& Flight(const std::string& broken, double accident_s, double duration_s) {
-  static std::map<std::tuple<std::string, double, double>, std::vector<TelemetrySample>> cache;
-  auto& samples = cache[{broken, accident_s, duration_s}];
-  if (samples.empty()) {
-    plant::Scenario s;
-    if (!broken.empty()) s.broken = *plant::LoadAircraft(broken);
-    s.settings.driving_function = 4;
-    s.settings.communication_interval_s = 1;
-    s.settings.accident_time_s = broken.empty() ? 1e9 : accident_s;
-    s.settings.duration_s = duration_s;
-    samples = Fly(s);
-  }
-  return samples;
-}
 const std::vector<TelemetrySample>& NormalFlight(double duration_s) { return Flight("", 0, duration_s); }
 // Thesis 5.6: broken at 6000 s.
 const std::vector<TelemetrySample>& Accident(const std::string& broken, double duration_s) {

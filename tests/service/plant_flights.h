@@ -3,6 +3,12 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+#include <memory>
+#include <string>
+#include <tuple>
+#include <vector>
+
 #include "augur/library/learning.h"
 #include "augur/library/model_validation.h"
 #include "augur/plant/aircraft_catalog.h"
@@ -54,6 +60,34 @@ inline const library::LibrarySnapshot& LearnedLibrary() {
     return s;
   }();
   return snapshot;
+}
+
+// The learned library with only B4 enabled: every accident is outside it.
+inline std::shared_ptr<const library::LibrarySnapshot> OnlyB4() {
+  static const auto library = [] {
+    library::LibrarySnapshot s = LearnedLibrary();
+    for (auto& model : s.all) model.set_enabled(model.name() == "B4");
+    std::erase_if(s.models, [](const library::LoadedModel& m) { return m.stored.name() != "B4"; });
+    return std::make_shared<const library::LibrarySnapshot>(std::move(s));
+  }();
+  return library;
+}
+
+// B4 in normal flight (INPT=4, CINT=1 s), broken into `broken` at `accident_s` if
+// given; samples on whole seconds 0..duration_s. Flights are cached per program.
+inline const std::vector<TelemetrySample>& Flight(const std::string& broken, double accident_s, double duration_s) {
+  static std::map<std::tuple<std::string, double, double>, std::vector<TelemetrySample>> cache;
+  auto& samples = cache[{broken, accident_s, duration_s}];
+  if (samples.empty()) {
+    plant::Scenario s;
+    if (!broken.empty()) s.broken = *plant::LoadAircraft(broken);
+    s.settings.driving_function = 4;
+    s.settings.communication_interval_s = 1;
+    s.settings.accident_time_s = broken.empty() ? 1e9 : accident_s;
+    s.settings.duration_s = duration_s;
+    samples = Fly(s);
+  }
+  return samples;
 }
 
 }  // namespace augur::service::testing

@@ -1,5 +1,7 @@
 #include "augur/library/library_reader.h"
 
+#include <sys/stat.h>
+
 #include "augur/library/model_validation.h"
 
 namespace augur::library {
@@ -24,17 +26,30 @@ Result<std::shared_ptr<const LibrarySnapshot>> LibraryReader::Load(Library& libr
   return std::shared_ptr<const LibrarySnapshot>(std::move(snapshot));
 }
 
+std::optional<LibraryReader::FileId> LibraryReader::IdOf(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) return std::nullopt;
+  return FileId{static_cast<std::uint64_t>(st.st_dev), static_cast<std::uint64_t>(st.st_ino)};
+}
+
 Result<LibraryReader> LibraryReader::Open(const std::string& path) {
+  const auto file = IdOf(path);  // before opening: a replacement meanwhile is reported at the first poll
   auto library = Library::Open(path, /*create=*/false);
   if (!library.ok()) return library.status();
   auto data_version = library->DataVersion();
   if (!data_version.ok()) return data_version.status();
   auto snapshot = Load(*library, 1);
   if (!snapshot.ok()) return snapshot.status();
-  return LibraryReader(std::move(library).value(), *data_version, std::move(snapshot).value());
+  return LibraryReader(path, file, std::move(library).value(), *data_version, std::move(snapshot).value());
 }
 
 Result<bool> LibraryReader::Poll() {
+  if (const auto now = IdOf(path_); now && now != file_) {
+    file_ = now;  // reported once
+    return Status::FailedPrecondition(
+        path_ + " was replaced by another file while in use: the open one stays in use until a restart (change a "
+                "library in use with augur-library: the old file's write-ahead log stays beside the new one)");
+  }
   auto data_version = library_.DataVersion();
   if (!data_version.ok()) return data_version.status();
   if (*data_version == data_version_) return false;

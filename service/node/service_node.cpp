@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <ctime>
+#include <thread>
 #include <vector>
 
 #include "augur.h"
@@ -24,6 +25,10 @@ using Clock = std::chrono::steady_clock;
 // gets its turn, so a flood cannot starve the feed checks and the health.
 constexpr int kTakeBatch = 256;
 constexpr int kBatchesPerTurn = 16;
+// After a take that found samples, the next waits this long since it began: under load
+// each take finds many samples, instead of the receive thread waking the ingest thread
+// for each one (a wake-up costs both threads more than the sample's monitoring).
+constexpr auto kMinTakeInterval = std::chrono::microseconds(250);
 // How often feeds are checked besides the reader's missed deadlines.
 constexpr auto kFeedCheckPeriod = std::chrono::milliseconds(500);
 // Every aircraft's status is republished once per status_period_s, a slice every
@@ -92,7 +97,7 @@ struct ServiceNode::Impl {
   }
 
   Status CreateEntities();
-  void TakeTelemetry();
+  int TakeTelemetry();
   void Publish(const FleetOutcome& outcome);
   void WriteStatus(const AircraftRecord& record, Clock::time_point now);
   void WriteHealth(Clock::time_point now);
@@ -188,15 +193,20 @@ Status ServiceNode::Impl::CreateEntities() {
   return Status::Ok();
 }
 
-// Takes what the reader holds, as loans, a bounded number of batches per turn.
-void ServiceNode::Impl::TakeTelemetry() {
+// Takes what the reader holds, as loans, a bounded number of batches per turn; returns
+// the samples taken.
+int ServiceNode::Impl::TakeTelemetry() {
+  int taken = 0;
   std::array<void*, kTakeBatch> samples{};
   std::array<dds_sample_info_t, kTakeBatch> infos{};
   for (int batch = 0; batch < kBatchesPerTurn; ++batch) {
     samples[0] = nullptr;  // ask for a loan
     const dds_return_t n = dds_take(reader, samples.data(), infos.data(), kTakeBatch, kTakeBatch);
-    if (n < 0) return Error(DdsError("taking Telemetry", n));
-    if (n == 0) return;
+    if (n <= 0) {
+      if (n < 0) Error(DdsError("taking Telemetry", n));
+      return taken;
+    }
+    taken += n;
     const Clock::time_point arrived = Clock::now();
     for (dds_return_t i = 0; i < n; ++i) {
       const auto& wire = *static_cast<const augur_wire_Telemetry*>(samples[i]);
@@ -208,10 +218,13 @@ void ServiceNode::Impl::TakeTelemetry() {
       // were still waiting brings no sample of its own (the invalid one carries the key).
       if (infos[i].instance_state == DDS_NOT_ALIVE_NO_WRITERS_INSTANCE_STATE) Publish(fleet.FeedLost(wire.aircraft_id));
     }
-    if (dds_return_t rc = dds_return_loan(reader, samples.data(), n); rc < 0)
-      return Error(DdsError("returning the Telemetry loan", rc));
-    if (n < kTakeBatch) return;
+    if (dds_return_t rc = dds_return_loan(reader, samples.data(), n); rc < 0) {
+      Error(DdsError("returning the Telemetry loan", rc));
+      return taken;
+    }
+    if (n < kTakeBatch) return taken;
   }
+  return taken;
 }
 
 void ServiceNode::Impl::Publish(const FleetOutcome& outcome) {
@@ -340,8 +353,14 @@ Status ServiceNode::Run() {
   auto next_health = now;  // at once: a supervisor sees the service up
   auto next_poll = now + Seconds(s.config.library_poll_s());
   std::array<dds_attach_t, 3> triggered{};
+  auto last_take = now;
+  bool took = false;
   for (;;) {
     now = Clock::now();
+    if (took && now < last_take + kMinTakeInterval) {
+      std::this_thread::sleep_until(last_take + kMinTakeInterval);
+      now = Clock::now();
+    }
     const auto due = std::min({next_feed_check, next_status, next_health, next_poll});
     const dds_duration_t timeout = std::max<dds_duration_t>(
         0, std::chrono::duration_cast<std::chrono::nanoseconds>(due - now).count());
@@ -351,7 +370,8 @@ Status ServiceNode::Run() {
     if (dds_return_t rc = dds_read_guardcondition(s.stop_guard, &stop); rc < 0)
       return DdsError("reading the stop guard", rc);
     if (stop) break;
-    s.TakeTelemetry();
+    last_take = Clock::now();
+    took = s.TakeTelemetry() > 0;
     now = Clock::now();
     if (std::find(triggered.begin(), triggered.begin() + std::max(0, n), s.reader) != triggered.begin() + std::max(0, n)) {
       dds_requested_deadline_missed_status_t missed;

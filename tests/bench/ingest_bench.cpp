@@ -8,8 +8,8 @@
 // Every part starts a fresh service as a child process (library bootstrapped into a
 // temporary folder, or --db), in a domain id of the bench's own, waits for it to report
 // its first ServiceHealth and for the bench's writer to match its reader, publishes
-// paced on the steady clock (ingest_probe.h: one participant, one KEEP_ALL Telemetry
-// writer), waits until the service has taken everything (a health report with nothing
+// paced on the steady clock (ingest_probe.h: one participant, KEEP_ALL Telemetry
+// writers), waits until the service has taken everything (a health report with nothing
 // taken over a whole period), stops it with SIGTERM and reads the final MonitorStatus of
 // every aircraft, which the service publishes on stopping: Σ samples_seen + rejected
 // against the samples written is the loss. Status republishing is set to every 30 s
@@ -113,8 +113,8 @@ const std::vector<cli::Option> kOptions = {
     {"max-rate-limit-hz", "R", "max-rate: highest rate per aircraft tried (default 1280)"},
     {"max-rate-step-s", "S", "max-rate: seconds per step (default 6)"},
     {"max-rate-refine", "K", "max-rate: bisection steps after the first failure (default 2)"},
-    {"max-rate-writes", "KIND", "max-rate: plain (a datagram per sample, the default), batched (Cyclone write "
-                                "batching, as ddsperf writes, flushed at most every millisecond) or both"},
+    {"max-rate-writes", "KIND", "max-rate: plain (a datagram per sample), batched (Cyclone write batching, as "
+                                "ddsperf writes, flushed at most every millisecond) or both (the default)"},
     {"ddsperf", "PATH", "ddsperf binary (default " AUGUR_DDSPERF_BIN ")"},
     {"ddsperf-s", "S", "seconds ddsperf publishes (default 10)"},
     {"no-ddsperf", "", "max-rate: leave ddsperf out"},
@@ -474,8 +474,9 @@ RunFigures Run(Probe& probe, const Setup& setup, const RunSpec& spec) {
            " KiB resident");
 
   const auto drain = [&](Clock::time_point from) {
-    if (dds_return_t rc = dds_wait_for_acks(probe.writer(), DDS_SECS(60)); rc < 0)
-      Progress(spec.name + ": the service did not acknowledge every sample: " + dds_strretcode(rc));
+    for (const bool batched : {false, true})
+      if (dds_return_t rc = dds_wait_for_acks(probe.writer(batched), DDS_SECS(60)); rc < 0)
+        Progress(spec.name + ": the service did not acknowledge every sample: " + dds_strretcode(rc));
     const auto acked = Clock::now();
     const auto idle = probe.AwaitHealth(
         [&](const SeenHealth& h) { return h.process_id == pid && h.received > acked && h.ingest_samples_per_s == 0; },
@@ -497,15 +498,13 @@ RunFigures Run(Probe& probe, const Setup& setup, const RunSpec& spec) {
   }
 
   CpuTimes service_cpu{}, bench_cpu{};
-  dds_write_set_batch(spec.batched);
   f.published = Publish(
-      probe.writer(), spec.streams, spec.steady_after_s,
+      probe.writer(spec.batched), spec.streams, spec.steady_after_s,
       [&] {
         service_cpu = ReadCpu(pid);
         bench_cpu = ReadCpu(::getpid());
       },
       spec.batched);
-  dds_write_set_batch(false);
   const CpuTimes service_cpu_end = ReadCpu(pid), bench_cpu_end = ReadCpu(::getpid());
   const Published& p = f.published;
   f.written += p.written;
@@ -682,7 +681,7 @@ struct Config {
   int max_rate_aircraft = 1000;
   double max_rate_start_hz = 10, max_rate_limit_hz = 1280, max_rate_step_s = 6;
   int max_rate_refine = 2;
-  bool max_rate_plain = true, max_rate_batched = false;
+  bool max_rate_plain = true, max_rate_batched = true;
   std::string ddsperf = AUGUR_DDSPERF_BIN;
   int ddsperf_s = 10;
   bool use_ddsperf = true;

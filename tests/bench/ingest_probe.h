@@ -1,5 +1,6 @@
 // The bench's end of the wire (augur-bench-ingest): one participant in the bench's
-// domain with one Telemetry writer and a reader of Alarm, MonitorStatus and
+// domain with two Telemetry writers (one sends a datagram per sample, the other batches
+// like ddsperf) and a reader of Alarm, MonitorStatus and
 // ServiceHealth, each with the QoS of augur/wire_qos.h.
 //
 // The writer's history is KEEP_ALL instead of the shared KEEP_LAST
@@ -74,8 +75,15 @@ class Probe {
                                      "creating the Telemetry topic");
     dds_qset_history(telemetry_qos, DDS_HISTORY_KEEP_ALL, 0);  // see the header comment
     writer_ = Check(dds_create_writer(participant_, topic, telemetry_qos, nullptr), "creating the Telemetry writer");
+    // Cyclone 0.10 fixes a writer's batching when the writer is created: a write then
+    // only queues the sample, and dds_write_flush (or a full datagram) sends the queue.
+    dds_write_set_batch(true);
+    batched_writer_ = Check(dds_create_writer(participant_, topic, telemetry_qos, nullptr),
+                            "creating the batching Telemetry writer");
+    dds_write_set_batch(false);
     dds_delete_qos(telemetry_qos);
-    Check(dds_set_status_mask(writer_, DDS_PUBLICATION_MATCHED_STATUS), "the writer's status mask");
+    for (dds_entity_t writer : {writer_, batched_writer_})
+      Check(dds_set_status_mask(writer, DDS_PUBLICATION_MATCHED_STATUS), "the writer's status mask");
     alarm_ = Reader(&augur_wire_Alarm_desc, AUGUR_WIRE_ALARM_TOPIC, augur_wire_alarm_qos);
     status_ = Reader(&augur_wire_MonitorStatus_desc, AUGUR_WIRE_MONITOR_STATUS_TOPIC, augur_wire_monitor_status_qos);
     health_ = Reader(&augur_wire_ServiceHealth_desc, AUGUR_WIRE_SERVICE_HEALTH_TOPIC, augur_wire_service_health_qos);
@@ -96,17 +104,18 @@ class Probe {
   Probe(const Probe&) = delete;
   Probe& operator=(const Probe&) = delete;
 
-  dds_entity_t writer() const { return writer_; }
+  // A datagram per write, or (`batched`) writes queued until dds_write_flush.
+  dds_entity_t writer(bool batched = false) const { return batched ? batched_writer_ : writer_; }
 
-  std::uint32_t MatchedReaders() const {
+  std::uint32_t MatchedReaders(dds_entity_t writer) const {
     dds_publication_matched_status_t matched{};
-    dds_get_publication_matched_status(writer_, &matched);
+    dds_get_publication_matched_status(writer, &matched);
     return matched.current_count;
   }
-  // Until the Telemetry writer matches exactly `count` readers; false after `patience`.
+  // Until both Telemetry writers match exactly `count` readers; false after `patience`.
   bool AwaitMatched(std::uint32_t count, std::chrono::milliseconds patience) const {
     const auto deadline = Clock::now() + patience;
-    while (MatchedReaders() != count) {
+    while (MatchedReaders(writer_) != count || MatchedReaders(batched_writer_) != count) {
       if (Clock::now() > deadline) return false;
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
@@ -226,7 +235,7 @@ class Probe {
     }
   }
 
-  dds_entity_t participant_ = 0, writer_ = 0, alarm_ = 0, status_ = 0, health_ = 0, waitset_ = 0, guard_ = 0;
+  dds_entity_t participant_ = 0, writer_ = 0, batched_writer_ = 0, alarm_ = 0, status_ = 0, health_ = 0, waitset_ = 0, guard_ = 0;
   std::thread thread_;
   std::mutex mutex_;
   std::condition_variable arrived_;

@@ -285,17 +285,30 @@ TEST_F(BadInputTest, TwoInstancesOnTwoPartitionsSplitTheFleetWithoutOverlap) {
         << "service " << id;
 }
 
-TEST_F(ServiceTest, AChangedLibraryIsReloadedWithoutARestart) {
+// A curator's change under a running service: the aircraft being watched meanwhile goes
+// on with its model.
+TEST_F(ServiceTest, AChangedLibraryIsReloadedWhileAnAircraftIsWatched) {
   ChildProcess service = Service({});
   ServiceObserver console(DomainId());
   AwaitUp(console, service);
+  ChildProcess publisher = Publisher(5, {"--tmx", "100000", "--speed", "300"});
+  const auto before = console.Status(
+      [](const SeenStatus& s) { return s.aircraft == 5 && s.state == augur_wire_MONITOR_NOMINAL; }, seconds(30));
+  ASSERT_TRUE(before) << publisher.Output();
+
   const ToolRun disable = RunTool(AUGUR_LIBRARY_BIN, "disable B13 --db " + Library());
   ASSERT_EQ(disable.exit_code, 0) << disable.output;
-  const auto health = console.Health(
-      [](const SeenHealth& h) { return h.library_version == 2; }, seconds(10));
-  ASSERT_TRUE(health) << service.Output();
-  EXPECT_EQ(health->models_enabled, 4);  // the thesis's five, B13 disabled
+  const auto changed = console.Health([](const SeenHealth& h) { return h.library_version == 2; }, seconds(10));
+  ASSERT_TRUE(changed) << service.Output();
+  EXPECT_EQ(changed->models_enabled, 4);  // the thesis's five, B13 disabled
+  EXPECT_EQ(changed->errors, 0) << service.Output();
   EXPECT_NE(service.Output().find("library reloaded: version 2, 4 models enabled"), std::string::npos);
+  const auto after = console.Status(
+      [&](const SeenStatus& s) { return s.aircraft == 5 && s.samples_seen > before->samples_seen + 100; }, seconds(10));
+  ASSERT_TRUE(after) << service.Output();
+  EXPECT_EQ(after->state, augur_wire_MONITOR_NOMINAL);
+  EXPECT_EQ(after->current_model, "B4");
+  EXPECT_EQ(after->feed, augur_wire_FEED_LIVE);
 }
 
 TEST_F(ServiceTest, UnderSystemdItReportsReadyOnTheNotifySocket) {

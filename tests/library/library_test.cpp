@@ -387,6 +387,36 @@ TEST_F(LibraryReaderTest, SeesAnotherProcesssChangeWithoutARestart) {
   EXPECT_EQ(before->models[0].stored.name(), "B4");  // an old snapshot stays as it was
 }
 
+// A file moved over the open one is not read (its pages would mix with the open
+// file's write-ahead log): the open file stays in use and the replacement is reported
+// once.
+TEST_F(LibraryReaderTest, AFileMovedOverTheOpenOneIsReportedOnceAndNotRead) {
+  {
+    auto library = Library::Open(Path("lib.db"), true);
+    ASSERT_TRUE(library->Add(testing::ThesisB4()).ok());
+  }
+  auto reader = LibraryReader::Open(Path("lib.db"));
+  ASSERT_TRUE(reader.ok()) << reader.status().message();
+  {
+    auto replacement = Library::Open(Path("new.db"), true);
+    ASSERT_TRUE(replacement->Add(testing::ThesisB4()).ok());
+    ASSERT_TRUE(replacement->Add(testing::ThesisB747()).ok());
+  }
+  std::filesystem::rename(Path("new.db"), Path("lib.db"));
+  const auto replaced = reader->Poll();
+  ASSERT_FALSE(replaced.ok());
+  EXPECT_NE(replaced.status().message().find("lib.db was replaced by another file while in use"), std::string::npos)
+      << replaced.status().message();
+  const auto again = reader->Poll();
+  ASSERT_TRUE(again.ok()) << again.status().message();
+  EXPECT_FALSE(*again);
+  EXPECT_EQ(reader->snapshot()->version, 1);
+  EXPECT_EQ(reader->snapshot()->models.size(), 1u);
+
+  std::filesystem::remove(Path("lib.db"));  // gone: the open file goes on
+  EXPECT_FALSE(*reader->Poll());
+}
+
 TEST_F(LibraryReaderTest, MissingLibraryIsAClearError) {
   auto reader = LibraryReader::Open(Path("none.db"));
   ASSERT_FALSE(reader.ok());

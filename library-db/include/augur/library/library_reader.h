@@ -1,6 +1,12 @@
 // The service's view of the library: the enabled models, ready to run, and the rules,
 // reloaded whenever another process (augur-library) commits a change, without a
-// restart. Poll() costs one PRAGMA when nothing changed.
+// restart. Poll() costs one stat and one PRAGMA when nothing changed.
+//
+// A file moved over the open one (`mv new.db library.db`) is not followed: in WAL mode
+// the open file's write-ahead log stays under the path's name, and a connection to the
+// new file would read the old file's pages from it. The reader keeps the open file and
+// reports the replacement once; a restart takes the new file (the last connection to
+// close folds the log into the old file and removes it).
 //
 // A snapshot is immutable and shared: a consultation keeps using the snapshot it
 // started with while a newer one is loaded.
@@ -10,6 +16,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -48,16 +55,28 @@ class LibraryReader {
   static Result<LibraryReader> Open(const std::string& path);
 
   // Reloads when another connection committed since the last load. True when a new
-  // snapshot was loaded. A failed reload keeps the previous snapshot.
+  // snapshot was loaded. A failed reload keeps the previous snapshot. The first poll
+  // after the path came to name another file is an error saying so.
   Result<bool> Poll();
 
   std::shared_ptr<const LibrarySnapshot> snapshot() const { return snapshot_; }
 
  private:
-  LibraryReader(Library library, std::int64_t data_version, std::shared_ptr<const LibrarySnapshot> s)
-      : library_(std::move(library)), data_version_(data_version), snapshot_(std::move(s)) {}
+  // Which file a path names: device and inode.
+  struct FileId {
+    std::uint64_t device = 0, inode = 0;
+    bool operator==(const FileId&) const = default;
+  };
+  static std::optional<FileId> IdOf(const std::string& path);
+
+  LibraryReader(std::string path, std::optional<FileId> file, Library library, std::int64_t data_version,
+                std::shared_ptr<const LibrarySnapshot> s)
+      : path_(std::move(path)), file_(file), library_(std::move(library)), data_version_(data_version),
+        snapshot_(std::move(s)) {}
   static Result<std::shared_ptr<const LibrarySnapshot>> Load(Library& library, std::int64_t version);
 
+  std::string path_;
+  std::optional<FileId> file_;  // the file the path named when last looked at
   Library library_;
   std::int64_t data_version_;
   std::shared_ptr<const LibrarySnapshot> snapshot_;

@@ -140,45 +140,52 @@ Result<std::vector<Event>> ConsoleSubscriber::Poll(FleetView& fleet, std::chrono
   Impl& s = *impl_;
   const dds_return_t woke = dds_waitset_wait(s.waitset, nullptr, 0, DDS_MSECS(std::max<long long>(0, timeout.count())));
   if (woke < 0) return DdsError("waiting on the waitset", woke);
-  std::vector<Event> events;
-  const auto keep = [&](std::optional<Event> event) {
-    if (event) events.push_back(std::move(*event));
+  // Each event with the source time of the sample behind it: the topics are taken one
+  // after another, and sorted back into the order the services wrote them, a
+  // consultation's hypotheses come before the alarm it recognised.
+  std::vector<std::pair<dds_time_t, Event>> written;
+  const auto keep = [&](std::optional<Event> event, const dds_sample_info_t& info) {
+    if (event) written.emplace_back(info.source_timestamp, std::move(*event));
   };
   AUGUR_RETURN_IF_ERROR(s.Take<augur_wire_MonitorStatus>(
       s.status, "MonitorStatus", [&](const augur_wire_MonitorStatus& w, const dds_sample_info_t& info, const Arrival& at) {
         if (info.valid_data) {
           auto record = Copy(w);
           if (!record.ok()) return fleet.CountUnreadable();
-          keep(fleet.Observe(*record, at));
+          keep(fleet.Observe(*record, at), info);
         }
-        if (WriterGone(info)) keep(fleet.StatusGone(w.aircraft_id, at));
+        if (WriterGone(info)) keep(fleet.StatusGone(w.aircraft_id, at), info);
       }));
   AUGUR_RETURN_IF_ERROR(s.Take<augur_wire_Alarm>(
       s.alarm, "Alarm", [&](const augur_wire_Alarm& w, const dds_sample_info_t& info, const Arrival& at) {
         if (!info.valid_data) return;  // the status says when the service is gone
         auto record = Copy(w);
         if (!record.ok()) return fleet.CountUnreadable();
-        keep(fleet.Observe(*record, at));
+        keep(fleet.Observe(*record, at), info);
       }));
   AUGUR_RETURN_IF_ERROR(s.Take<augur_wire_Hypotheses>(
       s.hypotheses, "Hypotheses", [&](const augur_wire_Hypotheses& w, const dds_sample_info_t& info, const Arrival& at) {
         if (info.valid_data) {
           auto record = Copy(w);
           if (!record.ok()) return fleet.CountUnreadable();
-          keep(fleet.Observe(*record, at));
+          keep(fleet.Observe(*record, at), info);
         }
         if (WriterGone(info)) fleet.HypothesesGone(w.aircraft_id, w.consultation);
       }));
   AUGUR_RETURN_IF_ERROR(s.Take<augur_wire_ServiceHealth>(
       s.health, "ServiceHealth", [&](const augur_wire_ServiceHealth& w, const dds_sample_info_t& info, const Arrival& at) {
-        if (info.valid_data) keep(fleet.Observe(Copy(w), at));
-        if (WriterGone(info)) keep(fleet.ServiceGone(w.service_id, at));
+        if (info.valid_data) keep(fleet.Observe(Copy(w), at), info);
+        if (WriterGone(info)) keep(fleet.ServiceGone(w.service_id, at), info);
       }));
   if (s.telemetry > 0)
     AUGUR_RETURN_IF_ERROR(s.Take<augur_wire_Telemetry>(
         s.telemetry, "Telemetry", [&](const augur_wire_Telemetry& w, const dds_sample_info_t& info, const Arrival&) {
           if (info.valid_data) fleet.Observe(Copy(w));
         }));
+  std::stable_sort(written.begin(), written.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<Event> events;
+  events.reserve(written.size());
+  for (auto& [when, event] : written) events.push_back(std::move(event));
   return events;
 }
 

@@ -31,7 +31,6 @@ std::optional<long> Published(const std::string& output) {
 
 class CPublisherTest : public AugurSystemTest {
  protected:
-  int DomainSalt() const override { return 171; }
   void AwaitUp(ServiceObserver& observer, const ChildProcess& service) {
     ASSERT_TRUE(observer.ServiceUp(service.pid(), seconds(15))) << "the service never reported: " << service.Output();
   }

@@ -17,14 +17,12 @@
 #include "child_process.h"
 #include "process.h"
 #include "telemetry_reader.h"
+#include "test_domain.h"
 
 namespace augur::testing {
 namespace {
 
 constexpr auto kPatience = std::chrono::seconds(10);
-
-// 1..230, away from the other DDS tests' choice for the same process id.
-dds_domainid_t TestDomain() { return 1 + static_cast<dds_domainid_t>((getpid() + 53) % 230); }
 
 
 class ReplayTest : public TempDirTest {

@@ -21,7 +21,6 @@ using std::chrono::seconds;
 
 class ConsoleDdsTest : public AugurSystemTest {
  protected:
-  int DomainSalt() const override { return 191; }
   void SetUp() override {
     AugurSystemTest::SetUp();
     unsetenv("AUGUR_DOMAIN");

@@ -30,6 +30,7 @@
 #include "augur/wire_qos.h"
 #include "child_process.h"
 #include "process.h"
+#include "test_domain.h"
 
 namespace {
 
@@ -38,9 +39,7 @@ using Clock = std::chrono::steady_clock;
 
 constexpr auto kPatience = std::chrono::seconds(20);  // the waits end as soon as the data are in
 
-// 1..230 as in wire_test.cpp, 115 further on.
-dds_domainid_t TestDomain() { return 1 + static_cast<dds_domainid_t>((getpid() + 115) % 230); }
-
+using augur::testing::TestDomain;
 
 struct Received {
   augur_wire_Telemetry sample;

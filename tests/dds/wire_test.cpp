@@ -24,13 +24,13 @@
 
 #include "augur.h"
 #include "augur/wire_qos.h"
+#include "test_domain.h"
 
 namespace {
 
 constexpr dds_duration_t kPatience = DDS_SECS(2);
 
-// 1..230: the domain ids whose ports stay below 65536 with room to spare.
-dds_domainid_t TestDomain() { return 1 + static_cast<dds_domainid_t>(getpid() % 230); }
+using augur::testing::TestDomain;
 
 template <std::size_t N>
 void Copy(char (&to)[N], std::string_view from) {

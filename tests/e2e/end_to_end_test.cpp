@@ -29,8 +29,6 @@ constexpr const char* kRecognisedLine = "alarm aircraft=1 state=recognised";
 
 class EndToEndTest : public AugurSystemTest, public ::testing::WithParamInterface<std::string> {
  protected:
-  int DomainSalt() const override { return 13; }
-
   // Runs the flight fed by `publish` through the service with a following console; the
   // console's lines once the service has taken every sample and the console has shown
   // `last`.

@@ -21,14 +21,12 @@
 
 #include "child_process.h"
 #include "process.h"
+#include "test_domain.h"
 
 namespace augur::testing {
 
 class AugurSystemTest : public TempDirTest {
  protected:
-  // Test programs that ctest runs at once must not share a domain: each picks a salt.
-  virtual int DomainSalt() const { return 97; }
-
   void SetUp() override {
     TempDirTest::SetUp();
     setenv("CYCLONEDDS_URI", "file://" AUGUR_LOOPBACK_CONFIG, 1);
@@ -36,8 +34,7 @@ class AugurSystemTest : public TempDirTest {
     ASSERT_EQ(bootstrap.exit_code, 0) << bootstrap.output;
   }
 
-  // 1..230: the ids whose ports stay well below 65536.
-  dds_domainid_t DomainId() const { return 1 + static_cast<dds_domainid_t>((getpid() + DomainSalt()) % 230); }
+  dds_domainid_t DomainId() const { return TestDomain(); }
   std::string Domain() const { return std::to_string(DomainId()); }
   std::string Library() const { return Path("library.db"); }
 

@@ -7,6 +7,7 @@
 #include <tuple>
 
 #include "augur.h"
+#include "augur/dds_calls.h"
 #include "augur/wire_qos.h"
 #include "wire_copy.h"
 
@@ -16,19 +17,6 @@ namespace {
 // Samples per loan, and loans per reader per Poll.
 constexpr int kTakeBatch = 64;
 constexpr int kBatchesPerPoll = 16;
-
-Status DdsError(const std::string& what, dds_return_t code) { return Status::Internal(what + ": " + dds_strretcode(code)); }
-
-Result<dds_entity_t> Entity(dds_entity_t entity, const std::string& what) {
-  if (entity < 0) return DdsError(what, entity);
-  return entity;
-}
-
-// A QoS from wire_qos.h, freed when it goes out of scope.
-struct Qos {
-  dds_qos_t* qos;
-  ~Qos() { dds_delete_qos(qos); }
-};
 
 // Every sample, with data or not, says its instance's state: a writer that left while
 // a sample of it was still unread brings no sample of its own.
@@ -61,12 +49,12 @@ struct ConsoleSubscriber::Impl {
 
   Result<dds_entity_t> Reader(dds_entity_t subscriber, const dds_topic_descriptor_t* type, const char* name,
                               dds_qos_t* (*qos_of)()) {
-    Qos qos{qos_of()};
-    auto topic = Entity(dds_create_topic(participant, type, name, qos.qos, nullptr), std::string("creating topic ") + name);
+    DdsQos qos{qos_of()};
+    auto topic = DdsEntity(dds_create_topic(participant, type, name, qos.qos, nullptr), std::string("creating topic ") + name);
     if (!topic.ok()) return topic.status();
-    auto reader = Entity(dds_create_reader(subscriber, *topic, qos.qos, nullptr), std::string("creating the reader of ") + name);
+    auto reader = DdsEntity(dds_create_reader(subscriber, *topic, qos.qos, nullptr), std::string("creating the reader of ") + name);
     if (!reader.ok()) return reader.status();
-    auto condition = Entity(dds_create_readcondition(*reader, DDS_ANY_STATE), std::string("creating the read condition of ") + name);
+    auto condition = DdsEntity(dds_create_readcondition(*reader, DDS_ANY_STATE), std::string("creating the read condition of ") + name);
     if (!condition.ok()) return condition.status();
     if (dds_return_t rc = dds_waitset_attach(waitset, *condition, *reader); rc < 0)
       return DdsError(std::string("attaching the reader of ") + name + " to the waitset", rc);
@@ -99,15 +87,15 @@ ConsoleSubscriber::~ConsoleSubscriber() = default;
 
 Result<std::unique_ptr<ConsoleSubscriber>> ConsoleSubscriber::Create(const SubscriberOptions& options) {
   auto impl = std::make_unique<Impl>();
-  auto participant = Entity(dds_create_participant(options.domain, nullptr, nullptr),
+  auto participant = DdsEntity(dds_create_participant(options.domain, nullptr, nullptr),
                             "creating the DDS participant on domain " + std::to_string(options.domain) +
                                 " (is CYCLONEDDS_URI a valid configuration?)");
   if (!participant.ok()) return participant.status();
   impl->participant = *participant;
-  auto waitset = Entity(dds_create_waitset(impl->participant), "creating the waitset");
+  auto waitset = DdsEntity(dds_create_waitset(impl->participant), "creating the waitset");
   if (!waitset.ok()) return waitset.status();
   impl->waitset = *waitset;
-  auto outputs = Entity(dds_create_subscriber(impl->participant, nullptr, nullptr), "creating the subscriber");
+  auto outputs = DdsEntity(dds_create_subscriber(impl->participant, nullptr, nullptr), "creating the subscriber");
   if (!outputs.ok()) return outputs.status();
   for (auto [entity, type, name, qos_of] :
        {std::tuple{&impl->alarm, &augur_wire_Alarm_desc, AUGUR_WIRE_ALARM_TOPIC, &augur_wire_alarm_qos},
@@ -121,12 +109,12 @@ Result<std::unique_ptr<ConsoleSubscriber>> ConsoleSubscriber::Create(const Subsc
     *entity = *reader;
   }
   if (options.telemetry) {
-    Qos subscriber_qos{dds_create_qos()};
+    DdsQos subscriber_qos{dds_create_qos()};
     std::vector<const char*> partitions;
     for (const auto& p : options.telemetry_partitions) partitions.push_back(p.c_str());
     if (!partitions.empty())
       dds_qset_partition(subscriber_qos.qos, static_cast<std::uint32_t>(partitions.size()), partitions.data());
-    auto subscriber = Entity(dds_create_subscriber(impl->participant, subscriber_qos.qos, nullptr),
+    auto subscriber = DdsEntity(dds_create_subscriber(impl->participant, subscriber_qos.qos, nullptr),
                              "creating the Telemetry subscriber");
     if (!subscriber.ok()) return subscriber.status();
     auto reader = impl->Reader(*subscriber, &augur_wire_Telemetry_desc, AUGUR_WIRE_TELEMETRY_TOPIC, &SparklineTelemetryQos);

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "augur.h"
+#include "augur/dds_calls.h"
 #include "augur/wire_qos.h"
 #include "fleet.h"
 #include "wire_messages.h"
@@ -43,21 +44,6 @@ double WallSeconds() {
 
 Clock::duration Seconds(double s) { return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s)); }
 
-// A Cyclone return code as a Status naming the call.
-Status DdsError(const std::string& what, dds_return_t code) {
-  return Status::Internal(what + ": " + dds_strretcode(code));
-}
-
-Result<dds_entity_t> Entity(dds_entity_t entity, const std::string& what) {
-  if (entity < 0) return DdsError(what, entity);
-  return entity;
-}
-
-// A QoS from wire_qos.h, freed when it goes out of scope.
-struct Qos {
-  dds_qos_t* qos;
-  ~Qos() { dds_delete_qos(qos); }
-};
 
 }  // namespace
 
@@ -119,34 +105,34 @@ void ServiceNode::Impl::Write(dds_entity_t writer, const void* sample, const cha
 }
 
 Status ServiceNode::Impl::CreateEntities() {
-  auto p = Entity(dds_create_participant(static_cast<dds_domainid_t>(config.domain()), nullptr, nullptr),
+  auto p = DdsEntity(dds_create_participant(static_cast<dds_domainid_t>(config.domain()), nullptr, nullptr),
                   "creating the DDS participant on domain " + std::to_string(config.domain()) +
                       " (is CYCLONEDDS_URI a valid configuration?)");
   if (!p.ok()) return p.status();
   participant = *p;
   const auto topic = [&](const dds_topic_descriptor_t* type, const char* name, dds_qos_t* q) -> Result<dds_entity_t> {
-    Qos qos{q};
-    return Entity(dds_create_topic(participant, type, name, qos.qos, nullptr), std::string("creating topic ") + name);
+    DdsQos qos{q};
+    return DdsEntity(dds_create_topic(participant, type, name, qos.qos, nullptr), std::string("creating topic ") + name);
   };
   const auto writer = [&](dds_entity_t publisher, const dds_topic_descriptor_t* type, const char* name,
                           dds_qos_t* (*qos_of)()) -> Result<dds_entity_t> {
     auto t = topic(type, name, qos_of());
     if (!t.ok()) return t.status();
-    Qos qos{qos_of()};
-    return Entity(dds_create_writer(publisher, *t, qos.qos, nullptr), std::string("creating the writer of ") + name);
+    DdsQos qos{qos_of()};
+    return DdsEntity(dds_create_writer(publisher, *t, qos.qos, nullptr), std::string("creating the writer of ") + name);
   };
 
   // Telemetry: from the configured partitions, with the deadline after which a feed is stale.
-  Qos subscriber_qos{dds_create_qos()};
+  DdsQos subscriber_qos{dds_create_qos()};
   std::vector<const char*> partitions;
   for (const auto& name : config.partitions()) partitions.push_back(name.c_str());
   if (!partitions.empty())
     dds_qset_partition(subscriber_qos.qos, static_cast<std::uint32_t>(partitions.size()), partitions.data());
-  auto subscriber = Entity(dds_create_subscriber(participant, subscriber_qos.qos, nullptr), "creating the subscriber");
+  auto subscriber = DdsEntity(dds_create_subscriber(participant, subscriber_qos.qos, nullptr), "creating the subscriber");
   if (!subscriber.ok()) return subscriber.status();
   auto telemetry = topic(&augur_wire_Telemetry_desc, AUGUR_WIRE_TELEMETRY_TOPIC, augur_wire_telemetry_qos());
   if (!telemetry.ok()) return telemetry.status();
-  Qos reader_qos{augur_wire_telemetry_qos()};
+  DdsQos reader_qos{augur_wire_telemetry_qos()};
   dds_qset_deadline(reader_qos.qos, static_cast<dds_duration_t>(config.stale_after_s() * 1e9));
   // KEEP_ALL with room for one writer history per aircraft: when the ingest thread falls
   // behind, a full aircraft's next sample is refused and stays unacknowledged, so a
@@ -155,13 +141,13 @@ Status ServiceNode::Impl::CreateEntities() {
   // is not a matched policy: publishers are unaffected.
   dds_qset_history(reader_qos.qos, DDS_HISTORY_KEEP_ALL, 0);
   dds_qset_resource_limits(reader_qos.qos, DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED, AUGUR_WIRE_TELEMETRY_DEPTH);
-  auto r = Entity(dds_create_reader(*subscriber, *telemetry, reader_qos.qos, nullptr), "creating the Telemetry reader");
+  auto r = DdsEntity(dds_create_reader(*subscriber, *telemetry, reader_qos.qos, nullptr), "creating the Telemetry reader");
   if (!r.ok()) return r.status();
   reader = *r;
 
   // Alarm, Hypotheses, MonitorStatus, ServiceHealth: in the default partition, where
   // every console finds every instance's aircraft.
-  auto publisher = Entity(dds_create_publisher(participant, nullptr, nullptr), "creating the publisher");
+  auto publisher = DdsEntity(dds_create_publisher(participant, nullptr, nullptr), "creating the publisher");
   if (!publisher.ok()) return publisher.status();
   for (auto [entity, type, name, qos_of] :
        {std::tuple{&alarm_writer, &augur_wire_Alarm_desc, AUGUR_WIRE_ALARM_TOPIC, &augur_wire_alarm_qos},
@@ -175,11 +161,11 @@ Status ServiceNode::Impl::CreateEntities() {
     *entity = *w;
   }
 
-  auto ws = Entity(dds_create_waitset(participant), "creating the waitset");
+  auto ws = DdsEntity(dds_create_waitset(participant), "creating the waitset");
   if (!ws.ok()) return ws.status();
   waitset = *ws;
-  auto condition = Entity(dds_create_readcondition(reader, DDS_ANY_STATE), "creating the read condition");
-  auto guard = Entity(dds_create_guardcondition(participant), "creating the stop guard");
+  auto condition = DdsEntity(dds_create_readcondition(reader, DDS_ANY_STATE), "creating the read condition");
+  auto guard = DdsEntity(dds_create_guardcondition(participant), "creating the stop guard");
   if (!condition.ok()) return condition.status();
   if (!guard.ok()) return guard.status();
   telemetry_condition = *condition;

@@ -4,16 +4,12 @@
 #include <array>
 #include <utility>
 
+#include "augur/dds_calls.h"
+
 namespace augur::publishing {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-Status DdsError(std::string_view call, dds_return_t code, std::string_view about = {}) {
-  std::string message(call);
-  if (!about.empty()) message += " (" + std::string(about) + ")";
-  return Status::Internal(message + ": " + dds_strretcode(code));
-}
 
 // The slice of the time left to wait before `stop` is looked at again.
 dds_duration_t Slice(Clock::time_point deadline) {
@@ -27,7 +23,7 @@ Result<TelemetryWriter> TelemetryWriter::Open(dds_domainid_t domain, const std::
                                               const std::atomic<bool>& stop) {
   const dds_entity_t participant = dds_create_participant(domain, nullptr, nullptr);
   if (participant < 0)
-    return DdsError("dds_create_participant", participant, "domain " + std::to_string(domain));
+    return DdsError("dds_create_participant (domain " + std::to_string(domain) + ")", participant);
   TelemetryWriter writer(participant, stop);  // from here on, deletes the participant on error
 
   dds_qos_t* qos = augur_wire_telemetry_qos();
@@ -35,7 +31,7 @@ Result<TelemetryWriter> TelemetryWriter::Open(dds_domainid_t domain, const std::
       dds_create_topic(participant, &augur_wire_Telemetry_desc, AUGUR_WIRE_TELEMETRY_TOPIC, qos, nullptr);
   if (topic < 0) {
     dds_delete_qos(qos);
-    return DdsError("dds_create_topic", topic, AUGUR_WIRE_TELEMETRY_TOPIC);
+    return DdsError("dds_create_topic (" AUGUR_WIRE_TELEMETRY_TOPIC ")", topic);
   }
   dds_qos_t* publisher_qos = dds_create_qos();
   if (!partition.empty()) dds_qset_partition1(publisher_qos, partition.c_str());
@@ -43,11 +39,11 @@ Result<TelemetryWriter> TelemetryWriter::Open(dds_domainid_t domain, const std::
   dds_delete_qos(publisher_qos);
   if (publisher < 0) {
     dds_delete_qos(qos);
-    return DdsError("dds_create_publisher", publisher, "partition '" + partition + "'");
+    return DdsError("dds_create_publisher (partition '" + partition + "')", publisher);
   }
   writer.writer_ = dds_create_writer(publisher, topic, qos, nullptr);
   dds_delete_qos(qos);
-  if (writer.writer_ < 0) return DdsError("dds_create_writer", writer.writer_, AUGUR_WIRE_TELEMETRY_TOPIC);
+  if (writer.writer_ < 0) return DdsError("dds_create_writer (" AUGUR_WIRE_TELEMETRY_TOPIC ")", writer.writer_);
 
   if (const dds_return_t rc = dds_set_status_mask(writer.writer_, DDS_PUBLICATION_MATCHED_STATUS); rc < 0)
     return DdsError("dds_set_status_mask", rc);

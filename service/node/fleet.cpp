@@ -186,6 +186,21 @@ void Fleet::Apply(AircraftRecord& record, const MonitorEvent& event, FleetOutcom
 FleetOutcome Fleet::CheckFeeds(MonotonicTime now) {
   FleetOutcome outcome;
   const auto stale_after = std::chrono::duration<double>(config_.stale_after_s);
+  const auto forget_after = std::chrono::duration<double>(config_.forget_after_s);
+  for (auto it = aircraft_.begin(); it != aircraft_.end();) {
+    const auto& [id, record] = *it;
+    if (config_.forget_after_s <= 0 || now - record.last_arrival <= forget_after) {
+      ++it;
+      continue;
+    }
+    outcome.forgotten.push_back({id, record.consultations});
+    outcome.log.push_back(Prefix(id) + "forgotten: no sample for " +
+                          Seconds(std::chrono::duration<double>(now - record.last_arrival).count()) +
+                          " (forget_after_s " + Seconds(config_.forget_after_s) + "); a later sample starts afresh");
+    it = aircraft_.erase(it);
+  }
+  if (!outcome.forgotten.empty())
+    std::erase_if(order_, [this](AircraftId id) { return !aircraft_.contains(id); });
   for (auto& [id, record] : aircraft_) {
     if (record.feed != FeedState::kLive || now - record.last_arrival <= stale_after) continue;
     record.feed = FeedState::kStale;

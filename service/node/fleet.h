@@ -15,7 +15,9 @@
 //   accepted, the rows restart, counted;
 // - no sample for stale_after_s: the feed is STALE; no live writer: LOST; the
 //   monitor's state is kept, and the next sample makes the feed LIVE again;
-// - an aircraft once heard is kept (max_aircraft bounds the memory), LOST or not.
+// - no sample for forget_after_s (unless 0): the aircraft is forgotten, its monitor
+//   dropped (a landed aircraft no longer holds one of the max_aircraft places); a
+//   later sample starts a new monitor, as for an aircraft never heard.
 // Rejections are logged at their 1st, 10th, 100th, ... occurrence per aircraft and
 // cause (refusals of a full fleet: over the whole fleet, since the refused aircraft
 // are not kept), so a flood does not flood the log.
@@ -53,6 +55,7 @@ struct FleetConfig {
   int max_aircraft = 20000;
   double max_aircraft_rate_hz = 5000;
   double stale_after_s = 10;
+  double forget_after_s = 3600;  // 0: never
 };
 
 // Where an aircraft's alarm stands: the Alarm topic's content.
@@ -103,10 +106,17 @@ struct Publication {
   AircraftId aircraft;
 };
 
-// What one call changed: the publications in order, the log lines, and a failure of
-// the monitor itself (counted by the node as a service error).
+// An aircraft dropped from the fleet: its instances are to be unregistered.
+struct Forgotten {
+  AircraftId aircraft;
+  int consultations;  // the latest Hypotheses instance; 0 when none was published
+};
+
+// What one call changed: the publications in order, the aircraft forgotten, the log
+// lines, and a failure of the monitor itself (counted by the node as a service error).
 struct FleetOutcome {
   std::vector<Publication> publish;
+  std::vector<Forgotten> forgotten;
   std::vector<std::string> log;
   std::optional<Status> error;
 };
@@ -117,7 +127,8 @@ class Fleet {
       : library_(std::move(library)), config_(std::move(config)) {}
 
   FleetOutcome Ingest(const TelemetrySample& sample, MonotonicTime arrived);
-  // Feeds without a sample for stale_after_s become STALE.
+  // Feeds without a sample for stale_after_s become STALE; aircraft without one for
+  // forget_after_s are forgotten.
   FleetOutcome CheckFeeds(MonotonicTime now);
   // The aircraft's publisher is gone (no live writer).
   FleetOutcome FeedLost(AircraftId aircraft);

@@ -85,6 +85,8 @@ struct ServiceNode::Impl {
   Status CreateEntities();
   int TakeTelemetry();
   void Publish(const FleetOutcome& outcome);
+  void Unregister(const Forgotten& aircraft);
+  void UnregisterIfKnown(dds_entity_t writer, const void* key, const char* topic);
   void WriteStatus(const AircraftRecord& record, Clock::time_point now);
   void WriteHealth(Clock::time_point now);
   void RepublishStatusSlice(Clock::time_point now);
@@ -216,6 +218,7 @@ int ServiceNode::Impl::TakeTelemetry() {
 void ServiceNode::Impl::Publish(const FleetOutcome& outcome) {
   for (const auto& line : outcome.log) LogLine(line);
   if (outcome.error) Error(*outcome.error);
+  for (const Forgotten& aircraft : outcome.forgotten) Unregister(aircraft);
   for (const Publication& p : outcome.publish) {
     const AircraftRecord* record = fleet.Find(p.aircraft);
     if (!record) continue;
@@ -244,6 +247,27 @@ void ServiceNode::Impl::Publish(const FleetOutcome& outcome) {
         break;
     }
   }
+}
+
+// A forgotten aircraft's instances leave the writers' histories: consoles see them gone
+// and a late console does not receive them.
+void ServiceNode::Impl::Unregister(const Forgotten& aircraft) {
+  augur_wire_MonitorStatus status{};
+  status.aircraft_id = aircraft.aircraft;
+  UnregisterIfKnown(status_writer, &status, "MonitorStatus");
+  augur_wire_Alarm alarm{};
+  alarm.aircraft_id = aircraft.aircraft;
+  UnregisterIfKnown(alarm_writer, &alarm, "Alarm");
+  augur_wire_Hypotheses hypotheses{};
+  hypotheses.aircraft_id = aircraft.aircraft;
+  hypotheses.consultation = aircraft.consultations;
+  UnregisterIfKnown(hypotheses_writer, &hypotheses, "Hypotheses");
+}
+
+void ServiceNode::Impl::UnregisterIfKnown(dds_entity_t writer, const void* key, const char* topic) {
+  if (dds_lookup_instance(writer, key) == DDS_HANDLE_NIL) return;  // never written
+  if (dds_return_t rc = dds_unregister_instance(writer, key); rc < 0)
+    Error(DdsError(std::string("unregistering a forgotten aircraft's ") + topic, rc));
 }
 
 void ServiceNode::Impl::WriteStatus(const AircraftRecord& record, Clock::time_point now) {
@@ -310,7 +334,7 @@ Result<std::unique_ptr<ServiceNode>> ServiceNode::Create(const ServiceConfig& co
   }
   const DecisionMode mode = monitor->detector.mode;
   FleetConfig fleet{std::move(monitor).value(), config.max_aircraft(), config.max_aircraft_rate_hz(),
-                    config.stale_after_s()};
+                    config.stale_after_s(), config.forget_after_s()};
   auto impl = std::make_unique<Impl>(config, mode, std::move(library).value(), std::move(fleet));
   AUGUR_RETURN_IF_ERROR(impl->CreateEntities());
   return std::unique_ptr<ServiceNode>(new ServiceNode(std::move(impl)));

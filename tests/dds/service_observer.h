@@ -95,6 +95,14 @@ class ServiceObserver {
   std::optional<SeenStatus> Status(std::function<bool(const SeenStatus&)> wanted, std::chrono::seconds patience) {
     return Await<augur_wire_MonitorStatus>(status_, statuses, wanted, patience);
   }
+  // Until the MonitorStatus instance of `aircraft` has lost its writer (the service
+  // unregistered it, or is gone).
+  bool StatusGone(int aircraft, std::chrono::seconds patience) {
+    const std::function<bool(const SeenStatus&)> gone = [&](const SeenStatus& s) {
+      return s.aircraft == aircraft && !s.alive;
+    };
+    return Await<augur_wire_MonitorStatus>(status_, statuses, gone, patience, /*with_gone=*/true).has_value();
+  }
   std::optional<SeenHealth> Health(std::function<bool(const SeenHealth&)> wanted, std::chrono::seconds patience) {
     return Await<augur_wire_ServiceHealth>(health_, healths, wanted, patience);
   }
@@ -120,8 +128,10 @@ class ServiceObserver {
   }
 
   template <typename Wire, typename Seen>
+  // `with_gone`: an instance that lost its writer is seen too, as its key with `alive`
+  // false (only SeenStatus has it); otherwise such samples are passed over.
   std::optional<Seen> Await(dds_entity_t reader, std::vector<Seen>& history, const std::function<bool(const Seen&)>& wanted,
-                            std::chrono::seconds patience) {
+                            std::chrono::seconds patience, bool with_gone = false) {
     const dds_entity_t waitset = dds_create_waitset(participant_);
     const dds_entity_t condition = dds_create_readcondition(reader, DDS_ANY_STATE);
     dds_waitset_attach(waitset, condition, 0);
@@ -132,9 +142,10 @@ class ServiceObserver {
       dds_sample_info_t infos[64];
       const dds_return_t n = dds_take(reader, samples, infos, 64, 64);
       for (dds_return_t i = 0; i < n; ++i) {
-        if (!infos[i].valid_data) continue;
-        Seen seen = Copy(*static_cast<const Wire*>(samples[i]));
-        history.push_back(seen);
+        if (!infos[i].valid_data && !with_gone) continue;
+        Seen seen = Copy(*static_cast<const Wire*>(samples[i]));  // invalid: the key, the rest zero
+        if constexpr (requires { seen.alive; }) seen.alive = infos[i].valid_data;
+        if (infos[i].valid_data) history.push_back(seen);
         if (!found && wanted(seen)) found = seen;
       }
       if (n > 0) dds_return_loan(reader, samples, n);

@@ -81,8 +81,8 @@ TEST_F(ServiceTest, AccidentFlightRaisesTheAlarmAndRanksB747FirstAndLateConsoles
   EXPECT_NE(service.Output().find("stopped: 1 aircraft"), std::string::npos) << service.Output();
 }
 
-TEST_F(ServiceTest, AKilledPublisherIsLostWithinTheDeadlineAndTheAircraftKeepsItsState) {
-  ChildProcess service = Service({});
+TEST_F(ServiceTest, AKilledPublisherIsLostWithinTheDeadlineKeepingItsStateAndForgottenAfterForgetAfterS) {
+  ChildProcess service = Service({"--forget-after-s", "12"});
   ServiceObserver console(DomainId());
   AwaitUp(console, service);
   // 300x: B4's warm-up (200 rows of 6 s) takes 4 s.
@@ -91,15 +91,21 @@ TEST_F(ServiceTest, AKilledPublisherIsLostWithinTheDeadlineAndTheAircraftKeepsIt
       [](const SeenStatus& s) { return s.aircraft == 7 && s.state == augur_wire_MONITOR_NOMINAL; }, seconds(30));
   ASSERT_TRUE(live) << publisher.Output();
   ASSERT_TRUE(publisher.Signal(SIGKILL));
-  // Its liveliness lease (5 s) expires before the 10 s deadline: LOST, the stronger
-  // form of stale (no writer at all). Patience beyond the deadline for a loaded machine.
+  const auto killed = std::chrono::steady_clock::now();
+  // Its liveliness lease (5 s) expires before the configured 10 s deadline
+  // (stale_after_s): the feed is LOST, the stale feed that has no writer at all.
   const auto lost = console.Status([](const SeenStatus& s) { return s.aircraft == 7 && s.feed == augur_wire_FEED_LOST; },
                                    seconds(20));
   ASSERT_TRUE(lost) << service.Output();
-  const auto stale = lost;
-  EXPECT_EQ(stale->state, augur_wire_MONITOR_NOMINAL) << "a dead feed is not a finished flight: the monitor's state stays";
-  EXPECT_EQ(stale->current_model, "B4");
-  EXPECT_NE(service.Output().find("aircraft 7: "), std::string::npos);
+  EXPECT_LT(std::chrono::steady_clock::now() - killed, seconds(10)) << "not within the deadline";
+  EXPECT_EQ(lost->state, augur_wire_MONITOR_NOMINAL) << "a dead feed is not a finished flight: the monitor's state stays";
+  EXPECT_EQ(lost->current_model, "B4");
+  EXPECT_NE(service.Output().find("aircraft 7: feed LOST"), std::string::npos) << service.Output();
+  // 12 s after its last sample the aircraft is forgotten: its status instance is
+  // unregistered, and the service no longer counts it.
+  ASSERT_TRUE(console.StatusGone(7, seconds(20))) << service.Output();
+  EXPECT_NE(service.Output().find("aircraft 7: forgotten: no sample for"), std::string::npos) << service.Output();
+  EXPECT_TRUE(console.Health([](const SeenHealth& h) { return h.aircraft == 0; }, seconds(5)));
 }
 
 // This process is the publisher: a third party that sends every kind of bad input.

@@ -78,6 +78,7 @@ TEST(ServiceConfig, DefaultsAreTheProtosDocumentedValues) {
   EXPECT_EQ(defaults.health_period_s(), 2.0);
   EXPECT_EQ(defaults.library_poll_s(), 2.0);
   EXPECT_EQ(defaults.max_aircraft(), 20000);
+  EXPECT_EQ(defaults.forget_after_s(), 3600.0);
   EXPECT_EQ(defaults.max_aircraft_rate_hz(), 5000.0);
   EXPECT_TRUE(defaults.tune().empty());
 
@@ -251,6 +252,14 @@ TEST(ServiceConfig, StaleAfterBelowTheTelemetryDeadlineIsRefused) {
   EXPECT_TRUE(LoadServiceConfig({std::nullopt, With(kWithLibrary, "AUGUR_STALE_AFTER_S", "10"), nullptr}).ok());
 }
 
+TEST(ServiceConfig, ForgettingIsNeverOrNoSoonerThanStale) {
+  EXPECT_TRUE(LoadServiceConfig({std::nullopt, With(kWithLibrary, "AUGUR_FORGET_AFTER_S", "0"), nullptr}).ok());
+  EXPECT_TRUE(LoadServiceConfig({std::nullopt, With(kWithLibrary, "AUGUR_FORGET_AFTER_S", "10"), nullptr}).ok());
+  const std::string error = ErrorOf({std::nullopt, With(kWithLibrary, "AUGUR_FORGET_AFTER_S", "9"), nullptr});
+  EXPECT_EQ(error.rfind("forget_after_s", 0), 0u) << error;
+  EXPECT_TRUE(Contains(error, "AUGUR_FORGET_AFTER_S")) << error;
+}
+
 TEST(ServiceConfig, AnUnknownModeIsRefused) {
   EXPECT_EQ(ErrorOf({std::nullopt, With(kWithLibrary, "AUGUR_MODE", "fast"), nullptr}),
             "mode must be augur or thesis (is 'fast') [set by AUGUR_MODE]");
@@ -280,6 +289,7 @@ TEST(ServiceConfig, NonFiniteOrOutOfRangeNumbersInTheFileAreRefusedByField) {
       {"max_aircraft: 0", "max_aircraft"},         {"max_aircraft_rate_hz: nan", "max_aircraft_rate_hz"},
       {"service_id: -1", "service_id"},            {"partitions: \"\"", "partitions"},
       {"initial_model: \"\"", "initial_model"},
+      {"forget_after_s: 5", "forget_after_s"},     {"forget_after_s: -1", "forget_after_s"},
   };
   for (const auto& [line, field] : cases) {
     SCOPED_TRACE(line);
@@ -332,6 +342,7 @@ ServiceConfig EveryFieldSet() {
   config.set_max_aircraft_rate_hz(12.5);
   config.add_tune("drift_bits=3");
   config.add_tune("past_rows=150");
+  config.set_forget_after_s(7200);
   return config;
 }
 
@@ -346,7 +357,7 @@ TEST(ServiceConfig, TheFormattedConfigurationParsesBackToTheSameConfiguration) {
   ASSERT_TRUE(ValidateServiceConfig(config).ok()) << ValidateServiceConfig(config).message();
   const std::string text = FormatServiceConfig(config);
   EXPECT_TRUE(google::protobuf::util::MessageDifferencer::Equals(Reparsed(text), config)) << text;
-  // One field per line, each after its help: 13 comments and 15 values (two lists of 2).
+  // One field per line, each after its help: 14 comments and 16 values (two lists of 2).
   int comments = 0, values = 0;
   for (std::size_t start = 0; start < text.size();) {
     const std::size_t end = text.find('\n', start);
@@ -354,7 +365,7 @@ TEST(ServiceConfig, TheFormattedConfigurationParsesBackToTheSameConfiguration) {
     start = end + 1;
   }
   EXPECT_EQ(comments, ServiceConfig::descriptor()->field_count());
-  EXPECT_EQ(values, 15);
+  EXPECT_EQ(values, 16);
   // The same file is a configuration file the service reads.
   auto loaded = LoadServiceConfig({WriteFile("printed.conf", text), {}, nullptr});
   ASSERT_TRUE(loaded.ok()) << loaded.status().message();
@@ -392,6 +403,7 @@ TEST(ServiceConfig, HelpNamesEveryFieldsFlagAndEnvironmentVariable) {
       {"max-aircraft", "AUGUR_MAX_AIRCRAFT", false},
       {"max-aircraft-rate-hz", "AUGUR_MAX_AIRCRAFT_RATE_HZ", false},
       {"tune", "AUGUR_TUNE", true},
+      {"forget-after-s", "AUGUR_FORGET_AFTER_S", false},
   };
   ASSERT_EQ(ServiceConfig::descriptor()->field_count(), static_cast<int>(std::size(expected)));
   const auto& options = ConfigOptions();

@@ -359,6 +359,52 @@ TEST(Fleet, AFeedWithoutALivePublisherIsLostUntilItsNextSample) {
   EXPECT_EQ(Record(fleet, 5).feed, FeedState::kLive);
 }
 
+TEST(Fleet, AnAircraftWithoutASampleForForgetAfterSIsForgottenAndStartsAfreshOnItsNextSample) {
+  FleetConfig config = Config();
+  config.forget_after_s = 60;
+  Fleet fleet(Library(), config);
+  ManualClock clock;
+  for (int t = 100; t < 110; ++t) Ingest(fleet, At(t, 5), clock.now);
+  Ingest(fleet, At(100, 6), clock.now);
+  ASSERT_EQ(Record(fleet, 5).monitor.samples_seen(), 10);
+
+  clock.Advance(30);
+  Ingest(fleet, At(101, 6), clock.now);  // aircraft 6 goes on
+  clock.Advance(30);                      // 5: exactly forget_after_s, still kept (and stale)
+  EXPECT_TRUE(fleet.CheckFeeds(clock.now).forgotten.empty());
+  ASSERT_NE(fleet.Find(5), nullptr);
+
+  clock.Advance(1);
+  const FleetOutcome gone = fleet.CheckFeeds(clock.now);
+  ASSERT_EQ(gone.forgotten.size(), 1u);
+  EXPECT_EQ(gone.forgotten[0].aircraft, 5);
+  EXPECT_EQ(gone.forgotten[0].consultations, 0);
+  EXPECT_EQ(gone.log,
+            (Lines{"aircraft 5: forgotten: no sample for 61 s (forget_after_s 60 s); a later sample starts afresh"}));
+  EXPECT_EQ(fleet.Find(5), nullptr);
+  EXPECT_EQ(fleet.order(), (std::vector<AircraftId>{6}));
+  EXPECT_EQ(Record(fleet, 6).monitor.samples_seen(), 2);  // untouched
+  EXPECT_TRUE(fleet.CheckFeeds(clock.now).forgotten.empty());  // said once
+
+  // Back: a new monitor, as for an aircraft never heard.
+  const FleetOutcome back = Ingest(fleet, At(200, 5), clock.now);
+  EXPECT_EQ(back.log, (Lines{"aircraft 5: new aircraft, watching with B4 (2 monitored)"}));
+  EXPECT_EQ(Record(fleet, 5).monitor.samples_seen(), 1);
+  EXPECT_EQ(Record(fleet, 5).monitor.state(), MonitorState::kWarmingUp);
+  EXPECT_EQ(fleet.order(), (std::vector<AircraftId>{6, 5}));
+}
+
+TEST(Fleet, AForgetAfterOfZeroKeepsEveryAircraft) {
+  FleetConfig config = Config();
+  config.forget_after_s = 0;
+  Fleet fleet(Library(), config);
+  ManualClock clock;
+  Ingest(fleet, At(100, 5), clock.now);
+  clock.Advance(30 * 86400.0);
+  EXPECT_TRUE(fleet.CheckFeeds(clock.now).forgotten.empty());
+  EXPECT_NE(fleet.Find(5), nullptr);
+}
+
 TEST(Fleet, AStaleFeedCanBeLost) {
   Fleet fleet(Library(), Config());
   ManualClock clock;

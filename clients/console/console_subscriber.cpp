@@ -129,8 +129,9 @@ Result<std::vector<Event>> ConsoleSubscriber::Poll(FleetView& fleet, std::chrono
   const dds_return_t woke = dds_waitset_wait(s.waitset, nullptr, 0, DDS_MSECS(std::max<long long>(0, timeout.count())));
   if (woke < 0) return DdsError("waiting on the waitset", woke);
   // Each event with the source time of the sample behind it: the topics are taken one
-  // after another, and sorted back into the order the services wrote them, a
-  // consultation's hypotheses come before the alarm it recognised.
+  // after another, and sorted back into the order each service wrote them (each stamps
+  // with its host's clock), a consultation's hypotheses before the alarm it
+  // recognised. Equal stamps keep the take order, which is the service's write order.
   std::vector<std::pair<dds_time_t, Event>> written;
   const auto keep = [&](std::optional<Event> event, const dds_sample_info_t& info) {
     if (event) written.emplace_back(info.source_timestamp, std::move(*event));
@@ -144,13 +145,6 @@ Result<std::vector<Event>> ConsoleSubscriber::Poll(FleetView& fleet, std::chrono
         }
         if (WriterGone(info)) keep(fleet.StatusGone(w.aircraft_id, at), info);
       }));
-  AUGUR_RETURN_IF_ERROR(s.Take<augur_wire_Alarm>(
-      s.alarm, "Alarm", [&](const augur_wire_Alarm& w, const dds_sample_info_t& info, const Arrival& at) {
-        if (!info.valid_data) return;  // the status says when the service is gone
-        auto record = Copy(w);
-        if (!record.ok()) return fleet.CountUnreadable();
-        keep(fleet.Observe(*record, at), info);
-      }));
   AUGUR_RETURN_IF_ERROR(s.Take<augur_wire_Hypotheses>(
       s.hypotheses, "Hypotheses", [&](const augur_wire_Hypotheses& w, const dds_sample_info_t& info, const Arrival& at) {
         if (info.valid_data) {
@@ -159,6 +153,13 @@ Result<std::vector<Event>> ConsoleSubscriber::Poll(FleetView& fleet, std::chrono
           keep(fleet.Observe(*record, at), info);
         }
         if (WriterGone(info)) fleet.HypothesesGone(w.aircraft_id, w.consultation);
+      }));
+  AUGUR_RETURN_IF_ERROR(s.Take<augur_wire_Alarm>(
+      s.alarm, "Alarm", [&](const augur_wire_Alarm& w, const dds_sample_info_t& info, const Arrival& at) {
+        if (!info.valid_data) return;  // the status says when the service is gone
+        auto record = Copy(w);
+        if (!record.ok()) return fleet.CountUnreadable();
+        keep(fleet.Observe(*record, at), info);
       }));
   AUGUR_RETURN_IF_ERROR(s.Take<augur_wire_ServiceHealth>(
       s.health, "ServiceHealth", [&](const augur_wire_ServiceHealth& w, const dds_sample_info_t& info, const Arrival& at) {

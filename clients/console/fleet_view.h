@@ -16,8 +16,8 @@
 //   for the first time or with a new process id, a service whose error count grew, a
 //   writer gone. The periodic republishing of the same state says nothing.
 // - a consultation older than the latest is ignored (its instance was superseded),
-//   unless the aircraft's status writer went away since: a restarted service numbers
-//   its consultations from 1 again.
+//   unless the aircraft's status writer went away since: a restarted service, or one
+//   that forgot the aircraft, numbers its consultations from 1 again.
 // - when `only` is not empty, samples of other aircraft are ignored (services never).
 // - sorting (Sorted): raised alarms first, then unrecognised, then recognised, then
 //   aircraft whose picture is not live (stale, lost, gone, no status yet), then the

@@ -91,7 +91,7 @@ struct HypothesisRecord {
 
 struct HypothesesRecord {
   AircraftId aircraft = 0;
-  int consultation = 0;                 // 1, 2, ... per aircraft since the service started
+  int consultation = 0;                 // 1, 2, ... per aircraft since its service started monitoring it
   double time_s = 0;                    // sample time
   DecisionMode mode = DecisionMode::kAugur;
   bool complete = false;

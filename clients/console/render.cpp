@@ -301,7 +301,7 @@ void RenderHelp(const FleetView& fleet, const RenderContext& context, Screen& sc
       Line("  STATE   the monitor's pipeline: warming up, nominal, alarm, stabilising, collecting, consulting,"),
       Line("          recognised, unrecognised"),
       Line("  FEED    live and the age of the last sample; STALE: no sample within the service's deadline;"),
-      Line("          LOST: the publisher is gone; GONE: the service that monitored it is gone"),
+      Line("          LOST: the publisher is gone; GONE: the service that monitored it is gone or forgot it"),
       Line("  MODEL   the library model watching the aircraft"),
       Line("  ALARM   RAISED at the sample time of the row that raised it; RECOGNISED as a library model;"),
       Line("          UNRECOGNISED: no library model explains it"),

@@ -249,10 +249,11 @@ Status ValidateServiceConfig(const ServiceConfig& config) {
   AUGUR_RETURN_IF_ERROR(InRange("library_poll_s", config.library_poll_s(), 0.05, 3600, " s"));
   AUGUR_RETURN_IF_ERROR(InRange("max_aircraft", config.max_aircraft(), 1, 1000000));
   AUGUR_RETURN_IF_ERROR(InRange("max_aircraft_rate_hz", config.max_aircraft_rate_hz(), 0.01, 1e9, " Hz"));
+  // Independent of stale_after_s: an aircraft may be forgotten before it would be stale.
   constexpr double kMonth_s = 30 * 86400.0;
-  if (const double forget = config.forget_after_s(); forget != 0 && !(forget >= config.stale_after_s() && forget <= kMonth_s))
-    return Status::InvalidArgument("forget_after_s must be 0 (never) or " + Number(config.stale_after_s()) +
-                                   " (stale_after_s).." + Number(kMonth_s) + " s (is " + Number(forget) + ")");
+  if (const double forget = config.forget_after_s(); forget != 0 && !(forget >= deadline_s && forget <= kMonth_s))
+    return Status::InvalidArgument("forget_after_s must be 0 (never) or " + Number(deadline_s) + ".." +
+                                   Number(kMonth_s) + " s (is " + Number(forget) + ")");
   auto monitor = MonitorConfigFrom(config);
   return monitor.ok() ? Status::Ok() : monitor.status();
 }

@@ -86,7 +86,7 @@ struct ServiceNode::Impl {
   int TakeTelemetry();
   void Publish(const FleetOutcome& outcome);
   void Unregister(const Forgotten& aircraft);
-  void UnregisterIfKnown(dds_entity_t writer, const void* key, const char* topic);
+  void Unregister(dds_entity_t writer, const void* key, const char* topic);
   void WriteStatus(const AircraftRecord& record, Clock::time_point now);
   void WriteHealth(Clock::time_point now);
   void RepublishStatusSlice(Clock::time_point now);
@@ -250,22 +250,23 @@ void ServiceNode::Impl::Publish(const FleetOutcome& outcome) {
 }
 
 // A forgotten aircraft's instances leave the writers' histories: consoles see them gone
-// and a late console does not receive them.
+// and a late console does not receive them. Its MonitorStatus and Alarm were written
+// when it was first heard; its Hypotheses only if it was consulted.
 void ServiceNode::Impl::Unregister(const Forgotten& aircraft) {
   augur_wire_MonitorStatus status{};
   status.aircraft_id = aircraft.aircraft;
-  UnregisterIfKnown(status_writer, &status, "MonitorStatus");
+  Unregister(status_writer, &status, "MonitorStatus");
   augur_wire_Alarm alarm{};
   alarm.aircraft_id = aircraft.aircraft;
-  UnregisterIfKnown(alarm_writer, &alarm, "Alarm");
+  Unregister(alarm_writer, &alarm, "Alarm");
+  if (aircraft.consultations == 0) return;
   augur_wire_Hypotheses hypotheses{};
   hypotheses.aircraft_id = aircraft.aircraft;
   hypotheses.consultation = aircraft.consultations;
-  UnregisterIfKnown(hypotheses_writer, &hypotheses, "Hypotheses");
+  Unregister(hypotheses_writer, &hypotheses, "Hypotheses");
 }
 
-void ServiceNode::Impl::UnregisterIfKnown(dds_entity_t writer, const void* key, const char* topic) {
-  if (dds_lookup_instance(writer, key) == DDS_HANDLE_NIL) return;  // never written
+void ServiceNode::Impl::Unregister(dds_entity_t writer, const void* key, const char* topic) {
   if (dds_return_t rc = dds_unregister_instance(writer, key); rc < 0)
     Error(DdsError(std::string("unregistering a forgotten aircraft's ") + topic, rc));
 }

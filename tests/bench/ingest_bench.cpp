@@ -69,6 +69,7 @@
 #include "augur/wire_qos.h"
 #include "child_process.h"
 #include "ingest_probe.h"
+#include "test_domain.h"
 #include "process_figures.h"
 
 namespace augur::bench {
@@ -97,8 +98,9 @@ Parts (--parts, all by default):
              the sample that completed the alarm's row to the Alarm's receipt
 
 The service runs as a child process (its log in the work folder), CYCLONEDDS_URI is
-the repository's deploy/cyclonedds-loopback.xml, the domain id is derived from the
-process id (1..230). Run one benchmark at a time: the figures are the machine's.
+the repository's deploy/cyclonedds-loopback.xml, the domain id a free one of 1..230
+(claimed as the tests claim theirs). Run one benchmark at a time: the figures are the
+machine's.
 )";
 
 const std::vector<cli::Option> kOptions = {
@@ -126,7 +128,7 @@ const std::vector<cli::Option> kOptions = {
     {"bench-cyclone", "XML", "more Cyclone configuration for the bench's own participant only, e.g. "
                              "'<Internal><Watermarks><WhcHigh>2MB</WhcHigh></Watermarks></Internal>' (a tuned publisher)"},
     {"db", "FILE", "the mask library (default: bootstrapped afresh into the work folder)"},
-    {"domain", "N", "DDS domain id (default 1 + (pid + 151) % 230)"},
+    {"domain", "N", "DDS domain id (default: a free one, claimed as the tests claim theirs)"},
     {"keep", "DIR", "work folder to keep (service and ddsperf logs); default a temporary one, removed"},
     {"json", "", "print the figures as JSON instead of tables"},
     {"help", "", "show this help"},
@@ -268,8 +270,8 @@ double WrittenAt(const Published& p, dds_time_t wall_ns) {
 constexpr auto kBatchPeriod = milliseconds(1);
 
 // Writes the streams in the order of their schedules; at steady_after_s calls
-// on_steady() once (the CPU reading of the steady part). `batched`: the process writes
-// with Cyclone's write batching on (dds_write_set_batch, as ddsperf does) and the bench
+// on_steady() once (the CPU reading of the steady part). `batched`: the writer was
+// created with Cyclone's write batching on (dds_write_set_batch, as ddsperf does) and the bench
 // flushes whenever it has caught up with its schedule, then sleeps at least
 // kBatchPeriod, so what falls due meanwhile leaves in a few datagrams (a gateway that
 // forwards its aircraft every millisecond); otherwise every sample leaves in a datagram
@@ -998,7 +1000,6 @@ int Main(int argc, char** argv) {
 
   Setup setup;
   if (!number("status-period-s", setup.status_period_s, 0.05)) return bad("--status-period-s: not a number");
-  setup.domain = 1 + static_cast<dds_domainid_t>((::getpid() + 151) % 230);
   if (auto d = args->Value("domain")) {
     try {
       setup.domain = static_cast<dds_domainid_t>(std::stoi(*d));
@@ -1006,6 +1007,8 @@ int Main(int argc, char** argv) {
       return bad("--domain: not an integer");
     }
     if (setup.domain > 230) return bad("--domain must be 0..230");
+  } else {
+    setup.domain = testing::TestDomain();
   }
   bool remove_work_dir = false;
   if (auto keep = args->Value("keep")) {

@@ -252,12 +252,13 @@ TEST(ServiceConfig, StaleAfterBelowTheTelemetryDeadlineIsRefused) {
   EXPECT_TRUE(LoadServiceConfig({std::nullopt, With(kWithLibrary, "AUGUR_STALE_AFTER_S", "10"), nullptr}).ok());
 }
 
-TEST(ServiceConfig, ForgettingIsNeverOrNoSoonerThanStale) {
+TEST(ServiceConfig, ForgettingIsNeverOrNoSoonerThanTheTelemetryDeadline) {
   EXPECT_TRUE(LoadServiceConfig({std::nullopt, With(kWithLibrary, "AUGUR_FORGET_AFTER_S", "0"), nullptr}).ok());
   EXPECT_TRUE(LoadServiceConfig({std::nullopt, With(kWithLibrary, "AUGUR_FORGET_AFTER_S", "10"), nullptr}).ok());
   const std::string error = ErrorOf({std::nullopt, With(kWithLibrary, "AUGUR_FORGET_AFTER_S", "9"), nullptr});
-  EXPECT_EQ(error.rfind("forget_after_s", 0), 0u) << error;
-  EXPECT_TRUE(Contains(error, "AUGUR_FORGET_AFTER_S")) << error;
+  EXPECT_EQ(error, "forget_after_s must be 0 (never) or 10..2592000 s (is 9) [set by AUGUR_FORGET_AFTER_S]");
+  // A configuration older than the setting, with a long stale_after_s, still starts.
+  EXPECT_TRUE(LoadServiceConfig({std::nullopt, With(kWithLibrary, "AUGUR_STALE_AFTER_S", "7200"), nullptr}).ok());
 }
 
 TEST(ServiceConfig, AnUnknownModeIsRefused) {

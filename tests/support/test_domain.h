@@ -25,7 +25,8 @@ inline dds_domainid_t TestDomain() {
     for (int k = 0; k < kIds; ++k) {
       const int id = 1 + (static_cast<int>(getpid()) + k) % kIds;
       const std::string path = "/tmp/augur-test-domain-" + std::to_string(id) + ".lock";
-      const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
+      // Read-only is enough for flock, and opens a file another user created.
+      const int fd = ::open(path.c_str(), O_RDONLY | O_CREAT | O_CLOEXEC, 0666);
       if (fd < 0) continue;
       if (::flock(fd, LOCK_EX | LOCK_NB) == 0) return static_cast<dds_domainid_t>(id);  // kept open: the claim
       ::close(fd);

@@ -199,8 +199,13 @@ FleetOutcome Fleet::CheckFeeds(MonotonicTime now) {
                           " (forget_after_s " + Seconds(config_.forget_after_s) + "); a later sample starts afresh");
     it = aircraft_.erase(it);
   }
-  if (!outcome.forgotten.empty())
+  if (!outcome.forgotten.empty()) {
+    // The round of republishing goes on where it was: past the ones left before it.
+    const auto next = order_.begin() + static_cast<std::ptrdiff_t>(std::min(republish_next_, order_.size()));
+    republish_next_ -= static_cast<std::size_t>(
+        std::count_if(order_.begin(), next, [this](AircraftId id) { return !aircraft_.contains(id); }));
     std::erase_if(order_, [this](AircraftId id) { return !aircraft_.contains(id); });
+  }
   for (auto& [id, record] : aircraft_) {
     if (record.feed != FeedState::kLive || now - record.last_arrival <= stale_after) continue;
     record.feed = FeedState::kStale;
@@ -210,6 +215,15 @@ FleetOutcome Fleet::CheckFeeds(MonotonicTime now) {
                           Seconds(config_.stale_after_s) + ")");
   }
   return outcome;
+}
+
+std::vector<AircraftId> Fleet::NextToRepublish(std::size_t count) {
+  std::vector<AircraftId> due;
+  for (std::size_t k = 0; k < std::min(count, order_.size()); ++k, ++republish_next_) {
+    if (republish_next_ >= order_.size()) republish_next_ = 0;
+    due.push_back(order_[republish_next_]);
+  }
+  return due;
 }
 
 FleetOutcome Fleet::FeedLost(AircraftId aircraft) {

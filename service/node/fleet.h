@@ -139,6 +139,9 @@ class Fleet {
   const AircraftRecord* Find(AircraftId aircraft) const;
   // The aircraft ids in the order they were first heard.
   const std::vector<AircraftId>& order() const { return order_; }
+  // The next `count` aircraft of a round over order() (each once while count <= the
+  // fleet), where the last call stopped: the periodic republishing of every status.
+  std::vector<AircraftId> NextToRepublish(std::size_t count);
   std::int64_t refused_fleet_full() const { return refused_fleet_full_; }
   std::int64_t samples_rejected() const { return samples_rejected_; }
   const FleetConfig& config() const { return config_; }
@@ -153,6 +156,7 @@ class Fleet {
   FleetConfig config_;
   std::unordered_map<AircraftId, AircraftRecord> aircraft_;
   std::vector<AircraftId> order_;
+  std::size_t republish_next_ = 0;  // into order_
   std::int64_t refused_fleet_full_ = 0;
   std::int64_t failed_starts_ = 0;
   std::int64_t samples_rejected_ = 0;

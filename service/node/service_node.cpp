@@ -67,7 +67,6 @@ struct ServiceNode::Impl {
   dds_entity_t alarm_writer = 0, hypotheses_writer = 0, status_writer = 0, health_writer = 0;
 
   double up_since_utc_s = WallSeconds();
-  std::size_t status_cursor = 0;  // into fleet.order(): the next aircraft to republish
   double status_budget = 0;       // statuses due but not yet republished
   std::int64_t taken_since_health = 0;
   Clock::time_point last_health = Clock::now();
@@ -277,16 +276,12 @@ void ServiceNode::Impl::WriteStatus(const AircraftRecord& record, Clock::time_po
 }
 
 void ServiceNode::Impl::RepublishStatusSlice(Clock::time_point now) {
-  const auto& order = fleet.order();
   // The share of the fleet due in this slice, its fraction carried to the next.
   status_budget += std::chrono::duration<double>(kStatusSlice).count() / config.status_period_s() *
-                   static_cast<double>(order.size());
-  const auto count = std::min(order.size(), static_cast<std::size_t>(status_budget));
+                   static_cast<double>(fleet.order().size());
+  const auto count = std::min(fleet.order().size(), static_cast<std::size_t>(status_budget));
   status_budget -= static_cast<double>(count);
-  for (std::size_t k = 0; k < count; ++k, ++status_cursor) {
-    if (status_cursor >= order.size()) status_cursor = 0;
-    WriteStatus(*fleet.Find(order[status_cursor]), now);
-  }
+  for (const AircraftId id : fleet.NextToRepublish(count)) WriteStatus(*fleet.Find(id), now);
 }
 
 void ServiceNode::Impl::WriteHealth(Clock::time_point now) {

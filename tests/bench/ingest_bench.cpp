@@ -89,7 +89,9 @@ Parts (--parts, all by default):
              its resident memory before the first aircraft and at the end, per aircraft
   max-rate   1000 aircraft, the rate doubling from 10 Hz each, then bisected: the
              highest total rate the bench offered in full with no sample lost and >= 98 %
-             of it taken (--max-rate-writes: a datagram per sample, or Cyclone's write
+             of it taken (a step the bench could not offer in full is run once more),
+             and the most the service took in any step where it kept up with what was
+             offered (--max-rate-writes: a datagram per sample, or Cyclone's write
              batching as ddsperf writes); ddsperf's reliable throughput on the same
              configuration and sample size beside it (its defaults, and reading as the
              service does)
@@ -723,6 +725,7 @@ struct MaxRateStep {
   double rate_hz;
   RunFigures figures;
   bool passed;
+  bool kept_up;  // the service lost, refused and left nothing of what was offered
   std::string why;
 };
 
@@ -733,38 +736,54 @@ MaxRateStep MaxRateRun(Probe& probe, const Setup& setup, const Config& config,
                              std::string(batched ? "batched-" : "plain-") + FleetName(config.max_rate_aircraft, rate_hz),
                              false, batched),
                    true,
+                   true,
                    ""};
   const RunFigures& f = step.figures;
   std::vector<std::string> why;
   if (f.lost != 0) why.push_back(std::to_string(f.lost) + " lost");
   if (f.rejected != 0) why.push_back(std::to_string(f.rejected) + " rejected");
   if (f.statuses_missing != 0) why.push_back(std::to_string(f.statuses_missing) + " statuses missing");
-  if (f.offered_per_s < 0.98 * f.offered_target_per_s)
-    why.push_back("offered only " + Format("%.1f", 100 * f.offered_per_s / f.offered_target_per_s) + " %");
   if (f.taken_per_s < 0.98 * f.offered_matched_per_s)
     why.push_back("taken " + Format("%.1f", 100 * f.taken_per_s / std::max(1.0, f.offered_matched_per_s)) +
                   " % of offered");
+  step.kept_up = why.empty();
+  if (f.offered_per_s < 0.98 * f.offered_target_per_s)
+    why.push_back("offered only " + Format("%.1f", 100 * f.offered_per_s / f.offered_target_per_s) + " %");
   step.passed = why.empty();
   for (const auto& w : why) step.why += (step.why.empty() ? "" : ", ") + w;
   return step;
 }
 
 // The rate per aircraft doubled until a step fails, then bisected between the last
-// step that passed and the first that failed.
+// step that passed and the first that failed. A step that fails only because the bench
+// offered too little (the machine is shared) is run once more before it counts.
 struct Ladder {
   bool batched;
   std::vector<MaxRateStep> steps;
   std::optional<double> best_hz;
   double best_per_s(int aircraft) const { return best_hz ? *best_hz * aircraft : 0; }
+  // The most the service took in a step where it kept up with all that was offered,
+  // whether or not the bench offered its target: a lower bound of what it sustains.
+  double kept_up_per_s() const {
+    double most = 0;
+    for (const auto& st : steps)
+      if (st.kept_up) most = std::max(most, st.figures.taken_per_s);
+    return most;
+  }
 };
 
 Ladder MaxRateLadder(Probe& probe, const Setup& setup, const Config& config,
                      const std::vector<augur_wire_Telemetry>& normal, bool batched) {
   Ladder ladder{batched, {}, std::nullopt};
+  const auto run = [&](double hz) {
+    ladder.steps.push_back(MaxRateRun(probe, setup, config, normal, hz, batched));
+    if (!ladder.steps.back().passed && ladder.steps.back().kept_up)
+      ladder.steps.push_back(MaxRateRun(probe, setup, config, normal, hz, batched));
+    return ladder.steps.back().passed;
+  };
   std::optional<double> failed_hz;
   for (double hz = config.max_rate_start_hz; hz <= config.max_rate_limit_hz * 1.0001; hz *= 2) {
-    ladder.steps.push_back(MaxRateRun(probe, setup, config, normal, hz, batched));
-    if (!ladder.steps.back().passed) {
+    if (!run(hz)) {
       failed_hz = hz;
       break;
     }
@@ -773,8 +792,7 @@ Ladder MaxRateLadder(Probe& probe, const Setup& setup, const Config& config,
   for (int k = 0; k < config.max_rate_refine && failed_hz; ++k) {
     const double low = ladder.best_hz.value_or(0), hz = std::round((low + *failed_hz) / 2);
     if (hz <= low || hz >= *failed_hz) break;
-    ladder.steps.push_back(MaxRateRun(probe, setup, config, normal, hz, batched));
-    if (ladder.steps.back().passed)
+    if (run(hz))
       ladder.best_hz = hz;
     else
       failed_hz = hz;
@@ -1086,6 +1104,7 @@ int Main(int argc, char** argv) {
         w.BeginObject();
         w.Key("writes").String(ladder.batched ? "batched" : "plain");
         w.Key("highest_passed_samples_per_s").Number(ladder.best_per_s(config.max_rate_aircraft));
+        w.Key("most_kept_up_samples_per_s").Number(ladder.kept_up_per_s());
         w.Key("steps").BeginArray();
         for (const auto& st : ladder.steps) {
           w.BeginObject();
@@ -1168,7 +1187,7 @@ int Main(int argc, char** argv) {
                       Threads(st.figures.bench_cores_by_thread).c_str());
         std::printf("  highest passed: %.0f samples/s", ladder.best_per_s(config.max_rate_aircraft));
         if (ladder.best_hz) std::printf(" (%g Hz x %d aircraft)", *ladder.best_hz, config.max_rate_aircraft);
-        std::printf("\n");
+        std::printf("; the most taken with nothing lost, refused or left: %.0f samples/s\n", ladder.kept_up_per_s());
       }
       for (const DdsperfFigures& d : ddsperfs) {
         if (!d.ran) {
@@ -1183,9 +1202,11 @@ int Main(int argc, char** argv) {
                     d.sub_exit, d.pub_exit);
         for (const auto& c : d.commands) std::printf("    %s\n", c.c_str());
         for (const Ladder& ladder : ladders)
-          std::printf("    service (%s writes) / ddsperf (%s): %.0f / %.0f = %.2f (target >= 0.5)\n",
+          std::printf("    service (%s writes) / ddsperf (%s): highest passed %.0f / %.0f = %.2f, most taken %.0f / %.0f = "
+                      "%.2f (target >= 0.5)\n",
                       ladder.batched ? "batched" : "plain", d.label.c_str(), ladder.best_per_s(config.max_rate_aircraft),
-                      d.rate_per_s, ladder.best_per_s(config.max_rate_aircraft) / d.rate_per_s);
+                      d.rate_per_s, ladder.best_per_s(config.max_rate_aircraft) / d.rate_per_s, ladder.kept_up_per_s(),
+                      d.rate_per_s, ladder.kept_up_per_s() / d.rate_per_s);
       }
     }
     if (latency) {

@@ -394,6 +394,21 @@ TEST(Fleet, AnAircraftWithoutASampleForForgetAfterSIsForgottenAndStartsAfreshOnI
   EXPECT_EQ(fleet.order(), (std::vector<AircraftId>{6, 5}));
 }
 
+TEST(Fleet, TheRepublishingRoundGoesOnWhereItWasWhenAircraftAreForgotten) {
+  FleetConfig config = Config();
+  config.forget_after_s = 60;
+  Fleet fleet(Library(), config);
+  ManualClock clock;
+  for (AircraftId id : {1, 2, 3, 4, 5}) Ingest(fleet, At(100, id), clock.now);
+  EXPECT_EQ(fleet.NextToRepublish(3), (std::vector<AircraftId>{1, 2, 3}));
+  clock.Advance(61);
+  for (AircraftId id : {3, 5}) Ingest(fleet, At(101, id), clock.now);  // 1, 2 and 4 fall silent
+  ASSERT_EQ(fleet.CheckFeeds(clock.now).forgotten.size(), 3u);
+  // 3 was republished, 5 is next; then the round starts again.
+  EXPECT_EQ(fleet.NextToRepublish(1), (std::vector<AircraftId>{5}));
+  EXPECT_EQ(fleet.NextToRepublish(3), (std::vector<AircraftId>{3, 5}));  // never one twice in a call
+}
+
 TEST(Fleet, AForgetAfterOfZeroKeepsEveryAircraft) {
   FleetConfig config = Config();
   config.forget_after_s = 0;

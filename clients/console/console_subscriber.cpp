@@ -88,8 +88,8 @@ ConsoleSubscriber::~ConsoleSubscriber() = default;
 Result<std::unique_ptr<ConsoleSubscriber>> ConsoleSubscriber::Create(const SubscriberOptions& options) {
   auto impl = std::make_unique<Impl>();
   auto participant = DdsEntity(dds_create_participant(options.domain, nullptr, nullptr),
-                            "creating the DDS participant on domain " + std::to_string(options.domain) +
-                                " (is CYCLONEDDS_URI a valid configuration?)");
+                               "creating the DDS participant on domain " + std::to_string(options.domain) +
+                                   " (is CYCLONEDDS_URI a valid configuration?)");
   if (!participant.ok()) return participant.status();
   impl->participant = *participant;
   auto waitset = DdsEntity(dds_create_waitset(impl->participant), "creating the waitset");
@@ -115,7 +115,7 @@ Result<std::unique_ptr<ConsoleSubscriber>> ConsoleSubscriber::Create(const Subsc
     if (!partitions.empty())
       dds_qset_partition(subscriber_qos.qos, static_cast<std::uint32_t>(partitions.size()), partitions.data());
     auto subscriber = DdsEntity(dds_create_subscriber(impl->participant, subscriber_qos.qos, nullptr),
-                             "creating the Telemetry subscriber");
+                                "creating the Telemetry subscriber");
     if (!subscriber.ok()) return subscriber.status();
     auto reader = impl->Reader(*subscriber, &augur_wire_Telemetry_desc, AUGUR_WIRE_TELEMETRY_TOPIC, &SparklineTelemetryQos);
     if (!reader.ok()) return reader.status();

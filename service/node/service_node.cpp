@@ -44,7 +44,6 @@ double WallSeconds() {
 
 Clock::duration Seconds(double s) { return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s)); }
 
-
 }  // namespace
 
 void LogLine(std::string_view line) {
@@ -107,8 +106,8 @@ void ServiceNode::Impl::Write(dds_entity_t writer, const void* sample, const cha
 
 Status ServiceNode::Impl::CreateEntities() {
   auto p = DdsEntity(dds_create_participant(static_cast<dds_domainid_t>(config.domain()), nullptr, nullptr),
-                  "creating the DDS participant on domain " + std::to_string(config.domain()) +
-                      " (is CYCLONEDDS_URI a valid configuration?)");
+                     "creating the DDS participant on domain " + std::to_string(config.domain()) +
+                         " (is CYCLONEDDS_URI a valid configuration?)");
   if (!p.ok()) return p.status();
   participant = *p;
   const auto topic = [&](const dds_topic_descriptor_t* type, const char* name, dds_qos_t* q) -> Result<dds_entity_t> {

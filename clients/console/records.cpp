@@ -24,6 +24,7 @@ std::string_view Name(RejectCause cause) {
     case RejectCause::kNotIncreasing: return "not_increasing";
     case RejectCause::kWrongAircraft: return "wrong_aircraft";
     case RejectCause::kRate: return "rate";
+    case RejectCause::kNotALevel: return "not_a_level";
   }
   return "?";
 }

@@ -34,7 +34,7 @@ struct Arrival {
 
 enum class DecisionMode { kThesis, kAugur };
 enum class MonitorState { kWarmingUp, kNominal, kAlarm, kStabilising, kCollecting, kConsulting, kRecognised, kUnrecognised };
-enum class RejectCause { kNonFinite, kNotIncreasing, kWrongAircraft, kRate };
+enum class RejectCause { kNonFinite, kNotIncreasing, kWrongAircraft, kRate, kNotALevel };
 enum class Verdict { kAccepted, kPutAside, kRejected, kNotTried };
 enum class AlarmState { kClear, kRaised, kRecognised, kUnrecognised };
 enum class FeedState { kLive, kStale, kLost };

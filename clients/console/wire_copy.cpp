@@ -11,7 +11,7 @@ static_assert(augur_wire_MODE_AUGUR == static_cast<int>(DecisionMode::kAugur));
 static_assert(augur_wire_MONITOR_WARMING_UP == static_cast<int>(MonitorState::kWarmingUp));
 static_assert(augur_wire_MONITOR_UNRECOGNISED == static_cast<int>(MonitorState::kUnrecognised));
 static_assert(augur_wire_REJECT_NON_FINITE == static_cast<int>(RejectCause::kNonFinite));
-static_assert(augur_wire_REJECT_RATE == static_cast<int>(RejectCause::kRate));
+static_assert(augur_wire_REJECT_NOT_A_LEVEL == static_cast<int>(RejectCause::kNotALevel));
 static_assert(augur_wire_VERDICT_ACCEPTED == static_cast<int>(Verdict::kAccepted));
 static_assert(augur_wire_VERDICT_NOT_TRIED == static_cast<int>(Verdict::kNotTried));
 static_assert(augur_wire_ALARM_CLEAR == static_cast<int>(AlarmState::kClear));
@@ -59,7 +59,7 @@ Result<StatusRecord> Copy(const augur_wire_MonitorStatus& w) {
   s.samples_seen = w.samples_seen;
   for (std::uint32_t i = 0; i < w.rejected._length; ++i) {
     RejectCause cause{};
-    AUGUR_COPY_ENUM(cause, w.rejected._buffer[i].cause, RejectCause::kRate, "MonitorStatus.rejected.cause");
+    AUGUR_COPY_ENUM(cause, w.rejected._buffer[i].cause, RejectCause::kNotALevel, "MonitorStatus.rejected.cause");
     s.rejected.emplace_back(cause, w.rejected._buffer[i].samples);
   }
   s.gaps = w.gaps;

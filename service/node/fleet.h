@@ -9,8 +9,8 @@
 // - an aircraft's samples beyond max_aircraft_rate_hz (a token bucket holding one
 //   second of samples) are refused and counted as REJECT_RATE, so one flooding
 //   publisher cannot starve the others; its monitor sees the gap;
-// - a NaN or infinite channel, a time that does not increase: the monitor refuses and
-//   counts them (AircraftMonitor);
+// - a NaN or infinite channel, a time that does not increase, a level channel (pde,
+//   ptr) that is not a whole level: the monitor refuses and counts them (AircraftMonitor);
 // - a gap longer than the watch's (max_gap_s, or the model's interval if longer):
 //   accepted, the rows restart, counted;
 // - no sample for stale_after_s: the feed is STALE; no live writer: LOST; the

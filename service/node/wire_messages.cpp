@@ -31,6 +31,11 @@ static_assert(augur_wire_REJECT_NON_FINITE == static_cast<int>(RejectCause::kNon
 static_assert(augur_wire_REJECT_NOT_INCREASING == static_cast<int>(RejectCause::kNotIncreasing));
 static_assert(augur_wire_REJECT_WRONG_AIRCRAFT == static_cast<int>(RejectCause::kWrongAircraft));
 
+augur_wire_RejectCause WireCause(RejectCause cause) {
+  // The wire's REJECT_RATE (the service's own) comes between the monitor's causes.
+  return cause == RejectCause::kNotALevel ? augur_wire_REJECT_NOT_A_LEVEL : static_cast<augur_wire_RejectCause>(cause);
+}
+
 // `text` into a bounded string of `size` bytes (its bound + 1), cut short with "...".
 void CopyText(char* to, std::size_t size, std::string_view text) {
   if (text.size() < size) {
@@ -147,8 +152,9 @@ StatusMessage::StatusMessage(const AircraftRecord& record, std::int32_t service_
   CopyText(sample_.current_model, m.current_model());
   sample_.samples_seen = m.samples_seen();
   std::uint32_t n = 0;
-  for (RejectCause cause : {RejectCause::kNonFinite, RejectCause::kNotIncreasing, RejectCause::kWrongAircraft})
-    if (m.rejected(cause) > 0) rejected_[n++] = {static_cast<augur_wire_RejectCause>(cause), m.rejected(cause)};
+  for (RejectCause cause :
+       {RejectCause::kNonFinite, RejectCause::kNotIncreasing, RejectCause::kWrongAircraft, RejectCause::kNotALevel})
+    if (m.rejected(cause) > 0) rejected_[n++] = {WireCause(cause), m.rejected(cause)};
   if (record.refused_rate > 0) rejected_[n++] = {augur_wire_REJECT_RATE, record.refused_rate};
   sample_.rejected = {n, n, rejected_.data(), false};
   sample_.gaps = record.gaps;

@@ -22,6 +22,12 @@ std::string Seconds(double t) {
   return buffer;
 }
 
+std::string Number(double x) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%g", x);
+  return buffer;
+}
+
 }  // namespace
 
 const char* MonitorStateName(MonitorState state) {
@@ -43,6 +49,7 @@ const char* RejectCauseName(RejectCause cause) {
     case RejectCause::kNonFinite: return "non-finite channel";
     case RejectCause::kNotIncreasing: return "time not increasing";
     case RejectCause::kWrongAircraft: return "another aircraft's id";
+    case RejectCause::kNotALevel: return "not a level";
   }
   return "?";
 }
@@ -82,9 +89,34 @@ Result<AircraftMonitor> AircraftMonitor::Create(AircraftId aircraft,
   AUGUR_RETURN_IF_ERROR(config.Validate());
   if (!library) return Status::InvalidArgument("a monitor needs a library");
   AircraftMonitor monitor(aircraft, std::move(library), config);
+  monitor.level_fields_ = LevelFields(*monitor.library_);
   std::vector<MonitorEvent> ignored;
   AUGUR_RETURN_IF_ERROR(monitor.StartWatch(config.initial_model, {}, /*adopted=*/false, ignored));
   return monitor;
+}
+
+void AircraftMonitor::SetLibrary(std::shared_ptr<const library::LibrarySnapshot> library) {
+  library_ = std::move(library);
+  level_fields_ = LevelFields(*library_);
+}
+
+std::vector<AircraftMonitor::LevelField> AircraftMonitor::LevelFields(const library::LibrarySnapshot& library) {
+  std::vector<LevelField> fields;
+  for (const auto& model : library.models)
+    for (const auto& v : model.stored.variables()) {
+      if (v.preprocessing() != v1::PREPROCESSING_LEVELS) continue;
+      const auto channel = std::find_if(TelemetryChannels().begin(), TelemetryChannels().end(),
+                                        [&](const TelemetryChannel& c) { return c.name == v.telemetry_field(); });
+      if (channel == TelemetryChannels().end()) continue;  // the model cannot be watched; StartWatch says why
+      const int top = static_cast<int>(v.levels()) + 1;
+      const auto known =
+          std::find_if(fields.begin(), fields.end(), [&](const LevelField& f) { return f.channel == &*channel; });
+      if (known == fields.end())
+        fields.push_back({&*channel, top});
+      else
+        known->top = std::min(known->top, top);
+    }
+  return fields;
 }
 
 void AircraftMonitor::Enter(MonitorState state, double time_s, std::string detail,
@@ -226,6 +258,10 @@ Result<std::vector<MonitorEvent>> AircraftMonitor::Observe(const TelemetrySample
     return reject(RejectCause::kWrongAircraft, "sample of aircraft " + std::to_string(sample.aircraft_id));
   if (auto channel = FirstNonFiniteChannel(sample))
     return reject(RejectCause::kNonFinite, std::string(*channel) + " is not finite");
+  for (const auto& [channel, top] : level_fields_)
+    if (const double x = sample.*(channel->member); x != std::floor(x) || x < 0 || x > top)
+      return reject(RejectCause::kNotALevel, std::string(channel->name) + " = " + Number(x) + " is not a level 0.." +
+                                                 std::to_string(top));
   if (last_time_s_ && !(sample.time_s > *last_time_s_))
     return reject(RejectCause::kNotIncreasing, "t = " + std::to_string(sample.time_s) + " s after " +
                                                    std::to_string(*last_time_s_) + " s");

@@ -156,27 +156,32 @@ TEST_F(BadInputTest, EachKindOfBadInputIsCountedAndTheOtherAircraftIsUnaffected)
   }
   sent_good = 20;
   ASSERT_TRUE(settled(2, 20));
-  // Aircraft 2: a NaN, a time that goes back, one that repeats, a 40 s gap.
+  // Aircraft 2: a NaN, a time that goes back, one that repeats, a perturbation level
+  // that is no level, a 40 s gap.
   augur_wire_Telemetry nan = Sample(2, 20);
   nan.lift_lbf = std::numeric_limits<double>::quiet_NaN();
   write(nan);
   write(Sample(2, 10));   // backwards
   write(Sample(2, 21));
   write(Sample(2, 21));   // repeats
+  augur_wire_Telemetry level = Sample(2, 22);
+  level.pde = 2.5;
+  write(level);
   write(Sample(2, 61));   // 40 s after the last: a gap longer than 6 s
-  sent_bad = 5;
-  ASSERT_TRUE(settled(2, 25));
+  sent_bad = 6;
+  ASSERT_TRUE(settled(2, 26));
   sleep(1);  // the bucket refills: 30 tokens
   // A burst of 60 samples at once: the 30 tokens pass, and those the bucket regains
   // while the burst arrives (30 a second, at most the time until it has settled).
   const auto burst_start = std::chrono::steady_clock::now();
   for (int k = 0; k < 60; ++k) write(Sample(2, 62 + k));
-  const auto after = settled(2, 85);
+  const auto after = settled(2, 86);
   ASSERT_TRUE(after) << service.Output();
   const double burst_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - burst_start).count();
   const auto regained = static_cast<std::int64_t>(std::ceil(30 * burst_s));
   EXPECT_EQ(after->rejected.at(augur_wire_REJECT_NON_FINITE), 1);
   EXPECT_EQ(after->rejected.at(augur_wire_REJECT_NOT_INCREASING), 2);
+  EXPECT_EQ(after->rejected.at(augur_wire_REJECT_NOT_A_LEVEL), 1);
   EXPECT_GE(after->rejected.at(augur_wire_REJECT_RATE), 30 - regained);
   EXPECT_LE(after->rejected.at(augur_wire_REJECT_RATE), 30);
   EXPECT_EQ(after->gaps, 1);
@@ -196,7 +201,7 @@ TEST_F(BadInputTest, EachKindOfBadInputIsCountedAndTheOtherAircraftIsUnaffected)
   EXPECT_EQ(three->current_model, "B4");
   EXPECT_EQ(three->state, augur_wire_MONITOR_WARMING_UP);
   write(Sample(4, 0));
-  const std::int64_t expected_rejected = 1 + 2 + after->rejected.at(augur_wire_REJECT_RATE) + 1;
+  const std::int64_t expected_rejected = 1 + 2 + 1 + after->rejected.at(augur_wire_REJECT_RATE) + 1;
   const auto health = console.Health(
       [&](const SeenHealth& h) { return h.process_id == service.pid() && h.samples_rejected == expected_rejected; },
       seconds(5));

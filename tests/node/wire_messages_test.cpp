@@ -413,16 +413,21 @@ TEST(WireMessages, TheStatusListsOnlyTheRejectionCausesSeenWithTheirCounts) {
   // the rate; one second later three tokens again for the good sample of 5 s.
   for (const auto& s : {Sample(1), nan, nan_again, Sample(4)}) EXPECT_FALSE(fleet.Ingest(s, t0).error.has_value());
   EXPECT_FALSE(fleet.Ingest(Sample(5), t0 + std::chrono::seconds(1)).error.has_value());
+  TelemetrySample no_level = Sample(6);
+  no_level.pde = 2.5;
+  EXPECT_FALSE(fleet.Ingest(no_level, t0 + std::chrono::seconds(1)).error.has_value());
   const AircraftRecord& record = *fleet.Find(5);
   ASSERT_EQ(record.refused_rate, 1);
 
   const StatusMessage message(record, 12, DecisionMode::kThesis, t0 + std::chrono::milliseconds(3250));
   const augur_wire_MonitorStatus& s = message.sample();
-  ASSERT_EQ(s.rejected._length, 2u);  // NaN twice, rate once; the other causes never seen
+  ASSERT_EQ(s.rejected._length, 3u);  // NaN twice, not a level once, rate once; the other causes never seen
   EXPECT_EQ(s.rejected._buffer[0].cause, augur_wire_REJECT_NON_FINITE);
   EXPECT_EQ(s.rejected._buffer[0].samples, 2);
-  EXPECT_EQ(s.rejected._buffer[1].cause, augur_wire_REJECT_RATE);
+  EXPECT_EQ(s.rejected._buffer[1].cause, augur_wire_REJECT_NOT_A_LEVEL);
   EXPECT_EQ(s.rejected._buffer[1].samples, 1);
+  EXPECT_EQ(s.rejected._buffer[2].cause, augur_wire_REJECT_RATE);
+  EXPECT_EQ(s.rejected._buffer[2].samples, 1);
   // The last sample arrived at t0 + 1 s; now is t0 + 3.25 s.
   EXPECT_EQ(s.data_age_s, 2.25);
   EXPECT_EQ(s.aircraft_id, 5);

@@ -968,6 +968,43 @@ TEST(AircraftMonitorStateMachine, ANonFiniteChannelIsRejectedCountedAndChangesNo
   EXPECT_EQ(monitor.last_sample_time_s(), 11.0);
 }
 
+// pde and ptr are perturbation levels the models read as they come (the listing's PDE
+// and PTR, 1..3): anything but a whole level 0..4 (0 unknown, 4 the saturation level
+// above 3) would make a model fail on the row, so such a sample is refused.
+TEST(AircraftMonitorStateMachine, ALevelChannelThatIsNotALevelIsRejectedCountedAndChangesNothing) {
+  auto monitor = Monitor(AugurMode(), Library(), 7);
+  ASSERT_TRUE(monitor.Observe(SampleAt(10, 7)).ok());
+  int expected = 0;
+  for (const auto& [field, value, detail] :
+       {std::tuple{&TelemetrySample::pde, 1.5, "pde = 1.5 is not a level 0..4"},
+        std::tuple{&TelemetrySample::pde, 5.0, "pde = 5 is not a level 0..4"},
+        std::tuple{&TelemetrySample::ptr, -1.0, "ptr = -1 is not a level 0..4"}}) {
+    SCOPED_TRACE(detail);
+    TelemetrySample bad = SampleAt(11, 7);
+    bad.*field = value;
+    auto events = monitor.Observe(bad);
+    ASSERT_TRUE(events.ok()) << events.status().message();
+    ASSERT_EQ(events->size(), 1u);
+    EXPECT_EQ(events->front().kind, Kind::kSampleRejected);
+    EXPECT_EQ(events->front().rejected, RejectCause::kNotALevel);
+    EXPECT_EQ(events->front().detail, detail);
+    EXPECT_EQ(monitor.rejected(RejectCause::kNotALevel), ++expected);
+    EXPECT_EQ(monitor.samples_seen(), 1);
+    EXPECT_EQ(monitor.last_sample_time_s(), 10.0);
+  }
+  // Unknown (0) and every whole level are taken.
+  double t = 11;
+  for (const double level : {0.0, 1.0, 3.0, 4.0}) {
+    TelemetrySample good = SampleAt(t++, 7);
+    good.pde = good.ptr = level;
+    auto events = monitor.Observe(good);
+    ASSERT_TRUE(events.ok()) << level << ": " << events.status().message();
+    EXPECT_TRUE(events->empty()) << level;
+  }
+  EXPECT_EQ(monitor.samples_seen(), 5);
+  EXPECT_EQ(monitor.rejected(RejectCause::kNonFinite), 0);
+}
+
 TEST(AircraftMonitorStateMachine, NonFiniteSamplesInEveryStateLeaveTheDecisionsUnchanged) {
   // The B4-only run of above, with a NaN sample half a second after every sample of
   // every 97th second: warming up, nominal, stabilising, collecting, unrecognised.

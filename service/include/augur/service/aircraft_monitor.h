@@ -68,7 +68,7 @@ struct MonitorConfig {
   }
 };
 
-enum class RejectCause { kNonFinite, kNotIncreasing, kWrongAircraft };
+enum class RejectCause { kNonFinite, kNotIncreasing, kWrongAircraft, kNotALevel };
 const char* RejectCauseName(RejectCause cause);
 
 
@@ -95,7 +95,7 @@ class AircraftMonitor {
 
   // A reloaded library: the next watch and consultation use it; the running watch
   // goes on with the model it started with.
-  void SetLibrary(std::shared_ptr<const library::LibrarySnapshot> library) { library_ = std::move(library); }
+  void SetLibrary(std::shared_ptr<const library::LibrarySnapshot> library);
 
   AircraftId aircraft() const { return aircraft_; }
   MonitorState state() const { return state_; }
@@ -112,6 +112,14 @@ class AircraftMonitor {
                   MonitorConfig config)
       : aircraft_(aircraft), library_(std::move(library)), config_(std::move(config)) {}
 
+  // A channel some model of the library reads as levels (pde, ptr): a sample must
+  // carry a whole level 0..top there (top: the fewest levels of those models, + 1).
+  struct LevelField {
+    const TelemetryChannel* channel;
+    int top;
+  };
+  static std::vector<LevelField> LevelFields(const library::LibrarySnapshot& library);
+
   Status StartWatch(const std::string& model, std::span<const TelemetrySample> history, bool adopted,
                     std::vector<MonitorEvent>& events);
   Status Watch(const TelemetrySample& sample, std::vector<MonitorEvent>& events);
@@ -121,6 +129,7 @@ class AircraftMonitor {
 
   AircraftId aircraft_;
   std::shared_ptr<const library::LibrarySnapshot> library_;
+  std::vector<LevelField> level_fields_;  // of library_
   MonitorConfig config_;
   MonitorState state_ = MonitorState::kWarmingUp;
   std::string watch_model_;

@@ -200,11 +200,11 @@ FleetOutcome Fleet::CheckFeeds(MonotonicTime now) {
     it = aircraft_.erase(it);
   }
   if (!outcome.forgotten.empty()) {
+    const auto gone = [this](AircraftId id) { return !aircraft_.contains(id); };
     // The round of republishing goes on where it was: past the ones left before it.
     const auto next = order_.begin() + static_cast<std::ptrdiff_t>(std::min(republish_next_, order_.size()));
-    republish_next_ -= static_cast<std::size_t>(
-        std::count_if(order_.begin(), next, [this](AircraftId id) { return !aircraft_.contains(id); }));
-    std::erase_if(order_, [this](AircraftId id) { return !aircraft_.contains(id); });
+    republish_next_ -= static_cast<std::size_t>(std::count_if(order_.begin(), next, gone));
+    std::erase_if(order_, gone);
   }
   for (auto& [id, record] : aircraft_) {
     if (record.feed != FeedState::kLive || now - record.last_arrival <= stale_after) continue;

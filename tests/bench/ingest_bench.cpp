@@ -69,8 +69,8 @@
 #include "augur/wire_qos.h"
 #include "child_process.h"
 #include "ingest_probe.h"
-#include "test_domain.h"
 #include "process_figures.h"
+#include "test_domain.h"
 
 namespace augur::bench {
 namespace {

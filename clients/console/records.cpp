@@ -25,6 +25,8 @@ std::string_view Name(RejectCause cause) {
     case RejectCause::kWrongAircraft: return "wrong_aircraft";
     case RejectCause::kRate: return "rate";
     case RejectCause::kNotALevel: return "not_a_level";
+    case RejectCause::kTimeJump: return "time_jump";
+    case RejectCause::kTimeRange: return "time_range";
   }
   return "?";
 }

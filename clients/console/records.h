@@ -34,7 +34,7 @@ struct Arrival {
 
 enum class DecisionMode { kThesis, kAugur };
 enum class MonitorState { kWarmingUp, kNominal, kAlarm, kStabilising, kCollecting, kConsulting, kRecognised, kUnrecognised };
-enum class RejectCause { kNonFinite, kNotIncreasing, kWrongAircraft, kRate, kNotALevel };
+enum class RejectCause { kNonFinite, kNotIncreasing, kWrongAircraft, kRate, kNotALevel, kTimeJump, kTimeRange };
 enum class Verdict { kAccepted, kPutAside, kRejected, kNotTried };
 enum class AlarmState { kClear, kRaised, kRecognised, kUnrecognised };
 enum class FeedState { kLive, kStale, kLost };
@@ -132,6 +132,10 @@ struct HealthRecord {
   std::int64_t errors = 0;
   std::string last_error;
   double last_error_utc_s = 0;          // wall time; 0 when none
+  std::int64_t new_aircraft_refused = 0;  // samples of aircraft the service did not admit
+  std::int32_t last_refused_aircraft_id = 0;
+  double last_refused_utc_s = 0;        // wall time; 0 when none
+  double ingest_turn_age_s = 0;         // the service's monotonic clock since its ingest last completed a turn
 };
 
 // The Telemetry channels, in the wire's field order (time_s apart).

@@ -12,6 +12,7 @@ static_assert(augur_wire_MONITOR_WARMING_UP == static_cast<int>(MonitorState::kW
 static_assert(augur_wire_MONITOR_UNRECOGNISED == static_cast<int>(MonitorState::kUnrecognised));
 static_assert(augur_wire_REJECT_NON_FINITE == static_cast<int>(RejectCause::kNonFinite));
 static_assert(augur_wire_REJECT_NOT_A_LEVEL == static_cast<int>(RejectCause::kNotALevel));
+static_assert(augur_wire_REJECT_TIME_RANGE == static_cast<int>(RejectCause::kTimeRange));
 static_assert(augur_wire_VERDICT_ACCEPTED == static_cast<int>(Verdict::kAccepted));
 static_assert(augur_wire_VERDICT_NOT_TRIED == static_cast<int>(Verdict::kNotTried));
 static_assert(augur_wire_ALARM_CLEAR == static_cast<int>(AlarmState::kClear));
@@ -59,7 +60,7 @@ Result<StatusRecord> Copy(const augur_wire_MonitorStatus& w) {
   s.samples_seen = w.samples_seen;
   for (std::uint32_t i = 0; i < w.rejected._length; ++i) {
     RejectCause cause{};
-    AUGUR_COPY_ENUM(cause, w.rejected._buffer[i].cause, RejectCause::kNotALevel, "MonitorStatus.rejected.cause");
+    AUGUR_COPY_ENUM(cause, w.rejected._buffer[i].cause, RejectCause::kTimeRange, "MonitorStatus.rejected.cause");
     s.rejected.emplace_back(cause, w.rejected._buffer[i].samples);
   }
   s.gaps = w.gaps;
@@ -136,7 +137,11 @@ HealthRecord Copy(const augur_wire_ServiceHealth& w) {
           w.samples_rejected,
           w.errors,
           Text(w.last_error),
-          w.last_error_utc_s};
+          w.last_error_utc_s,
+          w.new_aircraft_refused,
+          w.last_refused_aircraft_id,
+          w.last_refused_utc_s,
+          w.ingest_turn_age_s};
 }
 
 TelemetryRecord Copy(const augur_wire_Telemetry& w) {

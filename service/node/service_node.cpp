@@ -294,7 +294,7 @@ void ServiceNode::Impl::WriteHealth(Clock::time_point now) {
       {config.service_id(), static_cast<std::int32_t>(::getpid()), up_since_utc_s, WallSeconds(), snapshot.version,
        static_cast<std::int32_t>(snapshot.models.size()), static_cast<std::int32_t>(snapshot.skipped.size()),
        static_cast<std::int32_t>(fleet.aircraft().size()), ingest_samples_per_s, fleet.samples_rejected(), errors,
-       last_error, last_error_utc_s});
+       last_error, last_error_utc_s, 0, 0, 0, 0});
   Write(health_writer, &health, "ServiceHealth");
 }
 

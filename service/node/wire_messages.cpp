@@ -33,7 +33,15 @@ static_assert(augur_wire_REJECT_WRONG_AIRCRAFT == static_cast<int>(RejectCause::
 
 augur_wire_RejectCause WireCause(RejectCause cause) {
   // The wire's REJECT_RATE (the service's own) comes between the monitor's causes.
-  return cause == RejectCause::kNotALevel ? augur_wire_REJECT_NOT_A_LEVEL : static_cast<augur_wire_RejectCause>(cause);
+  switch (cause) {
+    case RejectCause::kNonFinite: return augur_wire_REJECT_NON_FINITE;
+    case RejectCause::kNotIncreasing: return augur_wire_REJECT_NOT_INCREASING;
+    case RejectCause::kWrongAircraft: return augur_wire_REJECT_WRONG_AIRCRAFT;
+    case RejectCause::kNotALevel: return augur_wire_REJECT_NOT_A_LEVEL;
+    case RejectCause::kTimeJump: return augur_wire_REJECT_TIME_JUMP;
+    case RejectCause::kTimeRange: return augur_wire_REJECT_TIME_RANGE;
+  }
+  return augur_wire_REJECT_NON_FINITE;
 }
 
 // `text` into a bounded string of `size` bytes (its bound + 1), cut short with "...".
@@ -152,8 +160,8 @@ StatusMessage::StatusMessage(const AircraftRecord& record, std::int32_t service_
   CopyText(sample_.current_model, m.current_model());
   sample_.samples_seen = m.samples_seen();
   std::uint32_t n = 0;
-  for (RejectCause cause :
-       {RejectCause::kNonFinite, RejectCause::kNotIncreasing, RejectCause::kWrongAircraft, RejectCause::kNotALevel})
+  for (RejectCause cause : {RejectCause::kNonFinite, RejectCause::kNotIncreasing, RejectCause::kWrongAircraft,
+                            RejectCause::kNotALevel, RejectCause::kTimeJump, RejectCause::kTimeRange})
     if (m.rejected(cause) > 0) rejected_[n++] = {WireCause(cause), m.rejected(cause)};
   if (record.refused_rate > 0) rejected_[n++] = {augur_wire_REJECT_RATE, record.refused_rate};
   sample_.rejected = {n, n, rejected_.data(), false};
@@ -179,6 +187,10 @@ augur_wire_ServiceHealth HealthSample(const HealthFigures& f) {
   h.errors = f.errors;
   CopyText(h.last_error, f.last_error);
   h.last_error_utc_s = f.last_error_utc_s;
+  h.new_aircraft_refused = f.new_aircraft_refused;
+  h.last_refused_aircraft_id = f.last_refused_aircraft_id;
+  h.last_refused_utc_s = f.last_refused_utc_s;
+  h.ingest_turn_age_s = f.ingest_turn_age_s;
   return h;
 }
 

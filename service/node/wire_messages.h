@@ -74,6 +74,10 @@ struct HealthFigures {
   std::int64_t errors;
   std::string last_error;
   double last_error_utc_s;
+  std::int64_t new_aircraft_refused;
+  std::int32_t last_refused_aircraft_id;
+  double last_refused_utc_s;
+  double ingest_turn_age_s;
 };
 augur_wire_ServiceHealth HealthSample(const HealthFigures& figures);
 

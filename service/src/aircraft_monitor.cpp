@@ -50,6 +50,8 @@ const char* RejectCauseName(RejectCause cause) {
     case RejectCause::kNotIncreasing: return "time not increasing";
     case RejectCause::kWrongAircraft: return "another aircraft's id";
     case RejectCause::kNotALevel: return "not a level";
+    case RejectCause::kTimeJump: return "time jump";
+    case RejectCause::kTimeRange: return "time out of range";
   }
   return "?";
 }

@@ -462,7 +462,7 @@ TEST(WireMessages, ACleanFeedsStatusListsNoRejectionsAndItsFeedState) {
 
 TEST(WireMessages, HealthCopiesEveryFigureAndCutsALongError) {
   const std::string error(300, 'e');
-  const HealthFigures figures{3, 4242, 1.7e9, 1.7e9 + 60, 9, 5, 1, 17, 250.5, 12, 2, error, 1.7e9 + 30};
+  const HealthFigures figures{3, 4242, 1.7e9, 1.7e9 + 60, 9, 5, 1, 17, 250.5, 12, 2, error, 1.7e9 + 30, 40, 99, 1.7e9 + 45, 0.25};
   const augur_wire_ServiceHealth h = HealthSample(figures);
   EXPECT_EQ(h.service_id, 3);
   EXPECT_EQ(h.process_id, 4242);
@@ -478,6 +478,10 @@ TEST(WireMessages, HealthCopiesEveryFigureAndCutsALongError) {
   EXPECT_EQ(h.errors, 2);
   EXPECT_EQ(Text(h.last_error), std::string(253, 'e') + "...");  // MAX_ERROR_CHARS 256
   EXPECT_EQ(h.last_error_utc_s, 1.7e9 + 30);
+  EXPECT_EQ(h.new_aircraft_refused, 40);
+  EXPECT_EQ(h.last_refused_aircraft_id, 99);
+  EXPECT_EQ(h.last_refused_utc_s, 1.7e9 + 45);
+  EXPECT_EQ(h.ingest_turn_age_s, 0.25);
 }
 
 }  // namespace

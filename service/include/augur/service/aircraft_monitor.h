@@ -68,7 +68,7 @@ struct MonitorConfig {
   }
 };
 
-enum class RejectCause { kNonFinite, kNotIncreasing, kWrongAircraft, kNotALevel };
+enum class RejectCause { kNonFinite, kNotIncreasing, kWrongAircraft, kNotALevel, kTimeJump, kTimeRange };
 const char* RejectCauseName(RejectCause cause);
 
 

@@ -219,6 +219,9 @@ int RunTrace(const EvalFlight& flight, const library::LibrarySnapshot& library, 
       case MonitorEvent::Kind::kSampleRejected:
         std::printf("%8.0f s  rejected     %s\n", e.time_s, e.detail.c_str());
         break;
+      case MonitorEvent::Kind::kTimeBaseRestarted:
+        std::printf("%8.0f s  time base    %s\n", e.time_s, e.detail.c_str());
+        break;
     }
   }
   return cli::kExitOk;

@@ -39,15 +39,6 @@ const char* FeedStateName(FeedState feed) {
   return "?";
 }
 
-bool RateLimit::Admit(MonotonicTime now) {
-  const double capacity = std::max(1.0, rate_hz_);
-  if (last_) tokens_ = std::min(capacity, tokens_ + std::chrono::duration<double>(now - *last_).count() * rate_hz_);
-  last_ = now;
-  if (tokens_ < 1.0) return false;
-  tokens_ -= 1.0;
-  return true;
-}
-
 // The output variables' telemetry fields of a library model, in output order.
 std::vector<std::string> Fleet::OutputFields(const std::string& model) const {
   std::vector<std::string> fields;
@@ -67,44 +58,63 @@ void Fleet::SetLibrary(std::shared_ptr<const library::LibrarySnapshot> library) 
   for (auto& [id, record] : aircraft_) record.monitor.SetLibrary(library_);
 }
 
+void Fleet::RefuseNew(AircraftId aircraft, MonotonicTime arrived) {
+  ++samples_rejected_;
+  last_refused_ = Refusal{aircraft, arrived};
+}
+
 // The record of the sample's aircraft, created for a new one; nullptr when refused.
 AircraftRecord* Fleet::Admit(const TelemetrySample& sample, MonotonicTime arrived, FleetOutcome& outcome) {
   const AircraftId id = sample.aircraft_id;
   auto it = aircraft_.find(id);
-  if (it == aircraft_.end()) {
-    if (static_cast<int>(aircraft_.size()) >= config_.max_aircraft) {
-      ++samples_rejected_;
-      if (PowerOfTen(++refused_fleet_full_))
-        outcome.log.push_back(Prefix(id) + "refused: already monitoring max_aircraft = " +
-                              std::to_string(config_.max_aircraft) + " aircraft (" + Ordinal(refused_fleet_full_) +
-                              " sample refused so)");
-      return nullptr;
-    }
-    auto monitor = AircraftMonitor::Create(id, library_, config_.monitor);
-    if (!monitor.ok()) {  // the initial model cannot read the telemetry: every new aircraft fails alike
-      ++samples_rejected_;
-      if (PowerOfTen(++failed_starts_))
-        outcome.error = monitor.status().WithContext(Prefix(id) + "cannot start monitoring (" +
-                                                     Ordinal(failed_starts_) + " sample refused so)");
-      return nullptr;
-    }
-    it = aircraft_.try_emplace(id, std::move(monitor).value(), config_.max_aircraft_rate_hz, arrived, sample.time_s)
-             .first;
-    it->second.alarm.since_s = sample.time_s;  // clear since the aircraft was first heard
-    order_.push_back(id);
-    outcome.log.push_back(Prefix(id) + "new aircraft, watching with " + config_.monitor.initial_model + " (" +
-                          std::to_string(aircraft_.size()) + " monitored)");
-    outcome.publish.push_back({Publication::Topic::kAlarm, id});
-    outcome.publish.push_back({Publication::Topic::kStatus, id});
-  }
-  AircraftRecord& record = it->second;
-  if (!record.rate.Admit(arrived)) {
+  AircraftRecord* record = it == aircraft_.end() ? Start(sample, arrived, outcome) : &it->second;
+  if (!record) return nullptr;
+  if (!record->rate.Admit(arrived)) {
     ++samples_rejected_;
-    if (PowerOfTen(++record.refused_rate))
+    if (PowerOfTen(++record->refused_rate))
       outcome.log.push_back(Prefix(id) + "refused a sample: faster than max_aircraft_rate_hz = " +
-                            Number(config_.max_aircraft_rate_hz) + " Hz (" + Ordinal(record.refused_rate) + ")");
+                            Number(config_.max_aircraft_rate_hz) + " Hz (" + Ordinal(record->refused_rate) + ")");
     return nullptr;
   }
+  return record;
+}
+
+// A monitor for an aircraft never heard (or forgotten), if the fleet admits one now.
+AircraftRecord* Fleet::Start(const TelemetrySample& sample, MonotonicTime arrived, FleetOutcome& outcome) {
+  const AircraftId id = sample.aircraft_id;
+  if (static_cast<int>(aircraft_.size()) >= config_.max_aircraft) {
+    RefuseNew(id, arrived);
+    if (PowerOfTen(++refused_fleet_full_))
+      outcome.log.push_back(Prefix(id) + "refused: already monitoring max_aircraft = " +
+                            std::to_string(config_.max_aircraft) + " aircraft (" + Ordinal(refused_fleet_full_) +
+                            " sample refused so)");
+    return nullptr;
+  }
+  if (!admission_.Admit(id, arrived)) {
+    RefuseNew(id, arrived);
+    if (PowerOfTen(++refused_admission_))
+      outcome.log.push_back(Prefix(id) + "refused for now: new aircraft come faster than max_new_aircraft_rate_hz = " +
+                            Number(config_.max_new_aircraft_rate_hz) + " Hz (" + Ordinal(refused_admission_) +
+                            " sample refused so; an aircraft that keeps sending gets in)");
+    return nullptr;
+  }
+  auto monitor = AircraftMonitor::Create(id, library_, config_.monitor);
+  if (!monitor.ok()) {  // the initial model cannot read the telemetry: every new aircraft fails alike
+    ++samples_rejected_;
+    if (PowerOfTen(++failed_starts_))
+      outcome.error = monitor.status().WithContext(Prefix(id) + "cannot start monitoring (" +
+                                                   Ordinal(failed_starts_) + " sample refused so)");
+    return nullptr;
+  }
+  auto& record =
+      aircraft_.try_emplace(id, std::move(monitor).value(), config_.max_aircraft_rate_hz, arrived, sample.time_s)
+          .first->second;
+  record.alarm.since_s = sample.time_s;  // clear since the aircraft was first heard
+  order_.push_back(id);
+  outcome.log.push_back(Prefix(id) + "new aircraft, watching with " + config_.monitor.initial_model + " (" +
+                        std::to_string(aircraft_.size()) + " monitored)");
+  outcome.publish.push_back({Publication::Topic::kAlarm, id});
+  outcome.publish.push_back({Publication::Topic::kStatus, id});
   return &record;
 }
 
@@ -112,22 +122,26 @@ FleetOutcome Fleet::Ingest(const TelemetrySample& sample, MonotonicTime arrived)
   FleetOutcome outcome;
   AircraftRecord* record = Admit(sample, arrived, outcome);
   if (!record) return outcome;
-  record->last_arrival = arrived;
-  if (record->feed != FeedState::kLive) {
-    outcome.log.push_back(Prefix(sample.aircraft_id) + "feed live again after being " + FeedStateName(record->feed));
-    record->feed = FeedState::kLive;
-    outcome.publish.push_back({Publication::Topic::kStatus, sample.aircraft_id});
-  }
   AircraftMonitor& monitor = record->monitor;
   const std::optional<double> previous_s = monitor.last_sample_time_s();
-  const std::int64_t seen = monitor.samples_seen();
+  const std::int64_t seen = monitor.samples_seen(), restarts = monitor.time_base_restarts();
   const double gap_s = monitor.watch_gap_s();  // of the watch that reads this sample
   auto events = monitor.Observe(sample);
+  const bool accepted = monitor.samples_seen() > seen;
+  if (accepted) {  // a refused sample is no sign of a live feed
+    record->last_arrival = arrived;
+    if (record->feed != FeedState::kLive) {
+      outcome.log.push_back(Prefix(sample.aircraft_id) + "feed live again after being " + FeedStateName(record->feed));
+      record->feed = FeedState::kLive;
+      outcome.publish.push_back({Publication::Topic::kStatus, sample.aircraft_id});
+    }
+  }
   if (!events.ok()) {
     outcome.error = events.status().WithContext(Prefix(sample.aircraft_id) + "the monitor failed");
     return outcome;
   }
-  if (monitor.samples_seen() > seen && previous_s && sample.time_s - *previous_s > gap_s)
+  // A restarted time base counts as a gap of its own (Apply), whichever way the clock went.
+  if (accepted && monitor.time_base_restarts() == restarts && previous_s && sample.time_s - *previous_s > gap_s)
     ++record->gaps;
   for (const auto& event : *events) Apply(*record, event, outcome);
   return outcome;
@@ -146,6 +160,11 @@ void Fleet::Apply(AircraftRecord& record, const MonitorEvent& event, FleetOutcom
                               Ordinal(n) + "): " + event.detail);
       return;
     }
+    case MonitorEvent::Kind::kTimeBaseRestarted:
+      ++record.gaps;
+      outcome.publish.push_back({Publication::Topic::kStatus, id});
+      outcome.log.push_back(Prefix(id) + event.detail);
+      return;
     case MonitorEvent::Kind::kAlarm:
       alarm = {AlarmState::kRaised, event.time_s, event.time_s, record.monitor.current_model(), OutputFields(record.monitor.current_model()), event.alarm, "", 0};
       outcome.publish.push_back({Publication::Topic::kAlarm, id});
@@ -186,17 +205,20 @@ void Fleet::Apply(AircraftRecord& record, const MonitorEvent& event, FleetOutcom
 FleetOutcome Fleet::CheckFeeds(MonotonicTime now) {
   FleetOutcome outcome;
   const auto stale_after = std::chrono::duration<double>(config_.stale_after_s);
-  const auto forget_after = std::chrono::duration<double>(config_.forget_after_s);
   for (auto it = aircraft_.begin(); it != aircraft_.end();) {
     const auto& [id, record] = *it;
-    if (config_.forget_after_s <= 0 || now - record.last_arrival <= forget_after) {
+    const bool unproven = record.monitor.samples_seen() < kProvenSamples;
+    const double limit_s = unproven ? config_.forget_unproven_after_s : config_.forget_after_s;
+    if (limit_s <= 0 || now - record.last_arrival <= std::chrono::duration<double>(limit_s)) {
       ++it;
       continue;
     }
     outcome.forgotten.push_back({id, record.consultations});
     outcome.log.push_back(Prefix(id) + "forgotten: no sample for " +
-                          Seconds(std::chrono::duration<double>(now - record.last_arrival).count()) +
-                          " (forget_after_s " + Seconds(config_.forget_after_s) + "); a later sample starts afresh");
+                          Seconds(std::chrono::duration<double>(now - record.last_arrival).count()) + " (" +
+                          (unproven ? "forget_unproven_after_s " : "forget_after_s ") + Seconds(limit_s) +
+                          (unproven ? ", fewer than " + std::to_string(kProvenSamples) + " samples accepted" : "") +
+                          "); a later sample starts afresh");
     it = aircraft_.erase(it);
   }
   if (!outcome.forgotten.empty()) {

@@ -5,7 +5,9 @@
 //
 // Rules (README "Bad input"):
 // - an aircraft id never heard before gets a monitor watching with the initial model,
-//   up to max_aircraft; samples of further aircraft are refused and counted;
+//   up to max_aircraft and at most max_new_aircraft_rate_hz new ids a second (with a
+//   second chance for ids that come again, admission.h); samples of aircraft not
+//   admitted are refused and counted (new_aircraft_refused, with the last one's id);
 // - an aircraft's samples beyond max_aircraft_rate_hz (a token bucket holding one
 //   second of samples) are refused and counted as REJECT_RATE, so one flooding
 //   publisher cannot starve the others; its monitor sees the gap;
@@ -17,7 +19,13 @@
 //   monitor's state is kept, and the next sample makes the feed LIVE again;
 // - no sample for forget_after_s (unless 0): the aircraft is forgotten, its monitor
 //   dropped (a landed aircraft no longer holds one of the max_aircraft places); a
-//   later sample starts a new monitor, as for an aircraft never heard.
+//   later sample starts a new monitor, as for an aircraft never heard;
+// - an aircraft that never proved itself (fewer than kProvenSamples accepted samples:
+//   a fake id, or a feed that never got going) is forgotten after
+//   forget_unproven_after_s already, so a flood of fake ids holds at most
+//   2 x max_new_aircraft_rate_hz x forget_unproven_after_s places.
+// Only accepted samples make a feed live and keep an aircraft from being forgotten: a
+// publisher sending nothing but refused samples is STALE, then forgotten.
 // Rejections are logged at their 1st, 10th, 100th, ... occurrence per aircraft and
 // cause (refusals of a full fleet: over the whole fleet, since the refused aircraft
 // are not kept), so a flood does not flood the log.
@@ -34,13 +42,12 @@
 #include <unordered_map>
 #include <vector>
 
+#include "admission.h"
 #include "augur/library/library_reader.h"
 #include "augur/service/aircraft_monitor.h"
 #include "augur/status.h"
 
 namespace augur::service::node {
-
-using MonotonicTime = std::chrono::steady_clock::time_point;
 
 enum class FeedState { kLive, kStale, kLost };
 const char* FeedStateName(FeedState feed);
@@ -50,12 +57,17 @@ enum class AlarmState { kClear, kRaised, kRecognised, kUnrecognised };
 // The service's refusals, beside the monitor's RejectCause.
 enum class FleetReject { kRate };
 
+// Accepted samples after which an aircraft is no longer forgotten as unproven.
+inline constexpr std::int64_t kProvenSamples = 10;
+
 struct FleetConfig {
   MonitorConfig monitor;
   int max_aircraft = 20000;
   double max_aircraft_rate_hz = 5000;
   double stale_after_s = 10;
   double forget_after_s = 3600;  // 0: never
+  double max_new_aircraft_rate_hz = 100;
+  double forget_unproven_after_s = 30;
 };
 
 // Where an aircraft's alarm stands: the Alarm topic's content.
@@ -68,18 +80,6 @@ struct AlarmRecord {
   std::optional<Judgement> evidence;     // that row
   std::string recognised_model;
   double confidence = 0;
-};
-
-// Refuses what comes faster than `rate_hz`, allowing a burst of one second's samples.
-class RateLimit {
- public:
-  explicit RateLimit(double rate_hz) : rate_hz_(rate_hz), tokens_(std::max(1.0, rate_hz)) {}
-  bool Admit(MonotonicTime now);
-
- private:
-  double rate_hz_;
-  double tokens_;
-  std::optional<MonotonicTime> last_;
 };
 
 struct AircraftRecord {
@@ -124,7 +124,7 @@ struct FleetOutcome {
 class Fleet {
  public:
   Fleet(std::shared_ptr<const library::LibrarySnapshot> library, FleetConfig config)
-      : library_(std::move(library)), config_(std::move(config)) {}
+      : library_(std::move(library)), config_(std::move(config)), admission_(config_.max_new_aircraft_rate_hz) {}
 
   FleetOutcome Ingest(const TelemetrySample& sample, MonotonicTime arrived);
   // Feeds without a sample for stale_after_s become STALE; aircraft without one for
@@ -143,12 +143,21 @@ class Fleet {
   // fleet), where the last call stopped: the periodic republishing of every status.
   std::vector<AircraftId> NextToRepublish(std::size_t count);
   std::int64_t refused_fleet_full() const { return refused_fleet_full_; }
+  // Samples of aircraft not admitted: the fleet was full, or new ids came too fast.
+  std::int64_t new_aircraft_refused() const { return refused_fleet_full_ + refused_admission_; }
+  struct Refusal {
+    AircraftId aircraft;
+    MonotonicTime when;
+  };
+  const std::optional<Refusal>& last_refused() const { return last_refused_; }
   std::int64_t samples_rejected() const { return samples_rejected_; }
   const FleetConfig& config() const { return config_; }
   const std::shared_ptr<const library::LibrarySnapshot>& library() const { return library_; }
 
  private:
   AircraftRecord* Admit(const TelemetrySample& sample, MonotonicTime arrived, FleetOutcome& outcome);
+  AircraftRecord* Start(const TelemetrySample& sample, MonotonicTime arrived, FleetOutcome& outcome);
+  void RefuseNew(AircraftId aircraft, MonotonicTime arrived);
   void Apply(AircraftRecord& record, const MonitorEvent& event, FleetOutcome& outcome);
   std::vector<std::string> OutputFields(const std::string& model) const;
 
@@ -157,7 +166,10 @@ class Fleet {
   std::unordered_map<AircraftId, AircraftRecord> aircraft_;
   std::vector<AircraftId> order_;
   std::size_t republish_next_ = 0;  // into order_
+  NewAircraftAdmission admission_;
   std::int64_t refused_fleet_full_ = 0;
+  std::int64_t refused_admission_ = 0;
+  std::optional<Refusal> last_refused_;
   std::int64_t failed_starts_ = 0;
   std::int64_t samples_rejected_ = 0;
 };

@@ -124,6 +124,9 @@ ServiceConfig DefaultServiceConfig() {
   config.set_max_aircraft(20000);
   config.set_max_aircraft_rate_hz(5000);
   config.set_forget_after_s(3600);
+  config.set_max_time_jump_s(3600);
+  config.set_max_new_aircraft_rate_hz(100);
+  config.set_forget_unproven_after_s(30);
   return config;
 }
 
@@ -251,9 +254,13 @@ Status ValidateServiceConfig(const ServiceConfig& config) {
   AUGUR_RETURN_IF_ERROR(InRange("max_aircraft_rate_hz", config.max_aircraft_rate_hz(), 0.01, 1e9, " Hz"));
   // Independent of stale_after_s: an aircraft may be forgotten before it would be stale.
   constexpr double kMonth_s = 30 * 86400.0;
-  if (const double forget = config.forget_after_s(); forget != 0 && !(forget >= deadline_s && forget <= kMonth_s))
-    return Status::InvalidArgument("forget_after_s must be 0 (never) or " + Number(deadline_s) + ".." +
-                                   Number(kMonth_s) + " s (is " + Number(forget) + ")");
+  for (const auto& [field, forget] : {std::pair{"forget_after_s", config.forget_after_s()},
+                                      std::pair{"forget_unproven_after_s", config.forget_unproven_after_s()}})
+    if (forget != 0 && !(forget >= deadline_s && forget <= kMonth_s))
+      return Status::InvalidArgument(std::string(field) + " must be 0 (never) or " + Number(deadline_s) + ".." +
+                                     Number(kMonth_s) + " s (is " + Number(forget) + ")");
+  AUGUR_RETURN_IF_ERROR(InRange("max_new_aircraft_rate_hz", config.max_new_aircraft_rate_hz(), 0.01, 1e9, " Hz"));
+  AUGUR_RETURN_IF_ERROR(InRange("max_time_jump_s", config.max_time_jump_s(), 1, kMaxTime_s, " s"));
   auto monitor = MonitorConfigFrom(config);
   return monitor.ok() ? Status::Ok() : monitor.status();
 }
@@ -268,6 +275,7 @@ Result<MonitorConfig> MonitorConfigFrom(const ServiceConfig& config) {
     return Status::InvalidArgument("mode must be augur or thesis (is '" + config.mode() + "')");
   if (config.initial_model().empty()) return Status::InvalidArgument("initial_model must name a library model");
   monitor.initial_model = config.initial_model();
+  monitor.max_time_jump_s = config.max_time_jump_s();
   for (const auto& assignment : config.tune())
     AUGUR_RETURN_IF_ERROR(TuneMonitor(monitor, assignment).WithContext("tune"));
   AUGUR_RETURN_IF_ERROR(monitor.Validate().WithContext("tune"));

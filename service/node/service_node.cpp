@@ -42,6 +42,11 @@ double WallSeconds() {
   return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
 }
 
+// Wall time of the last refused new aircraft, 0 when none.
+double RefusedUtc(const std::optional<Fleet::Refusal>& refusal, Clock::time_point now) {
+  return refusal ? WallSeconds() - std::chrono::duration<double>(now - refusal->when).count() : 0;
+}
+
 Clock::duration Seconds(double s) { return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s)); }
 
 }  // namespace
@@ -294,7 +299,8 @@ void ServiceNode::Impl::WriteHealth(Clock::time_point now) {
       {config.service_id(), static_cast<std::int32_t>(::getpid()), up_since_utc_s, WallSeconds(), snapshot.version,
        static_cast<std::int32_t>(snapshot.models.size()), static_cast<std::int32_t>(snapshot.skipped.size()),
        static_cast<std::int32_t>(fleet.aircraft().size()), ingest_samples_per_s, fleet.samples_rejected(), errors,
-       last_error, last_error_utc_s, 0, 0, 0, 0});
+       last_error, last_error_utc_s, fleet.new_aircraft_refused(),
+       fleet.last_refused() ? fleet.last_refused()->aircraft : 0, RefusedUtc(fleet.last_refused(), now), 0});
   Write(health_writer, &health, "ServiceHealth");
 }
 
@@ -329,7 +335,8 @@ Result<std::unique_ptr<ServiceNode>> ServiceNode::Create(const ServiceConfig& co
   }
   const DecisionMode mode = monitor->detector.mode;
   FleetConfig fleet{std::move(monitor).value(), config.max_aircraft(), config.max_aircraft_rate_hz(),
-                    config.stale_after_s(), config.forget_after_s()};
+                    config.stale_after_s(), config.forget_after_s(), config.max_new_aircraft_rate_hz(),
+                    config.forget_unproven_after_s()};
   auto impl = std::make_unique<Impl>(config, mode, std::move(library).value(), std::move(fleet));
   AUGUR_RETURN_IF_ERROR(impl->CreateEntities());
   return std::unique_ptr<ServiceNode>(new ServiceNode(std::move(impl)));

@@ -77,6 +77,8 @@ Status MonitorConfig::Validate() const {
   if (scoring.min_rows > consultation.past_rows + consultation.future_rows)
     return invalid("scoring.min_rows must not exceed consultation.past_rows + consultation.future_rows");
   if (!(max_gap_s > 0)) return invalid("max_gap_s must be positive");
+  if (!(max_time_jump_s > 0) || max_time_jump_s > kMaxTime_s)
+    return invalid("max_time_jump_s must be positive and at most " + Number(kMaxTime_s));
   return Status::Ok();
 }
 
@@ -249,6 +251,30 @@ Status AircraftMonitor::Collect(const TelemetrySample& sample, std::vector<Monit
   return Status::Ok();
 }
 
+bool AircraftMonitor::CompletesNewTimeBase(double time_s) {
+  if (new_time_base_ && time_s > new_time_base_->last_s && time_s - new_time_base_->last_s <= watch_gap_s())
+    ++new_time_base_->samples;
+  else
+    new_time_base_ = TimeBaseRun{time_s, 1};
+  new_time_base_->last_s = time_s;
+  if (new_time_base_->samples < kRestartSamples) return false;
+  new_time_base_.reset();
+  return true;
+}
+
+// What was anchored on the old clock starts again on the new one; the monitor's state
+// (and the model watching) stays.
+void AircraftMonitor::RestartTimeBase(const TelemetrySample& sample, std::vector<MonitorEvent>& events) {
+  ++time_base_restarts_;
+  resampler_->Restart();
+  collected_.clear();
+  last_consult_s_.reset();
+  if (state_ == MonitorState::kStabilising) alarm_time_s_ = sample.time_s;
+  events.push_back({MonitorEvent::Kind::kTimeBaseRestarted, sample.time_s, state_, {}, {}, {},
+                    std::to_string(kRestartSamples) + " samples in a row agree on t = " + Number(sample.time_s) +
+                        " s, after " + Number(*last_time_s_) + " s: the feed's time base restarted"});
+}
+
 Result<std::vector<MonitorEvent>> AircraftMonitor::Observe(const TelemetrySample& sample) {
   std::vector<MonitorEvent> events;
   const auto reject = [&](RejectCause cause, std::string detail) {
@@ -260,13 +286,28 @@ Result<std::vector<MonitorEvent>> AircraftMonitor::Observe(const TelemetrySample
     return reject(RejectCause::kWrongAircraft, "sample of aircraft " + std::to_string(sample.aircraft_id));
   if (auto channel = FirstNonFiniteChannel(sample))
     return reject(RejectCause::kNonFinite, std::string(*channel) + " is not finite");
+  if (std::abs(sample.time_s) > kMaxTime_s)
+    return reject(RejectCause::kTimeRange, "t = " + Number(sample.time_s) + " s is beyond ±" + Number(kMaxTime_s) + " s");
   for (const auto& [channel, top] : level_fields_)
     if (const double x = sample.*(channel->member); x != std::floor(x) || x < 0 || x > top)
       return reject(RejectCause::kNotALevel, std::string(channel->name) + " = " + Number(x) + " is not a level 0.." +
                                                  std::to_string(top));
-  if (last_time_s_ && !(sample.time_s > *last_time_s_))
-    return reject(RejectCause::kNotIncreasing, "t = " + std::to_string(sample.time_s) + " s after " +
-                                                   std::to_string(*last_time_s_) + " s");
+  if (last_time_s_) {
+    const double step_s = sample.time_s - *last_time_s_;
+    const bool back = !(step_s > 0), jump = step_s > config_.max_time_jump_s;
+    if (!back && !jump) {
+      new_time_base_.reset();
+    } else if (CompletesNewTimeBase(sample.time_s)) {
+      RestartTimeBase(sample, events);
+    } else if (back) {
+      return reject(RejectCause::kNotIncreasing, "t = " + std::to_string(sample.time_s) + " s after " +
+                                                     std::to_string(*last_time_s_) + " s");
+    } else {
+      return reject(RejectCause::kTimeJump, "t = " + Number(sample.time_s) + " s is " + Number(step_s) +
+                                                " s after " + Number(*last_time_s_) + " s (max_time_jump_s " +
+                                                Number(config_.max_time_jump_s) + ")");
+    }
+  }
   last_time_s_ = sample.time_s;
   ++samples_seen_;
 

@@ -1,5 +1,6 @@
 #include "augur/service/grid_resampler.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -20,34 +21,57 @@ Result<GridResampler> GridResampler::Create(double interval_s, double max_gap_s)
   return GridResampler(interval_s, max_gap_s);
 }
 
+std::int64_t GridResampler::FirstIndexFrom(double time_s) const {
+  return static_cast<std::int64_t>(std::ceil(time_s / interval_s_ - kTimeSlack_s));
+}
+
 std::vector<GridRow> GridResampler::Push(const TelemetrySample& sample) {
   std::vector<GridRow> rows;
-  if (!previous_) {
-    // The first grid instant at or after the first sample.
-    next_index_ = static_cast<std::int64_t>(std::ceil(sample.time_s / interval_s_ - kTimeSlack_s));
+  if (!previous_) {  // the first sample, or the first after a restart
+    next_index_ = FirstIndexFrom(sample.time_s);
+    EmitIfOnGrid(sample, rows);
     previous_ = sample;
-    if (std::abs(GridTime(next_index_) - sample.time_s) <= kTimeSlack_s) {
-      rows.push_back({next_index_, GridTime(next_index_), sample, false});
-      ++next_index_;
-    }
     return rows;
   }
   const TelemetrySample& before = *previous_;  // becomes `sample` once its rows are out
-  const bool gap = sample.time_s - before.time_s > max_gap_s_ + kTimeSlack_s;
+  if (sample.time_s - before.time_s > max_gap_s_ + kTimeSlack_s) {
+    // Inside a gap only an instant the new sample falls on has a trustworthy value. The
+    // instants before it are skipped at once, not one by one: a sample far ahead (a
+    // publisher's clock jump) costs no more than any other.
+    const std::int64_t first = std::max(next_index_, FirstIndexFrom(sample.time_s));
+    if (first > next_index_ && !pending_gap_) {
+      ++gaps_;
+      pending_gap_ = true;
+    }
+    next_index_ = first;
+    EmitIfOnGrid(sample, rows);
+    previous_ = sample;
+    return rows;
+  }
+  // No gap: at most max_gap_s / interval_s + 1 instants.
   for (; GridTime(next_index_) <= sample.time_s + kTimeSlack_s; ++next_index_) {
     const double g = GridTime(next_index_);
-    // Inside a gap only an instant the new sample falls on has a trustworthy value.
-    if (gap && std::abs(sample.time_s - g) > kTimeSlack_s) {
-      if (!pending_gap_) ++gaps_;
-      pending_gap_ = true;
-      continue;
-    }
     const bool nearer_before = g - before.time_s < sample.time_s - g;
     rows.push_back({next_index_, g, nearer_before ? before : sample, pending_gap_});
     pending_gap_ = false;
   }
   previous_ = sample;
   return rows;
+}
+
+// The sample's own row, when it falls on the next grid instant.
+void GridResampler::EmitIfOnGrid(const TelemetrySample& sample, std::vector<GridRow>& rows) {
+  if (std::abs(GridTime(next_index_) - sample.time_s) > kTimeSlack_s) return;
+  rows.push_back({next_index_, GridTime(next_index_), sample, pending_gap_});
+  pending_gap_ = false;
+  ++next_index_;
+}
+
+void GridResampler::Restart() {
+  if (!previous_) return;
+  previous_.reset();
+  pending_gap_ = true;
+  ++gaps_;
 }
 
 }  // namespace augur::service

@@ -344,6 +344,9 @@ ServiceConfig EveryFieldSet() {
   config.add_tune("drift_bits=3");
   config.add_tune("past_rows=150");
   config.set_forget_after_s(7200);
+  config.set_max_time_jump_s(600);
+  config.set_max_new_aircraft_rate_hz(250);
+  config.set_forget_unproven_after_s(45);
   return config;
 }
 
@@ -358,7 +361,7 @@ TEST(ServiceConfig, TheFormattedConfigurationParsesBackToTheSameConfiguration) {
   ASSERT_TRUE(ValidateServiceConfig(config).ok()) << ValidateServiceConfig(config).message();
   const std::string text = FormatServiceConfig(config);
   EXPECT_TRUE(google::protobuf::util::MessageDifferencer::Equals(Reparsed(text), config)) << text;
-  // One field per line, each after its help: 14 comments and 16 values (two lists of 2).
+  // One field per line, each after its help: 17 comments and 19 values (two lists of 2).
   int comments = 0, values = 0;
   for (std::size_t start = 0; start < text.size();) {
     const std::size_t end = text.find('\n', start);
@@ -366,7 +369,7 @@ TEST(ServiceConfig, TheFormattedConfigurationParsesBackToTheSameConfiguration) {
     start = end + 1;
   }
   EXPECT_EQ(comments, ServiceConfig::descriptor()->field_count());
-  EXPECT_EQ(values, 16);
+  EXPECT_EQ(values, 19);
   // The same file is a configuration file the service reads.
   auto loaded = LoadServiceConfig({WriteFile("printed.conf", text), {}, nullptr});
   ASSERT_TRUE(loaded.ok()) << loaded.status().message();
@@ -405,6 +408,9 @@ TEST(ServiceConfig, HelpNamesEveryFieldsFlagAndEnvironmentVariable) {
       {"max-aircraft-rate-hz", "AUGUR_MAX_AIRCRAFT_RATE_HZ", false},
       {"tune", "AUGUR_TUNE", true},
       {"forget-after-s", "AUGUR_FORGET_AFTER_S", false},
+      {"max-time-jump-s", "AUGUR_MAX_TIME_JUMP_S", false},
+      {"max-new-aircraft-rate-hz", "AUGUR_MAX_NEW_AIRCRAFT_RATE_HZ", false},
+      {"forget-unproven-after-s", "AUGUR_FORGET_UNPROVEN_AFTER_S", false},
   };
   ASSERT_EQ(ServiceConfig::descriptor()->field_count(), static_cast<int>(std::size(expected)));
   const auto& options = ConfigOptions();

@@ -362,6 +362,7 @@ TEST(Fleet, AFeedWithoutALivePublisherIsLostUntilItsNextSample) {
 TEST(Fleet, AnAircraftWithoutASampleForForgetAfterSIsForgottenAndStartsAfreshOnItsNextSample) {
   FleetConfig config = Config();
   config.forget_after_s = 60;
+  config.forget_unproven_after_s = 0;  // aircraft 6 sends 2 samples only
   Fleet fleet(Library(), config);
   ManualClock clock;
   for (int t = 100; t < 110; ++t) Ingest(fleet, At(t, 5), clock.now);
@@ -409,9 +410,10 @@ TEST(Fleet, TheRepublishingRoundGoesOnWhereItWasWhenAircraftAreForgotten) {
   EXPECT_EQ(fleet.NextToRepublish(3), (std::vector<AircraftId>{3, 5}));  // never one twice in a call
 }
 
-TEST(Fleet, AForgetAfterOfZeroKeepsEveryAircraft) {
+TEST(Fleet, ForgetAfterTimesOfZeroKeepEveryAircraft) {
   FleetConfig config = Config();
   config.forget_after_s = 0;
+  config.forget_unproven_after_s = 0;
   Fleet fleet(Library(), config);
   ManualClock clock;
   Ingest(fleet, At(100, 5), clock.now);

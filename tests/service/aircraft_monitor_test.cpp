@@ -1093,6 +1093,104 @@ TEST(AircraftMonitorStateMachine, TimeGoingBackwardsInNominalLeavesTheDecisionsU
   EXPECT_EQ(run.Of(Kind::kAlarm)[0]->time_s, kB747Alarm_s);
 }
 
+// One sample's verdict: the cause it was refused for, or nullopt when accepted.
+std::optional<RejectCause> Refusal(AircraftMonitor& monitor, double time_s) {
+  auto events = monitor.Observe(SampleAt(time_s));
+  EXPECT_TRUE(events.ok()) << time_s << ": " << events.status().message();
+  for (const auto& e : *events)
+    if (e.kind == Kind::kSampleRejected) return e.rejected;
+  return std::nullopt;
+}
+
+TEST(AircraftMonitorStateMachine, ATimeBeyondTheRepresentableRangeIsRefusedAndChangesNothing) {
+  auto monitor = Monitor(AugurMode());
+  // The first sample of a feed has no time to be compared with: only its range counts.
+  auto first = monitor.Observe(SampleAt(-1e300));
+  ASSERT_TRUE(first.ok());
+  ASSERT_EQ(first->size(), 1u);
+  EXPECT_EQ(first->front().rejected, RejectCause::kTimeRange);
+  EXPECT_EQ(first->front().detail, "t = -1e+300 s is beyond ±1e+10 s");
+  EXPECT_EQ(Refusal(monitor, 0), std::nullopt);
+  for (const double t : {1e300, 2.4e11, -2.4e11, 1.0000001e10})
+    EXPECT_EQ(Refusal(monitor, t), RejectCause::kTimeRange) << t;
+  EXPECT_EQ(monitor.rejected(RejectCause::kTimeRange), 5);
+  EXPECT_EQ(monitor.rejected(RejectCause::kTimeJump), 0);
+  EXPECT_EQ(monitor.samples_seen(), 1);
+  EXPECT_EQ(Refusal(monitor, 1), std::nullopt);
+}
+
+TEST(AircraftMonitorStateMachine, ASampleMoreThanMaxTimeJumpAheadIsRefusedAndTheFeedGoesOn) {
+  auto monitor = Monitor(AugurMode());  // max_time_jump_s 3600
+  ASSERT_EQ(Refusal(monitor, 10), std::nullopt);
+  auto events = monitor.Observe(SampleAt(10 + 3600.5));
+  ASSERT_TRUE(events.ok());
+  ASSERT_EQ(events->size(), 1u);
+  EXPECT_EQ(events->front().rejected, RejectCause::kTimeJump);
+  EXPECT_EQ(events->front().detail, "t = 3610.5 s is 3600.5 s after 10 s (max_time_jump_s 3600)");
+  for (double t = 11; t <= 20; ++t) EXPECT_EQ(Refusal(monitor, t), std::nullopt) << t;
+  EXPECT_EQ(monitor.samples_seen(), 11);
+  EXPECT_EQ(monitor.rejected(RejectCause::kTimeJump), 1);
+  EXPECT_EQ(monitor.rejected(RejectCause::kNotIncreasing), 0);
+  EXPECT_EQ(monitor.time_base_restarts(), 0);
+}
+
+TEST(AircraftMonitorStateMachine, AfterAnAcceptedSampleAheadTheRealFeedLosesTwoSamplesThenItsTimeBaseRestarts) {
+  auto monitor = Monitor(AugurMode());
+  for (const double t : {10.0, 11.0, 11.0 + 1800}) ASSERT_EQ(Refusal(monitor, t), std::nullopt) << t;  // a gap
+  EXPECT_EQ(Refusal(monitor, 12), RejectCause::kNotIncreasing);
+  EXPECT_EQ(Refusal(monitor, 13), RejectCause::kNotIncreasing);
+  auto third = monitor.Observe(SampleAt(14));  // kRestartSamples = 3 in a row, 1 s apart
+  ASSERT_TRUE(third.ok());
+  ASSERT_EQ(third->size(), 1u);
+  EXPECT_EQ(third->front().kind, Kind::kTimeBaseRestarted);
+  EXPECT_EQ(third->front().detail, "3 samples in a row agree on t = 14 s, after 1811 s: the feed's time base restarted");
+  EXPECT_EQ(monitor.last_sample_time_s(), 14.0);
+  for (double t = 15; t <= 30; ++t) EXPECT_EQ(Refusal(monitor, t), std::nullopt) << t;
+  EXPECT_EQ(monitor.time_base_restarts(), 1);
+  EXPECT_EQ(monitor.rejected(RejectCause::kNotIncreasing), 2);
+  EXPECT_EQ(monitor.samples_seen(), 4 + 16);
+}
+
+TEST(AircraftMonitorStateMachine, ThreeSamplesInARowOnAFarTimeBaseRestartItAndOthersDoNot) {
+  auto monitor = Monitor(AugurMode());
+  ASSERT_EQ(Refusal(monitor, 10), std::nullopt);
+  // Far samples between real ones never make a run; nor do far ones further apart than
+  // the watch's gap (6 s).
+  for (double t = 11; t < 15; ++t) {
+    EXPECT_EQ(Refusal(monitor, 1e6 + t), RejectCause::kTimeJump);
+    EXPECT_EQ(Refusal(monitor, t), std::nullopt);
+  }
+  for (const double t : {2e6, 2e6 + 7, 2e6 + 14}) EXPECT_EQ(Refusal(monitor, t), RejectCause::kTimeJump);
+  EXPECT_EQ(monitor.time_base_restarts(), 0);
+  // A publisher whose clock really moved on: the third sample is taken.
+  EXPECT_EQ(Refusal(monitor, 5e6), RejectCause::kTimeJump);
+  EXPECT_EQ(Refusal(monitor, 5e6 + 1), RejectCause::kTimeJump);
+  EXPECT_EQ(Refusal(monitor, 5e6 + 2), std::nullopt);
+  EXPECT_EQ(Refusal(monitor, 5e6 + 3), std::nullopt);
+  EXPECT_EQ(monitor.time_base_restarts(), 1);
+  EXPECT_EQ(monitor.last_sample_time_s(), 5e6 + 3);
+}
+
+TEST(AircraftMonitorStateMachine, APublisherWhoseClockStartsAgainIsStillWatchedAndTheAccidentAlarms) {
+  // The B747 flight whose publisher restarts at 5000 s with its clock 1998 s back (a
+  // whole number of B4's 6 s rows, so the grid reads the same samples): two samples
+  // refused, the time base restarts on the third, the watch's windows restart as after
+  // a gap, and the accident's alarm comes on the same row, 1998 s earlier by the clock.
+  constexpr double kShift_s = 1998;
+  std::vector<TelemetrySample> restarted = Between(Accident("B747", 6100), kAugurStart_s, 5000);
+  for (auto s : Between(Accident("B747", 6100), 5000)) {
+    s.time_s -= kShift_s;
+    restarted.push_back(s);
+  }
+  auto monitor = Monitor(AugurMode());
+  const MonitorRun run = Feed(monitor, restarted);
+  EXPECT_EQ(monitor.rejected(RejectCause::kNotIncreasing), 2);
+  ASSERT_EQ(run.Of(Kind::kTimeBaseRestarted).size(), 1u);
+  EXPECT_EQ(run.Of(Kind::kTimeBaseRestarted)[0]->time_s, 5002 - kShift_s);
+  ASSERT_EQ(run.Of(Kind::kAlarm).size(), 1u);
+  EXPECT_EQ(run.Of(Kind::kAlarm)[0]->time_s, kB747Alarm_s - kShift_s);
+}
+
 TEST(AircraftMonitorStateMachine, AnotherAircraftsSampleIsRejectedWhateverElseIsWrongWithIt) {
   auto monitor = Monitor(AugurMode(), Library(), 7);
   ASSERT_TRUE(monitor.Observe(SampleAt(10, 7)).ok());

@@ -67,6 +67,38 @@ TEST(GridResampler, GridInstantsInsideAGapHaveNoRowAndTheNextIsMarked) {
   EXPECT_EQ(r.gaps(), 1);
 }
 
+TEST(GridResampler, ASampleFarAheadSkipsTheGapAtOnceWithOneRowAtMost) {
+  auto r = *GridResampler::Create(6.0, 6.0);
+  // 1e10 s ahead: 1.7e9 grid instants, which a walk over them took seconds to skip.
+  const auto rows = Feed(r, {At(0), At(6), At(1e10 + 0.5), At(1e10 + 6.5)});
+  ASSERT_EQ(rows.size(), 3u);  // 0, 6, then 1e10 + 2 (nearest: 1e10 + 0.5) after the gap
+  EXPECT_EQ(rows[2].index, static_cast<std::int64_t>(std::ceil((1e10 + 0.5) / 6.0)));
+  EXPECT_TRUE(rows[2].after_gap);
+  EXPECT_EQ(r.gaps(), 1);
+}
+
+TEST(GridResampler, ASampleOnTheGridAfterAGapHasItsOwnRowMarked) {
+  auto r = *GridResampler::Create(6.0, 6.0);
+  const auto rows = Feed(r, {At(0), At(600, 7)});
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[1].index, 100);
+  EXPECT_EQ(rows[1].sample.lift_lbf, 7);
+  EXPECT_TRUE(rows[1].after_gap);
+}
+
+TEST(GridResampler, ARestartedFeedStartsTheGridAfreshEvenEarlierThanBefore) {
+  auto r = *GridResampler::Create(6.0, 6.0);
+  Feed(r, {At(1000), At(1002), At(1008)});
+  r.Restart();  // the publisher's clock started again at 0
+  const auto rows = Feed(r, {At(0, 1), At(3, 2), At(6, 3)});
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0].index, 0);
+  EXPECT_TRUE(rows[0].after_gap);
+  EXPECT_EQ(rows[1].sample.lift_lbf, 3);
+  EXPECT_FALSE(rows[1].after_gap);
+  EXPECT_EQ(r.gaps(), 1);
+}
+
 TEST(GridResampler, FirstRowIsTheFirstGridInstantCoveredByData) {
   auto r = *GridResampler::Create(6.0, 6.0);
   const auto rows = Feed(r, {At(2.5, 1), At(5.5, 2), At(8.5, 3)});

@@ -15,8 +15,15 @@
 // model is adopted, or the aircraft is in an unrecognised condition and the library is
 // consulted again on fresh data.
 //
-// Bad samples (a NaN or infinite channel, a time that does not increase, another
-// aircraft's id) are rejected, counted by cause, and change nothing else.
+// Bad samples (a NaN or infinite channel, a time that does not increase, jumps more
+// than max_time_jump_s ahead or lies beyond ±kMaxTime_s, a level channel that is not a
+// level, another aircraft's id) are rejected, counted by cause, and change nothing else.
+// One exception keeps a feed alive whose clock really changed (a publisher restarted,
+// or one sample ahead in time was accepted): when kRestartSamples refused samples in a
+// row follow one another as a live feed's do (each after the one before, no further
+// apart than the watch's gap), the last of them is accepted as a restart of the time
+// base: the rows restart as after a gap, a collection starts again, and the event says
+// so. Any other refused sample in between, or an accepted one, ends such a run.
 //
 // Thread safety: a monitor is owned by one thread; the library snapshot it holds is
 // immutable and may be shared.
@@ -56,6 +63,8 @@ struct MonitorConfig {
   ConsultationConfig consultation;   // the thesis's consultation (and the rows Augur's may use)
   AugurScoringConfig scoring;        // the consultation's scoring in Augur mode
   double max_gap_s = 6.0;            // samples further apart break the rows
+  // A sample further ahead of the aircraft's last accepted one is refused (REJECT_TIME_JUMP).
+  double max_time_jump_s = 3600.0;
   // Augur: the warm-up of a model adopted after a consultation, which starts from the
   // data collected for it (augur-eval: 0.08 false alarms an hour after 60 rows, 0.06
   // after the 200 of a new aircraft's watch).
@@ -71,9 +80,12 @@ struct MonitorConfig {
 enum class RejectCause { kNonFinite, kNotIncreasing, kWrongAircraft, kNotALevel, kTimeJump, kTimeRange };
 const char* RejectCauseName(RejectCause cause);
 
+// Refused samples in a row that agree on a new time base before it is accepted.
+inline constexpr int kRestartSamples = 3;
+
 
 struct MonitorEvent {
-  enum class Kind { kStateChanged, kAlarm, kHypotheses, kSampleRejected };
+  enum class Kind { kStateChanged, kAlarm, kHypotheses, kSampleRejected, kTimeBaseRestarted };
   Kind kind;
   double time_s;
   MonitorState state;                           // after the event
@@ -106,6 +118,7 @@ class AircraftMonitor {
   std::int64_t samples_seen() const { return samples_seen_; }
   std::int64_t rejected(RejectCause cause) const;
   std::optional<double> last_sample_time_s() const { return last_time_s_; }
+  std::int64_t time_base_restarts() const { return time_base_restarts_; }
 
  private:
   AircraftMonitor(AircraftId aircraft, std::shared_ptr<const library::LibrarySnapshot> library,
@@ -125,6 +138,9 @@ class AircraftMonitor {
   Status Watch(const TelemetrySample& sample, std::vector<MonitorEvent>& events);
   Status Consult(double time_s, std::vector<MonitorEvent>& events);
   Status Collect(const TelemetrySample& sample, std::vector<MonitorEvent>& events);
+  // A refused sample's time: whether it completes a run of kRestartSamples on a new time base.
+  bool CompletesNewTimeBase(double time_s);
+  void RestartTimeBase(const TelemetrySample& sample, std::vector<MonitorEvent>& events);
   void Enter(MonitorState state, double time_s, std::string detail, std::vector<MonitorEvent>& events);
 
   AircraftId aircraft_;
@@ -145,6 +161,12 @@ class AircraftMonitor {
   std::optional<OperatingPoint> watched_;  // at the last alarm
   library::ConsultationContext context_;  // outcomes of earlier consultations
   std::optional<double> last_time_s_;
+  struct TimeBaseRun {
+    double last_s;
+    int samples;
+  };
+  std::optional<TimeBaseRun> new_time_base_;  // refused samples in a row that agree
+  std::int64_t time_base_restarts_ = 0;
   std::int64_t samples_seen_ = 0;
   std::map<RejectCause, std::int64_t> rejected_;
 };

@@ -6,7 +6,12 @@
 // The row of grid instant g is the sample nearest to g among the two that bracket it,
 // so levels such as pde stay levels. A grid instant whose bracketing samples are more
 // than `max_gap_s` apart has no row: the next row is marked as following a gap, and
-// whoever forecasts from the rows must restart its windows there.
+// whoever forecasts from the rows must restart its windows there. A gap costs no more
+// than any sample, however long: its instants are skipped at once.
+//
+// Sample times and the interval must keep time_s / interval_s well within int64 and
+// double's exact integers (the monitor refuses |time_s| > kMaxTime_s; the library's
+// intervals are at least 0.1 s).
 //
 // Thread safety: a value owned by one thread.
 #pragma once
@@ -35,6 +40,9 @@ class GridResampler {
   // The rows completed by this sample (zero, one or several). Samples must come in
   // increasing time; the caller rejects the others before they get here.
   std::vector<GridRow> Push(const TelemetrySample& sample);
+  // The feed's time base changed (e.g. its publisher restarted its clock): the next
+  // sample starts the grid afresh, after a gap, even if it is earlier than the last.
+  void Restart();
 
   double interval_s() const { return interval_s_; }
   double max_gap_s() const { return max_gap_s_; }
@@ -43,6 +51,8 @@ class GridResampler {
  private:
   GridResampler(double interval_s, double max_gap_s) : interval_s_(interval_s), max_gap_s_(max_gap_s) {}
   double GridTime(std::int64_t k) const { return static_cast<double>(k) * interval_s_; }
+  std::int64_t FirstIndexFrom(double time_s) const;  // the first instant at or after time_s
+  void EmitIfOnGrid(const TelemetrySample& sample, std::vector<GridRow>& rows);
 
   double interval_s_;
   double max_gap_s_;

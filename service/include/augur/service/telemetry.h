@@ -17,6 +17,12 @@ namespace augur::service {
 
 using AircraftId = std::int32_t;
 
+// Sample times beyond ±kMaxTime_s are refused (REJECT_TIME_RANGE). 1e10 s is 317 years,
+// room for any flight clock and for Unix time; at that size a double still resolves
+// 2 µs, and a grid index at the smallest sampling interval (0.1 s) stays far inside
+// int64 and double's exact integers.
+inline constexpr double kMaxTime_s = 1e10;
+
 struct TelemetrySample {
   AircraftId aircraft_id = 0;
   double time_s = 0.0;

@@ -45,7 +45,8 @@ struct SeenStatus {
 };
 struct SeenHealth {
   int service_id, process_id, aircraft, models_enabled;
-  std::int64_t library_version, samples_rejected, errors;
+  std::int64_t library_version, samples_rejected, errors, new_aircraft_refused;
+  int last_refused_aircraft;
 };
 
 inline SeenAlarm Copy(const augur_wire_Alarm& a) {
@@ -61,8 +62,9 @@ inline SeenStatus Copy(const augur_wire_MonitorStatus& s) {
   return seen;
 }
 inline SeenHealth Copy(const augur_wire_ServiceHealth& h) {
-  return {h.service_id, h.process_id, h.aircraft_monitored, h.library_models_enabled, h.library_snapshot_version,
-          h.samples_rejected, h.errors};
+  return {h.service_id,       h.process_id, h.aircraft_monitored, h.library_models_enabled,
+          h.library_snapshot_version, h.samples_rejected, h.errors, h.new_aircraft_refused,
+          h.last_refused_aircraft_id};
 }
 
 class ServiceObserver {

@@ -19,6 +19,7 @@
 #include "augur/wire_qos.h"
 #include "augur_system.h"
 #include "service_observer.h"
+#include "third_party_writer.h"
 
 namespace augur::testing {
 namespace {
@@ -111,24 +112,8 @@ TEST_F(ServiceTest, AKilledPublisherIsLostWithinTheDeadlineKeepingItsStateAndFor
 // This process is the publisher: a third party that sends every kind of bad input.
 class BadInputTest : public ServiceTest {
  protected:
-  dds_entity_t Writer(dds_entity_t participant) {
-    dds_qos_t* qos = augur_wire_telemetry_qos();
-    dds_qset_history(qos, DDS_HISTORY_KEEP_ALL, 0);  // nothing lost on our side
-    const dds_entity_t topic =
-        dds_create_topic(participant, &augur_wire_Telemetry_desc, AUGUR_WIRE_TELEMETRY_TOPIC, qos, nullptr);
-    const dds_entity_t writer = dds_create_writer(participant, topic, qos, nullptr);
-    dds_delete_qos(qos);
-    EXPECT_GT(writer, 0);
-    return writer;
-  }
-  static augur_wire_Telemetry Sample(int aircraft, double time_s) {
-    augur_wire_Telemetry t{};
-    t.aircraft_id = aircraft;
-    t.time_s = time_s;
-    t.lift_lbf = 10000;  // any finite values: the counts are what is checked
-    t.airspeed_ft_s = 800;
-    return t;
-  }
+  static dds_entity_t Writer(dds_entity_t participant) { return ThirdPartyWriter(participant); }
+  static augur_wire_Telemetry Sample(int aircraft, double time_s) { return TelemetryAt(aircraft, time_s); }
 };
 
 TEST_F(BadInputTest, EachKindOfBadInputIsCountedAndTheOtherAircraftIsUnaffected) {

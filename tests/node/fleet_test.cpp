@@ -275,6 +275,113 @@ TEST(Fleet, TheRateLimitAdmitsOneSecondOfSamplesAtOnceThenTheRate) {
   EXPECT_EQ(fleet.samples_rejected(), 10);
 }
 
+// ---- a flood of new aircraft ids ----------------------------------------------------
+
+// `count` one-shot samples of ids from `first_id` on, arriving evenly over `duration_s`.
+void Flood(Fleet& fleet, ManualClock& clock, AircraftId first_id, int count, double duration_s) {
+  for (int i = 0; i < count; ++i) {
+    fleet.Ingest(Restamped(100, first_id + i), clock.now);
+    clock.Advance(duration_s / count);
+  }
+}
+
+TEST(Fleet, AFloodOfFakeIdsIsAdmittedAtTheNewAircraftRateAndARealAircraftAfterItIsMonitoredAtOnce) {
+  Fleet fleet(Library(), Config());  // max_new_aircraft_rate_hz 100, max_aircraft 20,000
+  ManualClock clock;
+  Flood(fleet, clock, 100000, 20000, 0.46);  // as measured: 20,000 ids in 0.46 s
+  // The bucket's second of 100, then 100 a second for 0.46 s.
+  EXPECT_NEAR(static_cast<double>(fleet.aircraft().size()), 100 + 46, 1);
+  EXPECT_EQ(fleet.new_aircraft_refused(), 20000 - static_cast<std::int64_t>(fleet.aircraft().size()));
+  ASSERT_TRUE(fleet.last_refused().has_value());
+  EXPECT_EQ(fleet.last_refused()->aircraft, 119999);
+  EXPECT_EQ(fleet.refused_fleet_full(), 0);
+  // A real aircraft 0.1 s later: 10 tokens have come back.
+  clock.Advance(0.1);
+  const FleetOutcome first = Ingest(fleet, Restamped(100, 7), clock.now);
+  EXPECT_EQ(first.log.front(), "aircraft 7: new aircraft, watching with B4 (" +
+                                   std::to_string(fleet.aircraft().size()) + " monitored)");
+}
+
+TEST(Fleet, DuringAFloodOfOneShotIdsAnAircraftThatKeepsSendingGetsInWithItsSecondSample) {
+  Fleet fleet(Library(), Config());
+  ManualClock clock;
+  Lines logged;
+  // 40,000 new ids a second for 2 s; aircraft 7 sends at 10 Hz among them.
+  for (int burst = 0; burst < 20; ++burst) {
+    Flood(fleet, clock, 100000 + burst * 4000, 4000, 0.1);
+    for (auto& line : Ingest(fleet, Restamped(100 + burst * 0.1, 7), clock.now).log) logged.push_back(line);
+  }
+  // Its first sample found the first bucket empty; its second used the second chance.
+  EXPECT_EQ(Record(fleet, 7).monitor.samples_seen(), 19);
+  ASSERT_FALSE(logged.empty());
+  EXPECT_TRUE(logged.front().starts_with("aircraft 7: new aircraft, watching with B4")) << logged.front();
+  // The fakes got the first bucket: its second of 100 and 100 a second after it.
+  EXPECT_NEAR(static_cast<double>(fleet.aircraft().size()), 100 + 200 + 1, 2);
+}
+
+TEST(Fleet, AircraftThatNeverProveThemselvesAreForgottenAfterForgetUnprovenAfterS) {
+  FleetConfig config = Config();
+  ASSERT_EQ(config.forget_unproven_after_s, 30);
+  Fleet fleet(Library(), config);
+  ManualClock clock;
+  for (int t = 100; t < 100 + kProvenSamples; ++t) Ingest(fleet, At(t, 1), clock.now);  // proven
+  for (int t = 100; t < 103; ++t) Ingest(fleet, At(t, 2), clock.now);                   // a handful
+  clock.Advance(30);
+  EXPECT_TRUE(fleet.CheckFeeds(clock.now).forgotten.empty());
+  clock.Advance(1);
+  const FleetOutcome outcome = fleet.CheckFeeds(clock.now);
+  ASSERT_EQ(outcome.forgotten.size(), 1u);
+  EXPECT_EQ(outcome.forgotten[0].aircraft, 2);
+  EXPECT_EQ(outcome.log.front(), "aircraft 2: forgotten: no sample for 31 s (forget_unproven_after_s 30 s, fewer "
+                                 "than 10 samples accepted); a later sample starts afresh");
+  ASSERT_NE(fleet.Find(1), nullptr);  // kept until forget_after_s
+  EXPECT_EQ(Record(fleet, 1).feed, FeedState::kStale);
+}
+
+TEST(Fleet, OnlyAcceptedSamplesKeepAFeedLiveAndAnAircraftRemembered) {
+  FleetConfig config = Config();
+  config.forget_after_s = 60;
+  Fleet fleet(Library(), config);
+  ManualClock clock;
+  for (int t = 100; t < 120; ++t) {
+    Ingest(fleet, At(t, 1), clock.now);
+    clock.Advance(1);
+  }
+  // Then only refused samples, one a second: a stale feed, then a forgotten aircraft.
+  TelemetrySample bad = At(120, 1);
+  bad.lift_lbf = kNaN;
+  bool stale = false, forgotten = false;
+  for (int s = 1; s <= 62 && !forgotten; ++s) {
+    Ingest(fleet, bad, clock.now);
+    const FleetOutcome checked = fleet.CheckFeeds(clock.now);
+    if (!stale && fleet.Find(1) && Record(fleet, 1).feed == FeedState::kStale) {
+      stale = true;
+      EXPECT_EQ(s, 11);  // more than stale_after_s 10 s after the last accepted sample
+    }
+    if (!checked.forgotten.empty()) {
+      forgotten = true;
+      EXPECT_EQ(s, 61);
+    }
+    clock.Advance(1);
+  }
+  EXPECT_TRUE(stale);
+  EXPECT_TRUE(forgotten);
+}
+
+TEST(Fleet, ARestartedTimeBaseIsLoggedPublishedAndCountedAsAGap) {
+  Fleet fleet(Library(), Config());
+  ManualClock clock;
+  for (double t : {1.0, 2.0, 3.0, 1000.0, 4.0, 5.0}) Ingest(fleet, Restamped(t, 1), clock.now);
+  EXPECT_EQ(Record(fleet, 1).gaps, 1);  // 1000 s after 3 s
+  const FleetOutcome restart = Ingest(fleet, Restamped(6, 1), clock.now);
+  EXPECT_EQ(restart.log, (Lines{"aircraft 1: 3 samples in a row agree on t = 6 s, after 1000 s: the feed's time "
+                                "base restarted"}));
+  EXPECT_EQ(Topics(restart), (Published{{Topic::kStatus, 1}}));
+  EXPECT_EQ(Record(fleet, 1).gaps, 2);
+  EXPECT_EQ(Record(fleet, 1).monitor.rejected(RejectCause::kNotIncreasing), 2);
+  EXPECT_EQ(Record(fleet, 1).monitor.last_sample_time_s(), 6.0);
+}
+
 // ---- gaps ----------------------------------------------------------------------------
 
 TEST(Fleet, ASampleLongerThanMaxGapAfterThePreviousCountsOneGap) {

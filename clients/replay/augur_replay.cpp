@@ -82,7 +82,7 @@ std::size_t LineOfRow(const std::string& path, std::size_t row) {
   return line;
 }
 
-Result<Replay> Load(const std::string& path, const cli::Arguments& args) {
+Result<Replay> Load(const std::string& path, const cli::Arguments& args, const publishing::FeedSettings& feed) {
   if (!args.Has("aircraft-id")) return Status::InvalidArgument("--aircraft-id is required: the aircraft's Telemetry key");
   auto id = publishing::IntegerOption(args, "aircraft-id", 0, std::numeric_limits<std::int32_t>::min(),
                                       std::numeric_limits<std::int32_t>::max());
@@ -124,11 +124,15 @@ Result<Replay> Load(const std::string& path, const cli::Arguments& args) {
   }
 
   if (replay.time_s.empty()) return Status::InvalidArgument(path + ": no rows after the header");
-  for (std::size_t row = 1; row < replay.time_s.size(); ++row)
-    if (!(replay.time_s[row] > replay.time_s[row - 1]))
-      return Status::InvalidArgument(path + ":" + std::to_string(LineOfRow(path, row)) + ": column '" + time_column +
-                                     "': " + plant::FormatNumber(replay.time_s[row]) + " is not after the previous row's " +
-                                     plant::FormatNumber(replay.time_s[row - 1]) + "; the times must increase");
+  for (std::size_t row = 0; row < replay.time_s.size(); ++row) {
+    const auto where = [&] { return path + ":" + std::to_string(LineOfRow(path, row)) + ": column '" + time_column + "'"; };
+    const std::optional<double> previous = row == 0 ? std::nullopt : std::optional(replay.time_s[row - 1]);
+    if (previous && !(replay.time_s[row] > *previous))
+      return Status::InvalidArgument(where() + ": " + plant::FormatNumber(replay.time_s[row]) +
+                                     " is not after the previous row's " + plant::FormatNumber(*previous) +
+                                     "; the times must increase");
+    AUGUR_RETURN_IF_ERROR(publishing::CheckSampleTime(previous, replay.time_s[row], feed).WithContext(where()));
+  }
   return replay;
 }
 
@@ -150,7 +154,7 @@ int Main(int argc, char** argv) {
   auto settings = publishing::FeedSettingsFromArguments(*args);
   if (!settings.ok()) return Fail(settings.status(), cli::kExitBadInput);
   const std::string& path = args->positional().front();
-  auto replay = Load(path, *args);
+  auto replay = Load(path, *args, *settings);
   if (!replay.ok()) return Fail(replay.status(), cli::kExitBadInput);
 
   auto feed = publishing::Feed::Open(*settings);

@@ -161,6 +161,14 @@ Result<PublishSettings> PublishSettingsFromArguments(const cli::Arguments& args)
   auto feed = publishing::FeedSettingsFromArguments(args);
   if (!feed.ok()) return feed.status();
   settings.feed = std::move(*feed);
+  // The flight's times are k·CINT up to TMX: the service must take them all.
+  for (const auto& aircraft : settings.fleet) {
+    const FlightSettings& flight = aircraft.named.scenario.settings;
+    for (const auto& [previous, time_s] : {std::pair{std::optional<double>(), flight.duration_s},
+                                           std::pair{std::optional<double>(0.0), flight.communication_interval_s}})
+      AUGUR_RETURN_IF_ERROR(publishing::CheckSampleTime(previous, time_s, settings.feed)
+                                .WithContext(aircraft.Name() + (previous ? ": CINT" : ": TMX")));
+  }
   settings.progress = args.Has("progress");
   return settings;
 }

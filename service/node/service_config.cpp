@@ -124,7 +124,7 @@ ServiceConfig DefaultServiceConfig() {
   config.set_max_aircraft(20000);
   config.set_max_aircraft_rate_hz(5000);
   config.set_forget_after_s(3600);
-  config.set_max_time_jump_s(3600);
+  config.set_max_time_jump_s(MonitorConfig{}.max_time_jump_s);
   config.set_max_new_aircraft_rate_hz(100);
   config.set_forget_unproven_after_s(30);
   return config;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstring>
 
+#include "augur/wire_qos.h"
 
 namespace augur::service::node {
 namespace {
@@ -30,6 +31,10 @@ static_assert(augur_wire_FEED_LOST == static_cast<int>(FeedState::kLost));
 static_assert(augur_wire_REJECT_NON_FINITE == static_cast<int>(RejectCause::kNonFinite));
 static_assert(augur_wire_REJECT_NOT_INCREASING == static_cast<int>(RejectCause::kNotIncreasing));
 static_assert(augur_wire_REJECT_WRONG_AIRCRAFT == static_cast<int>(RejectCause::kWrongAircraft));
+
+// The service takes the sample times the wire promises publishers (wire_qos.h).
+static_assert(kMaxTime_s == AUGUR_WIRE_MAX_TIME_S);
+static_assert(MonitorConfig{}.max_time_jump_s == AUGUR_WIRE_DEFAULT_MAX_TIME_JUMP_S);
 
 augur_wire_RejectCause WireCause(RejectCause cause) {
   // The wire's REJECT_RATE (the service's own) comes between the monitor's causes.

@@ -94,6 +94,11 @@ TEST_F(PlantTool, PublishBadFlagIsOneLineNamingTheFlagExitTwo) {
       {"--linger soon", "--linger: 'soon' is not a number"},
       {"--progress=yes", "--progress takes no value"},
       {"--tmx -1", "TMX must not be negative"},
+      // Times augur-service would refuse (wire_qos.h).
+      {"--tmx 2e10 --cint 1e6 --h-max 1e6", "aircraft 1: TMX: t = 2e+10 s is beyond ±1e+10 s"},
+      {"--cint 7200 --tmx 72000", "aircraft 1: CINT: t = 7200 s is 7200 s after the previous sample, more than "
+                                  "--max-time-jump-s 3600"},
+      {"--max-time-jump-s 0", "--max-time-jump-s must be more than 0 seconds"},
   };
   for (const Case& c : cases) {
     const ToolRun run = Plant("publish " + c.arguments);

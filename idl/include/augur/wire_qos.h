@@ -47,6 +47,12 @@ extern "C" {
 #define AUGUR_WIRE_TELEMETRY_LEASE DDS_SECS(5)
 /* How long a RELIABLE write may wait for room in the writer's history. */
 #define AUGUR_WIRE_MAX_BLOCKING DDS_MSECS(100)
+/* The sample times augur-service takes: |time_s| at most AUGUR_WIRE_MAX_TIME_S (317
+ * years: any flight clock, or Unix time), and each sample of an aircraft at most its
+ * max_time_jump_s (by default AUGUR_WIRE_DEFAULT_MAX_TIME_JUMP_S) after the one before.
+ * Others are refused and counted (REJECT_TIME_RANGE, REJECT_TIME_JUMP). */
+#define AUGUR_WIRE_MAX_TIME_S 1e10
+#define AUGUR_WIRE_DEFAULT_MAX_TIME_JUMP_S 3600.0
 
 dds_qos_t* augur_wire_telemetry_qos(void);
 dds_qos_t* augur_wire_alarm_qos(void);

@@ -102,7 +102,25 @@ std::vector<cli::Option> FeedOptions() {
       {"speed", "X|max", "sample seconds per wall second, 100 = 100x real time (default max: as fast as the readers acknowledge)"},
       {"wait-for-service", "SECONDS", "wait for a Telemetry reader before the first sample, 0 = do not (default 10)"},
       {"linger", "SECONDS", "after the last sample, wait for every reader to acknowledge (default 5)"},
+      {"max-time-jump-s", "SECONDS",
+       "refuse samples further apart than this, as augur-service does with its max_time_jump_s (default 3600)"},
   };
+}
+
+Status CheckSampleTime(std::optional<double> previous_s, double time_s, const FeedSettings& settings) {
+  const auto number = [](double x) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.10g", x);
+    return std::string(text);
+  };
+  if (!(std::abs(time_s) <= AUGUR_WIRE_MAX_TIME_S))
+    return Status::InvalidArgument("t = " + number(time_s) + " s is beyond ±" + number(AUGUR_WIRE_MAX_TIME_S) +
+                                   " s, the sample times augur-service takes");
+  if (previous_s && time_s - *previous_s > settings.max_time_jump_s)
+    return Status::InvalidArgument("t = " + number(time_s) + " s is " + number(time_s - *previous_s) +
+                                   " s after the previous sample, more than --max-time-jump-s " +
+                                   number(settings.max_time_jump_s) + " (augur-service refuses such a jump)");
+  return Status::Ok();
 }
 
 Result<std::int32_t> ParseInt32(std::string_view text) {
@@ -140,6 +158,10 @@ Result<FeedSettings> FeedSettingsFromArguments(const cli::Arguments& args) {
   auto linger = SecondsOf(args, "linger", settings.linger_s);
   if (!linger.ok()) return linger.status();
   settings.linger_s = *linger;
+  auto jump = SecondsOf(args, "max-time-jump-s", settings.max_time_jump_s);
+  if (!jump.ok()) return jump.status();
+  if (!(*jump > 0)) return Status::InvalidArgument("--max-time-jump-s must be more than 0 seconds");
+  settings.max_time_jump_s = *jump;
   return settings;
 }
 

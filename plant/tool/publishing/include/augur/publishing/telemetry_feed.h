@@ -25,6 +25,7 @@
 
 #include "augur.h"
 #include "augur/cli.h"
+#include "augur/wire_qos.h"
 #include "augur/publishing/telemetry_writer.h"
 #include "augur/status.h"
 
@@ -36,6 +37,7 @@ struct FeedSettings {
   std::optional<double> speed;           // sample seconds per wall second; none = as fast as acknowledged
   double wait_for_service_s = 10.0;      // 0 = write without waiting for a reader
   double linger_s = 5.0;                 // 0 = do not wait for acknowledgements at the end
+  double max_time_jump_s = AUGUR_WIRE_DEFAULT_MAX_TIME_JUMP_S;  // as the service's setting
 
   static constexpr std::uint32_t kMaxDomain = 232;
   static constexpr double kMaxWait_s = 1e6;
@@ -44,8 +46,12 @@ struct FeedSettings {
   std::string Where() const;
 };
 
-// --domain, --partition, --speed, --wait-for-service, --linger.
+// --domain, --partition, --speed, --wait-for-service, --linger, --max-time-jump-s.
 std::vector<cli::Option> FeedOptions();
+// Whether augur-service takes `time_s` after `previous_s` (none: the first sample),
+// wire_qos.h: within ±AUGUR_WIRE_MAX_TIME_S and at most max_time_jump_s after the one
+// before. Publishers check their times with it before they publish anything.
+Status CheckSampleTime(std::optional<double> previous_s, double time_s, const FeedSettings& settings);
 // An error names the flag and the value (exit 2).
 Result<FeedSettings> FeedSettingsFromArguments(const cli::Arguments& args);
 // The integer value of --`option` in [low, high], `fallback` when it is not given; an

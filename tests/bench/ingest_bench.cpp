@@ -466,7 +466,9 @@ RunFigures Run(Probe& probe, const Setup& setup, const RunSpec& spec) {
   ChildProcess service(setup.service_bin,
                        {"--library", setup.library, "--domain", std::to_string(setup.domain), "--status-period-s",
                         Format("%g", setup.status_period_s), "--health-period-s", "0.5", "--max-aircraft",
-                        std::to_string(spec.aircraft_total + 16), "--max-aircraft-rate-hz", "1000000"},
+                        std::to_string(spec.aircraft_total + 16), "--max-aircraft-rate-hz", "1000000",
+                        // The whole fleet starts at once: a load, not a flood of fake ids.
+                        "--max-new-aircraft-rate-hz", "1000000"},
                        {{"CYCLONEDDS_URI", kLoopbackUri}}, log);
   const int pid = service.pid();
   if (!probe.AwaitHealth([&](const SeenHealth& h) { return h.process_id == pid; }, seconds(20)))

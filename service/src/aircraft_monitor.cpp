@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace augur::service {
 namespace {
@@ -94,6 +95,7 @@ Result<AircraftMonitor> AircraftMonitor::Create(AircraftId aircraft,
   if (!library) return Status::InvalidArgument("a monitor needs a library");
   AircraftMonitor monitor(aircraft, std::move(library), config);
   monitor.level_fields_ = LevelFields(*monitor.library_);
+  monitor.collect_spacing_s_ = CollectSpacing_s(*monitor.library_);
   std::vector<MonitorEvent> ignored;
   AUGUR_RETURN_IF_ERROR(monitor.StartWatch(config.initial_model, {}, /*adopted=*/false, ignored));
   return monitor;
@@ -102,6 +104,13 @@ Result<AircraftMonitor> AircraftMonitor::Create(AircraftId aircraft,
 void AircraftMonitor::SetLibrary(std::shared_ptr<const library::LibrarySnapshot> library) {
   library_ = std::move(library);
   level_fields_ = LevelFields(*library_);
+  collect_spacing_s_ = CollectSpacing_s(*library_);
+}
+
+double AircraftMonitor::CollectSpacing_s(const library::LibrarySnapshot& library) {
+  double shortest_s = std::numeric_limits<double>::infinity();
+  for (const auto& model : library.models) shortest_s = std::min(shortest_s, model.model.sampling_interval_s());
+  return std::isfinite(shortest_s) ? shortest_s / 20 : 0;
 }
 
 std::vector<AircraftMonitor::LevelField> AircraftMonitor::LevelFields(const library::LibrarySnapshot& library) {
@@ -239,7 +248,7 @@ Status AircraftMonitor::Collect(const TelemetrySample& sample, std::vector<Monit
     collected_.clear();
     last_consult_s_.reset();
   }
-  collected_.push_back(sample);
+  if (collected_.empty() || sample.time_s - collected_.back().time_s >= collect_spacing_s_) collected_.push_back(sample);
   const double span = sample.time_s - collected_.front().time_s;
   if (config_.detector.mode == DecisionMode::kThesis) {
     if (span >= RequiredSpan_s(*library_, config_.consultation)) return Consult(sample.time_s, events);

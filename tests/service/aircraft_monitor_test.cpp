@@ -554,6 +554,39 @@ const MonitorRun& AugurB747Run() {
 // With decisive_margin_bits out of reach no consultation ends early: a provisional
 // ranking every minute from 6946 s until every model has its 200 + 10 rows (B5's from
 // 6194 s by 6194 + 209·19 = 10165 s): the consultation of 10186 s decides.
+TEST(AircraftMonitorStateMachine, AFastFeedWhileCollectingKeepsOneSampleATwentiethOfTheShortestIntervalApart) {
+  // The B747 flight at 50 Hz once collecting (each 1 s sample repeated every 20 ms): the
+  // collection keeps a sample every 0.3 s at most (B4's 6 s / 20), not 50 a second,
+  // so a publisher's rate cannot grow the service's memory; the first consultation
+  // comes at the same instant and recognises B747 as at 1 Hz.
+  std::vector<TelemetrySample> fast;
+  for (const auto& s : Between(Accident("B747", kB747FirstConsultation_s + 1), kAugurStart_s)) {
+    if (s.time_s <= kB747Collecting_s) {
+      fast.push_back(s);
+      continue;
+    }
+    for (int k = 0; k < 50; ++k) {
+      TelemetrySample copy = s;
+      copy.time_s = s.time_s - 1 + 0.02 * (k + 1);
+      fast.push_back(copy);
+    }
+  }
+  auto monitor = Monitor(AugurMode());
+  const MonitorRun run = Feed(monitor, fast);
+  const auto hypotheses = run.Of(Kind::kHypotheses);
+  ASSERT_EQ(hypotheses.size(), 1u);  // decisive at once, as at 1 Hz
+  EXPECT_EQ(hypotheses[0]->time_s, kB747FirstConsultation_s);
+  EXPECT_EQ(hypotheses[0]->hypotheses->recognised, "B747");
+  const MonitorEvent* decided = run.Entered(MonitorState::kConsulting);
+  ASSERT_NE(decided, nullptr);
+  const std::string prefix = "the library decides on ";
+  ASSERT_EQ(decided->detail.rfind(prefix, 0), 0u) << decided->detail;
+  const std::size_t samples = std::stoul(decided->detail.substr(prefix.size()));
+  const double span_s = kB747FirstConsultation_s - kB747Collecting_s;
+  EXPECT_GE(samples, static_cast<std::size_t>(span_s)) << decided->detail;  // at least the 1 Hz samples' count
+  EXPECT_LE(samples, static_cast<std::size_t>(span_s / 0.3) + 2) << decided->detail;  // not 50 x 760
+}
+
 TEST(AircraftMonitorStateMachine, AugurModePublishesProvisionalHypothesesEveryMinuteUntilTheDataAreComplete) {
   MonitorConfig config = AugurMode();
   config.scoring.decisive_margin_bits = 1000;

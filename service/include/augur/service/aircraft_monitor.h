@@ -132,6 +132,11 @@ class AircraftMonitor {
     int top;
   };
   static std::vector<LevelField> LevelFields(const library::LibrarySnapshot& library);
+  // Collected samples closer together than this are not kept (a twentieth of the
+  // library's shortest interval): the collection's memory is bounded by its span, not
+  // by the rate a publisher sends at, and every model still finds a sample within a
+  // twentieth of an interval of each of its instants.
+  static double CollectSpacing_s(const library::LibrarySnapshot& library);
 
   Status StartWatch(const std::string& model, std::span<const TelemetrySample> history, bool adopted,
                     std::vector<MonitorEvent>& events);
@@ -146,6 +151,7 @@ class AircraftMonitor {
   AircraftId aircraft_;
   std::shared_ptr<const library::LibrarySnapshot> library_;
   std::vector<LevelField> level_fields_;  // of library_
+  double collect_spacing_s_ = 0;          // of library_
   MonitorConfig config_;
   MonitorState state_ = MonitorState::kWarmingUp;
   std::string watch_model_;

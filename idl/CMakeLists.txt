@@ -4,6 +4,11 @@ add_library(augur_status INTERFACE)
 add_library(augur::status ALIAS augur_status)
 target_include_directories(augur_status INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_definitions(augur_status INTERFACE AUGUR_VERSION="${PROJECT_VERSION}")
+# Text from outside made safe to print (augur/printable.h), compiled once; every user of
+# the vocabulary links it, as the tools' error lines and augur/json.h escape with it.
+add_library(augur_printable STATIC printable.cpp include/augur/printable.h)
+target_include_directories(augur_printable PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(augur_status INTERFACE augur_printable)
 
 # The stored formats, one target per .proto: the library's exchange format and the
 # service's configuration file. Generated code is compiled without our warnings and

@@ -13,6 +13,7 @@ function(augur_test_uses_processes target)
   add_dependencies(${target} augur-plant augur-library augur-service augur-console augur-replay augur-c-publisher)
 endfunction()
 
+add_subdirectory(base)
 add_subdirectory(plant)
 add_subdirectory(reasoning)
 add_subdirectory(library)

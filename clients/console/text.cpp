@@ -6,6 +6,8 @@
 #include <ctime>
 #include <optional>
 
+#include "augur/printable.h"
+
 namespace augur::console {
 namespace {
 
@@ -21,50 +23,6 @@ bool OneColumn(char32_t c) {
                      [c](const auto& r) { return c >= r.first && c <= r.second; });
 }
 
-// The next code point of `text` from `at` (advanced past it); nullopt for invalid
-// UTF-8 (`at` advanced by one byte).
-std::optional<char32_t> Decode(std::string_view text, std::size_t& at) {
-  const auto byte = [&](std::size_t i) { return static_cast<unsigned char>(text[i]); };
-  const unsigned char lead = byte(at);
-  if (lead < 0x80) {
-    ++at;
-    return lead;
-  }
-  std::size_t length = 0;
-  char32_t c = 0;
-  if ((lead & 0xE0) == 0xC0) {
-    length = 2;
-    c = lead & 0x1F;
-  } else if ((lead & 0xF0) == 0xE0) {
-    length = 3;
-    c = lead & 0x0F;
-  } else if ((lead & 0xF8) == 0xF0) {
-    length = 4;
-    c = lead & 0x07;
-  } else {
-    ++at;
-    return std::nullopt;
-  }
-  if (at + length > text.size()) {
-    ++at;
-    return std::nullopt;
-  }
-  for (std::size_t k = 1; k < length; ++k) {
-    if ((byte(at + k) & 0xC0) != 0x80) {
-      ++at;
-      return std::nullopt;
-    }
-    c = (c << 6) | (byte(at + k) & 0x3F);
-  }
-  constexpr char32_t kSmallest[] = {0, 0, 0x80, 0x800, 0x10000};
-  if (c < kSmallest[length] || c > 0x10FFFF || (c >= 0xD800 && c <= 0xDFFF)) {  // overlong or not a scalar
-    ++at;
-    return std::nullopt;
-  }
-  at += length;
-  return c;
-}
-
 std::string Printf(const char* format, double value, int precision) {
   char buffer[64];
   std::snprintf(buffer, sizeof buffer, format, precision, value);
@@ -78,9 +36,14 @@ std::vector<std::string> Cells(std::string_view text, bool unicode) {
   cells.reserve(text.size());
   for (std::size_t at = 0; at < text.size();) {
     const std::size_t start = at;
-    const std::optional<char32_t> c = Decode(text, at);
-    const bool shown = c && (unicode ? OneColumn(*c) : (*c >= 0x20 && *c <= 0x7E));
-    cells.push_back(shown ? std::string(text.substr(start, at - start)) : std::string("?"));
+    const std::optional<char32_t> c = DecodeUtf8(text, at);
+    const std::string_view piece = text.substr(start, at - start);
+    if (!c || NeedsEscape(*c)) {
+      for (char visible : Printable(piece)) cells.emplace_back(1, visible);
+      continue;
+    }
+    const bool shown = unicode ? OneColumn(*c) : *c <= 0x7E;
+    cells.push_back(shown ? std::string(piece) : std::string("?"));
   }
   return cells;
 }
@@ -192,18 +155,12 @@ std::string FollowValue(std::string_view value) {
     return c > ' ' && c <= '~' && c != '"' && c != '\\' && c != '=';
   });
   if (bare) return std::string(value);
-  std::string out = "\"";
+  std::string quoted;
   for (char c : value) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20 || c == 0x7F) {
-      out += '?';
-    } else {
-      out += c;
-    }
+    if (c == '"' || c == '\\') quoted += '\\';
+    quoted += c;
   }
-  return out + "\"";
+  return "\"" + Printable(quoted) + "\"";
 }
 
 namespace {

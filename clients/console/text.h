@@ -2,11 +2,13 @@
 // --follow writes them, and UTF-8 text cut into screen cells.
 //
 // Screen cells: every code point the console shows takes one column. Text from the
-// wire (model names, reasons, errors) is untrusted: control characters, invalid UTF-8
-// and code points that a terminal may draw wider or narrower than one column (CJK,
-// combining marks, zero-width and bidi controls) become '?', and with `unicode` false
-// (a non-UTF-8 locale) so does everything outside printable ASCII. So a line's width
-// is its number of cells, and nothing the service sends can move the cursor.
+// wire (model names, reasons, errors) is untrusted: control characters, the characters
+// that reorder or hide text and invalid UTF-8 are shown in the visible form of every
+// Augur tool (augur/printable.h: ESC as the four cells \x1b, U+202E as \u202e); code
+// points that a terminal may draw wider or narrower than one column (CJK, combining
+// marks) become '?', and with `unicode` false (a non-UTF-8 locale) so does everything
+// outside printable ASCII. So a line's width is its number of cells, and nothing the
+// service sends can move the cursor.
 //
 // Thread safety: pure functions.
 #pragma once
@@ -47,8 +49,9 @@ std::string ClockTime(WallTime t);
 WallTime FromUtcSeconds(double utc_s);
 
 // A --follow value: bare when it is a non-empty run of printable ASCII without blanks,
-// '"', '\\' or '='; otherwise in double quotes with '"' and '\\' escaped and control
-// characters as '?'.
+// '"', '\\' or '='; otherwise in double quotes with '"' and '\\' escaped, and controls,
+// hiding characters and invalid UTF-8 in their visible form (augur/printable.h: \x1b,
+// \n, \u202e), which the escaped backslash keeps unambiguous.
 std::string FollowValue(std::string_view value);
 
 // People's words for the enums: "warming up", "put aside", "STALE", ...

@@ -57,7 +57,14 @@ TEST(ConsoleFollow, AValueIsBareOrQuotedWithItsQuotesAndBackslashesEscaped) {
   EXPECT_EQ(FollowValue(""), "\"\"");
   EXPECT_EQ(FollowValue("augur 0.1.0"), "\"augur 0.1.0\"");
   EXPECT_EQ(FollowValue("a=b"), "\"a=b\"");
-  EXPECT_EQ(FollowValue("say \"hi\" \\ bye\n"), "\"say \\\"hi\\\" \\\\ bye?\"");
+  EXPECT_EQ(FollowValue("say \"hi\" \\ bye\n"), "\"say \\\"hi\\\" \\\\ bye\\n\"");
+}
+
+TEST(ConsoleFollow, ControlsInAValueAreShownAndCannotBeTakenForTheTextTheyLookLike) {
+  EXPECT_EQ(FollowValue("B4\x1b]0;pwned\x07"), "\"B4\\x1b]0;pwned\\x07\"") << "OSC: the window title";
+  EXPECT_EQ(FollowValue("\xc2\x9b" "2J\xe2\x80\xae"), "\"\\u009b2J\\u202e\"") << "C1 CSI, RIGHT-TO-LEFT OVERRIDE";
+  EXPECT_EQ(FollowValue("a\\x1b"), "\"a\\\\x1b\"") << "a backslash the value holds is doubled";
+  EXPECT_EQ(FollowValue("Réduire"), "\"Réduire\"");
 }
 
 TEST(ConsoleText, FitCutsWithATildeAndCountsCodePointsNotBytes) {
@@ -66,7 +73,8 @@ TEST(ConsoleText, FitCutsWithATildeAndCountsCodePointsNotBytes) {
   EXPECT_EQ(Fit("▁▂▃", 4, true), "▁▂▃ ");
   EXPECT_EQ(Fit("▁▂▃", 4, false), "??? ") << "no UTF-8 outside a UTF-8 locale";
   EXPECT_EQ(FitRight("12", 4, true), "  12");
-  EXPECT_EQ(CellCount("\xff\xfe", true), 2u) << "invalid UTF-8: one '?' per byte";
+  EXPECT_EQ(Fit("\xff\xfe", 9, true), "\\xff\\xfe ") << "invalid UTF-8: each byte shown, a cell per character";
+  EXPECT_EQ(Fit("a\x1b[2J", 8, false), "a\\x1b[2J") << "an escape shown, a cell per character";
   EXPECT_EQ(Wrap("the quick brown fox", 9, true), (std::vector<std::string>{"the quick", "brown fox"}));
 }
 

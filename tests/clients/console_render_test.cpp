@@ -195,11 +195,14 @@ TEST(ConsoleRender, AFleetLongerThanTheScreenIsShownAPageAtATimeAroundTheSelecti
 }
 
 TEST(ConsoleRender, TextFromTheWireCannotMoveTheCursorOrWidenALine) {
-  FleetView fleet;
-  StatusRecord status = Status(1, MonitorState::kNominal, FeedState::kLive, "B4\x1b[2J\n宽");
-  (void)fleet.Observe(status, kArrival);
-  const MemoryScreen screen = Draw(fleet, Showing(View::kFleet), 100, 8);
-  EXPECT_EQ(screen.Line(3).substr(34, 10), "B4?[2J??  ") << "escape, newline and a wide character are '?'";
+  const auto model_column = [](const std::string& model) {  // 10 cells and the blank after them
+    FleetView fleet;
+    (void)fleet.Observe(Status(1, MonitorState::kNominal, FeedState::kLive, model), kArrival);
+    return Draw(fleet, Showing(View::kFleet), 100, 8).Line(3).substr(34, 11);
+  };
+  EXPECT_EQ(model_column("\x1b[2J\n宽"), "\\x1b[2J\\n? ")
+      << "the escape and the newline shown as every tool shows them, a wide character '?'";
+  EXPECT_EQ(model_column("B4\x1b[2J\x07"), "B4\\x1b[2J~ ") << "cut at the column's width";
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // A small streaming JSON writer for the tools' --json output: objects, arrays, keys,
-// strings (escaped), finite numbers in their shortest exact form, booleans and null.
-// Commas are placed by the writer; the caller only opens, writes and closes.
+// strings (escaped, every control too), finite numbers in their shortest exact form,
+// booleans and null. Commas are placed by the writer; the caller only opens, writes and
+// closes.
 //
 // Thread safety: a value owned by one thread.
 #pragma once
@@ -8,9 +9,12 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "augur/printable.h"
 
 namespace augur::json {
 
@@ -84,26 +88,41 @@ class Writer {
     if (!first_.back()) out_ += ", ";
     first_.back() = false;
   }
+  // Controls and the characters that reorder or hide text (augur/printable.h) are
+  // written as \u escapes, so a document printed on a terminal cannot act on it; a byte
+  // that is not UTF-8 has no JSON form and becomes U+FFFD, so the document stays valid.
   void AppendString(std::string_view s) {
     out_ += '"';
-    for (char c : s) {
-      switch (c) {
+    for (std::size_t at = 0; at < s.size();) {
+      const std::size_t start = at;
+      const std::optional<char32_t> c = DecodeUtf8(s, at);
+      if (!c) {
+        out_ += "\\ufffd";
+        continue;
+      }
+      switch (*c) {
         case '"': out_ += "\\\""; break;
         case '\\': out_ += "\\\\"; break;
         case '\n': out_ += "\\n"; break;
         case '\t': out_ += "\\t"; break;
         case '\r': out_ += "\\r"; break;
         default:
-          if (static_cast<unsigned char>(c) < 0x20) {
-            char escape[8];
-            std::snprintf(escape, sizeof escape, "\\u%04x", c);
-            out_ += escape;
-          } else {
-            out_ += c;
-          }
+          if (NeedsEscape(*c)) AppendEscape(*c);
+          else out_.append(s.substr(start, at - start));
       }
     }
     out_ += '"';
+  }
+  // A code point as JSON spells it: \uXXXX, beyond U+FFFF as its UTF-16 surrogate pair.
+  void AppendEscape(char32_t c) {
+    if (c > 0xFFFF) {
+      AppendEscape(0xD800 + ((c - 0x10000) >> 10));
+      AppendEscape(0xDC00 + ((c - 0x10000) & 0x3FF));
+      return;
+    }
+    char escape[8];
+    std::snprintf(escape, sizeof escape, "\\u%04x", static_cast<unsigned>(c));
+    out_ += escape;
   }
 
   std::string out_;

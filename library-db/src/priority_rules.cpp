@@ -5,6 +5,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "augur/printable.h"
+
 namespace augur::library {
 namespace {
 
@@ -168,12 +170,12 @@ std::string Explain(const PriorityList& list) {
   for (const auto& r : list.order) {
     out << ++position << ". " << r.name << "  priority " << r.priority
         << (r.tried_first ? ", tried first" : "") << "\n";
-    for (const auto& reason : r.reasons) out << "     " << reason << "\n";
+    for (const auto& reason : r.reasons) out << "     " << Printable(reason) << "\n";
   }
   if (list.order.empty()) out << "no model to try\n";
   for (const auto& r : list.excluded) {
     out << "-  " << r.name << "  not tried\n";
-    for (const auto& reason : r.reasons) out << "     " << reason << "\n";
+    for (const auto& reason : r.reasons) out << "     " << Printable(reason) << "\n";
   }
   return out.str();
 }

@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "augur/atomic_file.h"
+#include "augur/printable.h"
 #include "commands.h"
 
 namespace augur::library::tool {
@@ -90,8 +91,9 @@ Result<Library> OpenLibrary(const cli::Arguments& args, bool create) {
   return Library::Open(path, create);
 }
 
+// Errors quote what they refuse (a name, a line of an imported file): shown Printable.
 int Fail(const Status& status) {
-  std::cerr << "augur-library: " << status.message() << "\n";
+  std::cerr << "augur-library: " << Printable(status.message()) << "\n";
   switch (status.code()) {
     case ErrorCode::kInvalidArgument:
     case ErrorCode::kNotFound:
@@ -104,7 +106,7 @@ int Fail(const Status& status) {
 }
 
 int Usage(const std::string& message) {
-  std::cerr << "augur-library: " << message << "\n";
+  std::cerr << "augur-library: " << Printable(message) << "\n";
   return cli::kExitBadInput;
 }
 

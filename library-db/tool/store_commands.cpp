@@ -8,6 +8,7 @@
 
 #include "augur/library/exchange.h"
 #include "augur/library/priority_rules.h"
+#include "augur/printable.h"
 #include "commands.h"
 
 namespace augur::library::tool {
@@ -52,8 +53,8 @@ int RunList(const cli::Arguments& args) {
   }
   std::printf("%-16s %-8s %8s %10s  %-18s %s\n", "model", "state", "priority", "interval", "outputs", "tags");
   for (const auto& m : *models) {
-    std::string outputs, tags;
-    for (const auto& o : m.outputs) outputs += (outputs.empty() ? "" : ",") + o;
+    std::string outputs, tags;  // tags are names; an output is a variable's name, any text
+    for (const auto& o : m.outputs) outputs += (outputs.empty() ? "" : ",") + Printable(o);
     for (const auto& t : m.tags) tags += (tags.empty() ? "" : ",") + t;
     std::printf("%-16s %-8s %8d %8s s  %-18s %s\n", m.name.c_str(), m.enabled ? "enabled" : "disabled",
                 m.priority, Fixed(m.sampling_interval_s).c_str(), outputs.c_str(), tags.c_str());
@@ -75,8 +76,18 @@ std::string MaskRows(const v1::MaskMatrix& mask, const std::string& indent) {
   return out;
 }
 
+// A text of several lines from the library: its later lines indented deeper than the
+// lines show prints, so none can pass for one of them.
+std::string Paragraph(const std::string& text) {
+  std::string out;
+  for (char c : Printable(text, TextShape::kMultiLine)) out += c == '\n' ? std::string("\n      ") : std::string(1, c);
+  return out;
+}
+
+// Every text of the model but its name and tags (validated names) is shown Printable:
+// an imported file may hold anything in them.
 void PrintModel(const v1::Model& m) {
-  std::cout << "model " << m.name() << ": " << m.description() << "\n"
+  std::cout << "model " << m.name() << ": " << Paragraph(m.description()) << "\n"
             << "  " << (m.enabled() ? "enabled" : "disabled") << ", priority " << m.priority()
             << ", sampling interval " << Fixed(m.sampling_interval_s()) << " s";
   if (!m.tags().empty()) {
@@ -86,20 +97,21 @@ void PrintModel(const v1::Model& m) {
   std::cout << "\n";
   if (m.has_provenance()) {
     const auto& p = m.provenance();
-    std::cout << "  learned: " << p.method();
-    if (!p.scenario().empty()) std::cout << " (" << p.scenario() << ")";
-    for (const auto& r : p.recordings()) std::cout << " " << r;
+    std::cout << "  learned: " << Printable(p.method());
+    if (!p.scenario().empty()) std::cout << " (" << Printable(p.scenario()) << ")";
+    for (const auto& r : p.recordings()) std::cout << " " << Printable(r);
     if (!p.seeds().empty()) {
       std::cout << ", seeds";
       for (auto s : p.seeds()) std::cout << " " << s;
     }
-    if (!p.learned_at_utc().empty()) std::cout << ", " << p.learned_at_utc();
-    if (!p.tool_version().empty()) std::cout << ", " << p.tool_version();
+    if (!p.learned_at_utc().empty()) std::cout << ", " << Printable(p.learned_at_utc());
+    if (!p.tool_version().empty()) std::cout << ", " << Printable(p.tool_version());
     std::cout << "\n";
   }
   if (!m.excitation().empty()) {
     std::cout << "  excitation (rms deviation on the normal flight)";
-    for (const auto& e : m.excitation()) std::cout << " " << e.telemetry_field() << " " << Fixed(e.rms_deviation());
+    for (const auto& e : m.excitation())
+      std::cout << " " << Printable(e.telemetry_field()) << " " << Fixed(e.rms_deviation());
     std::cout << "\n";
   }
   std::cout << "  variables\n";
@@ -116,22 +128,22 @@ void PrintModel(const v1::Model& m) {
     const char* prep = v.preprocessing() == v1::PREPROCESSING_LEVELS      ? "levels"
                        : v.preprocessing() == v1::PREPROCESSING_DEVIATION ? "deviation"
                                                                           : "raw";
-    std::printf("    %-3d %-6s %-7s %-18s %-10s %-6u %s\n", i, v.name().c_str(),
-                v.role() == v1::ROLE_OUTPUT ? "output" : "input", v.telemetry_field().c_str(), prep,
+    std::printf("    %-3d %-6s %-7s %-18s %-10s %-6u %s\n", i, Printable(v.name()).c_str(),
+                v.role() == v1::ROLE_OUTPUT ? "output" : "input", Printable(v.telemetry_field()).c_str(), prep,
                 v.levels(), limits.c_str());
   }
   std::cout << "  masks (rows oldest first, columns as the variables)\n";
   for (const auto& masks : m.masks()) {
     const auto& r = masks.mask();
-    std::cout << "    " << masks.output() << ": Q " << Fixed(r.quality(), "%.4f") << ", H_m "
+    std::cout << "    " << Printable(masks.output()) << ": Q " << Fixed(r.quality(), "%.4f") << ", H_m "
               << Fixed(r.entropy_hm(), "%.4f") << ", H_r " << Fixed(r.entropy_hr(), "%.4f") << ", "
               << masks.runner_ups_size() << " runner-up(s), " << masks.training_counts_size()
               << " training states\n"
               << MaskRows(r.mask(), "      ");
   }
   if (m.has_strategy()) {
-    std::cout << "  strategy: " << m.strategy().text();
-    for (const auto& [name, value] : m.strategy().parameters()) std::cout << " " << name << "=" << value;
+    std::cout << "  strategy: " << Paragraph(m.strategy().text());
+    for (const auto& [name, value] : m.strategy().parameters()) std::cout << " " << Printable(name) << "=" << value;
     std::cout << "\n";
   }
 }
@@ -254,6 +266,7 @@ Result<v1::Rule> RuleFromArguments(const cli::Arguments& args) {
   return rule;
 }
 
+// The rule in words, Printable: a feature, a tag or the reason may hold any text.
 std::string DescribeRule(const v1::Rule& rule) {
   std::string text = rule.name() + " (order " + std::to_string(rule.order()) + "): when";
   if (rule.conditions().empty()) text += " always";
@@ -282,7 +295,7 @@ std::string DescribeRule(const v1::Rule& rule) {
           : e.change_case() == v1::Effect::kExclude ? ": exclude"
                                                     : ": try first";
   if (!rule.reason().empty()) text += " — " + rule.reason();
-  return text;
+  return Printable(text);
 }
 
 int RunRules(const cli::Arguments& args) {
@@ -367,7 +380,7 @@ int RunVerify(const cli::Arguments& args) {
   if (!library.ok()) return Fail(library.status());
   auto report = library->Verify();
   if (!report.ok()) return Fail(report.status());
-  for (const auto& problem : report->problems) std::cout << "problem: " << problem << "\n";
+  for (const auto& problem : report->problems) std::cout << "problem: " << Printable(problem) << "\n";
   std::cout << report->models_checked << " model(s), " << report->rules_checked << " rule(s) checked: "
             << (report->problems.empty() ? "sound" : std::to_string(report->problems.size()) + " problem(s)")
             << "\n";

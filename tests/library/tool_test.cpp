@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "process.h"
+#include "terminal_safe.h"
 
 namespace {
 
@@ -110,6 +111,52 @@ TEST_F(LibraryTool, AnalyzeFindsTheThesisMaskOfLiftInAShakenFlight) {
       << run.output;  // mb4_l, thesis 5.3
   for (const char* key : {"\"landmarks\": {", "\"runner_up\": ", "\"history\": [{\"complexity\": 2"})
     EXPECT_NE(run.output.find(key), std::string::npos) << key;
+}
+
+// An exchange file made with export and edited by someone who means harm: the text of
+// the description, the strategy and a rule's reason sets the window title (OSC), clears
+// the screen (CSI, and the C1 CSI 0xC2 0x9B), shows the rest reversed (U+202E), goes
+// back over the line (CR) and forges a line of `show` (a newline).
+TEST_F(LibraryTool, TextFromAnImportedFileIsShownWithItsControlsVisibleAndActsOnNoTerminal) {
+  Bootstrap();
+  ASSERT_EQ(Library("export B5 --output " + Path("b5.txtpb")).exit_code, 0);
+  std::string file = augur::testing::ReadFile(Path("b5.txtpb"));
+  const std::string hostile = R"(T\033]0;pwned\007 \033[2J\302\2332J \342\200\256desrever\rover\n  enabled, priority 99)";
+  const std::string shown = R"(T\x1b]0;pwned\x07 \x1b[2J\u009b2J \u202edesrever\rover)";
+  const auto description = file.find("  description: ");
+  ASSERT_NE(description, std::string::npos) << file;
+  file.replace(description, file.find('\n', description) - description,
+               "  description: \"" + hostile + "\"\n  strategy { text: \"" + hostile + "\" }");
+  file.replace(file.find("name: \"B5\""), 10, "name: \"Hostile\"");
+  file += "rules { name: \"r\" reason: \"" + hostile + "\" target { model: \"Hostile\" } effect { try_first: true } }\n";
+  std::ofstream(Path("hostile.txtpb")) << file;
+  ASSERT_EQ(Library("import " + Path("hostile.txtpb")).exit_code, 0);
+
+  const ToolRun show = Library("show Hostile");
+  EXPECT_TRUE(augur::testing::NothingActsOnATerminal(show.output));
+  EXPECT_NE(show.output.find("model Hostile: " + shown + "\n        enabled, priority 99\n  enabled, priority 0,"),
+            std::string::npos)
+      << "a later line of the description is indented under the model's: " << show.output;
+  EXPECT_NE(show.output.find("  strategy: " + shown + "\n        enabled, priority 99\n"), std::string::npos)
+      << show.output;
+  const ToolRun json = Library("show Hostile --json");
+  EXPECT_TRUE(augur::testing::NothingActsOnATerminal(json.output));
+  EXPECT_NE(json.output.find(R"("description": "T\u001b]0;pwned\u0007 \u001b[2J\u009b2J \u202edesrever\rover\n  )"),
+            std::string::npos)
+      << json.output;
+  for (const char* command : {"rules list", "rules explain"}) {
+    const ToolRun run = Library(command);
+    EXPECT_TRUE(augur::testing::NothingActsOnATerminal(run.output)) << command;
+    EXPECT_NE(run.output.find(shown + "\\n  enabled, priority 99"), std::string::npos) << command << ": " << run.output;
+  }
+
+  // An error quotes the name it refuses, visibly.
+  file.replace(file.find("name: \"Hostile\""), 15, "name: \"Hostile\\033[2J\"");
+  std::ofstream(Path("hostile.txtpb")) << file;
+  const ToolRun refused = Library("import " + Path("hostile.txtpb"));
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_TRUE(augur::testing::NothingActsOnATerminal(refused.output));
+  EXPECT_NE(refused.output.find("model 'Hostile\\x1b[2J': name must be"), std::string::npos) << refused.output;
 }
 
 TEST_F(LibraryTool, BadInputExitsTwoWithOneLine) {

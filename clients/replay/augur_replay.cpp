@@ -15,6 +15,7 @@
 #include "augur/cli.h"
 #include "augur/plant/parameters.h"
 #include "augur/plant/recording.h"
+#include "augur/printable.h"
 #include "augur/publishing/telemetry_feed.h"
 #include "augur/wire_columns.h"
 
@@ -132,8 +133,9 @@ Result<Replay> Load(const std::string& path, const cli::Arguments& args) {
   return replay;
 }
 
+// An error quotes the recording (a column's name, a field): shown Printable.
 int Fail(const Status& status, int code) {
-  std::cerr << "augur-replay: " << status.message() << "\n";
+  std::cerr << "augur-replay: " << Printable(status.message()) << "\n";
   return code;
 }
 

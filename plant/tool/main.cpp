@@ -10,6 +10,7 @@
 #include "augur/plant/aircraft_catalog.h"
 #include "augur/plant/linearization.h"
 #include "augur/plant/recording.h"
+#include "augur/printable.h"
 #include "publish_command.h"
 #include "scenario_options.h"
 
@@ -42,8 +43,9 @@ struct Command {
   int (*run)(const cli::Arguments&);
 };
 
+// An error quotes a .params file's names and values or a flag's: shown Printable.
 int Fail(const Status& status, int code) {
-  std::cerr << "augur-plant: " << status.message() << "\n";
+  std::cerr << "augur-plant: " << Printable(status.message()) << "\n";
   return code;
 }
 int BadInput(const Status& status) { return Fail(status, cli::kExitBadInput); }

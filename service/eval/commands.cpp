@@ -7,10 +7,13 @@
 #include <cstdio>
 #include <iostream>
 
+#include "augur/printable.h"
+
 namespace augur::service::eval {
 
+// An error may quote a library's variable names or a flag's value: shown Printable.
 int Fail(const Status& status, int code) {
-  std::cerr << "augur-eval: " << status.message() << "\n";
+  std::cerr << "augur-eval: " << Printable(status.message()) << "\n";
   return code;
 }
 

@@ -17,6 +17,7 @@
 #include "augur/library/library_reader.h"
 #include "augur/library/model_validation.h"
 #include "augur/plant/aircraft_catalog.h"
+#include "augur/printable.h"
 #include "augur/service/monitor_settings.h"
 #include "commands.h"
 
@@ -211,7 +212,8 @@ int RunTrace(const EvalFlight& flight, const library::LibrarySnapshot& library, 
                         VerdictName(m.verdict), m.alarms, m.error_sum);
           else
             std::printf("             %d. %-6s %-10s", ++rank, m.model.c_str(), VerdictName(m.verdict));
-          for (const auto& r : m.reasons) std::printf(" %s;", r.c_str());
+          // A reason names the model's variables, which a library (--db) may spell with any text.
+          for (const auto& r : m.reasons) std::printf(" %s;", Printable(r).c_str());
           std::printf("\n");
         }
         break;

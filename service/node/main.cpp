@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "augur/cli.h"
+#include "augur/printable.h"
 #include "augur/service/monitor_settings.h"
 #include "service_config.h"
 #include "service_node.h"
@@ -50,8 +51,9 @@ std::vector<cli::Option> Options() {
   return options;
 }
 
+// A setting's error quotes the file or variable it came from: shown Printable.
 int BadInput(const Status& status) {
-  std::cerr << "augur-service: " << status.message() << "\n";
+  std::cerr << "augur-service: " << Printable(status.message()) << "\n";
   return cli::kExitBadInput;
 }
 
@@ -71,7 +73,7 @@ int Main(int argc, char** argv) {
     return BadInput(Status::InvalidArgument("unexpected argument '" + args->positional().front() + "'"));
   const auto environment = AugurEnvironment();
   for (const auto& name : UnknownEnvironment(environment))
-    std::cerr << "augur-service: warning: " << name << " names no setting (see --help); ignored\n";
+    std::cerr << "augur-service: warning: " << Printable(name) << " names no setting (see --help); ignored\n";
   auto config = LoadServiceConfig({args->Value("config"), environment, &*args});
   if (!config.ok()) return BadInput(config.status());
   if (args->Has("check-config")) {
@@ -89,7 +91,7 @@ int Main(int argc, char** argv) {
 
   auto node = ServiceNode::Create(*config);
   if (!node.ok()) {
-    std::cerr << "augur-service: cannot start: " << node.status().message() << "\n";
+    std::cerr << "augur-service: cannot start: " << Printable(node.status().message()) << "\n";
     return kExitCannotStart;
   }
   LogLine("listening on domain " + std::to_string(config->domain()) + ", partitions [" +

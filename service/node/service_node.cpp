@@ -13,6 +13,7 @@
 
 #include "augur.h"
 #include "augur/dds_calls.h"
+#include "augur/printable.h"
 #include "augur/wire_qos.h"
 #include "fleet.h"
 #include "wire_messages.h"
@@ -52,7 +53,8 @@ void LogLine(std::string_view line) {
   gmtime_r(&now, &utc);
   char stamp[32];
   std::strftime(stamp, sizeof stamp, "%Y-%m-%dT%H:%M:%SZ", &utc);
-  std::fprintf(stderr, "%s augur-service: %.*s\n", stamp, static_cast<int>(line.size()), line.data());
+  const std::string shown = Printable(line);
+  std::fprintf(stderr, "%s augur-service: %s\n", stamp, shown.c_str());
 }
 
 struct ServiceNode::Impl {

@@ -22,7 +22,8 @@
 
 namespace augur::service::node {
 
-// One line on stderr with the wall-clock time in front.
+// One line on stderr with the wall-clock time in front, Printable: it may quote what a
+// library or the wire holds (a skipped model's reason, an error), and stays one line.
 void LogLine(std::string_view line);
 
 class ServiceNode {

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <fstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "augur.h"
@@ -17,6 +18,7 @@
 #include "child_process.h"
 #include "process.h"
 #include "telemetry_reader.h"
+#include "terminal_safe.h"
 #include "test_domain.h"
 
 namespace augur::testing {
@@ -147,6 +149,25 @@ TEST_F(ReplayTest, ABadFileIsRefusedWholeWithExit2NamingItsLineAndColumn) {
   const ToolRun help = RunTool(AUGUR_REPLAY_BIN, "--help");
   EXPECT_EQ(help.exit_code, 0);
   EXPECT_NE(help.output.find("Augur does not\nconvert units"), std::string::npos) << help.output;
+}
+
+// A recording's header and fields are quoted in the refusal: what they hold for a
+// terminal (an OSC that sets the title, a CSI and a C1 CSI that clear the screen,
+// U+202E) is shown, not done.
+TEST_F(ReplayTest, TheControlCharactersOfARecordingAreShownInItsRefusalNotActedOn) {
+  const std::string hostile_name = "L\x1b]0;pwned\x07";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {Write("field.csv", "t_s," + hostile_name + "\n0,\x1b[2J\xc2\x9b" "2J\xe2\x80\xae\n"),
+       R"(field.csv:2: column 'L\x1b]0;pwned\x07': '\x1b[2J\u009b2J\u202e' is not a number)"},
+      {Write("header.csv", "t_s," + hostile_name + "\n0,1\n"),
+       R"(the recording has no column 'pde' (it has t_s, L\x1b]0;pwned\x07))"},
+  };
+  for (const auto& [file, message] : cases) {
+    const ToolRun run = RunTool(AUGUR_REPLAY_BIN, file + " --aircraft-id 1 --wait-for-service 0");
+    EXPECT_EQ(run.exit_code, 2) << run.output;
+    EXPECT_TRUE(NothingActsOnATerminal(run.output));
+    EXPECT_NE(run.output.find(message), std::string::npos) << Printable(run.output);
+  }
 }
 
 }  // namespace

@@ -8,11 +8,15 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstring>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "augur.h"
+#include "augur/wire_qos.h"
 #include "augur_system.h"
+#include "terminal_safe.h"
 
 namespace augur::testing {
 namespace {
@@ -71,6 +75,45 @@ TEST_F(ConsoleDdsTest, AFollowingConsoleSeesTheFlightAndALateConsoleItsCurrentSt
       << follow.Output();
   ASSERT_TRUE(follow.Signal(SIGTERM));
   EXPECT_EQ(follow.Wait(seconds(5)), 0) << "SIGTERM ends --follow cleanly";
+}
+
+// Text from the wire in every batch mode: a MonitorStatus written straight on the wire
+// (as anyone in the domain can, or a service whose library was tampered with) whose
+// model holds an OSC that sets the title, a CSI and a C1 CSI that clear the screen, and
+// U+202E.
+TEST_F(ConsoleDdsTest, TextFromTheWireIsShownWithItsControlsVisibleAndActsOnNoTerminal) {
+  const dds_entity_t participant = dds_create_participant(DomainId(), nullptr, nullptr);
+  ASSERT_GT(participant, 0) << dds_strretcode(participant);
+  dds_qos_t* qos = augur_wire_monitor_status_qos();
+  const dds_entity_t topic =
+      dds_create_topic(participant, &augur_wire_MonitorStatus_desc, AUGUR_WIRE_MONITOR_STATUS_TOPIC, qos, nullptr);
+  const dds_entity_t writer = dds_create_writer(participant, topic, qos, nullptr);
+  dds_delete_qos(qos);
+  ASSERT_GT(writer, 0) << dds_strretcode(writer);
+  augur_wire_MonitorStatus status{};
+  status.aircraft_id = 9;
+  status.service_id = 1;
+  status.state = augur_wire_MONITOR_NOMINAL;
+  status.mode = augur_wire_MODE_AUGUR;
+  status.feed = augur_wire_FEED_LIVE;
+  std::strcpy(status.current_model, "B4\x1b]0;pwned\x07\x1b[2J\xc2\x9b" "2J\xe2\x80\xae");
+  ASSERT_EQ(dds_write(writer, &status), 0);
+
+  // The writer stays while the consoles run: they get the sample as late joiners.
+  ChildProcess follow = Console({"--follow", "--wait", "1.5"}, "follow.txt");
+  ChildProcess once = Console({"--once", "--wait", "1.5"}, "once.txt");
+  ChildProcess json = Console({"--once", "--json", "--wait", "1.5"}, "once.json");
+  for (ChildProcess* console : {&follow, &once, &json}) {
+    EXPECT_EQ(console->Wait(seconds(10)), 0) << console->Output();
+    EXPECT_TRUE(NothingActsOnATerminal(console->Output()));
+  }
+  EXPECT_NE(follow.Output().find(R"( model="B4\x1b]0;pwned\x07\x1b[2J\u009b2J\u202e" )"), std::string::npos)
+      << follow.Output();
+  EXPECT_NE(once.Output().find(R"( B4\x1b]0;~ )"), std::string::npos) << "cut at the model column: " << once.Output();
+  EXPECT_NE(json.Output().find(R"("current_model": "B4\u001b]0;pwned\u0007\u001b[2J\u009b2J\u202e")"),
+            std::string::npos)
+      << json.Output();
+  dds_delete(participant);
 }
 
 TEST_F(ConsoleDdsTest, BadFlagsAndAMissingTerminalExitTwoSayingWhatToDo) {

@@ -5,8 +5,11 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "process.h"
+#include "terminal_safe.h"
 
 namespace {
 
@@ -117,6 +120,19 @@ TEST_F(PlantTool, MalformedParameterFileIsNamedWithItsLine) {
   const ToolRun run = Plant("simulate --broken " + file + " --tbreak 60 --tmx 120");
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_NE(run.output.find(file + ":3"), std::string::npos) << run.output;
+}
+
+TEST_F(PlantTool, TheControlCharactersOfAParameterFileAreShownInItsRefusalNotActedOn) {
+  const std::string file = Path("hostile.params");
+  for (const auto& [line, message] : std::vector<std::pair<std::string, std::string>>{
+           {"CLAL\x1b[2J = 4.5\n", R"(hostile.params:1: unknown listing constant 'CLAL\x1b[2J')"},
+           {"CLAL = \x1b]0;pwned\x07\xc2\x9b\n", R"(hostile.params:1: CLAL: '\x1b]0;pwned\x07\u009b' is not a number)"}}) {
+    std::ofstream(file) << line;
+    const ToolRun run = Plant("simulate --aircraft " + file + " --tmx 10");
+    EXPECT_EQ(run.exit_code, 2);
+    EXPECT_TRUE(augur::testing::NothingActsOnATerminal(run.output));
+    EXPECT_NE(run.output.find(message), std::string::npos) << augur::Printable(run.output);
+  }
 }
 
 TEST_F(PlantTool, UserParameterFilesRoundTripThroughParams) {

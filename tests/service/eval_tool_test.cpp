@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "process.h"
+#include "terminal_safe.h"
 
 namespace {
 
@@ -48,6 +49,13 @@ TEST(EvalTool, BadInputExitsTwo) {
     EXPECT_EQ(run.exit_code, 2) << args << ": " << run.output;
   }
   EXPECT_EQ(Eval("--help").exit_code, 0);
+}
+
+TEST(EvalTool, ANameItRefusesIsQuotedWithItsControlsShown) {
+  const auto run = Eval(R"sh(detect --true "$(printf 'B7\033]0;pwned\007')")sh");
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_TRUE(augur::testing::NothingActsOnATerminal(run.output));
+  EXPECT_NE(run.output.find(R"(unknown aircraft 'B7\x1b]0;pwned\x07')"), std::string::npos) << run.output;
 }
 
 }  // namespace

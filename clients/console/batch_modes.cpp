@@ -9,6 +9,7 @@
 
 #include "augur/atomic_file.h"
 #include "augur/cli.h"
+#include "augur/printable.h"
 #include "json_report.h"
 #include "memory_screen.h"
 #include "modes.h"
@@ -47,8 +48,8 @@ bool StopRequested(const sigset_t& signals) {
   return sigtimedwait(&signals, nullptr, &now) > 0;
 }
 
-int DdsFailure(const Status& status) {
-  std::cerr << "augur-console: " << status.message() << "\n";
+int DdsFailure(const Status& status) {  // may quote a --partition: shown Printable
+  std::cerr << "augur-console: " << Printable(status.message()) << "\n";
   return cli::kExitFailure;
 }
 

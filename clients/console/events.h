@@ -14,9 +14,10 @@
 //   2024-05-01T12:30:00.000Z service id=1 gone pid=4242
 //
 // Topics: alarm, hypotheses, status, service. A value is bare, or in double quotes with
-// \" and \\ escaped when it is empty or holds a blank, '"', '\\' or '=' (text.h
-// FollowValue); numbers are plain decimals. Keys are never removed from a line kind
-// and new keys are added at the end, so a script may split on blanks and '='.
+// \" and \\ escaped and control characters made visible (\x1b) when it is empty or
+// holds a blank, '"', '\\' or '=' (text.h FollowValue); numbers are plain decimals.
+// Keys are never removed from a line kind and new keys are added at the end, so a
+// script may split on blanks and '='.
 //
 // Thread safety: plain values and pure functions.
 #pragma once

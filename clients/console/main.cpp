@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "augur/cli.h"
+#include "augur/printable.h"
 #include "modes.h"
 
 namespace augur::console {
@@ -47,9 +48,10 @@ SIGTERM, or for --wait seconds:
   service id=S error errors=N last_error="..."
   service id=S gone pid=P
 
-  A value is bare, or "quoted" (\" and \\ escaped) when empty or holding a blank, '"',
-  '\' or '='. score: bits per row (augur mode), the sum of |errors| (thesis mode).
-  Keys are not removed from a line kind; new keys come at the end.
+  A value is bare, or "quoted" (\" and \\ escaped, control characters made visible
+  as \x1b, \n, \u202e) when empty or holding a blank, '"', '\' or '='. score: bits
+  per row (augur mode), the sum of |errors| (thesis mode). Keys are not removed from a
+  line kind; new keys come at the end.
 
 --once waits --wait seconds (default 2) for the current state, prints it and exits:
 as one JSON document with --json (aircraft: id, state, feed, data age, current model,
@@ -76,8 +78,9 @@ const std::vector<cli::Option>& Options() {
   return options;
 }
 
+// A flag's error quotes the flag: shown Printable.
 int BadInput(const std::string& message) {
-  std::cerr << "augur-console: " << message << "\n";
+  std::cerr << "augur-console: " << Printable(message) << "\n";
   return cli::kExitBadInput;
 }
 

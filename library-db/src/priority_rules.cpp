@@ -168,13 +168,13 @@ std::string Explain(const PriorityList& list) {
   std::ostringstream out;
   int position = 0;
   for (const auto& r : list.order) {
-    out << ++position << ". " << r.name << "  priority " << r.priority
+    out << ++position << ". " << Printable(r.name) << "  priority " << r.priority
         << (r.tried_first ? ", tried first" : "") << "\n";
     for (const auto& reason : r.reasons) out << "     " << Printable(reason) << "\n";
   }
   if (list.order.empty()) out << "no model to try\n";
   for (const auto& r : list.excluded) {
-    out << "-  " << r.name << "  not tried\n";
+    out << "-  " << Printable(r.name) << "  not tried\n";
     for (const auto& reason : r.reasons) out << "     " << Printable(reason) << "\n";
   }
   return out.str();

@@ -53,11 +53,14 @@ int RunList(const cli::Arguments& args) {
   }
   std::printf("%-16s %-8s %8s %10s  %-18s %s\n", "model", "state", "priority", "interval", "outputs", "tags");
   for (const auto& m : *models) {
-    std::string outputs, tags;  // tags are names; an output is a variable's name, any text
-    for (const auto& o : m.outputs) outputs += (outputs.empty() ? "" : ",") + Printable(o);
+    std::string outputs, tags;
+    for (const auto& o : m.outputs) outputs += (outputs.empty() ? "" : ",") + o;
     for (const auto& t : m.tags) tags += (tags.empty() ? "" : ",") + t;
-    std::printf("%-16s %-8s %8d %8s s  %-18s %s\n", m.name.c_str(), m.enabled ? "enabled" : "disabled",
-                m.priority, Fixed(m.sampling_interval_s).c_str(), outputs.c_str(), tags.c_str());
+    // Names are validated when they enter, not when a file written behind the tool's
+    // back is read: every text of a model is shown Printable.
+    std::printf("%-16s %-8s %8d %8s s  %-18s %s\n", Printable(m.name).c_str(), m.enabled ? "enabled" : "disabled",
+                m.priority, Fixed(m.sampling_interval_s).c_str(), Printable(outputs).c_str(),
+                Printable(tags).c_str());
   }
   return cli::kExitOk;
 }
@@ -84,15 +87,15 @@ std::string Paragraph(const std::string& text) {
   return out;
 }
 
-// Every text of the model but its name and tags (validated names) is shown Printable:
-// an imported file may hold anything in them.
+// Every text of the model is shown Printable: an imported file may hold anything in
+// them, and a library file written behind the tool's back even in its names.
 void PrintModel(const v1::Model& m) {
-  std::cout << "model " << m.name() << ": " << Paragraph(m.description()) << "\n"
+  std::cout << "model " << Printable(m.name()) << ": " << Paragraph(m.description()) << "\n"
             << "  " << (m.enabled() ? "enabled" : "disabled") << ", priority " << m.priority()
             << ", sampling interval " << Fixed(m.sampling_interval_s()) << " s";
   if (!m.tags().empty()) {
     std::cout << ", tags";
-    for (const auto& t : m.tags()) std::cout << " " << t;
+    for (const auto& t : m.tags()) std::cout << " " << Printable(t);
   }
   std::cout << "\n";
   if (m.has_provenance()) {

@@ -96,6 +96,18 @@ TEST_F(LibraryTool, VerifyReportsAModelDamagedByHand) {
   EXPECT_NE(verify.output.find("5 model(s), 0 rule(s) checked: 1 problem(s)"), std::string::npos);
 }
 
+TEST_F(LibraryTool, ANameWrittenBehindTheToolsBackIsListedAndVerifiedWithItsControlsShown) {
+  Bootstrap();
+  const std::string sql =
+      "sqlite3 " + Path("lib.db") + " \"UPDATE model SET name = 'B13' || char(27) || '[2J' WHERE name = 'B13'\"";
+  ASSERT_EQ(std::system(sql.c_str()), 0);
+  for (const char* command : {"list", "verify", "rules explain"}) {
+    const ToolRun run = Library(command);
+    EXPECT_TRUE(augur::testing::NothingActsOnATerminal(run.output)) << command;
+    EXPECT_NE(run.output.find(R"(B13\x1b[2J)"), std::string::npos) << command << ": " << run.output;
+  }
+}
+
 TEST_F(LibraryTool, AnalyzeFindsTheThesisMaskOfLiftInAShakenFlight) {
   const std::string csv = Path("shaken.csv");
   ASSERT_EQ(augur::testing::RunTool(AUGUR_PLANT_BIN, "simulate --inpt 2 --tmx 15000 --cint 6 --output " + csv)

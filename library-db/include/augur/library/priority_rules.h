@@ -47,8 +47,8 @@ struct PriorityList {
 PriorityList Prioritise(std::span<const v1::Model> models, std::span<const v1::Rule> rules,
                         const ConsultationContext& context);
 
-// The list as text, one line per position with its reasons (Printable: they quote the
-// rules' reasons, features and tags).
+// The list as text, one line per position with its reasons, Printable: they quote the
+// library's names and the rules' reasons, features and tags.
 std::string Explain(const PriorityList& list);
 
 // Parses the `--context` syntax: comma-separated items, each FEATURE=NUMBER,

@@ -79,18 +79,21 @@ std::string MaskRows(const v1::MaskMatrix& mask, const std::string& indent) {
   return out;
 }
 
-// A text of several lines from the library: its later lines indented deeper than the
-// lines show prints, so none can pass for one of them.
-std::string Paragraph(const std::string& text) {
-  std::string out;
-  for (char c : Printable(text, TextShape::kMultiLine)) out += c == '\n' ? std::string("\n      ") : std::string(1, c);
+// `label` and a text of several lines from the library, its later lines indented under
+// its first, so they read as part of it.
+std::string Hanging(const std::string& label, const std::string& text) {
+  std::string out = label;
+  for (char c : Printable(text, TextShape::kMultiLine)) {
+    out += c;
+    if (c == '\n') out.append(label.size(), ' ');
+  }
   return out;
 }
 
 // Every text of the model is shown Printable: an imported file may hold anything in
 // them, and a library file written behind the tool's back even in its names.
 void PrintModel(const v1::Model& m) {
-  std::cout << "model " << Printable(m.name()) << ": " << Paragraph(m.description()) << "\n"
+  std::cout << Hanging("model " + Printable(m.name()) + ": ", m.description()) << "\n"
             << "  " << (m.enabled() ? "enabled" : "disabled") << ", priority " << m.priority()
             << ", sampling interval " << Fixed(m.sampling_interval_s()) << " s";
   if (!m.tags().empty()) {
@@ -145,7 +148,7 @@ void PrintModel(const v1::Model& m) {
               << MaskRows(r.mask(), "      ");
   }
   if (m.has_strategy()) {
-    std::cout << "  strategy: " << Paragraph(m.strategy().text());
+    std::cout << Hanging("  strategy: ", m.strategy().text());
     for (const auto& [name, value] : m.strategy().parameters()) std::cout << " " << Printable(name) << "=" << value;
     std::cout << "\n";
   }

@@ -128,7 +128,7 @@ TEST_F(LibraryTool, AnalyzeFindsTheThesisMaskOfLiftInAShakenFlight) {
 // An exchange file made with export and edited by someone who means harm: the text of
 // the description, the strategy and a rule's reason sets the window title (OSC), clears
 // the screen (CSI, and the C1 CSI 0xC2 0x9B), shows the rest reversed (U+202E), goes
-// back over the line (CR) and forges a line of `show` (a newline).
+// back over the line (CR) and would pass for a line of `show` (a newline).
 TEST_F(LibraryTool, TextFromAnImportedFileIsShownWithItsControlsVisibleAndActsOnNoTerminal) {
   Bootstrap();
   ASSERT_EQ(Library("export B5 --output " + Path("b5.txtpb")).exit_code, 0);
@@ -146,10 +146,12 @@ TEST_F(LibraryTool, TextFromAnImportedFileIsShownWithItsControlsVisibleAndActsOn
 
   const ToolRun show = Library("show Hostile");
   EXPECT_TRUE(augur::testing::NothingActsOnATerminal(show.output));
-  EXPECT_NE(show.output.find("model Hostile: " + shown + "\n        enabled, priority 99\n  enabled, priority 0,"),
+  EXPECT_NE(show.output.find("model Hostile: " + shown + "\n" + std::string(15, ' ') +
+                             "  enabled, priority 99\n  enabled, priority 0,"),
             std::string::npos)
-      << "a later line of the description is indented under the model's: " << show.output;
-  EXPECT_NE(show.output.find("  strategy: " + shown + "\n        enabled, priority 99\n"), std::string::npos)
+      << "a later line of the description is indented under its first: " << show.output;
+  EXPECT_NE(show.output.find("  strategy: " + shown + "\n" + std::string(12, ' ') + "  enabled, priority 99\n"),
+            std::string::npos)
       << show.output;
   const ToolRun json = Library("show Hostile --json");
   EXPECT_TRUE(augur::testing::NothingActsOnATerminal(json.output));

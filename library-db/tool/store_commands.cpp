@@ -8,6 +8,7 @@
 
 #include "augur/library/exchange.h"
 #include "augur/library/priority_rules.h"
+#include "augur/printable.h"
 #include "commands.h"
 
 namespace augur::library::tool {
@@ -55,8 +56,11 @@ int RunList(const cli::Arguments& args) {
     std::string outputs, tags;
     for (const auto& o : m.outputs) outputs += (outputs.empty() ? "" : ",") + o;
     for (const auto& t : m.tags) tags += (tags.empty() ? "" : ",") + t;
-    std::printf("%-16s %-8s %8d %8s s  %-18s %s\n", m.name.c_str(), m.enabled ? "enabled" : "disabled",
-                m.priority, Fixed(m.sampling_interval_s).c_str(), outputs.c_str(), tags.c_str());
+    // Names are validated when they enter, not when a file written behind the tool's
+    // back is read: every text of a model is shown Printable.
+    std::printf("%-16s %-8s %8d %8s s  %-18s %s\n", Printable(m.name).c_str(), m.enabled ? "enabled" : "disabled",
+                m.priority, Fixed(m.sampling_interval_s).c_str(), Printable(outputs).c_str(),
+                Printable(tags).c_str());
   }
   return cli::kExitOk;
 }
@@ -75,31 +79,45 @@ std::string MaskRows(const v1::MaskMatrix& mask, const std::string& indent) {
   return out;
 }
 
+// `label` and a text of several lines from the library, its later lines indented under
+// its first, so they read as part of it.
+std::string Hanging(const std::string& label, const std::string& text) {
+  std::string out = label;
+  for (char c : Printable(text, TextShape::kMultiLine)) {
+    out += c;
+    if (c == '\n') out.append(label.size(), ' ');
+  }
+  return out;
+}
+
+// Every text of the model is shown Printable: an imported file may hold anything in
+// them, and a library file written behind the tool's back even in its names.
 void PrintModel(const v1::Model& m) {
-  std::cout << "model " << m.name() << ": " << m.description() << "\n"
+  std::cout << Hanging("model " + Printable(m.name()) + ": ", m.description()) << "\n"
             << "  " << (m.enabled() ? "enabled" : "disabled") << ", priority " << m.priority()
             << ", sampling interval " << Fixed(m.sampling_interval_s()) << " s";
   if (!m.tags().empty()) {
     std::cout << ", tags";
-    for (const auto& t : m.tags()) std::cout << " " << t;
+    for (const auto& t : m.tags()) std::cout << " " << Printable(t);
   }
   std::cout << "\n";
   if (m.has_provenance()) {
     const auto& p = m.provenance();
-    std::cout << "  learned: " << p.method();
-    if (!p.scenario().empty()) std::cout << " (" << p.scenario() << ")";
-    for (const auto& r : p.recordings()) std::cout << " " << r;
+    std::cout << "  learned: " << Printable(p.method());
+    if (!p.scenario().empty()) std::cout << " (" << Printable(p.scenario()) << ")";
+    for (const auto& r : p.recordings()) std::cout << " " << Printable(r);
     if (!p.seeds().empty()) {
       std::cout << ", seeds";
       for (auto s : p.seeds()) std::cout << " " << s;
     }
-    if (!p.learned_at_utc().empty()) std::cout << ", " << p.learned_at_utc();
-    if (!p.tool_version().empty()) std::cout << ", " << p.tool_version();
+    if (!p.learned_at_utc().empty()) std::cout << ", " << Printable(p.learned_at_utc());
+    if (!p.tool_version().empty()) std::cout << ", " << Printable(p.tool_version());
     std::cout << "\n";
   }
   if (!m.excitation().empty()) {
     std::cout << "  excitation (rms deviation on the normal flight)";
-    for (const auto& e : m.excitation()) std::cout << " " << e.telemetry_field() << " " << Fixed(e.rms_deviation());
+    for (const auto& e : m.excitation())
+      std::cout << " " << Printable(e.telemetry_field()) << " " << Fixed(e.rms_deviation());
     std::cout << "\n";
   }
   std::cout << "  variables\n";
@@ -116,22 +134,22 @@ void PrintModel(const v1::Model& m) {
     const char* prep = v.preprocessing() == v1::PREPROCESSING_LEVELS      ? "levels"
                        : v.preprocessing() == v1::PREPROCESSING_DEVIATION ? "deviation"
                                                                           : "raw";
-    std::printf("    %-3d %-6s %-7s %-18s %-10s %-6u %s\n", i, v.name().c_str(),
-                v.role() == v1::ROLE_OUTPUT ? "output" : "input", v.telemetry_field().c_str(), prep,
+    std::printf("    %-3d %-6s %-7s %-18s %-10s %-6u %s\n", i, Printable(v.name()).c_str(),
+                v.role() == v1::ROLE_OUTPUT ? "output" : "input", Printable(v.telemetry_field()).c_str(), prep,
                 v.levels(), limits.c_str());
   }
   std::cout << "  masks (rows oldest first, columns as the variables)\n";
   for (const auto& masks : m.masks()) {
     const auto& r = masks.mask();
-    std::cout << "    " << masks.output() << ": Q " << Fixed(r.quality(), "%.4f") << ", H_m "
+    std::cout << "    " << Printable(masks.output()) << ": Q " << Fixed(r.quality(), "%.4f") << ", H_m "
               << Fixed(r.entropy_hm(), "%.4f") << ", H_r " << Fixed(r.entropy_hr(), "%.4f") << ", "
               << masks.runner_ups_size() << " runner-up(s), " << masks.training_counts_size()
               << " training states\n"
               << MaskRows(r.mask(), "      ");
   }
   if (m.has_strategy()) {
-    std::cout << "  strategy: " << m.strategy().text();
-    for (const auto& [name, value] : m.strategy().parameters()) std::cout << " " << name << "=" << value;
+    std::cout << Hanging("  strategy: ", m.strategy().text());
+    for (const auto& [name, value] : m.strategy().parameters()) std::cout << " " << Printable(name) << "=" << value;
     std::cout << "\n";
   }
 }
@@ -254,6 +272,7 @@ Result<v1::Rule> RuleFromArguments(const cli::Arguments& args) {
   return rule;
 }
 
+// The rule in words, Printable: a feature, a tag or the reason may hold any text.
 std::string DescribeRule(const v1::Rule& rule) {
   std::string text = rule.name() + " (order " + std::to_string(rule.order()) + "): when";
   if (rule.conditions().empty()) text += " always";
@@ -282,7 +301,7 @@ std::string DescribeRule(const v1::Rule& rule) {
           : e.change_case() == v1::Effect::kExclude ? ": exclude"
                                                     : ": try first";
   if (!rule.reason().empty()) text += " — " + rule.reason();
-  return text;
+  return Printable(text);
 }
 
 int RunRules(const cli::Arguments& args) {
@@ -367,7 +386,7 @@ int RunVerify(const cli::Arguments& args) {
   if (!library.ok()) return Fail(library.status());
   auto report = library->Verify();
   if (!report.ok()) return Fail(report.status());
-  for (const auto& problem : report->problems) std::cout << "problem: " << problem << "\n";
+  for (const auto& problem : report->problems) std::cout << "problem: " << Printable(problem) << "\n";
   std::cout << report->models_checked << " model(s), " << report->rules_checked << " rule(s) checked: "
             << (report->problems.empty() ? "sound" : std::to_string(report->problems.size()) + " problem(s)")
             << "\n";

@@ -156,8 +156,9 @@ TEST_F(HostileInputTest, AFloodOfFakeAircraftIdsDoesNotKeepARealNewAircraftOut) 
   ASSERT_TRUE(health) << service_->Output();
   EXPECT_GE(health->new_aircraft_refused, 20000 - 100 - 200);  // however long the flood took, < 2 s
   EXPECT_LT(health->aircraft, 400);
-  EXPECT_GE(health->last_refused_aircraft, 100000);
-  EXPECT_LT(health->last_refused_aircraft, 120000);
+  // A fake, or aircraft 7's first sample when the service was still taking the flood.
+  const int last = health->last_refused_aircraft;
+  EXPECT_TRUE(last == 7 || (last >= 100000 && last < 120000)) << last;
   EXPECT_NE(service_->Output().find("refused for now: new aircraft come faster than max_new_aircraft_rate_hz = 100 Hz"),
             std::string::npos);
 }

@@ -7,13 +7,17 @@
 #include <dds/dds.h>
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <thread>
+
 #include "augur.h"
 #include "augur/wire_qos.h"
 
 namespace augur::testing {
 
 // A Telemetry writer in `participant` that keeps every sample until acknowledged, so
-// nothing is lost on the test's side.
+// nothing is lost on the test's side, once it has matched the service's reader: the
+// reader is VOLATILE, and what is written before the match never reaches it.
 inline dds_entity_t ThirdPartyWriter(dds_entity_t participant) {
   dds_qos_t* qos = augur_wire_telemetry_qos();
   dds_qset_history(qos, DDS_HISTORY_KEEP_ALL, 0);
@@ -21,6 +25,12 @@ inline dds_entity_t ThirdPartyWriter(dds_entity_t participant) {
   const dds_entity_t writer = dds_create_writer(participant, topic, qos, nullptr);
   dds_delete_qos(qos);
   EXPECT_GT(writer, 0) << dds_strretcode(writer);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  dds_publication_matched_status_t matched{};
+  while (dds_get_publication_matched_status(writer, &matched) == 0 && matched.current_count == 0 &&
+         std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  EXPECT_GT(matched.current_count, 0u) << "no Telemetry reader matched the test's writer in 10 s";
   return writer;
 }
 

@@ -57,16 +57,17 @@ TEST_F(HostileInputTest, TimesFarAheadOrOutOfRangeAreRefusedWithoutDelayingAnyon
   // samples (the grid resampler once walked every instant up to them: 65 s and for
   // ever), aircraft 3 starts at -1e300 s, then 0. After each hostile sample a probe (a
   // new aircraft id, whose MonitorStatus the service writes as it takes the sample)
-  // times the ingest thread: write to status.
+  // times the ingest thread: from this process's write of the probe to the service's
+  // write of its status (the source timestamps, one host's clock).
   int probe = 100;
   double worst_probe_ms = 0;
   const auto timed_probe = [&] {
-    const auto written = Clock::now();
+    const dds_time_t written = dds_time();
     Write(TelemetryAt(probe, 0));
     const int id = probe++;
-    ASSERT_TRUE(observer_->Status([&](const SeenStatus& s) { return s.aircraft == id; }, seconds(10)))
-        << "the probe after a hostile sample was never taken: " << service_->Output();
-    worst_probe_ms = std::max(worst_probe_ms, std::chrono::duration<double, std::milli>(Clock::now() - written).count());
+    const auto status = observer_->Status([&](const SeenStatus& s) { return s.aircraft == id; }, seconds(10));
+    ASSERT_TRUE(status) << "the probe after a hostile sample was never taken: " << service_->Output();
+    worst_probe_ms = std::max(worst_probe_ms, static_cast<double>(status->written - written) / 1e6);
   };
   const double hostile[] = {1e300, 2.4e11};
   int sent_two = 0;

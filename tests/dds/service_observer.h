@@ -42,6 +42,7 @@ struct SeenStatus {
   std::int64_t samples_seen, gaps;
   std::map<augur_wire_RejectCause, std::int64_t> rejected;
   bool alive;  // false: the instance lost its writer (the sample carries only the key)
+  dds_time_t written;  // the service's source timestamp: when it wrote the sample
 };
 struct SeenHealth {
   int service_id, process_id, aircraft, models_enabled;
@@ -57,7 +58,7 @@ inline SeenHypotheses Copy(const augur_wire_Hypotheses& h) {
           h.ranked._length > 0 ? h.ranked._buffer[0].model : "", h.models_consulted};
 }
 inline SeenStatus Copy(const augur_wire_MonitorStatus& s) {
-  SeenStatus seen{s.aircraft_id, s.service_id, s.state, s.feed, s.current_model, s.samples_seen, s.gaps, {}, true};
+  SeenStatus seen{s.aircraft_id, s.service_id, s.state, s.feed, s.current_model, s.samples_seen, s.gaps, {}, true, 0};
   for (std::uint32_t i = 0; i < s.rejected._length; ++i) seen.rejected[s.rejected._buffer[i].cause] = s.rejected._buffer[i].samples;
   return seen;
 }
@@ -147,6 +148,7 @@ class ServiceObserver {
         if (!infos[i].valid_data && !with_gone) continue;
         Seen seen = Copy(*static_cast<const Wire*>(samples[i]));  // invalid: the key, the rest zero
         if constexpr (requires { seen.alive; }) seen.alive = infos[i].valid_data;
+        if constexpr (requires { seen.written; }) seen.written = infos[i].source_timestamp;
         if (infos[i].valid_data) history.push_back(seen);
         if (!found && wanted(seen)) found = seen;
       }

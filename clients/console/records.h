@@ -18,6 +18,8 @@
 #include <utility>
 #include <vector>
 
+#include "augur/telemetry_channels.h"
+
 namespace augur::console {
 
 using AircraftId = std::int32_t;
@@ -148,6 +150,8 @@ inline constexpr std::array<std::string_view, kChannelCount> kChannelNames = {
     "pde",      "ptr",           "elevator_rad",     "elevator_trim_rad", "thrust_lbf",
     "thrust_trim_lbf", "lift_lbf", "drag_lbf",       "airspeed_ft_s",     "flight_path_rad",
     "pitch_rad", "pitch_rate_rad_s", "alpha_rad",    "altitude_ft",       "range_ft"};
+static_assert(NamesTelemetryChannels(kChannelNames, 1, [](std::string_view name) { return name; }),
+              "the console's channels are augur/telemetry_channels.h's after the time, in its order");
 // The channel of a Telemetry field name ("lift_lbf"); nullopt for any other name.
 std::optional<Channel> ChannelNamed(std::string_view field);
 

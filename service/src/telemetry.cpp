@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "augur/telemetry_channels.h"
+
 namespace augur::service {
 namespace {
 
@@ -24,6 +26,8 @@ constexpr TelemetryChannel kChannels[] = {
     {"altitude_ft", &S::altitude_ft},
     {"range_ft", &S::range_ft},
 };
+static_assert(NamesTelemetryChannels(kChannels, 0, [](const TelemetryChannel& c) { return c.name; }),
+              "the sample's channels are augur/telemetry_channels.h's, in its order");
 
 }  // namespace
 

@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "augur.h"
+#include "augur/telemetry_channels.h"
 
 namespace augur::wire {
 
@@ -35,5 +36,7 @@ inline constexpr RecordingColumn kRecordingColumns[] = {
     {"altitude_ft", &augur_wire_Telemetry::altitude_ft},
     {"range_ft", &augur_wire_Telemetry::range_ft},
 };
+static_assert(NamesTelemetryChannels(kRecordingColumns, 0, [](const RecordingColumn& c) { return c.name; }),
+              "the wire's columns are augur/telemetry_channels.h's, in its order");
 
 }  // namespace augur::wire

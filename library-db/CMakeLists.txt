@@ -7,6 +7,8 @@ add_library(augur_library
   src/schema.cpp
   src/model_rows.cpp
   src/model_validation.cpp
+  src/model_counts.cpp
+  src/rule_features.cpp
   src/library.cpp
   src/priority_rules.cpp
   src/exchange.cpp

@@ -2,27 +2,36 @@
 
 #include <sys/stat.h>
 
+#include <set>
+
 #include "augur/library/model_validation.h"
 
 namespace augur::library {
 
-Result<std::shared_ptr<const LibrarySnapshot>> LibraryReader::Load(Library& library,
-                                                                   std::int64_t version) {
+Result<std::shared_ptr<const LibrarySnapshot>> LibraryReader::Load(Library& library, std::int64_t version) {
   auto file = library.Export();  // one read transaction: models and rules agree
   if (!file.ok()) return file.status();
   auto snapshot = std::make_shared<LibrarySnapshot>();
   snapshot->version = version;
+  std::set<std::string, std::less<>> names;
   for (const auto& model : file->models()) {
+    names.insert(model.name());
     snapshot->all.push_back(model);
     if (!model.enabled()) continue;
-    auto runnable = ToGenerativeModel(model);
+    auto runnable = ToGenerativeModel(model);  // validates the model first
     if (!runnable.ok()) {
-      snapshot->skipped.push_back(runnable.status().message());
+      snapshot->skipped.push_back({model.name(), runnable.status().message()});
       continue;
     }
     snapshot->models.push_back({model, std::move(runnable).value()});
   }
-  snapshot->rules.assign(file->rules().begin(), file->rules().end());
+  for (const auto& rule : file->rules()) {
+    if (Status valid = ValidateRule(rule, names); !valid.ok()) {
+      snapshot->skipped_rules.push_back({rule.name(), valid.message()});
+      continue;
+    }
+    snapshot->rules.push_back(rule);
+  }
   return std::shared_ptr<const LibrarySnapshot>(std::move(snapshot));
 }
 

@@ -1,8 +1,13 @@
 #include "augur/library/model_validation.h"
 
+#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <string>
+
+#include "augur/library/rule_features.h"
+#include "augur/telemetry_channels.h"
+#include "model_counts.h"
 
 namespace augur::library {
 namespace {
@@ -10,9 +15,6 @@ namespace {
 using reasoning::Role;
 
 std::string Quoted(const std::string& s) { return "'" + s + "'"; }
-
-// SQLite integers are signed 64-bit.
-constexpr std::uint64_t kMaxCount = static_cast<std::uint64_t>(INT64_MAX);
 
 Status CheckPriority(const std::string& where, const char* field, std::int64_t value) {
   if (value < -kMaxPriority || value > kMaxPriority)
@@ -28,31 +30,59 @@ bool ValidName(const std::string& name) {
   return true;
 }
 
+// Shortest round-trip form: 1e-300 stays 1e-300, 0.1 stays 0.1.
+std::string Seconds(double value) {
+  char buffer[32];
+  const auto end = std::to_chars(buffer, buffer + sizeof buffer, value).ptr;
+  return std::string(buffer, end);
+}
+
 Status Invalid(const std::string& where, const std::string& what) {
   return Status::InvalidArgument(where + ": " + what);
+}
+
+// The channels a model may read, in recording order: all but the time, or those that
+// carry levels.
+std::string ChannelNames(bool levels_only) {
+  std::string names;
+  for (const auto& channel : kTelemetryChannels)
+    if (channel.name != kTelemetryTimeChannel && (channel.levels || !levels_only))
+      names += (names.empty() ? "" : ", ") + std::string(channel.name);
+  return names;
+}
+
+// The Telemetry channel a variable or an excitation reads: a real channel, not the
+// time. A model reading another name would have every aircraft's samples refused.
+Result<const TelemetryChannelName*> ChannelOf(const std::string& field, const std::string& where) {
+  if (field.empty()) return Invalid(where, "telemetry_field is empty");
+  if (field == kTelemetryTimeChannel)
+    return Invalid(where, "telemetry_field '" + field + "' is the sample's time, not a channel a model can read");
+  const TelemetryChannelName* channel = FindTelemetryChannel(field);
+  if (!channel)
+    return Invalid(where, "telemetry_field '" + field + "' is not a Telemetry channel (" + ChannelNames(false) + ")");
+  return channel;
 }
 
 Status ValidateVariable(const v1::Variable& v, const std::string& where) {
   if (v.name().empty()) return Invalid(where, "name is empty");
   if (!std::isfinite(v.lower_limit()) || !std::isfinite(v.upper_limit()))
     return Invalid(where, "lower_limit and upper_limit must be finite");
-  for (auto count : v.normal_level_counts())
-    if (count > kMaxCount) return Invalid(where, "normal_level_counts must be at most 2^63-1");
   if (v.role() != v1::ROLE_INPUT && v.role() != v1::ROLE_OUTPUT)
     return Invalid(where, "role must be ROLE_INPUT or ROLE_OUTPUT");
-  if (v.telemetry_field().empty()) return Invalid(where, "telemetry_field is empty");
+  auto channel = ChannelOf(v.telemetry_field(), where);
+  if (!channel.ok()) return channel.status();
   if (v.levels() < 2 || v.levels() > static_cast<unsigned>(reasoning::kMaxLevels))
     return Invalid(where, "levels must be 2.." + std::to_string(reasoning::kMaxLevels) +
                               ", got " + std::to_string(v.levels()));
-  if (!v.normal_level_counts().empty() &&
-      v.normal_level_counts_size() != static_cast<int>(v.levels()) + 2)
-    return Invalid(where, "normal_level_counts must hold levels+2 = " +
-                              std::to_string(v.levels() + 2) + " counts (levels 0..n+1), got " +
-                              std::to_string(v.normal_level_counts_size()));
   switch (v.preprocessing()) {
     case v1::PREPROCESSING_LEVELS:
       if (v.inner_landmarks_size() != 0)
         return Invalid(where, "inner_landmarks must be empty for PREPROCESSING_LEVELS");
+      // The service refuses every sample whose level channels do not hold whole levels:
+      // lift_lbf read as levels would refuse every aircraft's samples.
+      if (!(*channel)->levels)
+        return Invalid(where, "PREPROCESSING_LEVELS reads '" + v.telemetry_field() +
+                                  "', which carries no levels (only " + ChannelNames(/*levels_only=*/true) + " do)");
       return Status::Ok();
     case v1::PREPROCESSING_DEVIATION:
     case v1::PREPROCESSING_RAW:
@@ -82,31 +112,6 @@ Status ValidateRankedMask(const reasoning::SourceModel& source, const v1::Ranked
                                      std::pair{"entropy_hr", ranked.entropy_hr()},
                                      std::pair{"quality", ranked.quality()}})
     if (!std::isfinite(value)) return Invalid(where, std::string(field) + " must be finite");
-  return Status::Ok();
-}
-
-// The counts of a behaviour table of `mask` (training_counts or normal_counts).
-Status ValidateBehaviourCounts(const reasoning::SourceModel& source, const reasoning::Mask& mask,
-                               const google::protobuf::RepeatedPtrField<v1::BehaviourCount>& counts,
-                               const std::string& where) {
-  for (int i = 0; i < counts.size(); ++i) {
-    const auto& count = counts.Get(i);
-    const std::string at = where + "[" + std::to_string(i) + "]";
-    if (count.input_levels_size() != static_cast<int>(mask.inputs().size()))
-      return Invalid(at, "input_levels must hold one level per mask input (" +
-                             std::to_string(mask.inputs().size()) + "), got " +
-                             std::to_string(count.input_levels_size()));
-    for (int k = 0; k < count.input_levels_size(); ++k) {
-      const int levels = source.variable(mask.inputs()[k].column).levels;
-      if (count.input_levels(k) > static_cast<unsigned>(levels + 1))
-        return Invalid(at, "input_levels[" + std::to_string(k) + "] must be 0.." +
-                               std::to_string(levels + 1));
-    }
-    const int out_levels = source.variable(mask.output().column).levels;
-    if (count.output_level() > static_cast<unsigned>(out_levels + 1))
-      return Invalid(at, "output_level must be 0.." + std::to_string(out_levels + 1));
-    if (count.count() == 0 || count.count() > kMaxCount) return Invalid(at, "count must be 1..2^63-1");
-  }
   return Status::Ok();
 }
 
@@ -155,8 +160,10 @@ Status ValidateModel(const v1::Model& model) {
   const std::string where = "model " + Quoted(model.name());
   if (!ValidName(model.name()))
     return Invalid(where, "name must be 1..64 characters of A-Z a-z 0-9 _ . -");
-  if (!std::isfinite(model.sampling_interval_s()) || model.sampling_interval_s() <= 0)
-    return Invalid(where, "sampling_interval_s must be positive");
+  if (!(model.sampling_interval_s() >= kMinSamplingInterval_s && model.sampling_interval_s() <= kMaxSamplingInterval_s))
+    return Invalid(where, "sampling_interval_s must be " + Seconds(kMinSamplingInterval_s) + ".." +
+                              Seconds(kMaxSamplingInterval_s) + " s, the intervals the monitor runs; got " +
+                              Seconds(model.sampling_interval_s()));
   AUGUR_RETURN_IF_ERROR(CheckPriority(where, "priority", model.priority()));
   if (model.variables().empty()) return Invalid(where, "variables are missing");
   bool seen_output = false;
@@ -183,19 +190,17 @@ Status ValidateModel(const v1::Model& model) {
     for (int k = 0; k < masks.runner_ups_size(); ++k)
       AUGUR_RETURN_IF_ERROR(ValidateRankedMask(*source, masks.runner_ups(k), masks.output(),
                                                at + ": runner_ups[" + std::to_string(k) + "]"));
-    const reasoning::Mask mask = *ToMask(*source, masks.mask().mask());
-    AUGUR_RETURN_IF_ERROR(ValidateBehaviourCounts(*source, mask, masks.training_counts(), at + ".training_counts"));
-    AUGUR_RETURN_IF_ERROR(ValidateBehaviourCounts(*source, mask, masks.normal_counts(), at + ".normal_counts"));
   }
   for (int column : source->output_columns())
     if (!covered.count(source->variable(column).name))
       return Invalid(where + ": masks", "output " + Quoted(source->variable(column).name) +
                                             " has no mask");
+  AUGUR_RETURN_IF_ERROR(ValidateCounts(model, *source, where));
 
   for (int i = 0; i < model.excitation_size(); ++i) {
     const auto& e = model.excitation(i);
     const std::string at = where + ": excitation[" + std::to_string(i) + "] " + Quoted(e.telemetry_field());
-    if (e.telemetry_field().empty()) return Invalid(at, "telemetry_field is empty");
+    if (auto channel = ChannelOf(e.telemetry_field(), at); !channel.ok()) return channel.status();
     if (i > 0 && !(model.excitation(i - 1).telemetry_field() < e.telemetry_field()))
       return Invalid(at, "excitation must be sorted by telemetry_field, each field once");
     if (!std::isfinite(e.rms_deviation()) || e.rms_deviation() <= 0)
@@ -222,7 +227,8 @@ Status ValidateRule(const v1::Rule& rule, const std::set<std::string, std::less<
     const std::string at = where + ": conditions[" + std::to_string(i) + "]";
     switch (clause.test_case()) {
       case v1::Clause::kFeature:
-        if (clause.feature().feature().empty()) return Invalid(at, "feature is empty");
+        if (Status known = CheckRuleFeature(clause.feature().feature()); !known.ok())
+          return Invalid(at, known.message());
         if (clause.feature().comparison() == v1::COMPARISON_UNSPECIFIED)
           return Invalid(at, "comparison is missing");
         if (!std::isfinite(clause.feature().value())) return Invalid(at, "value must be finite");

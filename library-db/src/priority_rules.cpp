@@ -5,6 +5,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "augur/library/rule_features.h"
+
 namespace augur::library {
 namespace {
 
@@ -196,6 +198,8 @@ Status ParseContext(const std::string& text, ConsultationContext& context) {
         return Status::InvalidArgument("context item '" + item +
                                        "': the verdict must be accepted, put_aside or rejected");
     } else {
+      if (Status known = CheckRuleFeature(name); !known.ok())
+        return Status::InvalidArgument("context item '" + item + "': " + known.message());
       double number = 0;
       const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), number);
       if (error != std::errc() || end != value.data() + value.size() || !std::isfinite(number))

@@ -139,8 +139,9 @@ int RunLearn(const cli::Arguments& args) {
   auto seed = Integer(args, "seed", 555, 0, 2147483647);
   if (!interval.ok()) return Fail(interval.status());
   if (!seed.ok()) return Fail(seed.status());
-  if (args.Has("sampling-interval") && *interval <= 0)
-    return Usage("learn: --sampling-interval must be positive");
+  if (args.Has("sampling-interval") && !(*interval >= kMinSamplingInterval_s && *interval <= kMaxSamplingInterval_s))
+    return Usage("learn: --sampling-interval must be " + plant::FormatNumber(kMinSamplingInterval_s) + ".." +
+                 plant::FormatNumber(kMaxSamplingInterval_s) + " s, the intervals the monitor runs");
   const bool from_recordings = args.Has("shaken") || args.Has("normal");
   for (const char* scenario_only : {"aircraft", "broken", "seed"})
     if (from_recordings && args.Has(scenario_only))

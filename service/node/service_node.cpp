@@ -55,6 +55,17 @@ void LogLine(std::string_view line) {
   std::fprintf(stderr, "%s augur-service: %.*s\n", stamp, static_cast<int>(line.size()), line.data());
 }
 
+namespace {
+
+// The models and rules of a library that failed validation and are not used, each
+// with what is wrong.
+void LogSkipped(const library::LibrarySnapshot& snapshot) {
+  for (const auto& skipped : snapshot.skipped) LogLine("library: skipped " + skipped.reason);
+  for (const auto& skipped : snapshot.skipped_rules) LogLine("library: skipped " + skipped.reason);
+}
+
+}  // namespace
+
 struct ServiceNode::Impl {
   ServiceConfig config;
   DecisionMode mode;
@@ -303,15 +314,19 @@ void ServiceNode::Impl::PollLibrary() {
   if (!changed.ok()) return Error(changed.status().WithContext("reloading the library (the previous one stays)"));
   if (!*changed) return;
   const auto snapshot = library.snapshot();
-  if (!snapshot->Find(fleet.config().monitor.initial_model))
+  const std::string& initial = fleet.config().monitor.initial_model;
+  if (!snapshot->Find(initial)) {
+    const auto* refused = snapshot->FindSkipped(initial);
     return Error(Status::FailedPrecondition("the reloaded library (version " + std::to_string(snapshot->version) +
-                                            ") has no enabled " + fleet.config().monitor.initial_model +
-                                            ", the initial model: the service goes on with the previous one"));
+                                            ") has no enabled " + initial + ", the initial model" +
+                                            (refused ? " (" + refused->reason + ")" : "") +
+                                            ": the service goes on with the previous one"));
+  }
   fleet.SetLibrary(snapshot);
   LogLine("library reloaded: version " + std::to_string(snapshot->version) + ", " +
           std::to_string(snapshot->models.size()) + " models enabled, " + std::to_string(snapshot->skipped.size()) +
           " skipped");
-  for (const auto& why : snapshot->skipped) LogLine("library: skipped " + why);
+  LogSkipped(*snapshot);
 }
 
 Result<std::unique_ptr<ServiceNode>> ServiceNode::Create(const ServiceConfig& config) {
@@ -320,7 +335,10 @@ Result<std::unique_ptr<ServiceNode>> ServiceNode::Create(const ServiceConfig& co
   auto library = library::LibraryReader::Open(config.library());
   if (!library.ok()) return library.status().WithContext("opening the library " + config.library());
   const auto& snapshot = *library->snapshot();
-  for (const auto& why : snapshot.skipped) LogLine("library: skipped " + why);
+  LogSkipped(snapshot);
+  if (const auto* refused = snapshot.FindSkipped(monitor->initial_model))
+    return Status::FailedPrecondition("initial_model " + monitor->initial_model + " is refused by the library " +
+                                      config.library() + ": " + refused->reason);
   if (!snapshot.Find(monitor->initial_model)) {
     std::string enabled;
     for (const auto& m : snapshot.models) enabled += (enabled.empty() ? "" : ", ") + m.stored.name();

@@ -13,6 +13,7 @@
 #include "augur/library/exchange.h"
 #include "augur/library/library_reader.h"
 #include "augur/library/model_validation.h"
+#include "behind_the_back.h"
 #include "model_rows.h"
 #include "process.h"
 #include "schema.h"
@@ -23,21 +24,12 @@ namespace {
 
 using google::protobuf::util::MessageDifferencer;
 using testing::FullyFilledB4;
+using testing::Sql;
 using testing::ThesisB4;
 using testing::ThesisB747;
+using testing::WithoutCounts;
 
 using augur::testing::ReadFile;
-
-// Runs one statement on the file with the plain C API, as a person with sqlite3 would.
-void Sql(const std::string& path, const std::string& sql) {
-  sqlite3* db = nullptr;
-  ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
-  char* error = nullptr;
-  EXPECT_EQ(sqlite3_exec(db, sql.c_str(), nullptr, nullptr, &error), SQLITE_OK)
-      << (error ? error : "");
-  sqlite3_free(error);
-  sqlite3_close(db);
-}
 
 v1::Rule TryFirstRule(const std::string& name, const std::string& model) {
   v1::Rule rule;
@@ -106,7 +98,7 @@ TEST_F(LibraryTest, VersionOneFileIsMigratedWithItsModels) {
     auto db = sqlite::Database::Open(Path("old.db"), sqlite::OpenMode::kReadWriteCreate);
     ASSERT_TRUE(db.ok());
     ASSERT_TRUE(schema::MigrateTo(*db, 1).ok());
-    ASSERT_TRUE(rows::InsertModel(*db, Canonical(ThesisB4())).ok());  // no v2 data
+    ASSERT_TRUE(rows::InsertModel(*db, Canonical(WithoutCounts(ThesisB4()))).ok());  // no v2 data
     EXPECT_EQ(*db->QueryInt("PRAGMA user_version"), 1);
   }
   auto library = Library::Open(Path("old.db"), false);
@@ -115,7 +107,10 @@ TEST_F(LibraryTest, VersionOneFileIsMigratedWithItsModels) {
   EXPECT_EQ(*db->QueryInt("PRAGMA user_version"), schema::kCurrentVersion);
   auto b4 = library->Get("B4");
   ASSERT_TRUE(b4.ok()) << b4.status().message();
-  EXPECT_TRUE(MessageDifferencer::Equals(*b4, Canonical(ThesisB4())));
+  EXPECT_TRUE(MessageDifferencer::Equals(*b4, Canonical(WithoutCounts(ThesisB4()))));
+  EXPECT_NE(library->Verify()->problems.at(0).find("model 'B4': variables[0] 'pde': normal_level_counts are missing"),
+            std::string::npos)
+      << "a model from before schema 2 cannot be consulted: verify says so";
   // The version 2 and 3 tables take training data now.
   ASSERT_TRUE(library->Import([] {
     v1::LibraryFile f;
@@ -212,7 +207,7 @@ TEST_F(LibraryTest, MalformedImportsAreRejectedByNameAndChangeNothing) {
       {"missing field", [](auto& f) { f.mutable_models(0)->mutable_variables(2)->clear_telemetry_field(); },
        "model 'B747': variables[2] 'l': telemetry_field is empty"},
       {"missing interval", [](auto& f) { f.mutable_models(0)->clear_sampling_interval_s(); },
-       "model 'B747': sampling_interval_s must be positive"},
+       "model 'B747': sampling_interval_s must be 0.1..60 s, the intervals the monitor runs; got 0"},
       {"mask of the wrong shape",
        [](auto& f) { f.mutable_models(0)->mutable_masks(1)->mutable_mask()->mutable_mask()->set_rows(2); },
        "model 'B747': masks[1] 'v'.mask: cells must hold rows x columns = 10 values, got 15"},
@@ -225,8 +220,9 @@ TEST_F(LibraryTest, MalformedImportsAreRejectedByNameAndChangeNothing) {
        "rule 'x': target: names the model 'B13', which is not in the library"},
       {"output without a mask", [](auto& f) { f.mutable_models(0)->mutable_masks()->RemoveLast(); },
        "model 'B747': masks: output 'ga' has no mask"},
-      {"normal counts of the wrong shape", [](auto& f) { f.mutable_models(0)->mutable_masks(0)->add_normal_counts(); },
-       "model 'B747': masks[0] 'l'.normal_counts[0]: input_levels must hold one level per mask input"},
+      {"normal counts of the wrong shape",
+       [](auto& f) { f.mutable_models(0)->mutable_masks(0)->mutable_normal_counts(0)->clear_input_levels(); },
+       "model 'B747': masks[0] 'l'.normal_counts[0]: input_levels must hold one level per mask input (3), got 0"},
       {"excitation of no size",
        [](auto& f) { f.mutable_models(0)->add_excitation()->set_telemetry_field("elevator_trim_rad"); },
        "model 'B747': excitation[0] 'elevator_trim_rad': rms_deviation must be positive and finite"},

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "augur/library/model_validation.h"
+#include "augur/library/rule_features.h"
 #include "thesis_models.h"
 
 #include <cmath>
@@ -150,7 +151,7 @@ TEST(PriorityRules, ContextTextNamesItsBadItem) {
   EXPECT_EQ(context.features.at("mean_airspeed_ft_s"), 245);
   EXPECT_TRUE(context.aircraft_tags.count("cruise"));
   EXPECT_EQ(context.outcomes.at("B5"), v1::VERDICT_PUT_ASIDE);
-  EXPECT_NE(ParseContext("speed=fast", context).message().find("'fast' is not a finite number"),
+  EXPECT_NE(ParseContext("mean_airspeed_ft_s=fast", context).message().find("'fast' is not a finite number"),
             std::string::npos);
   EXPECT_NE(ParseContext("outcome:B5=maybe", context).message().find("verdict"), std::string::npos);
   EXPECT_FALSE(ParseContext("lonely", context).ok());
@@ -174,6 +175,33 @@ TEST(RuleValidation, EffectsAndSelectorsThatDoNothingAreRefused) {
   rule.mutable_effect()->set_raise(1);
   rule.mutable_target()->set_all(false);
   EXPECT_NE(ValidateRule(rule, models).message().find("all: false selects nothing"), std::string::npos);
+}
+
+TEST(RuleFeatures, AreTheMeanAndTheChangeOfEveryTelemetryChannelButTheTime) {
+  const auto known = KnownRuleFeatures();
+  ASSERT_EQ(known.size(), 30u);  // augur.idl's 15 channels after time_s
+  EXPECT_EQ(known.front(), "mean_pde");
+  EXPECT_EQ(known[1], "change_pde");
+  EXPECT_EQ(known.back(), "change_range_ft");
+  EXPECT_TRUE(CheckRuleFeature("mean_airspeed_ft_s").ok());
+  EXPECT_FALSE(CheckRuleFeature("mean_t_s").ok());
+}
+
+TEST(RuleValidation, AMisspeltFeatureIsRefusedNamingTheKnownOnes) {
+  v1::Rule rule = Rule("slow", 0);
+  auto* test = rule.add_conditions()->mutable_feature();
+  test->set_feature("mean_airsped_ft_s");
+  test->set_comparison(v1::COMPARISON_LESS);
+  test->set_value(350);
+  rule.mutable_target()->set_all(true);
+  rule.mutable_effect()->set_try_first(true);
+  const std::string message = ValidateRule(rule, {}).message();
+  EXPECT_EQ(message.substr(0, message.find(" (known: ")),
+            "rule 'slow': conditions[0]: unknown feature 'mean_airsped_ft_s'");
+  EXPECT_NE(message.find("mean_airspeed_ft_s, change_airspeed_ft_s"), std::string::npos) << message;
+  ConsultationContext context;
+  EXPECT_NE(ParseContext("mean_airsped_ft_s=245", context).message().find("unknown feature 'mean_airsped_ft_s'"),
+            std::string::npos);
 }
 
 TEST(RuleValidation, PrioritiesStayFarFromOverflow) {

@@ -3,10 +3,15 @@
 // tests.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <initializer_list>
 #include <string>
+#include <vector>
 
 #include "augur/idl/library.pb.h"
+#include "augur/library/model_validation.h"
+#include "augur/reasoning/behaviour_table.h"
 
 namespace augur::library::testing {
 
@@ -54,7 +59,57 @@ inline void AddMasks(v1::Model& model, const std::string& output, v1::RankedMask
   *entry->mutable_mask() = std::move(mask);
 }
 
-// FMB4 = {mb4, sintb4 = 6, fb4} of thesis 5.3.
+// A made-up flight of `rows` rows over `m`'s variables: the levels 1..3 cycle at a pace
+// of their own in each column.
+inline reasoning::QualitativeSeries MadeUpFlight(const v1::Model& m, int rows, int seed) {
+  std::vector<int> levels;
+  std::vector<std::vector<reasoning::Level>> columns;
+  for (int c = 0; c < m.variables_size(); ++c) {
+    levels.push_back(static_cast<int>(m.variables(c).levels()));
+    auto& column = columns.emplace_back();
+    for (int r = 0; r < rows; ++r) column.push_back(static_cast<reasoning::Level>(1 + (r / (c + 1) + r * seed) % 3));
+  }
+  return *reasoning::QualitativeSeries::FromColumns(std::move(levels), std::move(columns));
+}
+
+// The counts a consultation scores with, which the thesis does not print and the library
+// requires: each mask's behaviour tables and the variables' level counts on made-up
+// training and normal flights, counted by the engine's own behaviour tables as the
+// learner counts them, so that they are consistent with each other.
+inline void AddMadeUpCounts(v1::Model& m) {
+  const auto training = MadeUpFlight(m, 60, 1), normal = MadeUpFlight(m, 50, 2);
+  const auto source = *ToSourceModel(m);
+  for (int c = 0; c < m.variables_size(); ++c) {
+    std::vector<std::uint64_t> counts(m.variables(c).levels() + 2, 0);
+    for (int r = 0; r < normal.rows(); ++r) ++counts[normal.at(r, c)];
+    for (auto count : counts) m.mutable_variables(c)->add_normal_level_counts(count);
+  }
+  for (auto& masks : *m.mutable_masks()) {
+    const auto mask = *ToMask(source, masks.mask().mask());
+    for (const bool on_training : {true, false}) {
+      const auto table = reasoning::BehaviourTable::Build(mask, on_training ? training : normal);
+      EXPECT_TRUE(table.ok()) << table.status().message();
+      for (const auto& transition : table->Transitions()) {
+        auto* count = on_training ? masks.add_training_counts() : masks.add_normal_counts();
+        for (int level : transition.input_levels) count->add_input_levels(static_cast<unsigned>(level));
+        count->set_output_level(static_cast<unsigned>(transition.output_level));
+        count->set_count(static_cast<std::uint64_t>(transition.count));
+      }
+    }
+  }
+}
+
+// `m` as a library before schema version 2 held it: without its counts.
+inline v1::Model WithoutCounts(v1::Model m) {
+  for (auto& v : *m.mutable_variables()) v.clear_normal_level_counts();
+  for (auto& masks : *m.mutable_masks()) {
+    masks.clear_training_counts();
+    masks.clear_normal_counts();
+  }
+  return m;
+}
+
+// FMB4 = {mb4, sintb4 = 6, fb4} of thesis 5.3, with made-up counts.
 inline v1::Model ThesisB4() {
   v1::Model m;
   m.set_name("B4");
@@ -71,10 +126,11 @@ inline v1::Model ThesisB4() {
   AddMasks(m, "ga", Mask({{0, 0, 0, 0, 0}, {-1, 0, 0, -2, -3}, {0, 0, 0, 0, 1}}));
   m.add_tags("cruise");
   m.add_tags("b4");
+  AddMadeUpCounts(m);
   return m;
 }
 
-// FMB747 = {mb747, sintb747 = 11, fb747} of thesis 5.4.
+// FMB747 = {mb747, sintb747 = 11, fb747} of thesis 5.4, with made-up counts.
 inline v1::Model ThesisB747() {
   v1::Model m;
   m.set_name("B747");
@@ -90,6 +146,7 @@ inline v1::Model ThesisB747() {
   AddMasks(m, "v", Mask({{0, 0, 0, 0, 0}, {-1, -2, 0, 0, -3}, {0, 0, 0, 1, 0}}));
   AddMasks(m, "ga", Mask({{-1, 0, 0, 0, 0}, {-2, -3, -4, 0, 0}, {0, 0, 0, 0, 1}}));
   m.add_tags("accident");
+  AddMadeUpCounts(m);
   return m;
 }
 
@@ -111,21 +168,7 @@ inline v1::Model FullyFilledB4() {
     masks.mutable_mask()->set_entropy_hr(1.0 - 0.1 / 3.0 / 1.584962500721156);
     masks.mutable_mask()->set_quality(0.123456789012345678);
     *masks.add_runner_ups() = masks.mask();
-    auto* count = masks.add_training_counts();
-    for (int i = 0; i < 4; ++i) count->add_input_levels(static_cast<unsigned>(1 + i % 3));
-    count->set_output_level(2);
-    count->set_count(17);
-    *masks.add_normal_counts() = *count;
-    masks.mutable_normal_counts(0)->set_count(4);
   }
-  // mb4_v and mb4_ga have three inputs, mb4_l four: fix the counts' lengths.
-  for (auto& masks : *m.mutable_masks())
-    if (masks.output() != "l") {
-      masks.mutable_training_counts(0)->mutable_input_levels()->RemoveLast();
-      masks.mutable_normal_counts(0)->mutable_input_levels()->RemoveLast();
-    }
-  for (auto& v : *m.mutable_variables())
-    for (int level = 0; level < 5; ++level) v.add_normal_level_counts(static_cast<unsigned>(level * 7));
   auto* elevator = m.add_excitation();
   elevator->set_telemetry_field("elevator_trim_rad");
   elevator->set_rms_deviation(0.1 / 3.0 * 0.0245);

@@ -1,6 +1,8 @@
 // The service's view of the library: the enabled models, ready to run, and the rules,
 // reloaded whenever another process (augur-library) commits a change, without a
-// restart. Poll() costs one stat and one PRAGMA when nothing changed.
+// restart. Every model and rule is validated as `verify` does before it is used; one
+// that fails (written behind the tool's back) is skipped with its name and the reason,
+// and never reaches a monitor. Poll() costs one stat and one PRAGMA when nothing changed.
 //
 // A file moved over the open one (`mv new.db library.db`) is not followed: in WAL mode
 // the open file's write-ahead log stays under the path's name, and a connection to the
@@ -33,17 +35,30 @@ struct LoadedModel {
   reasoning::GenerativeModel model;  // what the monitor runs
 };
 
+// An enabled model or a rule that failed validation at load, left out of the snapshot.
+struct SkippedEntry {
+  std::string name;
+  std::string reason;  // names the model or rule and the field: "model 'B4': sampling_interval_s must be ..."
+};
+
 struct LibrarySnapshot {
-  std::int64_t version = 0;          // increases with every reload
-  std::vector<LoadedModel> models;   // the enabled ones, by name
-  std::vector<v1::Model> all;        // every model, for the priority rules
-  std::vector<v1::Rule> rules;
-  std::vector<std::string> skipped;  // models that failed to load, with the reason
+  std::int64_t version = 0;                 // increases with every reload
+  std::vector<LoadedModel> models;          // the enabled ones that passed validation, by name
+  std::vector<v1::Model> all;               // every model, for the priority rules
+  std::vector<v1::Rule> rules;              // the valid ones
+  std::vector<SkippedEntry> skipped;        // enabled models that failed validation
+  std::vector<SkippedEntry> skipped_rules;  // rules that failed validation
 
   // The enabled, loaded model of that name; nullptr when there is none.
   const LoadedModel* Find(std::string_view name) const {
     for (const auto& m : models)
       if (m.stored.name() == name) return &m;
+    return nullptr;
+  }
+  // The enabled model of that name that failed validation; nullptr when there is none.
+  const SkippedEntry* FindSkipped(std::string_view name) const {
+    for (const auto& s : skipped)
+      if (s.name == name) return &s;
     return nullptr;
   }
 };

@@ -1,8 +1,15 @@
 // Field-by-field validation of library models and rules, and their translation into
 // the engine's types. Every model that enters the library, from the CLI, an import
 // or a learning run, passes through ValidateModel; `verify` runs it again on what is
-// stored. Errors name the model, the item and the field:
+// stored, and the service's LibraryReader before a model can reach a monitor. Errors
+// name the model, the item and the field:
 //   model 'B4': variables[2] 'l': inner_landmarks must be strictly increasing
+//
+// Beyond the shape, a model must be one the service can run: an interval within the
+// supported range, every variable reading a Telemetry channel (one carrying levels
+// when it is read as levels), the training and normal-flight counts a consultation
+// scores with present and consistent with each other (model_counts.h), and rules that
+// test known features only (rule_features.h).
 //
 // Thread safety: pure functions.
 #pragma once
@@ -21,6 +28,14 @@ namespace v1 = ::augur::library::v1;
 
 // Priorities and the rules' raise/lower stay within this, so their sums cannot overflow.
 inline constexpr int kMaxPriority = 1'000'000;
+
+// The sampling intervals the monitor runs (the thesis's models use 6..19 s). Below
+// 0.1 s a row per sample costs more than the monitor's budget per sample (and 1e-300
+// asks the grid resampler for more rows than memory holds); above 60 s a model's
+// 200-row warm-up takes over 3 hours and a consultation's 210 rows over 3.5 hours of
+// flight, so an aircraft would stay warming up for most of a flight.
+inline constexpr double kMinSamplingInterval_s = 0.1;
+inline constexpr double kMaxSamplingInterval_s = 60;
 
 Status ValidateModel(const v1::Model& model);
 

@@ -50,8 +50,8 @@ PriorityList Prioritise(std::span<const v1::Model> models, std::span<const v1::R
 // The list as text, one line per position with its reasons.
 std::string Explain(const PriorityList& list);
 
-// Parses the `--context` syntax: comma-separated items, each FEATURE=NUMBER,
-// tag=TAG, or outcome:MODEL=accepted|put_aside|rejected.
+// Parses the `--context` syntax: comma-separated items, each FEATURE=NUMBER (a known
+// feature, rule_features.h), tag=TAG, or outcome:MODEL=accepted|put_aside|rejected.
 Status ParseContext(const std::string& text, ConsultationContext& context);
 
 }  // namespace augur::library

@@ -4,6 +4,7 @@ find_package(SQLite3 REQUIRED)
 
 add_library(augur_library
   src/sqlite.cpp
+  src/file_errors.cpp
   src/schema.cpp
   src/model_rows.cpp
   src/model_validation.cpp

@@ -1,5 +1,8 @@
 #include "augur/library/library.h"
 
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <map>
 #include <set>
@@ -103,7 +106,41 @@ v1::Model Canonical(v1::Model model) {
 
 struct Library::Impl {
   sqlite::Database db;
+  bool created;  // by this Open: Discard removes it
 };
+
+namespace {
+
+// A library file and what SQLite keeps beside it.
+void RemoveLibraryFiles(const std::string& path) {
+  for (const char* suffix : {"", "-wal", "-shm", "-journal"}) ::unlink((path + suffix).c_str());
+}
+
+bool Exists(const std::string& path) {
+  struct stat st {};
+  return ::stat(path.c_str(), &st) == 0;
+}
+
+// Opens, refuses what is not a library (an empty file unless `create`) and migrates.
+Result<sqlite::Database> OpenAndMigrate(const std::string& path, bool create) {
+  auto db = sqlite::Database::Open(path, create ? sqlite::OpenMode::kReadWriteCreate : sqlite::OpenMode::kReadWrite);
+  if (!db.ok()) return db.status();
+  // Refuse a file we must not touch before the first write to it.
+  auto version = schema::CheckVersion(*db);
+  if (!version.ok()) return version.status();
+  if (*version == 0 && !create)
+    return Status::FailedPrecondition("'" + path + "' is empty, not an Augur library (create one with augur-library "
+                                      "init); it was not changed");
+  if (create) AUGUR_RETURN_IF_ERROR(db->UseWal());
+  if (*version == 0) AUGUR_RETURN_IF_ERROR(schema::Migrate(*db));  // a new library
+  else if (*version < schema::kCurrentVersion)
+    AUGUR_RETURN_IF_ERROR(schema::Migrate(*db).WithContext(
+        "'" + path + "' is at schema version " + std::to_string(*version) + " and must be migrated to " +
+        std::to_string(schema::kCurrentVersion) + " before use"));
+  return db;
+}
+
+}  // namespace
 
 Library::Library(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 Library::Library(Library&&) noexcept = default;
@@ -113,14 +150,20 @@ Library::~Library() = default;
 const std::string& Library::path() const { return impl_->db.path(); }
 
 Result<Library> Library::Open(const std::string& path, bool create) {
-  auto db = sqlite::Database::Open(
-      path, create ? sqlite::OpenMode::kReadWriteCreate : sqlite::OpenMode::kReadWrite);
-  if (!db.ok()) return db.status();
-  // Refuse a file we must not touch before the first write (WAL) to it.
-  if (auto version = schema::CheckVersion(*db); !version.ok()) return version.status();
-  AUGUR_RETURN_IF_ERROR(db->UseWal());
-  AUGUR_RETURN_IF_ERROR(schema::Migrate(*db));
-  return Library(std::make_unique<Impl>(Impl{std::move(db).value()}));
+  const bool created = create && !Exists(path);
+  auto db = OpenAndMigrate(path, create);
+  if (!db.ok()) {
+    if (created) RemoveLibraryFiles(path);
+    return db.status();
+  }
+  return Library(std::make_unique<Impl>(Impl{std::move(db).value(), created}));
+}
+
+void Library::Discard(Library library) {
+  const std::string path = library.path();
+  const bool created = library.impl_->created;
+  library.impl_.reset();  // closed first: SQLite may still write the files while it closes them
+  if (created) RemoveLibraryFiles(path);
 }
 
 Result<std::vector<ModelSummary>> Library::List() {
@@ -318,13 +361,16 @@ Result<VerifyReport> Library::Verify() {
       auto row = s->Step();
       if (!row.ok()) {
         report.problems.push_back(std::string(check) + ": " + row.status().message());
+        report.damaged = true;
         break;
       }
       if (!*row) break;
-      const std::string first = s->Text(0);
+      std::string first = s->Text(0);
       if (first == "ok") continue;
+      std::replace(first.begin(), first.end(), '\n', ' ');  // one problem a line
       report.problems.push_back(std::string(check) + ": " + first +
                                 (s->IsNull(1) ? "" : " row " + s->Text(1)));
+      report.damaged |= check == std::string_view("PRAGMA integrity_check");
     }
   }
   auto ids = rows::ModelIds(impl_->db);

@@ -1,35 +1,58 @@
 #include "sqlite.h"
 
+#include <algorithm>
+#include <cctype>
+
+#include "file_errors.h"
+
 namespace augur::library::sqlite {
 namespace {
 
-// How long a connection waits for another's lock before reporting "busy".
-constexpr int kBusyTimeoutMs = 5000;
+// `path` as an SQLite URI's path: every byte but the unreserved ones and '/' escaped,
+// so '?', '#' and '%' in a file name stay part of it.
+std::string UriPath(const std::string& path) {
+  static constexpr char kHex[] = "0123456789ABCDEF";
+  std::string out;
+  for (const unsigned char c : path) {
+    if (std::isalnum(c) || c == '/' || c == '-' || c == '_' || c == '.' || c == '~') {
+      out += static_cast<char>(c);
+    } else {
+      out += '%';
+      out += kHex[c >> 4];
+      out += kHex[c & 15];
+    }
+  }
+  return out;
+}
+
+// The start of a statement, for the errors: its first line, at most 60 characters.
+std::string Snippet(std::string_view sql) {
+  sql.remove_prefix(std::min(sql.find_first_not_of(" \n"), sql.size()));
+  return std::string(sql.substr(0, std::min<std::size_t>(sql.find('\n'), 60)));
+}
 
 }  // namespace
 
-Status Statement::Error(std::string_view what) const {
-  return Status::Internal(std::string(what) + ": " + sqlite3_errmsg(db_));
-}
+Status Statement::Error(int rc, std::string_view doing) const { return FileError(db_, rc, path_, doing); }
 
 Status Statement::Bind(int index, std::int64_t value) {
-  if (sqlite3_bind_int64(stmt_.get(), index, value) != SQLITE_OK) return Error("bind");
+  if (const int rc = sqlite3_bind_int64(stmt_.get(), index, value); rc != SQLITE_OK) return Error(rc, "binding");
   return Status::Ok();
 }
 Status Statement::Bind(int index, double value) {
-  if (sqlite3_bind_double(stmt_.get(), index, value) != SQLITE_OK) return Error("bind");
+  if (const int rc = sqlite3_bind_double(stmt_.get(), index, value); rc != SQLITE_OK) return Error(rc, "binding");
   return Status::Ok();
 }
 Status Statement::Bind(int index, std::string_view text) {
-  if (sqlite3_bind_text64(stmt_.get(), index, text.data(), text.size(), SQLITE_TRANSIENT,
-                          SQLITE_UTF8) != SQLITE_OK)
-    return Error("bind");
+  if (const int rc = sqlite3_bind_text64(stmt_.get(), index, text.data(), text.size(), SQLITE_TRANSIENT, SQLITE_UTF8);
+      rc != SQLITE_OK)
+    return Error(rc, "binding");
   return Status::Ok();
 }
 Status Statement::BindBlob(int index, std::string_view bytes) {
-  if (sqlite3_bind_blob64(stmt_.get(), index, bytes.data(), bytes.size(), SQLITE_TRANSIENT) !=
-      SQLITE_OK)
-    return Error("bind");
+  if (const int rc = sqlite3_bind_blob64(stmt_.get(), index, bytes.data(), bytes.size(), SQLITE_TRANSIENT);
+      rc != SQLITE_OK)
+    return Error(rc, "binding");
   return Status::Ok();
 }
 
@@ -37,9 +60,7 @@ Result<bool> Statement::Step() {
   const int rc = sqlite3_step(stmt_.get());
   if (rc == SQLITE_ROW) return true;
   if (rc == SQLITE_DONE) return false;
-  if (rc == SQLITE_CORRUPT || rc == SQLITE_NOTADB)
-    return Status::DataLoss(std::string("the library file is damaged: ") + sqlite3_errmsg(db_));
-  return Error("step");
+  return Error(rc, sqlite3_stmt_readonly(stmt_.get()) ? "reading" : "writing");
 }
 
 Status Statement::Run() {
@@ -71,27 +92,25 @@ std::string Statement::Blob(int column) const {
 
 Result<Database> Database::Open(const std::string& path, OpenMode mode) {
   int flags = SQLITE_OPEN_NOMUTEX;
-  switch (mode) {
-    case OpenMode::kReadWriteCreate: flags |= SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE; break;
-    case OpenMode::kReadWrite: flags |= SQLITE_OPEN_READWRITE; break;
-    case OpenMode::kReadOnly: flags |= SQLITE_OPEN_READONLY; break;
+  std::string name = path;
+  if (mode != OpenMode::kReadWriteCreate && OnReadOnlyMount(path)) {
+    flags |= SQLITE_OPEN_READONLY | SQLITE_OPEN_URI;
+    name = "file:" + UriPath(path) + "?immutable=1";
+  } else {
+    switch (mode) {
+      case OpenMode::kReadWriteCreate: flags |= SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE; break;
+      case OpenMode::kReadWrite: flags |= SQLITE_OPEN_READWRITE; break;
+      case OpenMode::kReadOnly: flags |= SQLITE_OPEN_READONLY; break;
+    }
   }
   sqlite3* raw = nullptr;
-  const int rc = sqlite3_open_v2(path.c_str(), &raw, flags, nullptr);
+  const int rc = sqlite3_open_v2(name.c_str(), &raw, flags, nullptr);
   Database db(path, raw);
-  if (rc != SQLITE_OK) {
-    const std::string why = raw ? sqlite3_errmsg(raw) : "out of memory";
-    if (rc == SQLITE_CANTOPEN)
-      return Status::NotFound("cannot open the library '" + path + "': " + why);
-    return Status::Internal("cannot open the library '" + path + "': " + why);
-  }
+  if (rc != SQLITE_OK) return FileError(raw, rc, path, "opening");
   sqlite3_extended_result_codes(raw, 1);
   sqlite3_busy_timeout(raw, kBusyTimeoutMs);
   // The first read of the file is here: a file that is not a database fails now.
-  auto probe = db.QueryInt("PRAGMA schema_version");
-  if (!probe.ok())
-    return Status::DataLoss("'" + path + "' is not an Augur library (not an SQLite database, "
-                            "or damaged): " + probe.status().message());
+  if (auto probe = db.QueryInt("PRAGMA schema_version"); !probe.ok()) return probe.status();
   AUGUR_RETURN_IF_ERROR(db.Exec("PRAGMA foreign_keys=ON"));
   return db;
 }
@@ -101,26 +120,19 @@ Status Database::UseWal() { return Exec("PRAGMA journal_mode=WAL"); }
 Status Database::Exec(std::string_view sql) {
   char* message = nullptr;
   const int rc = sqlite3_exec(db_.get(), std::string(sql).c_str(), nullptr, nullptr, &message);
+  sqlite3_free(message);  // sqlite3_errmsg() says the same
   if (rc == SQLITE_OK) return Status::Ok();
-  const std::string why = message ? message : sqlite3_errmsg(db_.get());
-  sqlite3_free(message);
-  if ((rc & 0xff) == SQLITE_CORRUPT || (rc & 0xff) == SQLITE_NOTADB)
-    return Status::DataLoss("the library file is damaged: " + why);
-  return Status::Internal(why);
+  return FileError(db_.get(), rc, path_, "running '" + Snippet(sql) + "'");
 }
 
 Result<Statement> Database::Prepare(std::string_view sql) {
   sqlite3_stmt* stmt = nullptr;
-  const int rc = sqlite3_prepare_v2(db_.get(), sql.data(), static_cast<int>(sql.size()), &stmt,
-                                    nullptr);
+  const int rc = sqlite3_prepare_v2(db_.get(), sql.data(), static_cast<int>(sql.size()), &stmt, nullptr);
   if (rc != SQLITE_OK) {
     sqlite3_finalize(stmt);
-    const std::string why = sqlite3_errmsg(db_.get());
-    if ((rc & 0xff) == SQLITE_CORRUPT || (rc & 0xff) == SQLITE_NOTADB)
-      return Status::DataLoss("the library file is damaged: " + why);
-    return Status::Internal("prepare '" + std::string(sql.substr(0, 60)) + "': " + why);
+    return FileError(db_.get(), rc, path_, "preparing '" + Snippet(sql) + "'");
   }
-  return Statement(db_.get(), stmt);
+  return Statement(db_.get(), stmt, path_);
 }
 
 Result<std::int64_t> Database::QueryInt(std::string_view sql) {
@@ -132,9 +144,23 @@ Result<std::int64_t> Database::QueryInt(std::string_view sql) {
   return statement->Int(0);
 }
 
+Status Database::CheckSound() {
+  auto check = Prepare("PRAGMA quick_check(1)");
+  if (!check.ok()) return check.status();
+  auto row = check->Step();
+  if (!row.ok()) return row.status();
+  if (!*row || check->Text(0) == "ok") return Status::Ok();
+  std::string problem = check->Text(0);
+  std::replace(problem.begin(), problem.end(), '\n', ' ');  // "*** in database main ***\nOn tree page 16 ..."
+  return Status::DataLoss("the library '" + path_ + "' is damaged (SQLite's quick_check: " + problem +
+                          "): it takes no changes until it is repaired; augur-library verify says how");
+}
+
 Result<Transaction> Transaction::BeginImmediate(Database& db) {
   AUGUR_RETURN_IF_ERROR(db.Exec("BEGIN IMMEDIATE"));
-  return Transaction(&db);
+  Transaction transaction(&db);
+  AUGUR_RETURN_IF_ERROR(db.CheckSound());
+  return transaction;
 }
 
 Result<Transaction> Transaction::BeginRead(Database& db) {

@@ -1,5 +1,6 @@
 // A thin RAII layer over the SQLite C API with Augur's Status errors and the house
-// connection settings (DESIGN §6): WAL, busy_timeout, foreign keys on.
+// connection settings (DESIGN §6): WAL, busy_timeout, foreign keys on. Every error says
+// what happened to which file (file_errors.h): disk full, read-only, locked, damaged.
 //
 // Thread safety: a Database is used by one thread at a time (SQLite's serialized mode
 // is not relied on); open one per thread or process.
@@ -51,18 +52,22 @@ class Statement {
   struct Finalize {
     void operator()(sqlite3_stmt* s) const { sqlite3_finalize(s); }
   };
-  Statement(sqlite3* db, sqlite3_stmt* stmt) : db_(db), stmt_(stmt) {}
-  Status Error(std::string_view what) const;
+  Statement(sqlite3* db, sqlite3_stmt* stmt, std::string path) : db_(db), stmt_(stmt), path_(std::move(path)) {}
+  Status Error(int rc, std::string_view doing) const;
   sqlite3* db_;
   std::unique_ptr<sqlite3_stmt, Finalize> stmt_;
+  std::string path_;  // the library's, for the errors
 };
 
 enum class OpenMode { kReadWriteCreate, kReadWrite, kReadOnly };
 
 class Database {
  public:
-  // Opens `path` with busy_timeout and foreign keys on. A file that is not an SQLite
-  // database is a DataLoss error naming the file. Nothing is written to the file.
+  // Opens `path` with busy_timeout and foreign keys on, and reads its header: a file
+  // that is not an SQLite database is a DataLoss error naming the file. Nothing is
+  // written to the file. On a read-only mount the file is opened immutable (read-only):
+  // nothing can change it there, and SQLite could not create the -shm it otherwise needs
+  // to read a WAL file.
   static Result<Database> Open(const std::string& path, OpenMode mode);
   // Switches the file to write-ahead logging (persistent; the first write to it).
   Status UseWal();
@@ -79,6 +84,9 @@ class Database {
   }
   // The first column of the first row of a query that returns one integer.
   Result<std::int64_t> QueryInt(std::string_view sql);
+  // SQLite's quick_check: DataLoss naming the file and the first problem when its
+  // pages are damaged.
+  Status CheckSound();
 
   const std::string& path() const { return path_; }
   sqlite3* handle() const { return db_.get(); }
@@ -93,8 +101,11 @@ class Database {
 };
 
 // A transaction that rolls back unless committed. Writes use BEGIN IMMEDIATE so a
-// writer waits (busy_timeout) for the lock up front instead of failing mid-way; reads
-// use a deferred BEGIN, which gives them one consistent snapshot in WAL mode.
+// writer waits (busy_timeout) for the lock up front instead of failing mid-way, and
+// then check the file is sound: a damaged file takes no change, since a write into a
+// damaged b-tree can spread the damage, until it is repaired (replaced by a sound
+// file, see Library::Verify). Reads use a deferred BEGIN, which gives them one
+// consistent snapshot in WAL mode.
 class Transaction {
  public:
   static Result<Transaction> BeginImmediate(Database& db);

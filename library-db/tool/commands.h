@@ -2,6 +2,7 @@
 // code; the shared helpers open the library and report errors the same way.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,10 @@ std::vector<Command> LearningCommands();
 std::string LibraryPath(const cli::Arguments& args);
 // Opens the library of `args`; `create` also makes its folder.
 Result<Library> OpenLibrary(const cli::Arguments& args, bool create);
+// Opens the library of `args`, creating it (and its folder) when missing, and runs
+// `write` on it. A library this command created is removed again when `write` fails,
+// so a failed init, import, learn or bootstrap leaves no file behind.
+Status WriteLibrary(const cli::Arguments& args, const std::function<Status(Library&)>& write);
 
 int Fail(const Status& status);  // the exit code that fits the error, after one line on stderr
 int Usage(const std::string& message);

@@ -2,6 +2,7 @@
 #include <charconv>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <sstream>
 
@@ -122,13 +123,13 @@ std::string ScenarioText(const std::string& aircraft, const std::string& broken,
   return text + " --sampling-interval " + plant::FormatNumber(interval) + " --seed " + std::to_string(seed);
 }
 
-Status Store(const cli::Arguments& args, const v1::Model& model) {
-  auto library = OpenLibrary(args, /*create=*/true);
-  if (!library.ok()) return library.status();
+// The models, as one all-or-nothing import.
+Status Store(const cli::Arguments& args, std::vector<v1::Model> models) {
   v1::LibraryFile file;
   file.set_format_version(kFormatVersion);
-  *file.add_models() = model;
-  return library->Import(file, args.Has("replace") ? ImportMode::kReplace : ImportMode::kAddOnly);
+  for (auto& model : models) *file.add_models() = std::move(model);
+  const auto mode = args.Has("replace") ? ImportMode::kReplace : ImportMode::kAddOnly;
+  return WriteLibrary(args, [&](Library& library) { return library.Import(file, mode); });
 }
 
 int RunLearn(const cli::Arguments& args) {
@@ -146,14 +147,17 @@ int RunLearn(const cli::Arguments& args) {
   for (const char* scenario_only : {"aircraft", "broken", "seed"})
     if (from_recordings && args.Has(scenario_only))
       return Usage(std::string("learn: --") + scenario_only + " is for learning from the plant, not from recordings");
-  // Refuse what would fail at the end before the flights and the search run.
+  // Refuse what would fail at the end before the flights and the search run (without
+  // creating the library: a failed learn leaves no file behind).
   {
     const std::string& name = args.positional().front();
     if (Status s = ValidateName(name, "model"); !s.ok()) return Fail(s);
-    auto library = OpenLibrary(args, /*create=*/true);
-    if (!library.ok()) return Fail(library.status());
-    if (!args.Has("replace") && library->Get(name).ok())
-      return Fail(Status::InvalidArgument("model '" + name + "' is already in the library (use --replace)"));
+    if (std::filesystem::exists(LibraryPath(args))) {
+      auto library = OpenLibrary(args, /*create=*/false);
+      if (!library.ok()) return Fail(library.status());
+      if (!args.Has("replace") && library->Get(name).ok())
+        return Fail(Status::InvalidArgument("model '" + name + "' is already in the library (use --replace)"));
+    }
   }
   LearnRequest learn;
   learn.name = args.positional().front();
@@ -206,7 +210,7 @@ int RunLearn(const cli::Arguments& args) {
     model = LearnFromScenario(request, progress);
   }
   if (!model.ok()) return Fail(model.status().WithContext("learn " + learn.name));
-  if (Status s = Store(args, *model); !s.ok()) return Fail(s);
+  if (Status s = Store(args, {std::move(model).value()}); !s.ok()) return Fail(s);
   progress("stored in " + LibraryPath(args));
   return cli::kExitOk;
 }
@@ -223,15 +227,9 @@ int RunBootstrap(const cli::Arguments& args) {
   request.tool_version = "augur-library 0.1.0 bootstrap";
   auto models = LearnThesisLibrary(request, ProgressFor);
   if (!models.ok()) return Fail(models.status().WithContext("bootstrap"));
-  v1::LibraryFile file;
-  file.set_format_version(kFormatVersion);
-  for (auto& model : *models) *file.add_models() = std::move(model);
-  auto library = OpenLibrary(args, /*create=*/true);
-  if (!library.ok()) return Fail(library.status());
-  if (Status s = library->Import(file, args.Has("replace") ? ImportMode::kReplace : ImportMode::kAddOnly);
-      !s.ok())
-    return Fail(s);
-  std::cout << "bootstrapped " << file.models_size() << " models into " << library->path() << "\n";
+  const std::size_t learned = models->size();
+  if (Status s = Store(args, std::move(models).value()); !s.ok()) return Fail(s);
+  std::cout << "bootstrapped " << learned << " models into " << LibraryPath(args) << "\n";
   return cli::kExitOk;
 }
 

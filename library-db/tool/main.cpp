@@ -90,6 +90,16 @@ Result<Library> OpenLibrary(const cli::Arguments& args, bool create) {
   return Library::Open(path, create);
 }
 
+Status WriteLibrary(const cli::Arguments& args, const std::function<Status(Library&)>& write) {
+  auto library = OpenLibrary(args, /*create=*/true);
+  if (!library.ok()) return library.status();
+  if (Status s = write(*library); !s.ok()) {
+    Library::Discard(std::move(library).value());
+    return s;
+  }
+  return Status::Ok();
+}
+
 int Fail(const Status& status) {
   std::cerr << "augur-library: " << status.message() << "\n";
   switch (status.code()) {

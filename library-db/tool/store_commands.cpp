@@ -35,9 +35,8 @@ Result<std::string> OneName(const cli::Arguments& args, const char* what) {
 }
 
 int RunInit(const cli::Arguments& args) {
-  auto library = OpenLibrary(args, /*create=*/true);
-  if (!library.ok()) return Fail(library.status());
-  std::cout << "library ready: " << library->path() << "\n";
+  if (Status s = WriteLibrary(args, [](Library&) { return Status::Ok(); }); !s.ok()) return Fail(s);
+  std::cout << "library ready: " << LibraryPath(args) << "\n";
   return cli::kExitOk;
 }
 
@@ -354,10 +353,12 @@ int RunImport(const cli::Arguments& args) {
   if (args.positional().size() != 1) return Usage("import: give one file");
   auto file = ReadLibraryFile(args.positional().front(), *format);
   if (!file.ok()) return Fail(file.status());
-  auto library = OpenLibrary(args, /*create=*/true);
-  if (!library.ok()) return Fail(library.status());
   const auto mode = args.Has("replace") ? ImportMode::kReplace : ImportMode::kAddOnly;
-  if (Status s = library->Import(*file, mode); !s.ok()) return Fail(s.WithContext(args.positional().front()));
+  if (Status s = WriteLibrary(args, [&](Library& library) {
+        return library.Import(*file, mode).WithContext(args.positional().front());
+      });
+      !s.ok())
+    return Fail(s);
   std::cout << "imported " << file->models_size() << " model(s) and " << file->rules_size() << " rule(s)\n";
   return cli::kExitOk;
 }
@@ -371,6 +372,12 @@ int RunVerify(const cli::Arguments& args) {
   std::cout << report->models_checked << " model(s), " << report->rules_checked << " rule(s) checked: "
             << (report->problems.empty() ? "sound" : std::to_string(report->problems.size()) + " problem(s)")
             << "\n";
+  if (report->damaged)
+    std::cout << "the file is damaged and takes no changes. Repair it by saving what is readable into a fresh "
+                 "library, then putting that in its place while the service is stopped:\n"
+                 "  augur-library export --db "
+              << library->path() << " --output saved.binpb\n  augur-library import saved.binpb --db repaired.db\n"
+              << "  augur-library verify --db repaired.db\n(if export fails, import your last export instead)\n";
   return report->problems.empty() ? cli::kExitOk : cli::kExitFailure;
 }
 
@@ -378,7 +385,7 @@ int RunVerify(const cli::Arguments& args) {
 
 std::vector<Command> StoreCommands() {
   return {
-      {"init", "", "create an empty library (or migrate an old one)", {}, RunInit},
+      {"init", "", "create an empty library (or migrate an old one); nothing is left when it fails", {}, RunInit},
       {"list", "", "list the models", {}, RunList},
       {"show", "NAME", "show one model", {{"json", "", "print the model as JSON"}}, RunShow},
       {"remove", "NAME", "remove a model (not while a rule names it)", {}, RunRemove},
@@ -402,7 +409,8 @@ std::vector<Command> StoreCommands() {
        {{"replace", "", "replace models and rules of the same name"},
         {"format", "binary|text", "override the format the name implies"}},
        RunImport},
-      {"verify", "", "integrity and foreign-key checks, every model and rule re-validated", {}, RunVerify},
+      {"verify", "", "integrity and foreign-key checks, every model and rule re-validated; how to repair a damaged file",
+       {}, RunVerify},
   };
 }
 

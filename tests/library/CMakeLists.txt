@@ -1,6 +1,7 @@
 add_executable(augur_library_tests
   library_test.cpp
   model_mutation_test.cpp
+  file_errors_test.cpp
   priority_rules_test.cpp
   learning_test.cpp
   tool_test.cpp)

@@ -181,6 +181,7 @@ TEST_F(ModelMutation, EachWrittenBehindTheToolsBackIsReportedByVerifyAndSkippedA
     ASSERT_EQ(report->problems.size(), 1u) << mutation.what;
     EXPECT_NE(report->problems[0].find(mutation.message), std::string::npos)
         << mutation.what << ": " << report->problems[0];
+    EXPECT_FALSE(report->damaged) << mutation.what << ": the file itself is sound";
 
     auto reader = LibraryReader::Open(Path(name));
     ASSERT_TRUE(reader.ok()) << mutation.what << ": " << reader.status().message();

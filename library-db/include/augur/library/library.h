@@ -6,6 +6,12 @@
 // anything, so a failed write leaves the library as it was, and a reader (which reads
 // a model inside one read transaction) never sees half of one.
 //
+// Errors say what happened to which file: the disk is full, the file, its folder or its
+// mount is read-only, permission denied, locked by another process, damaged, or not a
+// library at all. A damaged file (SQLite's quick_check fails) is read as far as it can
+// be but takes no change until it is repaired: Verify reports it, and repairing means
+// saving what is readable into a fresh file (export, import) that takes its place.
+//
 // Thread safety: a Library is one connection, used by one thread at a time. Several
 // processes may open the same file at once (WAL).
 #pragma once
@@ -43,15 +49,23 @@ enum class ImportMode {
 
 struct VerifyReport {
   std::vector<std::string> problems;  // empty: the library is sound
+  bool damaged = false;               // SQLite's integrity check failed: the file takes no change
   int models_checked = 0;
   int rules_checked = 0;
 };
 
 class Library {
  public:
-  // Opens (creating it with `create`) and migrates the file to the current schema. A
-  // file from a newer Augur, or one that is not a library, is refused untouched.
+  // Opens and migrates the file to the current schema. A file from a newer Augur, or
+  // one that is not a library, is refused untouched; so is an empty (0-byte) file unless
+  // `create`, which also creates a missing file. A file this call created is removed
+  // again when the call fails (a full disk, a read-only folder).
   static Result<Library> Open(const std::string& path, bool create);
+
+  // Closes `library` and, when its Open created the file, removes it with its -wal and
+  // -shm: for a command that created a library and then failed, so that nothing is
+  // left behind.
+  static void Discard(Library library);
 
   Library(Library&&) noexcept;
   Library& operator=(Library&&) noexcept;

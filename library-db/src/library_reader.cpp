@@ -1,12 +1,33 @@
 #include "augur/library/library_reader.h"
 
+#include <fcntl.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
+#include <cstring>
 #include <set>
 
 #include "augur/library/model_validation.h"
 
 namespace augur::library {
+namespace {
+
+std::int64_t Nanoseconds(const struct timespec& t) { return std::int64_t{t.tv_sec} * 1'000'000'000 + t.tv_nsec; }
+
+// The two salts of a write-ahead log's header (bytes 16..23): new whenever the log
+// restarts from its first frame, so a restarted log of the old size still differs.
+std::uint64_t LogSalts(const std::string& log) {
+  const int fd = ::open(log.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return 0;
+  unsigned char salts[8] = {};
+  const bool read = ::pread(fd, salts, sizeof salts, 16) == static_cast<ssize_t>(sizeof salts);
+  ::close(fd);
+  std::uint64_t value = 0;
+  if (read) std::memcpy(&value, salts, sizeof value);
+  return value;
+}
+
+}  // namespace
 
 Result<std::shared_ptr<const LibrarySnapshot>> LibraryReader::Load(Library& library, std::int64_t version) {
   auto file = library.Export();  // one read transaction: models and rules agree
@@ -41,15 +62,33 @@ std::optional<LibraryReader::FileId> LibraryReader::IdOf(const std::string& path
   return FileId{static_cast<std::uint64_t>(st.st_dev), static_cast<std::uint64_t>(st.st_ino)};
 }
 
+LibraryReader::FileStamp LibraryReader::StampOf(const std::string& path) {
+  FileStamp stamp;
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0) {
+    stamp.file = FileId{static_cast<std::uint64_t>(st.st_dev), static_cast<std::uint64_t>(st.st_ino)};
+    stamp.size = st.st_size;
+    stamp.mtime_ns = Nanoseconds(st.st_mtim);
+  }
+  const std::string log = path + "-wal";
+  if (::stat(log.c_str(), &st) == 0) {
+    stamp.log_size = st.st_size;
+    stamp.log_mtime_ns = Nanoseconds(st.st_mtim);
+    stamp.log_salts = LogSalts(log);
+  }
+  return stamp;
+}
+
 Result<LibraryReader> LibraryReader::Open(const std::string& path) {
-  const auto file = IdOf(path);  // before opening: a replacement meanwhile is reported at the first poll
+  // Before opening and reading: a replacement or a commit meanwhile is seen at the first poll.
+  const FileStamp stamp = StampOf(path);
   auto library = Library::Open(path, /*create=*/false);
   if (!library.ok()) return library.status();
   auto data_version = library->DataVersion();
   if (!data_version.ok()) return data_version.status();
   auto snapshot = Load(*library, 1);
   if (!snapshot.ok()) return snapshot.status();
-  return LibraryReader(path, file, std::move(library).value(), *data_version, std::move(snapshot).value());
+  return LibraryReader(path, stamp, std::move(library).value(), *data_version, std::move(snapshot).value());
 }
 
 Result<bool> LibraryReader::Poll() {
@@ -62,9 +101,15 @@ Result<bool> LibraryReader::Poll() {
   auto data_version = library_.DataVersion();
   if (!data_version.ok()) return data_version.status();
   if (*data_version == data_version_) return false;
+  const FileStamp stamp = StampOf(path_);  // before the read, as in Open
+  if (stamp == stamp_) {  // a private index rebuilt (see the header), not a commit
+    data_version_ = *data_version;
+    return false;
+  }
   auto snapshot = Load(library_, snapshot_->version + 1);
   if (!snapshot.ok()) return snapshot.status();
   data_version_ = *data_version;
+  stamp_ = stamp;
   snapshot_ = std::move(snapshot).value();
   return true;
 }

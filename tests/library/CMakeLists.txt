@@ -1,5 +1,6 @@
 add_executable(augur_library_tests
   library_test.cpp
+  library_reader_test.cpp
   model_mutation_test.cpp
   file_errors_test.cpp
   priority_rules_test.cpp

@@ -7,11 +7,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <filesystem>
 #include <fstream>
 
 #include "augur/library/exchange.h"
-#include "augur/library/library_reader.h"
 #include "augur/library/model_validation.h"
 #include "behind_the_back.h"
 #include "model_rows.h"
@@ -350,73 +348,6 @@ TEST(ModelValidation, ThesisModelsBecomeGenerativeModels) {
   ASSERT_TRUE(b4->recoding(2).has_value());
   EXPECT_EQ(b4->recoding(2)->inner_landmarks()[0], -0.1101e4);  // fb4_l
   EXPECT_TRUE(ToGenerativeModel(ThesisB747()).ok());
-}
-
-}  // namespace
-}  // namespace augur::library
-
-namespace augur::library {
-namespace {
-
-class LibraryReaderTest : public augur::testing::TempDirTest {};
-
-TEST_F(LibraryReaderTest, SeesAnotherProcesssChangeWithoutARestart) {
-  {
-    auto library = Library::Open(Path("lib.db"), true);
-    ASSERT_TRUE(library->Add(testing::ThesisB4()).ok());
-  }
-  auto reader = LibraryReader::Open(Path("lib.db"));
-  ASSERT_TRUE(reader.ok()) << reader.status().message();
-  EXPECT_EQ(reader->snapshot()->models.size(), 1u);
-  EXPECT_FALSE(*reader->Poll());  // nothing changed
-  const auto before = reader->snapshot();
-
-  auto curator = Library::Open(Path("lib.db"), false);  // another connection: the CLI
-  ASSERT_TRUE(curator->Add(testing::ThesisB747()).ok());
-  ASSERT_TRUE(curator->SetEnabled("B4", false).ok());
-  EXPECT_TRUE(*reader->Poll());
-  const auto after = reader->snapshot();
-  ASSERT_EQ(after->models.size(), 1u);
-  EXPECT_EQ(after->models[0].stored.name(), "B747");
-  EXPECT_EQ(after->models[0].model.sampling_interval_s(), 11.0);  // sintb747
-  EXPECT_EQ(after->all.size(), 2u);
-  EXPECT_EQ(before->models[0].stored.name(), "B4");  // an old snapshot stays as it was
-}
-
-// A file moved over the open one is not read (its pages would mix with the open
-// file's write-ahead log): the open file stays in use and the replacement is reported
-// once.
-TEST_F(LibraryReaderTest, AFileMovedOverTheOpenOneIsReportedOnceAndNotRead) {
-  {
-    auto library = Library::Open(Path("lib.db"), true);
-    ASSERT_TRUE(library->Add(testing::ThesisB4()).ok());
-  }
-  auto reader = LibraryReader::Open(Path("lib.db"));
-  ASSERT_TRUE(reader.ok()) << reader.status().message();
-  {
-    auto replacement = Library::Open(Path("new.db"), true);
-    ASSERT_TRUE(replacement->Add(testing::ThesisB4()).ok());
-    ASSERT_TRUE(replacement->Add(testing::ThesisB747()).ok());
-  }
-  std::filesystem::rename(Path("new.db"), Path("lib.db"));
-  const auto replaced = reader->Poll();
-  ASSERT_FALSE(replaced.ok());
-  EXPECT_NE(replaced.status().message().find("lib.db was replaced by another file while in use"), std::string::npos)
-      << replaced.status().message();
-  const auto again = reader->Poll();
-  ASSERT_TRUE(again.ok()) << again.status().message();
-  EXPECT_FALSE(*again);
-  EXPECT_EQ(reader->snapshot()->version, 1);
-  EXPECT_EQ(reader->snapshot()->models.size(), 1u);
-
-  std::filesystem::remove(Path("lib.db"));  // gone: the open file goes on
-  EXPECT_FALSE(*reader->Poll());
-}
-
-TEST_F(LibraryReaderTest, MissingLibraryIsAClearError) {
-  auto reader = LibraryReader::Open(Path("none.db"));
-  ASSERT_FALSE(reader.ok());
-  EXPECT_NE(reader.status().message().find("none.db"), std::string::npos);
 }
 
 }  // namespace

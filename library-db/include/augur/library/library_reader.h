@@ -4,6 +4,13 @@
 // that fails (written behind the tool's back) is skipped with its name and the reason,
 // and never reaches a monitor. Poll() costs one stat and one PRAGMA when nothing changed.
 //
+// A library this user may read but not write, with a -shm it cannot write (a 0444 file
+// whose -shm its owner left), makes SQLite rebuild a private index of the write-ahead
+// log for every read and count each rebuild as a change of PRAGMA data_version. So a
+// change of data_version is believed only when the files changed too (the database's
+// and the log's size and time, and the log's salts, which change when it restarts);
+// otherwise such a file would be "reloaded" every poll.
+//
 // A file moved over the open one (`mv new.db library.db`) is not followed: in WAL mode
 // the open file's write-ahead log stays under the path's name, and a connection to the
 // new file would read the old file's pages from it. The reader keeps the open file and
@@ -84,14 +91,26 @@ class LibraryReader {
   };
   static std::optional<FileId> IdOf(const std::string& path);
 
-  LibraryReader(std::string path, std::optional<FileId> file, Library library, std::int64_t data_version,
+  // The library's files as seen from outside: any commit changes the write-ahead log's
+  // size, or its salts when the log restarts; a checkpoint changes the database.
+  struct FileStamp {
+    std::optional<FileId> file;
+    std::int64_t size = 0, mtime_ns = 0;
+    std::int64_t log_size = 0, log_mtime_ns = 0;
+    std::uint64_t log_salts = 0;
+    bool operator==(const FileStamp&) const = default;
+  };
+  static FileStamp StampOf(const std::string& path);
+
+  LibraryReader(std::string path, FileStamp stamp, Library library, std::int64_t data_version,
                 std::shared_ptr<const LibrarySnapshot> s)
-      : path_(std::move(path)), file_(file), library_(std::move(library)), data_version_(data_version),
-        snapshot_(std::move(s)) {}
+      : path_(std::move(path)), file_(stamp.file), stamp_(stamp), library_(std::move(library)),
+        data_version_(data_version), snapshot_(std::move(s)) {}
   static Result<std::shared_ptr<const LibrarySnapshot>> Load(Library& library, std::int64_t version);
 
   std::string path_;
   std::optional<FileId> file_;  // the file the path named when last looked at
+  FileStamp stamp_;             // the files as they were just before the snapshot was read
   Library library_;
   std::int64_t data_version_;
   std::shared_ptr<const LibrarySnapshot> snapshot_;

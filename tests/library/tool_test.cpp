@@ -71,6 +71,12 @@ TEST_F(LibraryTool, RulesExplainThePriorityList) {
                 .exit_code,
             0);
   EXPECT_EQ(Library("rules add ghost --target model:B99 --effect first").exit_code, 2);
+  const ToolRun typo = Library("rules add typo --when 'mean_airsped_ft_s<350' --target model:B747 --effect first");
+  EXPECT_EQ(typo.exit_code, 2);
+  EXPECT_NE(typo.output.find("rule 'typo': conditions[0]: unknown feature 'mean_airsped_ft_s' (known: mean_pde, "
+                             "change_pde, mean_ptr,"),
+            std::string::npos)
+      << typo.output;
   const ToolRun explain = Library("rules explain --context mean_airspeed_ft_s=245", false);
   ASSERT_EQ(explain.exit_code, 0);
   EXPECT_EQ(explain.output.substr(0, explain.output.find('\n')), "1. B747  priority 0, tried first");
@@ -93,6 +99,33 @@ TEST_F(LibraryTool, VerifyReportsAModelDamagedByHand) {
   EXPECT_EQ(verify.exit_code, 1);
   EXPECT_NE(verify.output.find("problem: model 'B13': masks[0] 'l'"), std::string::npos) << verify.output;
   EXPECT_NE(verify.output.find("5 model(s), 0 rule(s) checked: 1 problem(s)"), std::string::npos);
+}
+
+TEST_F(LibraryTool, AModelTheServiceCannotRunIsRefusedByImportAndReportedByVerify) {
+  Bootstrap();
+  ASSERT_EQ(Library("export B5 --output " + Path("b5.txtpb")).exit_code, 0);
+  std::string text = augur::testing::ReadFile(Path("b5.txtpb"));
+  const auto interval = text.find("sampling_interval_s: 19");  // sintb5, thesis 5.5
+  ASSERT_NE(interval, std::string::npos);
+  text.replace(interval, 23, "sampling_interval_s: 1e-300");
+  std::ofstream(Path("b5.txtpb")) << text;
+  const ToolRun import = Library("import --replace " + Path("b5.txtpb"));
+  EXPECT_EQ(import.exit_code, 2);
+  EXPECT_NE(import.output.find("model 'B5': sampling_interval_s must be 0.1..60 s, the intervals the monitor runs; "
+                               "got 1e-300"),
+            std::string::npos)
+      << import.output;
+
+  const std::string sql = "sqlite3 " + Path("lib.db") +
+                          " \"UPDATE variable SET telemetry_field = 'lift_newtons' WHERE name = 'l' AND model_id = "
+                          "(SELECT id FROM model WHERE name = 'B13')\"";
+  ASSERT_EQ(std::system(sql.c_str()), 0);
+  const ToolRun verify = Library("verify", false);
+  EXPECT_EQ(verify.exit_code, 1);
+  EXPECT_NE(verify.output.find("problem: model 'B13': variables[2] 'l': telemetry_field 'lift_newtons' is not a "
+                               "Telemetry channel"),
+            std::string::npos)
+      << verify.output;
 }
 
 TEST_F(LibraryTool, AnalyzeFindsTheThesisMaskOfLiftInAShakenFlight) {

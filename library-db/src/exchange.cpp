@@ -1,6 +1,7 @@
 #include "augur/library/exchange.h"
 
 #include <google/protobuf/io/coded_stream.h>
+#include <google/protobuf/stubs/logging.h>
 #include <google/protobuf/text_format.h>
 
 #include <filesystem>
@@ -37,10 +38,13 @@ Result<v1::LibraryFile> ParseLibraryFile(std::string_view bytes, FileFormat form
     google::protobuf::io::CodedInputStream input(reinterpret_cast<const std::uint8_t*>(bytes.data()),
                                                  static_cast<int>(bytes.size()));
     input.SetRecursionLimit(kMaxNesting);
+    // Protobuf logs why to stderr (a string that is not UTF-8, say); the one line of
+    // the error below is what a user sees.
+    const google::protobuf::LogSilencer quiet;
     if (!file.ParseFromCodedStream(&input) || !input.ConsumedEntireMessage())
       return Status::InvalidArgument(std::string(origin) +
-                                     ": not a binary library file (for the text format use a "
-                                     ".txtpb name or --format text)");
+                                     ": not a binary library file (or one with a text that is not UTF-8; for the "
+                                     "text format use a .txtpb name or --format text)");
   }
   if (file.format_version() == 0)
     return Status::InvalidArgument(std::string(origin) + ": format_version is missing");

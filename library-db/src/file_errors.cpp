@@ -17,11 +17,6 @@ std::string Folder(const std::string& path) {
   return folder.empty() ? "." : folder.string();
 }
 
-bool Exists(const std::string& path) {
-  struct stat st {};
-  return ::stat(path.c_str(), &st) == 0;
-}
-
 // " (mode 0444)", for the messages about permissions.
 std::string Mode(const std::string& path) {
   struct stat st {};
@@ -37,9 +32,14 @@ bool May(const std::string& path, int what) { return ::faccessat(AT_FDCWD, path.
 
 }  // namespace
 
+bool FileExists(const std::string& path) {
+  struct stat st {};
+  return ::stat(path.c_str(), &st) == 0;
+}
+
 bool OnReadOnlyMount(const std::string& path) {
   struct statvfs fs {};
-  const std::string where = Exists(path) ? path : Folder(path);
+  const std::string where = FileExists(path) ? path : Folder(path);
   return ::statvfs(where.c_str(), &fs) == 0 && (fs.f_flag & ST_RDONLY) != 0;
 }
 
@@ -47,7 +47,7 @@ std::optional<Status> WhyNotWritable(const std::string& path) {
   if (OnReadOnlyMount(path))
     return Status::FailedPrecondition("the library '" + path +
                                       "' is on a read-only file system (mounted read-only): it can be read, not changed");
-  const bool exists = Exists(path);
+  const bool exists = FileExists(path);
   if (exists && !May(path, R_OK))
     return Status::FailedPrecondition("permission denied: this user may not read the library '" + path + "'" +
                                       Mode(path));
@@ -55,11 +55,11 @@ std::optional<Status> WhyNotWritable(const std::string& path) {
     return Status::FailedPrecondition("the library '" + path + "' is read-only for this user" + Mode(path) +
                                       ": it can be read, not changed");
   for (const char* suffix : {"-wal", "-shm"})
-    if (const std::string beside = path + suffix; Exists(beside) && !May(beside, W_OK))
+    if (const std::string beside = path + suffix; FileExists(beside) && !May(beside, W_OK))
       return Status::FailedPrecondition("'" + beside + "' is read-only for this user" + Mode(beside) +
                                         ": SQLite must write it to change the library '" + path + "'");
   const std::string folder = Folder(path);
-  if (!Exists(folder)) return Status::NotFound("no folder '" + folder + "' for the library '" + path + "'");
+  if (!FileExists(folder)) return Status::NotFound("no folder '" + folder + "' for the library '" + path + "'");
   if (!May(folder, W_OK | X_OK))
     return Status::FailedPrecondition("the folder '" + folder + "' of the library '" + path +
                                       "' is read-only for this user" + Mode(folder) +
@@ -77,7 +77,7 @@ Status FileError(sqlite3* db, int rc, const std::string& path, std::string_view 
   if (primary == SQLITE_READONLY || primary == SQLITE_CANTOPEN || primary == SQLITE_PERM || error == EROFS ||
       error == EACCES || error == EPERM) {
     if (auto why = WhyNotWritable(path)) return *why;
-    if (primary == SQLITE_CANTOPEN && !Exists(path)) return Status::NotFound("no library at '" + path + "'");
+    if (primary == SQLITE_CANTOPEN && !FileExists(path)) return Status::NotFound("no library at '" + path + "'");
   }
   if (primary == SQLITE_BUSY || primary == SQLITE_LOCKED)
     return Status::Internal("the library '" + path + "' is locked by another process (waited " +

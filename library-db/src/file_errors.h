@@ -39,6 +39,8 @@ Status FileError(sqlite3* db, int rc, const std::string& path, std::string_view 
 // above); nullopt when nothing stops it.
 std::optional<Status> WhyNotWritable(const std::string& path);
 
+bool FileExists(const std::string& path);
+
 // Whether the file system holding `path` (or the folder it would be created in) is
 // mounted read-only.
 bool OnReadOnlyMount(const std::string& path);

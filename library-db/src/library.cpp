@@ -1,6 +1,5 @@
 #include "augur/library/library.h"
 
-#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -8,6 +7,7 @@
 #include <set>
 
 #include "augur/library/model_validation.h"
+#include "file_errors.h"
 #include "model_rows.h"
 #include "schema.h"
 #include "sqlite.h"
@@ -116,11 +116,6 @@ void RemoveLibraryFiles(const std::string& path) {
   for (const char* suffix : {"", "-wal", "-shm", "-journal"}) ::unlink((path + suffix).c_str());
 }
 
-bool Exists(const std::string& path) {
-  struct stat st {};
-  return ::stat(path.c_str(), &st) == 0;
-}
-
 // Opens, refuses what is not a library (an empty file unless `create`) and migrates.
 Result<sqlite::Database> OpenAndMigrate(const std::string& path, bool create) {
   auto db = sqlite::Database::Open(path, create ? sqlite::OpenMode::kReadWriteCreate : sqlite::OpenMode::kReadWrite);
@@ -150,7 +145,7 @@ Library::~Library() = default;
 const std::string& Library::path() const { return impl_->db.path(); }
 
 Result<Library> Library::Open(const std::string& path, bool create) {
-  const bool created = create && !Exists(path);
+  const bool created = create && !sqlite::FileExists(path);
   auto db = OpenAndMigrate(path, create);
   if (!db.ok()) {
     if (created) RemoveLibraryFiles(path);

@@ -24,9 +24,10 @@ Status Invalid(const std::string& where, const std::string& what) {
 template <class Range>
 std::optional<std::uint64_t> Total(const Range& counts) {
   std::uint64_t total = 0;
-  for (const std::uint64_t count : counts)
+  for (const std::uint64_t count : counts) {
     if (count > kMaxCount - total) return std::nullopt;
-    else total += count;
+    total += count;
+  }
   return total;
 }
 

@@ -31,6 +31,8 @@ struct Mutation {
 
 std::string Where(const std::string& condition) { return " WHERE model_id = " + IdOf("B747") + " AND " + condition; }
 
+void OnceMore(v1::BehaviourCount& count) { count.set_count(count.count() + 1); }
+
 std::vector<Mutation> Mutations() {
   return {
       {"an interval that asks for more rows than memory holds",
@@ -84,10 +86,7 @@ std::vector<Mutation> Mutations() {
        "model 'B747': variables[4] 'ga': normal_level_counts add up to 51 rows, those of variables[0] 'pde' to 50: "
        "the counts of one normal flight must agree"},
       {"normal counts that disagree with the rows",
-       [](v1::Model& m) {
-         auto* c = m.mutable_masks(0)->mutable_normal_counts(0);
-         c->set_count(c->count() + 1);
-       },
+       [](v1::Model& m) { OnceMore(*m.mutable_masks(0)->mutable_normal_counts(0)); },
        "UPDATE normal_count SET count = count + 1" + Where("output = 'l' AND position = 0"),
        "model 'B747': masks[0] 'l'.normal_counts: add up to 49 windows, but a mask of 3 rows sees 48 of the normal "
        "flight's 50 rows (normal_level_counts)"},
@@ -101,10 +100,7 @@ std::vector<Mutation> Mutations() {
            Where("variable_position = 2 AND level IN (1, 4)"),
        "model 'B747': masks[0] 'l'.normal_counts: hold level 1 of 'l' "},
       {"training counts of another flight",
-       [](v1::Model& m) {
-         auto* c = m.mutable_masks(2)->mutable_training_counts(0);
-         c->set_count(c->count() + 1);
-       },
+       [](v1::Model& m) { OnceMore(*m.mutable_masks(2)->mutable_training_counts(0)); },
        "UPDATE training_count SET count = count + 1" + Where("output = 'ga' AND position = 0"),
        "model 'B747': masks[2] 'ga'.training_counts: add up to a training flight of 61 rows, those of masks[0] 'l' "
        "to 60: the masks of a model learn from one flight"},

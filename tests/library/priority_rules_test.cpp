@@ -36,6 +36,14 @@ v1::Rule Rule(const std::string& name, int order) {
   return r;
 }
 
+// A condition "`feature` < `value`" of `rule`.
+void AddBelow(v1::Rule& rule, const std::string& feature, double value) {
+  auto* test = rule.add_conditions()->mutable_feature();
+  test->set_feature(feature);
+  test->set_comparison(v1::COMPARISON_LESS);
+  test->set_value(value);
+}
+
 std::vector<std::string> Order(const PriorityList& list) {
   std::vector<std::string> names;
   for (const auto& r : list.order) names.push_back(r.name);
@@ -65,10 +73,7 @@ TEST(PriorityRules, EqualPrioritiesAreOrderedByName) {
 TEST(PriorityRules, FeatureConditionRaisesTheSlowModelAndExcludesTheCruise) {
   // After the B747 accident the speed halves (thesis 5.4): v ≈ 245 ft/s.
   v1::Rule slow = Rule("slow-flight", 1);
-  auto* test = slow.add_conditions()->mutable_feature();
-  test->set_feature("mean_airspeed_ft_s");
-  test->set_comparison(v1::COMPARISON_LESS);
-  test->set_value(350);
+  AddBelow(slow, "mean_airspeed_ft_s", 350);
   slow.mutable_target()->set_tag("slow");
   slow.mutable_effect()->set_raise(10);
   slow.set_reason("only the B747 flies this slowly");
@@ -189,10 +194,7 @@ TEST(RuleFeatures, AreTheMeanAndTheChangeOfEveryTelemetryChannelButTheTime) {
 
 TEST(RuleValidation, AMisspeltFeatureIsRefusedNamingTheKnownOnes) {
   v1::Rule rule = Rule("slow", 0);
-  auto* test = rule.add_conditions()->mutable_feature();
-  test->set_feature("mean_airsped_ft_s");
-  test->set_comparison(v1::COMPARISON_LESS);
-  test->set_value(350);
+  AddBelow(rule, "mean_airsped_ft_s", 350);
   rule.mutable_target()->set_all(true);
   rule.mutable_effect()->set_try_first(true);
   const std::string message = ValidateRule(rule, {}).message();

@@ -17,6 +17,21 @@ class LibraryTool : public augur::testing::TempDirTest {
   }
   std::string Export() { return Library("export --format text", false).output; }
   void Bootstrap() { ASSERT_EQ(Library("bootstrap").exit_code, 0); }
+  // `model` exported as text with its first `from` replaced by `to`, as a person edits it: the file's path.
+  std::string EditedExport(const std::string& model, const std::string& from, const std::string& to) {
+    const std::string path = Path(model + ".txtpb");
+    EXPECT_EQ(Library("export " + model + " --output " + path).exit_code, 0);
+    std::string text = augur::testing::ReadFile(path);
+    const auto at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) text.replace(at, from.size(), to);
+    std::ofstream(path) << text;
+    return path;
+  }
+  // One SQL statement on the library with the sqlite3 command line, behind the tool's back.
+  void BehindTheBack(const std::string& statement) {
+    ASSERT_EQ(std::system(("sqlite3 " + Path("lib.db") + " \"" + statement + "\"").c_str()), 0) << statement;
+  }
 };
 
 TEST_F(LibraryTool, BootstrapListsTheThesisLibraryWithItsIntervals) {
@@ -47,13 +62,7 @@ TEST_F(LibraryTool, MalformedImportsNameTheItemAndLeaveTheLibraryAsItWas) {
   EXPECT_NE(run.output.find("typo.txtpb:4:"), std::string::npos) << run.output;
 
   // A model whose mask has a row too few, exported and edited by hand.
-  ASSERT_EQ(Library("export B5 --output " + Path("b5.txtpb")).exit_code, 0);
-  std::string text = augur::testing::ReadFile(Path("b5.txtpb"));
-  const auto rows = text.find("rows: 3");
-  ASSERT_NE(rows, std::string::npos);
-  text.replace(rows, 7, "rows: 2");
-  std::ofstream(Path("b5.txtpb")) << text;
-  run = Library("import --replace " + Path("b5.txtpb"));
+  run = Library("import --replace " + EditedExport("B5", "rows: 3", "rows: 2"));
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_NE(run.output.find("model 'B5': masks[0] 'l'.mask: cells must hold rows x columns = 10 values"),
             std::string::npos)
@@ -91,10 +100,8 @@ TEST_F(LibraryTool, RulesExplainThePriorityList) {
 
 TEST_F(LibraryTool, VerifyReportsAModelDamagedByHand) {
   Bootstrap();
-  const std::string sql = "sqlite3 " + Path("lib.db") +
-                          " \"UPDATE mask SET cells = '0 0 0 0 0; 0 -1 0 0 -2; 0 0 1 0 1' WHERE rank = 0 AND "
-                          "output = 'l' AND model_id = (SELECT id FROM model WHERE name = 'B13')\"";
-  ASSERT_EQ(std::system(sql.c_str()), 0);
+  BehindTheBack("UPDATE mask SET cells = '0 0 0 0 0; 0 -1 0 0 -2; 0 0 1 0 1' WHERE rank = 0 AND output = 'l' AND "
+                "model_id = (SELECT id FROM model WHERE name = 'B13')");
   const ToolRun verify = Library("verify", false);
   EXPECT_EQ(verify.exit_code, 1);
   EXPECT_NE(verify.output.find("problem: model 'B13': masks[0] 'l'"), std::string::npos) << verify.output;
@@ -103,23 +110,17 @@ TEST_F(LibraryTool, VerifyReportsAModelDamagedByHand) {
 
 TEST_F(LibraryTool, AModelTheServiceCannotRunIsRefusedByImportAndReportedByVerify) {
   Bootstrap();
-  ASSERT_EQ(Library("export B5 --output " + Path("b5.txtpb")).exit_code, 0);
-  std::string text = augur::testing::ReadFile(Path("b5.txtpb"));
-  const auto interval = text.find("sampling_interval_s: 19");  // sintb5, thesis 5.5
-  ASSERT_NE(interval, std::string::npos);
-  text.replace(interval, 23, "sampling_interval_s: 1e-300");
-  std::ofstream(Path("b5.txtpb")) << text;
-  const ToolRun import = Library("import --replace " + Path("b5.txtpb"));
+  // sintb5 = 19 s (thesis 5.5), edited.
+  const ToolRun import =
+      Library("import --replace " + EditedExport("B5", "sampling_interval_s: 19", "sampling_interval_s: 1e-300"));
   EXPECT_EQ(import.exit_code, 2);
   EXPECT_NE(import.output.find("model 'B5': sampling_interval_s must be 0.1..60 s, the intervals the monitor runs; "
                                "got 1e-300"),
             std::string::npos)
       << import.output;
 
-  const std::string sql = "sqlite3 " + Path("lib.db") +
-                          " \"UPDATE variable SET telemetry_field = 'lift_newtons' WHERE name = 'l' AND model_id = "
-                          "(SELECT id FROM model WHERE name = 'B13')\"";
-  ASSERT_EQ(std::system(sql.c_str()), 0);
+  BehindTheBack("UPDATE variable SET telemetry_field = 'lift_newtons' WHERE name = 'l' AND "
+                "model_id = (SELECT id FROM model WHERE name = 'B13')");
   const ToolRun verify = Library("verify", false);
   EXPECT_EQ(verify.exit_code, 1);
   EXPECT_NE(verify.output.find("problem: model 'B13': variables[2] 'l': telemetry_field 'lift_newtons' is not a "

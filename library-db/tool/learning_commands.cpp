@@ -152,7 +152,8 @@ int RunLearn(const cli::Arguments& args) {
   {
     const std::string& name = args.positional().front();
     if (Status s = ValidateName(name, "model"); !s.ok()) return Fail(s);
-    if (std::filesystem::exists(LibraryPath(args))) {
+    std::error_code none;
+    if (std::filesystem::file_size(LibraryPath(args), none) > 0 && !none) {  // an empty file becomes the library
       auto library = OpenLibrary(args, /*create=*/false);
       if (!library.ok()) return Fail(library.status());
       if (!args.Has("replace") && library->Get(name).ok())

@@ -4,9 +4,12 @@ find_package(SQLite3 REQUIRED)
 
 add_library(augur_library
   src/sqlite.cpp
+  src/file_errors.cpp
   src/schema.cpp
   src/model_rows.cpp
   src/model_validation.cpp
+  src/model_counts.cpp
+  src/rule_features.cpp
   src/library.cpp
   src/priority_rules.cpp
   src/exchange.cpp

@@ -51,8 +51,8 @@ PriorityList Prioritise(std::span<const v1::Model> models, std::span<const v1::R
 // library's names and the rules' reasons, features and tags.
 std::string Explain(const PriorityList& list);
 
-// Parses the `--context` syntax: comma-separated items, each FEATURE=NUMBER,
-// tag=TAG, or outcome:MODEL=accepted|put_aside|rejected.
+// Parses the `--context` syntax: comma-separated items, each FEATURE=NUMBER (a known
+// feature, rule_features.h), tag=TAG, or outcome:MODEL=accepted|put_aside|rejected.
 Status ParseContext(const std::string& text, ConsultationContext& context);
 
 }  // namespace augur::library

@@ -33,10 +33,11 @@ target_link_libraries(augur-eval PRIVATE augur::evaluation)
 # fleet of monitors, the wire messages, the ingest loop. DDS stays in this folder.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
-add_library(augur_node node/service_config.cpp node/fleet.cpp node/wire_messages.cpp node/service_node.cpp)
+add_library(augur_node node/service_config.cpp node/fleet.cpp node/wire_messages.cpp node/ingest_watch.cpp
+  node/service_node.cpp)
 add_library(augur::node ALIAS augur_node)
 target_include_directories(augur_node PUBLIC node)
 target_link_libraries(augur_node PUBLIC augur::monitor augur::wire augur::service_config_proto)
-add_executable(augur-service node/main.cpp)
+add_executable(augur-service node/main.cpp node/supervisor.cpp)
 target_link_libraries(augur-service PRIVATE augur::node PkgConfig::SYSTEMD Threads::Threads)
 install(TARGETS augur-service RUNTIME DESTINATION bin)

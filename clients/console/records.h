@@ -136,6 +136,7 @@ struct HealthRecord {
   std::int32_t last_refused_aircraft_id = 0;
   double last_refused_utc_s = 0;        // wall time; 0 when none
   double ingest_turn_age_s = 0;         // the service's monotonic clock since its ingest last completed a turn
+  double health_period_s = 0;           // how often the service reports
 };
 
 // The Telemetry channels, in the wire's field order (time_s apart).

@@ -141,7 +141,8 @@ HealthRecord Copy(const augur_wire_ServiceHealth& w) {
           w.new_aircraft_refused,
           w.last_refused_aircraft_id,
           w.last_refused_utc_s,
-          w.ingest_turn_age_s};
+          w.ingest_turn_age_s,
+          w.health_period_s};
 }
 
 TelemetryRecord Copy(const augur_wire_Telemetry& w) {

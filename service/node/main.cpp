@@ -1,23 +1,19 @@
 // augur-service: the Augur DDS service (service/node/service_node.h).
 #include <pthread.h>
 #include <signal.h>
-#include <systemd/sd-daemon.h>
 
-#include <atomic>
 #include <cstdio>
 #include <exception>
 #include <iostream>
-#include <thread>
 
 #include "augur/cli.h"
 #include "augur/service/monitor_settings.h"
 #include "service_config.h"
 #include "service_node.h"
+#include "supervisor.h"
 
 namespace augur::service::node {
 namespace {
-
-constexpr int kExitCannotStart = 3;
 
 constexpr std::string_view kUsage = R"(augur-service: watch aircraft telemetry over DDS, publish alarms and ranked hypotheses
 
@@ -31,11 +27,17 @@ default, the --config file (protobuf text format, idl/service_config.proto), the
 environment variable in [brackets], the flag. The DDS transport is Cyclone's own
 configuration, CYCLONEDDS_URI (deploy/cyclonedds-loopback.xml: this machine only).
 
-SIGTERM or SIGINT stops it: ingest ends, every aircraft's final status is published,
-the library is closed. Under systemd (Type=notify) it reports READY when it listens.
+SIGTERM or SIGINT stops it within 2 s: ingest ends, every aircraft's final status is
+published, the library is closed. Under systemd (Type=notify) it reports READY when it
+listens and, with WatchdogSec, WATCHDOG=1 while its ingest thread completes turns: an
+ingest stuck for 5 s stops them, and systemd restarts the service. ServiceHealth
+(from another thread) goes on meanwhile, its ingest_turn_age_s saying how long ago
+ingest last completed a turn.
 
 Exit codes: 0 stopped by a signal, 1 DDS failed while running, 2 a bad flag or
-setting, 3 cannot start (the library cannot be opened, DDS cannot be set up).
+setting, 3 cannot start (the library cannot be opened, DDS cannot be set up), 4
+stopped by a signal while ingest was stuck (it did not end within 1 s): exited without
+the final status.
 )";
 
 std::vector<cli::Option> Options() {
@@ -100,32 +102,9 @@ int Main(int argc, char** argv) {
           }() +
           "], service id " + std::to_string(config->service_id()) + ", library " + config->library() + ", " +
           config->mode() + " mode");
-  sd_notify(0, "READY=1\nSTATUS=listening");
-
-  std::atomic<bool> finished = false;
-  Status outcome = Status::Ok();
-  std::thread ingest([&] {
-    outcome = (*node)->Run();
-    finished = true;
-  });
-  const timespec tick{0, 200'000'000};
-  while (!finished) {
-    const int signal = sigtimedwait(&stop_signals, nullptr, &tick);
-    if (signal <= 0) continue;
-    LogLine(std::string("stopping on ") + (signal == SIGTERM ? "SIGTERM" : "SIGINT"));
-    sd_notify(0, "STOPPING=1");
-    (*node)->Stop();
-    break;
-  }
-  ingest.join();
-  const std::string summary = (*node)->Summary();
+  const int exit_code = Supervise(**node, *config, stop_signals);
   node->reset();  // deletes the DDS entities, closes the library
-  if (!outcome.ok()) {
-    LogLine("failed: " + outcome.message());
-    return cli::kExitFailure;
-  }
-  LogLine("stopped: " + summary);
-  return cli::kExitOk;
+  return exit_code;
 }
 
 }  // namespace

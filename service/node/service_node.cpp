@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <ctime>
+#include <optional>
 #include <thread>
 #include <vector>
 
@@ -35,8 +36,6 @@ constexpr auto kFeedCheckPeriod = std::chrono::milliseconds(500);
 // Every aircraft's status is republished once per status_period_s, a slice every
 // kStatusSlice, so a large fleet's republishing never holds up an alarm in one burst.
 constexpr auto kStatusSlice = std::chrono::milliseconds(100);
-// How long the final status may wait for the readers' acknowledgements.
-constexpr dds_duration_t kFinalAckWait = DDS_SECS(1);
 
 double WallSeconds() {
   return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
@@ -67,12 +66,21 @@ struct ServiceNode::Impl {
 
   double up_since_utc_s = WallSeconds();
   double status_budget = 0;       // statuses due but not yet republished
-  std::int64_t taken_since_health = 0;
-  Clock::time_point last_health = Clock::now();
-  double ingest_samples_per_s = 0;
+  std::int64_t samples_taken = 0;
   std::int64_t errors = 0;
   std::string last_error;
   double last_error_utc_s = 0;
+
+  IngestBoard board{IngestReport{}};
+  // The health thread's own: the previous health, its failures to publish one.
+  struct {
+    std::optional<MonotonicTime> published;
+    std::int64_t samples_taken = 0;
+    double samples_per_s = 0;
+    std::int64_t errors = 0;
+    std::string last_error;
+    double last_error_utc_s = 0;
+  } health;
 
   Impl(ServiceConfig c, DecisionMode m, library::LibraryReader l, FleetConfig f)
       : config(std::move(c)), mode(m), library(std::move(l)), fleet(library.snapshot(), std::move(f)) {}
@@ -86,7 +94,8 @@ struct ServiceNode::Impl {
   void Unregister(const Forgotten& aircraft);
   void Unregister(dds_entity_t writer, const void* key, const char* topic);
   void WriteStatus(const AircraftRecord& record, Clock::time_point now);
-  void WriteHealth(Clock::time_point now);
+  HealthFigures Figures() const;
+  void HandReport() { board.Hand({Figures(), samples_taken, Clock::now()}); }
   void RepublishStatusSlice(Clock::time_point now);
   void PollLibrary();
   void Error(const Status& status);
@@ -197,7 +206,7 @@ int ServiceNode::Impl::TakeTelemetry() {
     for (dds_return_t i = 0; i < n; ++i) {
       const auto& wire = *static_cast<const augur_wire_Telemetry*>(samples[i]);
       if (infos[i].valid_data) {
-        ++taken_since_health;
+        ++samples_taken;
         Publish(fleet.Ingest(FromWire(wire), arrived));
       }
       // Every sample says its instance's state: a writer that left while samples of it
@@ -283,19 +292,17 @@ void ServiceNode::Impl::RepublishStatusSlice(Clock::time_point now) {
   for (const AircraftId id : fleet.NextToRepublish(count)) WriteStatus(*fleet.Find(id), now);
 }
 
-void ServiceNode::Impl::WriteHealth(Clock::time_point now) {
-  const double elapsed_s = std::chrono::duration<double>(now - last_health).count();
-  if (elapsed_s > 0) ingest_samples_per_s = static_cast<double>(taken_since_health) / elapsed_s;
-  taken_since_health = 0;
-  last_health = now;
+// The figures of ServiceHealth that the ingest thread knows; those left 0 are the
+// health thread's (PublishHealth).
+HealthFigures ServiceNode::Impl::Figures() const {
   const auto in_use = fleet.library();  // the snapshot the monitors use
   const auto& snapshot = *in_use;
-  const augur_wire_ServiceHealth health = HealthSample(
-      {config.service_id(), static_cast<std::int32_t>(::getpid()), up_since_utc_s, WallSeconds(), snapshot.version,
-       static_cast<std::int32_t>(snapshot.models.size()), static_cast<std::int32_t>(snapshot.skipped.size()),
-       static_cast<std::int32_t>(fleet.aircraft().size()), ingest_samples_per_s, fleet.samples_rejected(), errors,
-       last_error, last_error_utc_s, 0, 0, 0, 0});
-  Write(health_writer, &health, "ServiceHealth");
+  return {config.service_id(), static_cast<std::int32_t>(::getpid()), up_since_utc_s, 0, snapshot.version,
+          static_cast<std::int32_t>(snapshot.models.size()), static_cast<std::int32_t>(snapshot.skipped.size()),
+          static_cast<std::int32_t>(fleet.aircraft().size()), 0, fleet.samples_rejected(), errors, last_error,
+          last_error_utc_s,
+          0, 0, 0,  // new_aircraft_refused, last_refused_aircraft_id, last_refused_utc_s: the Fleet's admission
+          0, config.health_period_s()};
 }
 
 void ServiceNode::Impl::PollLibrary() {
@@ -332,6 +339,7 @@ Result<std::unique_ptr<ServiceNode>> ServiceNode::Create(const ServiceConfig& co
                     config.stale_after_s(), config.forget_after_s()};
   auto impl = std::make_unique<Impl>(config, mode, std::move(library).value(), std::move(fleet));
   AUGUR_RETURN_IF_ERROR(impl->CreateEntities());
+  impl->HandReport();  // the health thread may report before the first turn ends
   return std::unique_ptr<ServiceNode>(new ServiceNode(std::move(impl)));
 }
 
@@ -340,14 +348,47 @@ ServiceNode::~ServiceNode() = default;
 
 void ServiceNode::Stop() { dds_set_guardcondition(impl_->stop_guard, true); }
 
+IngestReport ServiceNode::LastReport() const { return impl_->board.Latest(); }
+
+void ServiceNode::PublishHealth(const IngestReport& report, MonotonicTime now) {
+  auto& h = impl_->health;
+  // The rate over the time since the previous health: 0 while ingest is stuck.
+  if (h.published && now > *h.published)
+    h.samples_per_s = static_cast<double>(report.samples_taken - h.samples_taken) /
+                      std::chrono::duration<double>(now - *h.published).count();
+  h.published = now;
+  h.samples_taken = report.samples_taken;
+  HealthFigures figures = report.figures;
+  figures.reported_utc_s = WallSeconds();
+  figures.ingest_samples_per_s = h.samples_per_s;
+  figures.ingest_turn_age_s = std::max(0.0, std::chrono::duration<double>(now - report.turned_at).count());
+  figures.errors += h.errors;
+  if (h.last_error_utc_s > figures.last_error_utc_s) {
+    figures.last_error = h.last_error;
+    figures.last_error_utc_s = h.last_error_utc_s;
+  }
+  const augur_wire_ServiceHealth sample = HealthSample(figures);
+  if (const dds_return_t rc = dds_write(impl_->health_writer, &sample); rc < 0) {
+    ++h.errors;
+    h.last_error = DdsError("writing ServiceHealth", rc).message();
+    h.last_error_utc_s = figures.reported_utc_s;
+    LogLine("error: " + h.last_error);
+  }
+}
+
+void ServiceNode::Linger(MonotonicTime deadline) {
+  for (dds_entity_t writer : {impl_->alarm_writer, impl_->hypotheses_writer, impl_->status_writer, impl_->health_writer})
+    (void)dds_wait_for_acks(writer, std::max<dds_duration_t>(0, std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                                                    deadline - Clock::now()).count()));
+}
+
 std::string ServiceNode::Summary() const {
-  const auto in_use = impl_->fleet.library();
-  const auto& snapshot = *in_use;
+  const HealthFigures figures = LastReport().figures;
   char rate[32];
-  std::snprintf(rate, sizeof rate, "%.0f", impl_->ingest_samples_per_s);
-  return std::to_string(impl_->fleet.aircraft().size()) + " aircraft, " + rate + " samples/s, library version " +
-         std::to_string(snapshot.version) + " (" + std::to_string(snapshot.models.size()) + " models), " +
-         std::to_string(impl_->errors) + " errors";
+  std::snprintf(rate, sizeof rate, "%.0f", impl_->health.samples_per_s);
+  return std::to_string(figures.aircraft) + " aircraft, " + rate + " samples/s, library version " +
+         std::to_string(figures.library_version) + " (" + std::to_string(figures.models_enabled) + " models), " +
+         std::to_string(figures.errors + impl_->health.errors) + " errors";
 }
 
 Status ServiceNode::Run() {
@@ -355,7 +396,6 @@ Status ServiceNode::Run() {
   auto now = Clock::now();
   auto next_feed_check = now + kFeedCheckPeriod;
   auto next_status = now + kStatusSlice;
-  auto next_health = now;  // at once: a supervisor sees the service up
   auto next_poll = now + Seconds(s.config.library_poll_s());
   std::array<dds_attach_t, 3> triggered{};
   auto last_take = now;
@@ -366,7 +406,7 @@ Status ServiceNode::Run() {
       std::this_thread::sleep_until(last_take + kMinTakeInterval);
       now = Clock::now();
     }
-    const auto due = std::min({next_feed_check, next_status, next_health, next_poll});
+    const auto due = std::min({next_feed_check, next_status, next_poll});
     const dds_duration_t timeout = std::max<dds_duration_t>(
         0, std::chrono::duration_cast<std::chrono::nanoseconds>(due - now).count());
     const dds_return_t n = dds_waitset_wait(s.waitset, triggered.data(), triggered.size(), timeout);
@@ -395,17 +435,12 @@ Status ServiceNode::Run() {
       s.PollLibrary();
       next_poll = now + Seconds(s.config.library_poll_s());
     }
-    if (now >= next_health) {
-      s.WriteHealth(now);
-      next_health = now + Seconds(s.config.health_period_s());
-    }
+    s.HandReport();
   }
-  // Stopping: every aircraft's last word, and the health, acknowledged if readers are there.
+  // Stopping: every aircraft's last word (the health thread publishes the last health).
   now = Clock::now();
   for (const auto& [id, record] : s.fleet.aircraft()) s.WriteStatus(record, now);
-  s.WriteHealth(now);
-  for (dds_entity_t writer : {s.alarm_writer, s.hypotheses_writer, s.status_writer, s.health_writer})
-    (void)dds_wait_for_acks(writer, kFinalAckWait);
+  s.HandReport();
   return Status::Ok();
 }
 

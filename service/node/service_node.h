@@ -4,10 +4,14 @@
 //
 // One ingest thread (the one that calls Run) waits on a waitset for telemetry, the
 // reader's missed deadlines, the stop guard and the periodic work (feed checks, status
-// republishing, health, library reloads), and takes the samples as loans. Everything
-// the service knows lives in that thread; there are no locks.
+// republishing, library reloads), and takes the samples as loans. Everything the
+// service knows lives in that thread; there are no locks on it. At the end of each
+// turn it hands the figures of ServiceHealth to a second thread, the health thread
+// (ingest_report.h), which publishes ServiceHealth: the report goes on while ingest is
+// stuck, and says how long ago ingest last completed a turn.
 //
-// Thread safety: Run on one thread; Stop from any thread (a signal-waiting thread).
+// Thread safety: Run on the ingest thread; LastReport, PublishHealth, Linger and
+// Summary on the health thread; Stop from any thread.
 #pragma once
 
 #include <dds/dds.h>
@@ -18,6 +22,7 @@
 
 #include "augur/library/library_reader.h"
 #include "augur/status.h"
+#include "ingest_report.h"
 #include "service_config.h"
 
 namespace augur::service::node {
@@ -34,10 +39,19 @@ class ServiceNode {
   ServiceNode(const ServiceNode&) = delete;
   ServiceNode& operator=(const ServiceNode&) = delete;
 
-  // Ingests until Stop(); then publishes every aircraft's final status and the health.
-  // An error is a failure of DDS itself.
+  // Ingests until Stop(); then publishes every aircraft's final status. An error is a
+  // failure of DDS itself.
   Status Run();
   void Stop();
+
+  // The ingest thread's last report.
+  IngestReport LastReport() const;
+  // Publishes ServiceHealth from `report` as of `now` (the age of its turn, the ingest
+  // rate since the previous health). A failure is logged and counted in the next one.
+  void PublishHealth(const IngestReport& report, MonotonicTime now);
+  // After Run returned: waits until `deadline` at most for the readers to acknowledge
+  // what was published last.
+  void Linger(MonotonicTime deadline);
 
   // One line for the log when the service stops.
   std::string Summary() const;

@@ -191,6 +191,7 @@ augur_wire_ServiceHealth HealthSample(const HealthFigures& f) {
   h.last_refused_aircraft_id = f.last_refused_aircraft_id;
   h.last_refused_utc_s = f.last_refused_utc_s;
   h.ingest_turn_age_s = f.ingest_turn_age_s;
+  h.health_period_s = f.health_period_s;
   return h;
 }
 

@@ -78,6 +78,7 @@ struct HealthFigures {
   std::int32_t last_refused_aircraft_id;
   double last_refused_utc_s;
   double ingest_turn_age_s;
+  double health_period_s;
 };
 augur_wire_ServiceHealth HealthSample(const HealthFigures& figures);
 

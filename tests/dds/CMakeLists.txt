@@ -11,7 +11,7 @@ add_dependencies(augur_dds_tests augur-plant)
 gtest_discover_tests(augur_dds_tests TEST_PREFIX "dds." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 10)
 
 # augur-service as a separate process, fed by augur-plant publish or by this process.
-add_executable(augur_service_dds_tests service_test.cpp)
+add_executable(augur_service_dds_tests service_test.cpp service_watchdog_test.cpp)
 target_link_libraries(augur_service_dds_tests PRIVATE augur::wire GTest::gtest_main)
 augur_test_uses_processes(augur_service_dds_tests)
 gtest_discover_tests(augur_service_dds_tests TEST_PREFIX "dds.service." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 90)

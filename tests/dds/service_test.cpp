@@ -5,8 +5,6 @@
 #include <dds/dds.h>
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <sys/socket.h>
-#include <sys/un.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -18,6 +16,7 @@
 #include "augur.h"
 #include "augur/wire_qos.h"
 #include "augur_system.h"
+#include "notify_socket.h"
 #include "service_observer.h"
 
 namespace augur::testing {
@@ -323,20 +322,11 @@ TEST_F(ServiceTest, AChangedLibraryIsReloadedWhileAnAircraftIsWatched) {
 }
 
 TEST_F(ServiceTest, UnderSystemdItReportsReadyOnTheNotifySocket) {
-  const std::string socket_path = Path("notify.sock");
-  const int fd = socket(AF_UNIX, SOCK_DGRAM | SOCK_CLOEXEC, 0);
-  sockaddr_un address{};
-  address.sun_family = AF_UNIX;
-  std::snprintf(address.sun_path, sizeof address.sun_path, "%s", socket_path.c_str());
-  ASSERT_EQ(bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof address), 0);
-  timeval patience{15, 0};
-  setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &patience, sizeof patience);
-  ChildProcess service(AUGUR_SERVICE_BIN, {"--library", Library(), "--domain", Domain()}, {{"NOTIFY_SOCKET", socket_path}});
-  char message[256] = {};
-  const ssize_t n = recv(fd, message, sizeof message - 1, 0);
-  close(fd);
-  ASSERT_GT(n, 0) << service.Output();
-  EXPECT_NE(std::string(message).find("READY=1"), std::string::npos) << message;
+  NotifySocket notify(Path("notify.sock"));
+  ChildProcess service(AUGUR_SERVICE_BIN, {"--library", Library(), "--domain", Domain()}, {{"NOTIFY_SOCKET", notify.path()}});
+  const auto message = notify.Next(std::chrono::seconds(15));
+  ASSERT_TRUE(message) << service.Output();
+  EXPECT_NE(message->text.find("READY=1"), std::string::npos) << message->text;
 }
 
 TEST_F(ServiceTest, StartUpErrorsSayWhatAndExitWithTheDocumentedCodes) {

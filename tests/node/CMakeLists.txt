@@ -3,7 +3,7 @@
 # and the learned thesis library come from the monitor's test helpers
 # (tests/service/plant_flights.h, tests/library/thesis_models.h). The prefix lets
 # `ctest -R node` select these tests.
-add_executable(augur_node_tests config_test.cpp fleet_test.cpp wire_messages_test.cpp)
+add_executable(augur_node_tests config_test.cpp fleet_test.cpp ingest_watch_test.cpp wire_messages_test.cpp)
 target_include_directories(augur_node_tests PRIVATE
   ${PROJECT_SOURCE_DIR}/tests/service
   ${PROJECT_SOURCE_DIR}/tests/library)

@@ -462,7 +462,7 @@ TEST(WireMessages, ACleanFeedsStatusListsNoRejectionsAndItsFeedState) {
 
 TEST(WireMessages, HealthCopiesEveryFigureAndCutsALongError) {
   const std::string error(300, 'e');
-  const HealthFigures figures{3, 4242, 1.7e9, 1.7e9 + 60, 9, 5, 1, 17, 250.5, 12, 2, error, 1.7e9 + 30, 40, 99, 1.7e9 + 45, 0.25};
+  const HealthFigures figures{3, 4242, 1.7e9, 1.7e9 + 60, 9, 5, 1, 17, 250.5, 12, 2, error, 1.7e9 + 30, 40, 99, 1.7e9 + 45, 0.25, 2};
   const augur_wire_ServiceHealth h = HealthSample(figures);
   EXPECT_EQ(h.service_id, 3);
   EXPECT_EQ(h.process_id, 4242);
@@ -482,6 +482,7 @@ TEST(WireMessages, HealthCopiesEveryFigureAndCutsALongError) {
   EXPECT_EQ(h.last_refused_aircraft_id, 99);
   EXPECT_EQ(h.last_refused_utc_s, 1.7e9 + 45);
   EXPECT_EQ(h.ingest_turn_age_s, 0.25);
+  EXPECT_EQ(h.health_period_s, 2);
 }
 
 }  // namespace

@@ -47,6 +47,11 @@ extern "C" {
 #define AUGUR_WIRE_TELEMETRY_LEASE DDS_SECS(5)
 /* How long a RELIABLE write may wait for room in the writer's history. */
 #define AUGUR_WIRE_MAX_BLOCKING DDS_MSECS(100)
+/* A service whose ingest thread has completed no turn for this long (ServiceHealth
+ * ingest_turn_age_s) is stuck and monitors nothing: it stops telling systemd's watchdog
+ * it is alive, and consoles show it stalled. A turn takes milliseconds, a library
+ * reload or a consultation a fraction of a second. In seconds. */
+#define AUGUR_WIRE_INGEST_STALLED_S 5.0
 
 dds_qos_t* augur_wire_telemetry_qos(void);
 dds_qos_t* augur_wire_alarm_qos(void);

@@ -1,0 +1,43 @@
+#include "ingest_watch.h"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace augur::service::node {
+namespace {
+
+std::string Seconds(IngestWatch::Duration d) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f s", std::chrono::duration<double>(d).count());
+  return text;
+}
+
+}  // namespace
+
+IngestWatch::Judgement IngestWatch::Judge(MonotonicTime last_turn, MonotonicTime now) {
+  Judgement j;
+  j.age = std::max(Duration::zero(), now - last_turn);
+  j.stalled = j.age > stalled_after_;
+  if (j.stalled && !stalled_turn_) {
+    stalled_turn_ = last_turn;
+    j.change = "ingest stalled: no turn completed for " + Seconds(j.age) +
+               "; no aircraft is monitored until it turns again" +
+               (ping_every_ ? "; systemd's watchdog is no longer told the service is alive" : "");
+  } else if (!j.stalled && stalled_turn_) {
+    j.change = "ingest turning again: its turn took " + Seconds(last_turn - *stalled_turn_);
+    stalled_turn_.reset();
+  }
+  if (ping_every_ && !j.stalled && (!last_ping_ || now - *last_ping_ >= *ping_every_)) {
+    j.ping = true;
+    last_ping_ = now;
+  }
+  return j;
+}
+
+std::optional<MonotonicTime> IngestWatch::next_ping() const {
+  if (!ping_every_) return std::nullopt;
+  if (!last_ping_) return MonotonicTime{};
+  return *last_ping_ + *ping_every_;
+}
+
+}  // namespace augur::service::node

@@ -163,7 +163,8 @@ Result<std::vector<Event>> ConsoleSubscriber::Poll(FleetView& fleet, std::chrono
       }));
   AUGUR_RETURN_IF_ERROR(s.Take<augur_wire_ServiceHealth>(
       s.health, "ServiceHealth", [&](const augur_wire_ServiceHealth& w, const dds_sample_info_t& info, const Arrival& at) {
-        if (info.valid_data) keep(fleet.Observe(Copy(w), at), info);
+        if (info.valid_data)
+          for (Event& event : fleet.Observe(Copy(w), at)) keep(std::move(event), info);
         if (WriterGone(info)) keep(fleet.ServiceGone(w.service_id, at), info);
       }));
   if (s.telemetry > 0)
@@ -175,6 +176,9 @@ Result<std::vector<Event>> ConsoleSubscriber::Poll(FleetView& fleet, std::chrono
   std::vector<Event> events;
   events.reserve(written.size());
   for (auto& [when, event] : written) events.push_back(std::move(event));
+  // Last: what no sample says, a health that stopped arriving.
+  for (Event& event : fleet.CheckServices({std::chrono::steady_clock::now(), std::chrono::system_clock::now()}))
+    events.push_back(std::move(event));
   return events;
 }
 

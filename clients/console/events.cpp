@@ -193,4 +193,42 @@ Event ServiceGoneEvent(const HealthRecord& last, WallTime at) {
           "service " + std::to_string(last.service_id) + " GONE (pid " + std::to_string(last.process_id) + ")"};
 }
 
+Event ServiceIngestEvent(const HealthRecord& h, bool stalled, WallTime at) {
+  Fields f;
+  f.Int("id", h.service_id).Word(stalled ? "stalled" : "resumed").Add("ingest_age_s", h.ingest_turn_age_s, 3);
+  const std::string service = "service " + std::to_string(h.service_id);
+  return {at, EventTopic::kService, h.service_id, stalled ? Severity::kAlarm : Severity::kNotice, std::move(f).str(),
+          stalled ? service + " INGEST STALLED: no turn completed for " + Age(h.ingest_turn_age_s) +
+                        "; its aircraft are not monitored"
+                  : service + " ingest turning again"};
+}
+
+Event ServiceRefusedEvent(const HealthRecord& h, WallTime at) {
+  Fields f;
+  f.Int("id", h.service_id).Word("refused").Int("new_aircraft_refused", h.new_aircraft_refused);
+  f.Int("last_aircraft", h.last_refused_aircraft_id);
+  return {at, EventTopic::kService, h.service_id, Severity::kWarning, std::move(f).str(),
+          "service " + std::to_string(h.service_id) + " " + RefusedWords(h)};
+}
+
+Event ServiceStaleEvent(const HealthRecord& last, double health_age_s, WallTime at) {
+  Fields f;
+  f.Int("id", last.service_id).Word("stale").Add("health_age_s", health_age_s, 3).Int("pid", last.process_id);
+  return {at, EventTopic::kService, last.service_id, Severity::kWarning, std::move(f).str(),
+          "service " + std::to_string(last.service_id) + " STALE: no health for " + Age(health_age_s) +
+              " (it reports every " + Age(last.health_period_s) + ")"};
+}
+
+Event ServiceFreshEvent(const HealthRecord& h, double silent_s, WallTime at) {
+  Fields f;
+  f.Int("id", h.service_id).Word("fresh").Add("silent_s", silent_s, 3);
+  return {at, EventTopic::kService, h.service_id, Severity::kNotice, std::move(f).str(),
+          "service " + std::to_string(h.service_id) + " reporting again after " + Age(silent_s) + " of silence"};
+}
+
+std::string RefusedWords(const HealthRecord& h) {
+  return "refused " + std::to_string(h.new_aircraft_refused) + " new-aircraft samples, last aircraft " +
+         std::to_string(h.last_refused_aircraft_id);
+}
+
 }  // namespace augur::console

@@ -12,6 +12,11 @@
 //   2024-05-01T11:59:58.000Z service id=1 up pid=4242 version="augur 0.1.0" library=3 models=5 aircraft=0
 //   2024-05-01T12:10:00.000Z service id=1 error errors=1 last_error="..."
 //   2024-05-01T12:30:00.000Z service id=1 gone pid=4242
+//   2024-05-01T12:31:05.000Z service id=1 stalled ingest_age_s=65.2
+//   2024-05-01T12:31:09.000Z service id=1 resumed ingest_age_s=0.1
+//   2024-05-01T12:40:00.000Z service id=1 refused new_aircraft_refused=120 last_aircraft=40001
+//   2024-05-01T12:50:02.000Z service id=1 stale health_age_s=6.5 pid=4242
+//   2024-05-01T12:50:09.000Z service id=1 fresh silent_s=9
 //
 // Topics: alarm, hypotheses, status, service. A value is bare, or in double quotes with
 // \" and \\ escaped when it is empty or holds a blank, '"', '\\' or '=' (text.h
@@ -61,10 +66,21 @@ Event ServiceUpEvent(const HealthRecord& health, bool restarted, WallTime at);
 Event ServiceErrorEvent(const HealthRecord& health, WallTime at);
 // A service's ServiceHealth lost its writer.
 Event ServiceGoneEvent(const HealthRecord& last, WallTime at);
+// A service's ingest stalled (`stalled`: its report's ingest_turn_age_s passed
+// kIngestStalledAfter_s), or turns again.
+Event ServiceIngestEvent(const HealthRecord& health, bool stalled, WallTime at);
+// A service refused more samples of aircraft it did not admit.
+Event ServiceRefusedEvent(const HealthRecord& health, WallTime at);
+// A service's health went stale, `health_age_s` after the last one arrived.
+Event ServiceStaleEvent(const HealthRecord& last, double health_age_s, WallTime at);
+// A stale service's health arrives again, `silent_s` after the one before.
+Event ServiceFreshEvent(const HealthRecord& health, double silent_s, WallTime at);
 
 // The alarm in words: "ALARM raised at 6012 s under B4 (surprise 23.1 bits)",
 // "RECOGNISED as B747 (confidence 0.87) at 6800 s", ...
 std::string AlarmWords(const AlarmRecord& alarm);
+// "refused 120 new-aircraft samples, last aircraft 40001".
+std::string RefusedWords(const HealthRecord& health);
 // "B747 0.21 bits (recognised), B13 2.4, B5 3.1": the first `models` of the ranking.
 std::string RankingWords(const HypothesesRecord& hypotheses, std::size_t models);
 

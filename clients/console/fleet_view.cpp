@@ -61,19 +61,41 @@ std::optional<Event> FleetView::Observe(const HypothesesRecord& hypotheses, cons
   return Record(HypothesesEvent(hypotheses, arrival.wall));
 }
 
-std::optional<Event> FleetView::Observe(const HealthRecord& health, const Arrival& arrival) {
+std::vector<Event> FleetView::Observe(const HealthRecord& health, const Arrival& arrival) {
   const auto [it, fresh] = services_.try_emplace(health.service_id);
   ServiceView& service = it->second;
-  std::optional<Event> event;
-  if (fresh || service.gone || service.health.process_id != health.process_id)
-    event = ServiceUpEvent(health, !fresh, arrival.wall);
-  else if (health.errors > service.health.errors)
-    event = ServiceErrorEvent(health, arrival.wall);
+  const bool up = fresh || service.gone || service.health.process_id != health.process_id;
+  // What the console knew of this process before (nothing when it is new).
+  const HealthRecord before = up ? HealthRecord{} : service.health;
+  std::vector<Event> events;
+  if (up)
+    events.push_back(ServiceUpEvent(health, !fresh, arrival.wall));
+  else if (service.stale)
+    events.push_back(ServiceFreshEvent(
+        health, std::chrono::duration<double>(arrival.monotonic - service.received).count(), arrival.wall));
+  if ((health.ingest_turn_age_s > kIngestStalledAfter_s) != (before.ingest_turn_age_s > kIngestStalledAfter_s))
+    events.push_back(ServiceIngestEvent(health, health.ingest_turn_age_s > kIngestStalledAfter_s, arrival.wall));
+  if (!up && health.errors > before.errors) events.push_back(ServiceErrorEvent(health, arrival.wall));
+  if (health.new_aircraft_refused > before.new_aircraft_refused)
+    events.push_back(ServiceRefusedEvent(health, arrival.wall));
   service.health = health;
   service.received = arrival.monotonic;
   service.received_wall = arrival.wall;
   service.gone = false;
-  return Record(std::move(event));
+  service.stale = false;
+  for (const Event& event : events) log_.Push(event);
+  return events;
+}
+
+std::vector<Event> FleetView::CheckServices(const Arrival& now) {
+  std::vector<Event> events;
+  for (auto& [id, service] : services_) {
+    if (service.stale || FreshnessOf(service, now.monotonic) != ServiceFreshness::kStale) continue;
+    service.stale = true;
+    events.push_back(ServiceStaleEvent(service.health, HealthAge_s(service, now.monotonic), now.wall));
+    log_.Push(events.back());
+  }
+  return events;
 }
 
 void FleetView::Observe(const TelemetryRecord& telemetry) {
@@ -175,6 +197,22 @@ std::optional<double> DataAge_s(const AircraftView& aircraft, MonotonicTime now)
   if (!aircraft.status) return std::nullopt;
   const double since_received = std::chrono::duration<double>(now - aircraft.status_received).count();
   return aircraft.status->data_age_s + std::max(0.0, since_received);
+}
+
+ServiceFreshness FreshnessOf(const ServiceView& service, MonotonicTime now) {
+  if (service.gone) return ServiceFreshness::kGone;
+  if (HealthAge_s(service, now) > std::max(kHealthStalePeriods * service.health.health_period_s, kHealthStaleAtLeast_s))
+    return ServiceFreshness::kStale;
+  if (service.health.ingest_turn_age_s > kIngestStalledAfter_s) return ServiceFreshness::kStalled;
+  return ServiceFreshness::kLive;
+}
+
+double HealthAge_s(const ServiceView& service, MonotonicTime now) {
+  return std::max(0.0, std::chrono::duration<double>(now - service.received).count());
+}
+
+double IngestAge_s(const ServiceView& service, MonotonicTime now) {
+  return service.health.ingest_turn_age_s + HealthAge_s(service, now);
 }
 
 int SortGroup(const AircraftView& aircraft) {

@@ -5,8 +5,8 @@
 // Per aircraft: its latest MonitorStatus, Alarm and Hypotheses (the latest
 // consultation), whether the service's writer of its status is gone, and for a bounded
 // number of aircraft a trace of the Telemetry channels for sparklines. Per service: its
-// latest ServiceHealth and whether its writer is gone. Over time: the alarm list and the
-// event log, each bounded, newest last.
+// latest ServiceHealth, whether its writer is gone, whether its health went stale.
+// Over time: the alarm list and the event log, each bounded, newest last.
 //
 // Rules:
 // - an event is made only for a change: a status whose state, feed or model changed
@@ -14,7 +14,13 @@
 //   alarm whose state, start, raised time or recognised model changed (not the first
 //   CLEAR of a new aircraft), a consultation newer than the latest, a service heard
 //   for the first time or with a new process id, a service whose error count grew, a
-//   writer gone. The periodic republishing of the same state says nothing.
+//   writer gone, a service whose ingest stalled (its report's ingest_turn_age_s beyond
+//   kIngestStalledAfter_s) or turns again, one whose count of refused new-aircraft
+//   samples grew, one whose health went stale (CheckServices) or came back. The
+//   periodic republishing of the same state says nothing.
+// - a service's health is stale when none arrived for three of its health periods (at
+//   least 2 s) while its writer lives: a process that hangs whole, or whose health
+//   thread does, keeps its DDS lease.
 // - a consultation older than the latest is ignored (its instance was superseded),
 //   unless the aircraft's status writer went away since: a restarted service, or one
 //   that forgot the aircraft, numbers its consultations from 1 again.
@@ -72,7 +78,22 @@ struct ServiceView {
   MonotonicTime received{};
   WallTime received_wall{};
   bool gone = false;
+  bool stale = false;  // as CheckServices last found it
 };
+
+// How current a service's picture is, and what it says of its ingest.
+enum class ServiceFreshness {
+  kLive,     // its health arrives, its ingest turns
+  kStalled,  // its health arrives and says its ingest completed no turn for kIngestStalledAfter_s
+  kStale,    // no health for three of its periods, its writer alive
+  kGone,     // its health lost its writer
+};
+
+// The service stops telling systemd's watchdog it is alive at the same age
+// (AUGUR_WIRE_INGEST_STALLED_S; wire_copy.cpp checks they agree).
+inline constexpr double kIngestStalledAfter_s = 5;
+inline constexpr double kHealthStalePeriods = 3;
+inline constexpr double kHealthStaleAtLeast_s = 2;
 
 struct AlarmEntry {
   std::uint64_t sequence = 0;  // 1, 2, ... in arrival order: a stable handle for a selection
@@ -98,8 +119,11 @@ class FleetView {
   std::optional<Event> Observe(const StatusRecord& status, const Arrival& arrival);
   std::optional<Event> Observe(const AlarmRecord& alarm, const Arrival& arrival);
   std::optional<Event> Observe(const HypothesesRecord& hypotheses, const Arrival& arrival);
-  std::optional<Event> Observe(const HealthRecord& health, const Arrival& arrival);
   void Observe(const TelemetryRecord& telemetry);
+  // A health report may make several at once (up, stalled, refused, ...).
+  std::vector<Event> Observe(const HealthRecord& health, const Arrival& arrival);
+  // Services whose health went stale by `now`: an event for each, once.
+  std::vector<Event> CheckServices(const Arrival& now);
   // An instance lost its writer (a sample without data, NOT_ALIVE_NO_WRITERS).
   std::optional<Event> StatusGone(AircraftId aircraft, const Arrival& arrival);
   void HypothesesGone(AircraftId aircraft, int consultation);
@@ -144,5 +168,12 @@ Freshness FreshnessOf(const AircraftView& aircraft);
 std::optional<double> DataAge_s(const AircraftView& aircraft, MonotonicTime now);
 // 0 raised, 1 unrecognised, 2 recognised, 3 not live, 4 the rest (Sorted's groups).
 int SortGroup(const AircraftView& aircraft);
+
+ServiceFreshness FreshnessOf(const ServiceView& service, MonotonicTime now);
+// The time since the console received the service's last health.
+double HealthAge_s(const ServiceView& service, MonotonicTime now);
+// How long ago the service's ingest last completed a turn, now: its report's age plus
+// the time since the report arrived.
+double IngestAge_s(const ServiceView& service, MonotonicTime now);
 
 }  // namespace augur::console

@@ -122,7 +122,17 @@ void WriteAircraft(json::Writer& w, const AircraftView& a, MonotonicTime now) {
   w.EndObject();
 }
 
-void WriteService(json::Writer& w, const ServiceView& s) {
+std::string_view Name(ServiceFreshness freshness) {
+  switch (freshness) {
+    case ServiceFreshness::kLive: return "live";
+    case ServiceFreshness::kStalled: return "stalled";
+    case ServiceFreshness::kStale: return "stale";
+    case ServiceFreshness::kGone: return "gone";
+  }
+  return "live";
+}
+
+void WriteService(json::Writer& w, const ServiceView& s, MonotonicTime now) {
   const HealthRecord& h = s.health;
   w.BeginObject();
   w.Key("service_id").Int(h.service_id);
@@ -140,6 +150,13 @@ void WriteService(json::Writer& w, const ServiceView& s) {
   w.Key("errors").Int(h.errors);
   w.Key("last_error").String(h.last_error);
   w.Key("last_error_utc_s").Number(h.last_error_utc_s);
+  w.Key("new_aircraft_refused").Int(h.new_aircraft_refused);
+  w.Key("last_refused_aircraft_id").Int(h.last_refused_aircraft_id);
+  w.Key("last_refused_utc_s").Number(h.last_refused_utc_s);
+  w.Key("ingest_turn_age_s").Number(h.ingest_turn_age_s);
+  w.Key("health_period_s").Number(h.health_period_s);
+  w.Key("freshness").String(Name(FreshnessOf(s, now)));
+  w.Key("health_age_s").Number(HealthAge_s(s, now));
   w.EndObject();
 }
 
@@ -152,7 +169,7 @@ std::string JsonReport(const FleetView& fleet, MonotonicTime now) {
   for (const AircraftView* a : fleet.Sorted()) WriteAircraft(w, *a, now);
   w.EndArray();
   w.Key("services").BeginArray();
-  for (const auto& [id, s] : fleet.services()) WriteService(w, s);
+  for (const auto& [id, s] : fleet.services()) WriteService(w, s, now);
   w.EndArray();
   w.Key("unreadable_samples").Int(fleet.unreadable());
   w.EndObject();

@@ -22,13 +22,18 @@
 //                  "up_since_utc_s", "reported_utc_s", "library_snapshot_version",
 //                  "library_models_enabled", "library_models_skipped",
 //                  "aircraft_monitored", "ingest_samples_per_s", "samples_rejected",
-//                  "errors", "last_error", "last_error_utc_s"}],
+//                  "errors", "last_error", "last_error_utc_s", "new_aircraft_refused",
+//                  "last_refused_aircraft_id", "last_refused_utc_s",
+//                  "ingest_turn_age_s", "health_period_s", "freshness",
+//                  "health_age_s"}],
 //    "unreadable_samples": n}
 //
 // Aircraft in FleetView::Sorted() order, services by id. The fields of an aircraft
 // without a status yet are null; the enums are the lowercase names of records.h;
 // data_age_s is the age now (DataAge_s). `gone`: the service's writer of the status
-// (of the health, for a service) is gone.
+// (of the health, for a service) is gone. A service's ingest_turn_age_s is as its last
+// health said; health_age_s is the time since that health arrived; its freshness is
+// live, stalled (ingest), stale (its health) or gone (ServiceFreshness).
 //
 // Thread safety: a pure function.
 #pragma once

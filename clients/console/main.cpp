@@ -46,6 +46,11 @@ SIGTERM, or for --wait seconds:
   service id=S up pid=P version="..." library=V models=N aircraft=N
   service id=S error errors=N last_error="..."
   service id=S gone pid=P
+  service id=S stalled ingest_age_s=X  (its ingest completed no turn for more than 5 s)
+  service id=S resumed ingest_age_s=X
+  service id=S refused new_aircraft_refused=N last_aircraft=A  (new aircraft not admitted)
+  service id=S stale health_age_s=X pid=P  (no health for 3 of its periods, 2 s at least)
+  service id=S fresh silent_s=X
 
   A value is bare, or "quoted" (\" and \\ escaped) when empty or holding a blank, '"',
   '\' or '='. score: bits per row (augur mode), the sum of |errors| (thesis mode).

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <map>
+#include <optional>
 
 #include "sparkline.h"
 #include "text.h"
@@ -120,18 +122,27 @@ std::vector<Line> ServiceLines(const FleetView& fleet, const RenderContext& cont
     return lines;
   }
   const std::size_t shown = services.size() <= kMaxServiceLines ? services.size() : kMaxServiceLines - 1;
-  std::size_t k = 0, gone_not_shown = 0;
+  std::size_t k = 0;
+  std::map<ServiceFreshness, std::size_t> not_shown;
   for (const auto& [id, s] : services) {
     if (k++ >= shown) {
-      gone_not_shown += s.gone ? 1 : 0;
+      ++not_shown[FreshnessOf(s, context.now)];
       continue;
     }
     const HealthRecord& h = s.health;
-    if (s.gone) {
-      lines.emplace_back("service " + std::to_string(id) + " GONE since " + ClockTime(s.received_wall) + " | pid " +
-                             std::to_string(h.process_id) + " | was monitoring " +
-                             std::to_string(h.aircraft_monitored) + " aircraft, library v" +
-                             std::to_string(h.library_snapshot_version),
+    const ServiceFreshness freshness = FreshnessOf(s, context.now);
+    const std::string last_known = " | pid " + std::to_string(h.process_id) + " | was monitoring " +
+                                   std::to_string(h.aircraft_monitored) + " aircraft, library v" +
+                                   std::to_string(h.library_snapshot_version);
+    if (freshness == ServiceFreshness::kGone) {
+      lines.emplace_back("service " + std::to_string(id) + " GONE since " + ClockTime(s.received_wall) + last_known,
+                         Attribute::kWarning);
+      continue;
+    }
+    if (freshness == ServiceFreshness::kStale) {
+      lines.emplace_back("service " + std::to_string(id) + " STALE: no health for " +
+                             Age(HealthAge_s(s, context.now)) + " (it reports every " + Age(h.health_period_s) + ")" +
+                             last_known,
                          Attribute::kWarning);
       continue;
     }
@@ -139,10 +150,14 @@ std::vector<Line> ServiceLines(const FleetView& fleet, const RenderContext& cont
                         std::max(0.0, std::chrono::duration<double>(context.now - s.received).count());
     // The figures an operator watches first; the long texts last, where a narrow
     // screen cuts them.
-    Line line("service " + std::to_string(id) + " up " + Age(up_s) + " | " + std::to_string(h.aircraft_monitored) +
-              " aircraft | " + Rate(h.ingest_samples_per_s) + " samples/s");
+    Line line("service " + std::to_string(id) + " up " + Age(up_s));
+    if (freshness == ServiceFreshness::kStalled)
+      line.Add(" | INGEST STALLED " + Age(IngestAge_s(s, context.now)), Attribute::kAlarm);
+    line.Add(" | " + std::to_string(h.aircraft_monitored) + " aircraft | " + Rate(h.ingest_samples_per_s) +
+             " samples/s");
     if (h.samples_rejected > 0) line.Add(" | " + std::to_string(h.samples_rejected) + " rejected", Attribute::kWarning);
     if (h.errors > 0) line.Add(" | " + std::to_string(h.errors) + " errors", Attribute::kWarning);
+    if (h.new_aircraft_refused > 0) line.Add(" | " + RefusedWords(h), Attribute::kWarning);
     line.Add(" | library v" + std::to_string(h.library_snapshot_version) + " (" +
              std::to_string(h.library_models_enabled) + " models" +
              (h.library_models_skipped > 0 ? ", " + std::to_string(h.library_models_skipped) + " skipped" : "") +
@@ -150,10 +165,16 @@ std::vector<Line> ServiceLines(const FleetView& fleet, const RenderContext& cont
     if (h.errors > 0) line.Add(" | last error: " + h.last_error, Attribute::kWarning);
     lines.push_back(std::move(line));
   }
-  if (shown < services.size())
-    lines.emplace_back("+" + std::to_string(services.size() - shown) + " more services (" +
-                           std::to_string(gone_not_shown) + " gone)",
-                       gone_not_shown > 0 ? Attribute::kWarning : Attribute::kNormal);
+  if (shown < services.size()) {
+    std::string trouble;
+    for (auto [freshness, word] : {std::pair{ServiceFreshness::kGone, "gone"}, std::pair{ServiceFreshness::kStalled, "stalled"},
+                                   std::pair{ServiceFreshness::kStale, "stale"}})
+      if (not_shown[freshness] > 0 || freshness == ServiceFreshness::kGone)
+        trouble += (trouble.empty() ? "" : ", ") + std::to_string(not_shown[freshness]) + " " + word;
+    lines.emplace_back("+" + std::to_string(services.size() - shown) + " more services (" + trouble + ")",
+                       not_shown[ServiceFreshness::kLive] < services.size() - shown ? Attribute::kWarning
+                                                                                    : Attribute::kNormal);
+  }
   return lines;
 }
 
@@ -316,7 +337,28 @@ void RenderHelp(const FleetView& fleet, const RenderContext& context, Screen& sc
 
 std::string SaturationWords(int saturation) { return saturation < 0 ? "below" : saturation > 0 ? "above" : "within"; }
 
-std::vector<Line> StatusLines(const AircraftView& a, const RenderContext& context) {
+// What the aircraft's picture is worth when its service is stuck or silent; nothing
+// otherwise.
+std::optional<Line> ServiceWarning(const FleetView& fleet, ServiceId id, const RenderContext& context) {
+  const auto it = fleet.services().find(id);
+  if (it == fleet.services().end()) return std::nullopt;
+  const std::string service = "service " + std::to_string(id);
+  switch (FreshnessOf(it->second, context.now)) {
+    case ServiceFreshness::kStalled:
+      return Line(service + " INGEST STALLED " + Age(IngestAge_s(it->second, context.now)) +
+                      ": this aircraft's status is not current and its samples wait",
+                  Attribute::kAlarm);
+    case ServiceFreshness::kStale:
+      return Line(service + " STALE: no health for " + Age(HealthAge_s(it->second, context.now)) +
+                      ": this aircraft's status may not be current",
+                  Attribute::kWarning);
+    case ServiceFreshness::kLive:
+    case ServiceFreshness::kGone: break;  // gone: the feed says GONE
+  }
+  return std::nullopt;
+}
+
+std::vector<Line> StatusLines(const FleetView& fleet, const AircraftView& a, const RenderContext& context) {
   std::vector<Line> lines;
   if (!a.status) {
     lines.emplace_back("aircraft " + std::to_string(a.id) + " | no status yet", Attribute::kHeading);
@@ -332,6 +374,7 @@ std::vector<Line> StatusLines(const AircraftView& a, const RenderContext& contex
            freshness == Freshness::kLive ? Attribute::kNormal : Attribute::kWarning);
   head.Add(" | model " + s.current_model + " | " + std::string(Name(s.mode)) + " mode");
   lines.push_back(std::move(head));
+  if (auto warning = ServiceWarning(fleet, s.service_id, context)) lines.push_back(std::move(*warning));
   std::string rejected;
   for (const auto& [cause, n] : s.rejected) rejected += (rejected.empty() ? "" : ", ") + std::string(Name(cause)) + " " + std::to_string(n);
   lines.emplace_back("samples " + std::to_string(s.samples_seen) + " | last sample at " +
@@ -509,7 +552,7 @@ std::vector<Line> DetailLines(const FleetView& fleet, AircraftId aircraft, const
     lines.emplace_back("aircraft " + std::to_string(aircraft) + ": the console knows nothing of it", Attribute::kWarning);
     return lines;
   }
-  for (std::vector<Line> section : {StatusLines(*a, context), AlarmLines(*a, unicode), HypothesesLines(*a, width, unicode),
+  for (std::vector<Line> section : {StatusLines(fleet, *a, context), AlarmLines(*a, unicode), HypothesesLines(*a, width, unicode),
                                     TelemetryLines(fleet, *a, context, width, unicode)}) {
     if (!lines.empty()) lines.emplace_back("");
     lines.insert(lines.end(), std::make_move_iterator(section.begin()), std::make_move_iterator(section.end()));

@@ -2,6 +2,9 @@
 
 #include <cstring>
 
+#include "augur/wire_qos.h"
+#include "fleet_view.h"
+
 namespace augur::console {
 namespace {
 
@@ -19,6 +22,8 @@ static_assert(augur_wire_ALARM_CLEAR == static_cast<int>(AlarmState::kClear));
 static_assert(augur_wire_ALARM_UNRECOGNISED == static_cast<int>(AlarmState::kUnrecognised));
 static_assert(augur_wire_FEED_LIVE == static_cast<int>(FeedState::kLive));
 static_assert(augur_wire_FEED_LOST == static_cast<int>(FeedState::kLost));
+// The console calls a service stalled where the service stops its watchdog's pings.
+static_assert(kIngestStalledAfter_s == AUGUR_WIRE_INGEST_STALLED_S);
 
 template <std::size_t N>
 std::string Text(const char (&bounded)[N]) {

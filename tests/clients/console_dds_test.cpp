@@ -2,7 +2,8 @@
 // and the real `augur-plant publish`, on the loopback-only Cyclone configuration in a
 // domain id of its own. A console started before the flight follows it line by line;
 // one started after the publisher finished (a late joiner) still gets the aircraft's
-// current state; the service's end is seen as its writers going.
+// current state; the service's end is seen as its writers going, a hung service as
+// its health going stale, a stuck ingest thread as the health saying so.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <unistd.h>
@@ -10,9 +11,11 @@
 #include <chrono>
 #include <string>
 #include <thread>
+#include <variant>
 #include <vector>
 
 #include "augur_system.h"
+#include "stopped_thread.h"
 
 namespace augur::testing {
 namespace {
@@ -71,6 +74,28 @@ TEST_F(ConsoleDdsTest, AFollowingConsoleSeesTheFlightAndALateConsoleItsCurrentSt
       << follow.Output();
   ASSERT_TRUE(follow.Signal(SIGTERM));
   EXPECT_EQ(follow.Wait(seconds(5)), 0) << "SIGTERM ends --follow cleanly";
+}
+
+TEST_F(ConsoleDdsTest, AServiceThatHangsIsStaleAndOneWhoseIngestIsStuckIsStalledEachUntilItGoesOn) {
+  ChildProcess service = Service();  // health every 0.5 s: stale after 2 s
+  ChildProcess follow = Console({"--follow"}, "follow.txt");
+  ASSERT_TRUE(AwaitOutput(follow, " service id=1 up pid=", seconds(10))) << follow.Output() << service.Output();
+
+  // The whole process stopped: its DDS lease (10 s) holds, its health stops.
+  ASSERT_TRUE(service.Signal(SIGSTOP));
+  EXPECT_TRUE(AwaitOutput(follow, " service id=1 stale health_age_s=", seconds(5))) << follow.Output();
+  ASSERT_TRUE(service.Signal(SIGCONT));
+  EXPECT_TRUE(AwaitOutput(follow, " service id=1 fresh silent_s=", seconds(5))) << follow.Output();
+
+  // Its ingest thread alone stopped: the health goes on and says so.
+  auto stopped = StoppedThread::Stop(service.pid(), "augur-ingest");
+  if (auto* why = std::get_if<std::string>(&stopped)) GTEST_SKIP() << "cannot stop a thread of the service: " << *why;
+  EXPECT_TRUE(AwaitOutput(follow, " service id=1 stalled ingest_age_s=", seconds(10))) << follow.Output();
+  const ToolRun once = RunTool(AUGUR_CONSOLE_BIN, "--once --wait 1 --domain " + Domain(), /*with_stderr=*/false);
+  EXPECT_NE(once.output.find("service 1 up "), std::string::npos) << once.output;
+  EXPECT_NE(once.output.find(" | INGEST STALLED "), std::string::npos) << once.output;
+  std::get<std::unique_ptr<StoppedThread>>(stopped)->Resume();
+  EXPECT_TRUE(AwaitOutput(follow, " service id=1 resumed ingest_age_s=", seconds(5))) << follow.Output();
 }
 
 TEST_F(ConsoleDdsTest, BadFlagsAndAMissingTerminalExitTwoSayingWhatToDo) {

@@ -141,20 +141,84 @@ TEST(ConsoleFleetView, AStatusThatLosesItsWriterMakesTheAircraftGoneUntilAStatus
 
 TEST(ConsoleFleetView, AServiceIsUpOnceRestartedOnANewPidAndGoneWhenItsHealthLosesItsWriter) {
   FleetView fleet;
-  ASSERT_TRUE(fleet.Observe(Health(1, 100), kArrival));
-  EXPECT_FALSE(fleet.Observe(Health(1, 100), kArrival)) << "the periodic report";
+  ASSERT_EQ(fleet.Observe(Health(1, 100), kArrival).size(), 1u);
+  EXPECT_TRUE(fleet.Observe(Health(1, 100), kArrival).empty()) << "the periodic report";
   HealthRecord failing = Health(1, 100);
   failing.errors = 1;
   failing.last_error = "writing Alarm: timeout";
-  EXPECT_EQ(fleet.Observe(failing, kArrival)->fields, "id=1 error errors=1 last_error=\"writing Alarm: timeout\"");
+  const auto error = fleet.Observe(failing, kArrival);
+  ASSERT_EQ(error.size(), 1u);
+  EXPECT_EQ(error[0].fields, "id=1 error errors=1 last_error=\"writing Alarm: timeout\"");
   const auto restarted = fleet.Observe(Health(1, 200), kArrival);
-  ASSERT_TRUE(restarted);
-  EXPECT_EQ(restarted->summary, "service 1 restarted: pid 200, augur 0.1.0, library v3 (5 models)");
+  ASSERT_EQ(restarted.size(), 1u);
+  EXPECT_EQ(restarted[0].summary, "service 1 restarted: pid 200, augur 0.1.0, library v3 (5 models)");
   const auto gone = fleet.ServiceGone(1, kArrival);
   ASSERT_TRUE(gone);
   EXPECT_EQ(FollowLine(*gone), "2026-01-01T00:00:00.000Z service id=1 gone pid=200");
   EXPECT_TRUE(fleet.services().at(1).gone);
   EXPECT_FALSE(fleet.ServiceGone(1, kArrival));
+}
+
+TEST(ConsoleFleetView, AServiceWhoseIngestStallsMakesOneStalledEventAndOneResumedWhenItTurnsAgain) {
+  FleetView fleet;
+  (void)fleet.Observe(Health(), kArrival);
+  EXPECT_TRUE(fleet.Observe(StalledHealth(5), kArrival).empty()) << "5 s is the bound itself";
+  const auto stalled = fleet.Observe(StalledHealth(5.5), kArrival);
+  ASSERT_EQ(stalled.size(), 1u);
+  EXPECT_EQ(FollowLine(stalled[0]), "2026-01-01T00:00:00.000Z service id=1 stalled ingest_age_s=5.5");
+  EXPECT_EQ(stalled[0].summary, "service 1 INGEST STALLED: no turn completed for 5.5s; its aircraft are not monitored");
+  EXPECT_EQ(stalled[0].severity, Severity::kAlarm);
+  EXPECT_EQ(FreshnessOf(fleet.services().at(1), kReceived), ServiceFreshness::kStalled);
+  EXPECT_TRUE(fleet.Observe(StalledHealth(65), kArrival).empty()) << "still stalled";
+  const auto resumed = fleet.Observe(Health(), kArrival);
+  ASSERT_EQ(resumed.size(), 1u);
+  EXPECT_EQ(resumed[0].fields, "id=1 resumed ingest_age_s=0.02");
+  EXPECT_EQ(FreshnessOf(fleet.services().at(1), kReceived), ServiceFreshness::kLive);
+  // A service heard first while stalled: up, and stalled.
+  FleetView late;
+  const auto first = late.Observe(StalledHealth(), kArrival);
+  ASSERT_EQ(first.size(), 2u);
+  EXPECT_EQ(first[1].fields, "id=1 stalled ingest_age_s=65");
+}
+
+TEST(ConsoleFleetView, AServiceWhoseHealthStopsArrivingIsStaleOnceAfterThreePeriodsAndFreshWhenItComesBack) {
+  FleetView fleet;
+  (void)fleet.Observe(Health(), kArrival);  // a report every 2 s
+  const auto after = [](double s) {
+    const auto d = std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double>(s));
+    return Arrival{kReceived + d, kReceivedWall + std::chrono::duration_cast<WallTime::duration>(d)};
+  };
+  EXPECT_TRUE(fleet.CheckServices(after(6)).empty()) << "three periods is the bound itself";
+  const auto stale = fleet.CheckServices(after(6.5));
+  ASSERT_EQ(stale.size(), 1u);
+  EXPECT_EQ(FollowLine(stale[0]), "2026-01-01T00:00:06.500Z service id=1 stale health_age_s=6.5 pid=4242");
+  EXPECT_EQ(stale[0].summary, "service 1 STALE: no health for 6.5s (it reports every 2.0s)");
+  EXPECT_TRUE(fleet.CheckServices(after(30)).empty()) << "once";
+  EXPECT_EQ(FreshnessOf(fleet.services().at(1), after(30).monotonic), ServiceFreshness::kStale);
+  const auto back = fleet.Observe(Health(), after(31));
+  ASSERT_EQ(back.size(), 1u);
+  EXPECT_EQ(back[0].fields, "id=1 fresh silent_s=31");
+  EXPECT_EQ(FreshnessOf(fleet.services().at(1), after(31).monotonic), ServiceFreshness::kLive);
+  // A service that reports fast is stale after 2 s at least; one that is gone, never.
+  HealthRecord fast = Health(2);
+  fast.health_period_s = 0.1;
+  (void)fleet.Observe(fast, kArrival);
+  (void)fleet.ServiceGone(1, kArrival);
+  const auto fast_stale = fleet.CheckServices(after(2.1));
+  ASSERT_EQ(fast_stale.size(), 1u);
+  EXPECT_EQ(fast_stale[0].subject, 2);
+}
+
+TEST(ConsoleFleetView, AServiceThatRefusesMoreNewAircraftSamplesMakesARefusedEvent) {
+  FleetView fleet;
+  const auto first = fleet.Observe(RefusingHealth(), kArrival);
+  ASSERT_EQ(first.size(), 2u) << "up, and refused";
+  EXPECT_EQ(first[1].fields, "id=1 refused new_aircraft_refused=120 last_aircraft=40001");
+  EXPECT_EQ(first[1].summary, "service 1 refused 120 new-aircraft samples, last aircraft 40001");
+  EXPECT_TRUE(fleet.Observe(RefusingHealth(), kArrival).empty()) << "the same count";
+  HealthRecord more = RefusingHealth();
+  more.new_aircraft_refused = 121;
+  EXPECT_EQ(fleet.Observe(more, kArrival).size(), 1u);
 }
 
 TEST(ConsoleFleetView, AnOlderConsultationIsIgnoredUnlessTheServiceWentAwaySince) {
@@ -180,7 +244,7 @@ TEST(ConsoleFleetView, OnlyTheAircraftAskedForAreKeptServicesAlways) {
   EXPECT_TRUE(fleet.Observe(Status(5, MonitorState::kNominal, FeedState::kLive, "B4"), kArrival));
   EXPECT_FALSE(fleet.Observe(RaisedAlarm(4), kArrival));
   fleet.Observe(Telemetry(4, 0, 1, 1, 1));
-  EXPECT_TRUE(fleet.Observe(Health(), kArrival));
+  EXPECT_EQ(fleet.Observe(Health(), kArrival).size(), 1u);
   EXPECT_EQ(Order(fleet), std::vector<AircraftId>{5});
   EXPECT_EQ(fleet.TraceOf(4), nullptr);
 }

@@ -116,6 +116,21 @@ TEST(ConsoleJson, TheReportHoldsEveryAircraftWithItsStatusAlarmHypothesesAndTheS
   EXPECT_LT(json.find("\"id\": 3,"), json.find("\"id\": 2,"));
 }
 
+TEST(ConsoleJson, AServiceSaysItsIngestAgeItsRefusedAircraftAndHowFreshItIs) {
+  FleetView fleet = FleetOfThree();
+  HealthRecord health = StalledHealth(65);
+  health.new_aircraft_refused = 120;
+  health.last_refused_aircraft_id = 40001;
+  health.last_refused_utc_s = 1767225599;
+  (void)fleet.Observe(health, kArrival);
+  const std::string json = JsonReport(fleet, kDrawn);
+  EXPECT_NE(json.find("\"last_error_utc_s\": 0, \"new_aircraft_refused\": 120, \"last_refused_aircraft_id\": 40001, "
+                      "\"last_refused_utc_s\": 1767225599, \"ingest_turn_age_s\": 65, \"health_period_s\": 2, "
+                      "\"freshness\": \"stalled\", \"health_age_s\": 0.5}"),
+            std::string::npos)
+      << json;
+}
+
 TEST(ConsoleJson, AnAircraftWithoutAStatusHasNullFields) {
   FleetView fleet;
   (void)fleet.Observe(RaisedAlarm(9), kArrival);

@@ -124,6 +124,62 @@ TEST(ConsoleRender, AnAircraftWhoseServiceIsGoneIsShownGoneAndTheServiceLineSays
   EXPECT_EQ(screen.Line(5), "       2  nominal      GONE       B4         -                    -                          1");
 }
 
+TEST(ConsoleRender, AServiceWhoseIngestStalledSaysSoOnItsLineAndInTheDetailOfItsAircraft) {
+  FleetView fleet = FleetOfThree();
+  (void)fleet.Observe(StalledHealth(65), kArrival);
+  const MemoryScreen screen = Draw(fleet, Showing(View::kFleet), 120, 12);
+  // 65 s when reported, half a second before the console draws.
+  EXPECT_EQ(screen.Line(1),
+            "service 1 up 1h02m | INGEST STALLED 1m05s | 3 aircraft | 0.0 samples/s | library v3 (5 models) | "
+            "augur 0.1.0 | pid 4242");
+  EXPECT_EQ(screen.AttributeAt(1, 22), Attribute::kAlarm);
+  const MemoryScreen detail = Draw(fleet, Showing(View::kDetail, 3), 120, 12);
+  EXPECT_EQ(detail.Line(2), "service 1 INGEST STALLED 1m05s: this aircraft's status is not current and its samples wait");
+  EXPECT_EQ(detail.AttributeAt(2, 0), Attribute::kAlarm);
+  EXPECT_EQ(detail.Line(3), "samples 6500 | last sample at 6500 s | gaps 0 | rejected: none");
+}
+
+TEST(ConsoleRender, AServiceWhoseHealthStoppedArrivingIsStaleAfterThreeOfItsPeriods) {
+  const FleetView fleet = FleetOfThree();  // health every 2 s, received at kReceived
+  const auto at = [&](std::chrono::milliseconds after) {
+    MemoryScreen screen(120, 12, true);
+    Render(fleet, Showing(View::kFleet), {kReceived + after, kReceivedWall + after, "domain 0", true, true}, screen);
+    return screen;
+  };
+  EXPECT_EQ(at(std::chrono::milliseconds(5900)).Line(1).substr(0, 18), "service 1 up 1h02m");
+  const MemoryScreen stale = at(std::chrono::milliseconds(7000));
+  EXPECT_EQ(stale.Line(1),
+            "service 1 STALE: no health for 7.0s (it reports every 2.0s) | pid 4242 | was monitoring 3 aircraft, "
+            "library v3");
+  EXPECT_EQ(stale.AttributeAt(1, 0), Attribute::kWarning);
+}
+
+TEST(ConsoleRender, AServiceThatRefusedNewAircraftSaysHowManySamplesAndTheLastAircraft) {
+  FleetView fleet = FleetOfThree();
+  (void)fleet.Observe(RefusingHealth(), kArrival);
+  const MemoryScreen screen = Draw(fleet, Showing(View::kFleet), 160, 12);
+  EXPECT_EQ(screen.Line(1),
+            "service 1 up 1h02m | 3 aircraft | 812 samples/s | refused 120 new-aircraft samples, last aircraft 40001 | "
+            "library v3 (5 models) | augur 0.1.0 | pid 4242");
+  EXPECT_EQ(screen.AttributeAt(1, 52), Attribute::kWarning);
+}
+
+TEST(ConsoleRender, ServicesBeyondTheThirdAreSummedUpWithThoseInTrouble) {
+  FleetView fleet;
+  for (ServiceId id = 1; id <= 5; ++id) (void)fleet.Observe(Health(id, 100 + id), kArrival);
+  EXPECT_EQ(Draw(fleet, Showing(View::kFleet), 100, 12).Line(3), "+3 more services (0 gone)");
+  (void)fleet.ServiceGone(3, kArrival);
+  HealthRecord stuck = StalledHealth();
+  stuck.service_id = 4;
+  stuck.process_id = 104;
+  (void)fleet.Observe(stuck, kArrival);
+  const MemoryScreen screen = Draw(fleet, Showing(View::kFleet), 100, 12);
+  EXPECT_EQ(screen.Line(1).substr(0, 18), "service 1 up 1h02m");
+  EXPECT_EQ(screen.Line(2).substr(0, 18), "service 2 up 1h02m");
+  EXPECT_EQ(screen.Line(3), "+3 more services (1 gone, 1 stalled)");
+  EXPECT_EQ(screen.AttributeAt(3, 0), Attribute::kWarning);
+}
+
 TEST(ConsoleRender, AlarmListAndEventLogAreNewestFirst) {
   const FleetView fleet = FleetOfThree();
   const MemoryScreen alarms = Draw(fleet, Showing(View::kAlarms), 100, 12);

@@ -12,7 +12,8 @@
 // - aircraft 3: the alarm RECOGNISED as B747 (confidence 0.97) after the final
 //   consultation #4, nominal under B747, feed live.
 // - service 1: up 3723 s, pid 4242, augur 0.1.0, library v3 with 5 models, 3 aircraft,
-//   812.4 samples/s, no error.
+//   812.4 samples/s, no error, its ingest's last turn 0.02 s before the report, a
+//   report every 2 s.
 #pragma once
 
 #include "fleet_view.h"
@@ -129,6 +130,26 @@ inline HealthRecord Health(ServiceId id = 1, std::int32_t pid = 4242) {
   h.library_models_enabled = 5;
   h.aircraft_monitored = 3;
   h.ingest_samples_per_s = 812.4;
+  h.ingest_turn_age_s = 0.02;
+  h.health_period_s = 2;
+  return h;
+}
+
+// Service 1 whose ingest has completed no turn for `ingest_age_s`: it took nothing since.
+inline HealthRecord StalledHealth(double ingest_age_s = 65) {
+  HealthRecord h = Health();
+  h.ingest_turn_age_s = ingest_age_s;
+  h.ingest_samples_per_s = 0;
+  return h;
+}
+
+// Service 1 after refusing 120 samples of aircraft it did not admit, the last of 40001
+// (a flood of new ids).
+inline HealthRecord RefusingHealth() {
+  HealthRecord h = Health();
+  h.new_aircraft_refused = 120;
+  h.last_refused_aircraft_id = 40001;
+  h.last_refused_utc_s = 1767225600 - 1;
   return h;
 }
 

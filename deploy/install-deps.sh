@@ -12,7 +12,8 @@ packages=(
   libprotobuf-dev protobuf-compiler               # idl/*.proto, library exchange files
   libgtest-dev libgmock-dev libbenchmark-dev      # tests/
   libncurses-dev                                  # clients/ console
-  libsystemd-dev                                  # sd_notify readiness of the service
+  libsystemd-dev                                  # sd_notify readiness and watchdog of the service
+  systemd                                         # systemd-analyze: the unit's security score (tests/deploy)
 )
 
 missing=()

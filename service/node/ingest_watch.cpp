@@ -35,7 +35,7 @@ IngestWatch::Judgement IngestWatch::Judge(MonotonicTime last_turn, MonotonicTime
 }
 
 std::optional<MonotonicTime> IngestWatch::next_ping() const {
-  if (!ping_every_) return std::nullopt;
+  if (!ping_every_ || stalled_turn_) return std::nullopt;
   if (!last_ping_) return MonotonicTime{};
   return *last_ping_ + *ping_every_;
 }

@@ -39,7 +39,8 @@ class IngestWatch {
   };
   Judgement Judge(MonotonicTime last_turn, MonotonicTime now);
 
-  // When the next ping is due if ingest keeps turning: the health thread wakes by then.
+  // When the next ping is due, for the health thread to wake by then: nullopt without a
+  // watchdog, and while stalled (none is due until ingest turns again).
   std::optional<MonotonicTime> next_ping() const;
 
  private:

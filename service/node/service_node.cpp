@@ -64,6 +64,7 @@ struct ServiceNode::Impl {
   dds_entity_t reader = 0, telemetry_condition = 0, stop_guard = 0, waitset = 0;
   dds_entity_t alarm_writer = 0, hypotheses_writer = 0, status_writer = 0, health_writer = 0;
 
+  const std::int32_t process_id = static_cast<std::int32_t>(::getpid());
   double up_since_utc_s = WallSeconds();
   double status_budget = 0;       // statuses due but not yet republished
   std::int64_t samples_taken = 0;
@@ -297,7 +298,7 @@ void ServiceNode::Impl::RepublishStatusSlice(Clock::time_point now) {
 HealthFigures ServiceNode::Impl::Figures() const {
   const auto in_use = fleet.library();  // the snapshot the monitors use
   const auto& snapshot = *in_use;
-  return {config.service_id(), static_cast<std::int32_t>(::getpid()), up_since_utc_s, 0, snapshot.version,
+  return {config.service_id(), process_id, up_since_utc_s, 0, snapshot.version,
           static_cast<std::int32_t>(snapshot.models.size()), static_cast<std::int32_t>(snapshot.skipped.size()),
           static_cast<std::int32_t>(fleet.aircraft().size()), 0, fleet.samples_rejected(), errors, last_error,
           last_error_utc_s,

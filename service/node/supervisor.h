@@ -29,7 +29,7 @@ namespace augur::service::node {
 constexpr int kExitCannotStart = 3;
 constexpr int kExitIngestStuck = 4;
 
-// SIGTERM stops the service in under 2 s (a supervisor's stop timeout is not needed).
+// After SIGTERM: so the service stops in under 2 s, stuck or not.
 constexpr auto kIngestStopBound = std::chrono::seconds(1);
 constexpr auto kLingerBound = std::chrono::milliseconds(1500);
 

@@ -55,6 +55,7 @@ TEST(IngestWatch, TheWatchdogIsPingedOncePerPeriodWhileIngestTurnsAndNeverWhileS
   EXPECT_FALSE(stalled.ping);
   EXPECT_NE(stalled.change->find("systemd's watchdog is no longer told the service is alive"), std::string::npos);
   EXPECT_FALSE(watch.Judge(kStart + seconds(7), kStart + seconds(30)).ping);
+  EXPECT_EQ(watch.next_ping(), std::nullopt) << "none is due: the health thread need not wake for one";
   // Turning again, it pings at once: the last ping is long past its period.
   EXPECT_TRUE(watch.Judge(kStart + seconds(31), kStart + seconds(31)).ping);
 }

@@ -167,7 +167,8 @@ std::vector<Line> ServiceLines(const FleetView& fleet, const RenderContext& cont
   }
   if (shown < services.size()) {
     std::string trouble;
-    for (auto [freshness, word] : {std::pair{ServiceFreshness::kGone, "gone"}, std::pair{ServiceFreshness::kStalled, "stalled"},
+    for (auto [freshness, word] : {std::pair{ServiceFreshness::kGone, "gone"},
+                                   std::pair{ServiceFreshness::kStalled, "stalled"},
                                    std::pair{ServiceFreshness::kStale, "stale"}})
       if (not_shown[freshness] > 0 || freshness == ServiceFreshness::kGone)
         trouble += (trouble.empty() ? "" : ", ") + std::to_string(not_shown[freshness]) + " " + word;
@@ -552,8 +553,8 @@ std::vector<Line> DetailLines(const FleetView& fleet, AircraftId aircraft, const
     lines.emplace_back("aircraft " + std::to_string(aircraft) + ": the console knows nothing of it", Attribute::kWarning);
     return lines;
   }
-  for (std::vector<Line> section : {StatusLines(fleet, *a, context), AlarmLines(*a, unicode), HypothesesLines(*a, width, unicode),
-                                    TelemetryLines(fleet, *a, context, width, unicode)}) {
+  for (std::vector<Line> section : {StatusLines(fleet, *a, context), AlarmLines(*a, unicode),
+                                    HypothesesLines(*a, width, unicode), TelemetryLines(fleet, *a, context, width, unicode)}) {
     if (!lines.empty()) lines.emplace_back("");
     lines.insert(lines.end(), std::make_move_iterator(section.begin()), std::make_move_iterator(section.end()));
   }

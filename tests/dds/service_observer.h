@@ -62,8 +62,8 @@ inline SeenStatus Copy(const augur_wire_MonitorStatus& s) {
   return seen;
 }
 inline SeenHealth Copy(const augur_wire_ServiceHealth& h) {
-  return {h.service_id,       h.process_id, h.aircraft_monitored,   h.library_models_enabled, h.library_snapshot_version,
-          h.samples_rejected, h.errors,     h.ingest_samples_per_s, h.ingest_turn_age_s};
+  return {h.service_id, h.process_id, h.aircraft_monitored, h.library_models_enabled, h.library_snapshot_version,
+          h.samples_rejected, h.errors, h.ingest_samples_per_s, h.ingest_turn_age_s};
 }
 
 class ServiceObserver {

@@ -323,7 +323,8 @@ TEST_F(ServiceTest, AChangedLibraryIsReloadedWhileAnAircraftIsWatched) {
 
 TEST_F(ServiceTest, UnderSystemdItReportsReadyOnTheNotifySocket) {
   NotifySocket notify(Path("notify.sock"));
-  ChildProcess service(AUGUR_SERVICE_BIN, {"--library", Library(), "--domain", Domain()}, {{"NOTIFY_SOCKET", notify.path()}});
+  ChildProcess service(AUGUR_SERVICE_BIN, {"--library", Library(), "--domain", Domain()},
+                       {{"NOTIFY_SOCKET", notify.path()}});
   const auto message = notify.Next(std::chrono::seconds(15));
   ASSERT_TRUE(message) << service.Output();
   EXPECT_NE(message->text.find("READY=1"), std::string::npos) << message->text;

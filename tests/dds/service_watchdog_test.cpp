@@ -25,17 +25,16 @@ using Clock = std::chrono::steady_clock;
 
 // systemd's WatchdogSec=1s: the service pings every half of it.
 constexpr auto kWatchdog = milliseconds(1000);
-const auto kStalledAfter = std::chrono::duration_cast<milliseconds>(std::chrono::duration<double>(AUGUR_WIRE_INGEST_STALLED_S));
+const auto kStalledAfter =
+    std::chrono::duration_cast<milliseconds>(std::chrono::duration<double>(AUGUR_WIRE_INGEST_STALLED_S));
 
 class WatchdogTest : public AugurSystemTest {
  protected:
   ChildProcess ServiceUnderSystemd(NotifySocket& notify) {
-    ChildProcess service(AUGUR_SERVICE_BIN,
-                         {"--library", Library(), "--domain", Domain(), "--health-period-s", "0.5"},
-                         {{"NOTIFY_SOCKET", notify.path()},
-                          {"WATCHDOG_USEC", std::to_string(std::chrono::microseconds(kWatchdog).count())}},
-                         Path("service.log"));
-    return service;
+    return ChildProcess(AUGUR_SERVICE_BIN, {"--library", Library(), "--domain", Domain(), "--health-period-s", "0.5"},
+                        {{"NOTIFY_SOCKET", notify.path()},
+                         {"WATCHDOG_USEC", std::to_string(std::chrono::microseconds(kWatchdog).count())}},
+                        Path("service.log"));
   }
   // The time from SIGTERM to the exit, and the exit code.
   std::pair<Clock::duration, std::optional<int>> Terminate(ChildProcess& service, StoppedThread* stuck = nullptr) {
@@ -103,7 +102,8 @@ TEST_F(WatchdogTest, AStuckIngestStopsThePingsHealthSaysHowLongAndSigtermExitsFo
   const auto [took, code] = Terminate(service, std::get<std::unique_ptr<StoppedThread>>(again).get());
   EXPECT_EQ(code, 4) << service.Output();
   EXPECT_LT(took, seconds(2));
-  EXPECT_NE(service.Output().find("ingest did not stop within 1 s of the signal"), std::string::npos) << service.Output();
+  EXPECT_NE(service.Output().find("ingest did not stop within 1 s of the signal"), std::string::npos)
+      << service.Output();
 }
 
 }  // namespace

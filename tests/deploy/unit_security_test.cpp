@@ -19,8 +19,8 @@ TEST(ServiceUnit, SystemdAnalyzeRatesItsExposureAtMostTwoAndAHalf) {
     GTEST_SKIP() << "systemd-analyze is not installed (deploy/install-deps.sh installs systemd)";
   const ToolRun run = RunTool("systemd-analyze", "security --offline=yes " AUGUR_SERVICE_UNIT);
   std::smatch score;
-  ASSERT_TRUE(std::regex_search(run.output, score, std::regex("Overall exposure level for augur-service\\.service: ([0-9.]+)")))
-      << run.output;
+  const std::regex overall("Overall exposure level for augur-service\\.service: ([0-9.]+)");
+  ASSERT_TRUE(std::regex_search(run.output, score, overall)) << run.output;
   EXPECT_LE(std::stod(score[1]), 2.5) << run.output;
 }
 

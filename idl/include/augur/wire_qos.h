@@ -53,6 +53,11 @@ extern "C" {
  * Others are refused and counted (REJECT_TIME_RANGE, REJECT_TIME_JUMP). */
 #define AUGUR_WIRE_MAX_TIME_S 1e10
 #define AUGUR_WIRE_DEFAULT_MAX_TIME_JUMP_S 3600.0
+/* A service whose ingest thread has completed no turn for this long (ServiceHealth
+ * ingest_turn_age_s) is stuck and monitors nothing: it stops telling systemd's watchdog
+ * it is alive, and consoles show it stalled. A turn takes milliseconds, a library
+ * reload or a consultation a fraction of a second. In seconds. */
+#define AUGUR_WIRE_INGEST_STALLED_S 5.0
 
 dds_qos_t* augur_wire_telemetry_qos(void);
 dds_qos_t* augur_wire_alarm_qos(void);

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <iostream>
 #include <optional>
 #include <string>
 #include <thread>
@@ -86,6 +87,7 @@ TEST_F(HostileInputTest, TimesFarAheadOrOutOfRangeAreRefusedWithoutDelayingAnyon
     }
   }
   EXPECT_LT(worst_probe_ms, 100) << "a hostile sample held up the ingest thread";
+  std::cout << "[   INFO   ] the slowest probe after a hostile sample: " << worst_probe_ms << " ms\n";
 
   const auto two = Settled(2, sent_two, 0);
   ASSERT_TRUE(two) << service_->Output();

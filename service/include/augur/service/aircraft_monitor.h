@@ -23,7 +23,7 @@
 // row follow one another as a live feed's do (each after the one before, no further
 // apart than the watch's gap), the last of them is accepted as a restart of the time
 // base: the rows restart as after a gap, a collection starts again, and the event says
-// so. Any other refused sample in between, or an accepted one, ends such a run.
+// so. An accepted sample ends such a run.
 //
 // Thread safety: a monitor is owned by one thread; the library snapshot it holds is
 // immutable and may be shared.

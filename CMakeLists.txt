@@ -29,6 +29,7 @@ endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
+add_subdirectory(base)
 add_subdirectory(idl)
 add_subdirectory(reasoning)
 add_subdirectory(plant)

@@ -1,14 +1,6 @@
-# The vocabulary every component shares: the error type here, the stored protobuf
-# formats and the DDS wire types.
-add_library(augur_status INTERFACE)
-add_library(augur::status ALIAS augur_status)
-target_include_directories(augur_status INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_compile_definitions(augur_status INTERFACE AUGUR_VERSION="${PROJECT_VERSION}")
-# Text from outside made safe to print (augur/printable.h), compiled once; every user of
-# the vocabulary links it, as the tools' error lines and augur/json.h escape with it.
-add_library(augur_printable STATIC printable.cpp include/augur/printable.h)
-target_include_directories(augur_printable PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(augur_status INTERFACE augur_printable)
+# The wire and the stored formats: the protobuf formats (with augur/text_proto.h, their
+# text-format reading) and the DDS wire types (with augur/wire_qos.h, the DDS call
+# helpers and the recording's columns). The common vocabulary is base/'s.
 
 # The stored formats, one target per .proto: the library's exchange format and the
 # service's configuration file. Generated code is compiled without our warnings and
@@ -23,7 +15,8 @@ function(augur_proto_library target proto)
                     IMPORT_DIRS ${CMAKE_CURRENT_SOURCE_DIR}
                     PROTOC_OUT_DIR ${proto_out}/augur/idl)
   target_include_directories(augur_${target} SYSTEM PUBLIC ${proto_out})
-  target_link_libraries(augur_${target} PUBLIC protobuf::libprotobuf)
+  target_include_directories(augur_${target} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_link_libraries(augur_${target} PUBLIC protobuf::libprotobuf augur::base)
   target_compile_options(augur_${target} PRIVATE -w)
 endfunction()
 augur_proto_library(library_proto library.proto)

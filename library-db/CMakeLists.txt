@@ -16,7 +16,7 @@ add_library(augur_library
   src/library_reader.cpp)
 add_library(augur::library ALIAS augur_library)
 target_include_directories(augur_library PUBLIC include PRIVATE src)
-target_link_libraries(augur_library PUBLIC augur::status augur::library_proto augur::reasoning
+target_link_libraries(augur_library PUBLIC augur::base augur::library_proto augur::reasoning
                       PRIVATE SQLite::SQLite3)
 
 # Learning models from recordings and plant scenarios: the only part that needs the plant.

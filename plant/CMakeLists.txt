@@ -33,7 +33,7 @@ add_library(augur_plant
   ${CMAKE_CURRENT_BINARY_DIR}/shipped_aircraft.cpp)
 add_library(augur::plant ALIAS augur_plant)
 target_include_directories(augur_plant PUBLIC include PRIVATE src)
-target_link_libraries(augur_plant PUBLIC augur::status Eigen3::Eigen)
+target_link_libraries(augur_plant PUBLIC augur::base Eigen3::Eigen)
 
 # The Telemetry feed every Augur publisher shares (augur-plant publish, augur-replay in
 # clients/): the writer with its flow control, the pacing, the signals, the shared
@@ -42,7 +42,7 @@ target_link_libraries(augur_plant PUBLIC augur::status Eigen3::Eigen)
 add_library(augur_telemetry_writer STATIC tool/publishing/telemetry_writer.cpp tool/publishing/telemetry_feed.cpp)
 add_library(augur::telemetry_writer ALIAS augur_telemetry_writer)
 target_include_directories(augur_telemetry_writer PUBLIC tool/publishing/include)
-target_link_libraries(augur_telemetry_writer PUBLIC augur::status augur::wire)
+target_link_libraries(augur_telemetry_writer PUBLIC augur::base augur::wire)
 
 # The tool.
 add_executable(augur-plant

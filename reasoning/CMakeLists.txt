@@ -16,4 +16,4 @@ add_library(augur_reasoning
   src/generative_model.cpp)
 add_library(augur::reasoning ALIAS augur_reasoning)
 target_include_directories(augur_reasoning PUBLIC include PRIVATE src)
-target_link_libraries(augur_reasoning PUBLIC augur::status Eigen3::Eigen PRIVATE Threads::Threads)
+target_link_libraries(augur_reasoning PUBLIC augur::base Eigen3::Eigen PRIVATE Threads::Threads)

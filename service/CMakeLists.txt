@@ -18,7 +18,7 @@ add_library(augur_monitor
   src/monitor_settings.cpp)
 add_library(augur::monitor ALIAS augur_monitor)
 target_include_directories(augur_monitor PUBLIC include PRIVATE src)
-target_link_libraries(augur_monitor PUBLIC augur::status augur::reasoning augur::library)
+target_link_libraries(augur_monitor PUBLIC augur::base augur::reasoning augur::library)
 
 # augur-eval: the monitor over seeded plant flights (the only part of service/ that
 # flies the plant).

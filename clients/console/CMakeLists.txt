@@ -19,7 +19,7 @@ add_library(augur_console_model STATIC
   json_report.cpp)
 add_library(augur::console_model ALIAS augur_console_model)
 target_include_directories(augur_console_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(augur_console_model PUBLIC augur::status)
+target_link_libraries(augur_console_model PUBLIC augur::base)
 
 add_library(augur_console_wire STATIC wire_copy.cpp console_subscriber.cpp)
 add_library(augur::console_wire ALIAS augur_console_wire)

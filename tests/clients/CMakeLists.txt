@@ -9,6 +9,6 @@ target_link_libraries(augur_console_tests PRIVATE augur::console_wire GTest::gte
 gtest_discover_tests(augur_console_tests TEST_PREFIX "clients." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 20)
 
 add_executable(augur_console_dds_tests console_dds_test.cpp)
-target_link_libraries(augur_console_dds_tests PRIVATE augur::wire augur::status GTest::gtest_main)
+target_link_libraries(augur_console_dds_tests PRIVATE augur::wire augur::base GTest::gtest_main)
 augur_test_uses_processes(augur_console_dds_tests)
 gtest_discover_tests(augur_console_dds_tests TEST_PREFIX "clients." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 30)

@@ -35,6 +35,7 @@ add_subdirectory(reasoning)
 add_subdirectory(plant)
 add_subdirectory(library-db)
 add_subdirectory(service)
+add_subdirectory(eval)
 add_subdirectory(clients)
 
 if(AUGUR_BUILD_TESTS)

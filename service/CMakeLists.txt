@@ -20,15 +20,6 @@ add_library(augur::monitor ALIAS augur_monitor)
 target_include_directories(augur_monitor PUBLIC include PRIVATE src)
 target_link_libraries(augur_monitor PUBLIC augur::base augur::reasoning augur::library)
 
-# augur-eval: the monitor over seeded plant flights (the only part of service/ that
-# flies the plant).
-add_library(augur_evaluation eval/evaluation.cpp eval/report.cpp eval/svg.cpp)
-add_library(augur::evaluation ALIAS augur_evaluation)
-target_include_directories(augur_evaluation PUBLIC eval)
-target_link_libraries(augur_evaluation PUBLIC augur::monitor augur::library_learning augur::plant Threads::Threads)
-add_executable(augur-eval eval/main.cpp eval/commands.cpp eval/recognize_command.cpp)
-target_link_libraries(augur-eval PRIVATE augur::evaluation)
-
 # augur-service: the DDS node around the monitor (service/node): configuration, the
 # fleet of monitors, the wire messages, the ingest loop. DDS stays in this folder.
 find_package(PkgConfig REQUIRED)

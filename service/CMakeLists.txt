@@ -1,7 +1,8 @@
 find_package(Threads REQUIRED)
 
-# The monitor: a pure state machine per aircraft over timestamped samples (no DDS, no
-# clock), and, as it arrives, the DDS node around it.
+# The core: the per-aircraft monitor, a pure state machine over timestamped samples,
+# and the fleet of monitors with its admission rules. No DDS and no clock: time comes
+# with the samples, and the fleet is handed the monotonic time a sample arrived.
 add_library(augur_monitor
   src/telemetry.cpp
   src/grid_resampler.cpp
@@ -15,16 +16,18 @@ add_library(augur_monitor
   src/augur_score.cpp
   src/excitation.cpp
   src/aircraft_monitor.cpp
-  src/monitor_settings.cpp)
+  src/monitor_settings.cpp
+  src/admission.cpp
+  src/fleet.cpp)
 add_library(augur::monitor ALIAS augur_monitor)
 target_include_directories(augur_monitor PUBLIC include PRIVATE src)
 target_link_libraries(augur_monitor PUBLIC augur::base augur::reasoning augur::library)
 
-# augur-service: the DDS node around the monitor (service/node): configuration, the
-# fleet of monitors, the wire messages, the ingest loop. DDS stays in this folder.
+# augur-service: the DDS edge around the core (service/node): configuration, the wire
+# messages, the ingest loop, the supervisor. DDS stays in this folder.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
-add_library(augur_node node/service_config.cpp node/admission.cpp node/fleet.cpp node/wire_messages.cpp
+add_library(augur_node node/service_config.cpp node/wire_messages.cpp
   node/ingest_watch.cpp node/service_node.cpp)
 add_library(augur::node ALIAS augur_node)
 target_include_directories(augur_node PUBLIC node)

@@ -13,7 +13,7 @@
 #include <mutex>
 #include <utility>
 
-#include "fleet.h"
+#include "augur/service/fleet.h"
 #include "wire_messages.h"
 
 namespace augur::service::node {

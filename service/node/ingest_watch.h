@@ -20,7 +20,7 @@
 #include <optional>
 #include <string>
 
-#include "fleet.h"
+#include "augur/service/fleet.h"
 
 namespace augur::service::node {
 

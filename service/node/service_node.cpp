@@ -16,7 +16,7 @@
 #include "augur/dds_calls.h"
 #include "augur/printable.h"
 #include "augur/wire_qos.h"
-#include "fleet.h"
+#include "augur/service/fleet.h"
 #include "wire_messages.h"
 
 namespace augur::service::node {

@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "augur.h"
-#include "fleet.h"
+#include "augur/service/fleet.h"
 
 namespace augur::service::node {
 

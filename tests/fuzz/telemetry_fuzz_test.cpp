@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-#include "fleet.h"
+#include "augur/service/fleet.h"
 #include "plant_flights.h"
 #include "seeded_fuzz.h"
 

@@ -1,9 +1,9 @@
-// The fleet of monitors (service/node/fleet.h) over the plant's B4 flights (INPT=4,
+// The fleet of monitors (service/include/augur/service/fleet.h, the core) over the plant's B4 flights (INPT=4,
 // CINT=1 s) with the thesis's library learned from the plant: a monitor per aircraft
 // id, the fleet's and the rate limit's refusals, gaps, the feed's states, and what an
 // accident makes the fleet publish. Arrival times come from a manual monotonic clock
 // the tests advance; nothing sleeps.
-#include "fleet.h"
+#include "augur/service/fleet.h"
 
 #include <gtest/gtest.h>
 

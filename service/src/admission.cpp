@@ -1,6 +1,6 @@
-#include "admission.h"
+#include "augur/service/admission.h"
 
-namespace augur::service::node {
+namespace augur::service {
 
 bool RateLimit::Admit(MonotonicTime now) {
   const double capacity = std::max(1.0, rate_hz_);
@@ -33,4 +33,4 @@ void NewAircraftAdmission::Remember(AircraftId aircraft) {
   }
 }
 
-}  // namespace augur::service::node
+}  // namespace augur::service

@@ -42,12 +42,12 @@
 #include <unordered_map>
 #include <vector>
 
-#include "admission.h"
+#include "augur/service/admission.h"
 #include "augur/library/library_reader.h"
 #include "augur/service/aircraft_monitor.h"
 #include "augur/status.h"
 
-namespace augur::service::node {
+namespace augur::service {
 
 enum class FeedState { kLive, kStale, kLost };
 const char* FeedStateName(FeedState feed);
@@ -174,4 +174,4 @@ class Fleet {
   std::int64_t samples_rejected_ = 0;
 };
 
-}  // namespace augur::service::node
+}  // namespace augur::service

@@ -1,9 +1,9 @@
-#include "fleet.h"
+#include "augur/service/fleet.h"
 
 #include <algorithm>
 #include <cmath>
 
-namespace augur::service::node {
+namespace augur::service {
 namespace {
 
 // 1, 10, 100, ...: the occurrences of a rejection worth a log line.
@@ -258,4 +258,4 @@ FleetOutcome Fleet::FeedLost(AircraftId aircraft) {
   return outcome;
 }
 
-}  // namespace augur::service::node
+}  // namespace augur::service

@@ -24,7 +24,7 @@
 
 #include "augur/service/telemetry.h"
 
-namespace augur::service::node {
+namespace augur::service {
 
 using MonotonicTime = std::chrono::steady_clock::time_point;
 
@@ -64,4 +64,4 @@ class NewAircraftAdmission {
   std::uint64_t next_refusal_ = 0;
 };
 
-}  // namespace augur::service::node
+}  // namespace augur::service

@@ -21,7 +21,7 @@ add_library(augur_monitor
   src/fleet.cpp)
 add_library(augur::monitor ALIAS augur_monitor)
 target_include_directories(augur_monitor PUBLIC include PRIVATE src)
-target_link_libraries(augur_monitor PUBLIC augur::base augur::reasoning augur::library)
+target_link_libraries(augur_monitor PUBLIC augur::base augur::reasoning augur::library_model)
 
 # augur-service: the DDS edge around the core (service/node): configuration, the wire
 # messages, the ingest loop, the supervisor. DDS stays in this folder.
@@ -31,7 +31,7 @@ add_library(augur_node node/service_config.cpp node/wire_messages.cpp
   node/ingest_watch.cpp node/service_node.cpp)
 add_library(augur::node ALIAS augur_node)
 target_include_directories(augur_node PUBLIC node)
-target_link_libraries(augur_node PUBLIC augur::monitor augur::wire augur::service_config_proto)
+target_link_libraries(augur_node PUBLIC augur::monitor augur::library augur::wire augur::service_config_proto)
 add_executable(augur-service node/main.cpp node/supervisor.cpp)
 target_link_libraries(augur-service PRIVATE augur::node PkgConfig::SYSTEMD Threads::Threads)
 install(TARGETS augur-service RUNTIME DESTINATION bin)

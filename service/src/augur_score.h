@@ -8,7 +8,7 @@
 #include <optional>
 #include <span>
 
-#include "augur/library/library_reader.h"
+#include "augur/library/snapshot.h"
 #include "augur/service/consultation.h"
 #include "augur/service/telemetry.h"
 #include "augur/status.h"

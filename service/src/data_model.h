@@ -9,7 +9,7 @@
 #include <span>
 #include <vector>
 
-#include "augur/library/library_reader.h"
+#include "augur/library/snapshot.h"
 #include "augur/reasoning/source_model.h"
 #include "augur/service/consultation.h"
 #include "augur/service/telemetry.h"

@@ -36,7 +36,7 @@
 #include <string>
 #include <vector>
 
-#include "augur/library/library_reader.h"
+#include "augur/library/snapshot.h"
 #include "augur/service/consultation.h"
 #include "augur/service/detector.h"
 #include "augur/service/grid_resampler.h"

@@ -22,7 +22,7 @@
 #include <string>
 #include <vector>
 
-#include "augur/library/library_reader.h"
+#include "augur/library/snapshot.h"
 #include "augur/library/priority_rules.h"
 #include "augur/service/telemetry.h"
 #include "augur/status.h"

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "augur/library/library_reader.h"
+#include "augur/library/snapshot.h"
 #include "augur/service/grid_resampler.h"
 #include "augur/service/likelihood_watch.h"
 #include "augur/service/nominal_watch.h"

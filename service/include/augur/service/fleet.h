@@ -43,7 +43,7 @@
 #include <vector>
 
 #include "augur/service/admission.h"
-#include "augur/library/library_reader.h"
+#include "augur/library/snapshot.h"
 #include "augur/service/aircraft_monitor.h"
 #include "augur/status.h"
 

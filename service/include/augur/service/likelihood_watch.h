@@ -16,7 +16,7 @@
 #include <optional>
 #include <vector>
 
-#include "augur/library/library_reader.h"
+#include "augur/library/snapshot.h"
 #include "augur/reasoning/behaviour_table.h"
 #include "augur/service/grid_resampler.h"
 #include "augur/service/model_reader.h"

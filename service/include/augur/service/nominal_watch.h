@@ -16,7 +16,7 @@
 #include <optional>
 #include <vector>
 
-#include "augur/library/library_reader.h"
+#include "augur/library/snapshot.h"
 #include "augur/reasoning/alarm_filter.h"
 #include "augur/reasoning/forecaster.h"
 #include "augur/service/grid_resampler.h"

@@ -14,7 +14,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "augur/library/library_reader.h"
+#include "augur/library/snapshot.h"
 #include "augur/reasoning/behaviour_table.h"
 #include "augur/status.h"
 

@@ -5,7 +5,7 @@ add_executable(augur_console_tests
   console_render_test.cpp
   console_fleet_view_test.cpp
   console_formats_test.cpp)
-target_link_libraries(augur_console_tests PRIVATE augur::console_wire GTest::gtest_main)
+target_link_libraries(augur_console_tests PRIVATE augur::console_view augur::client_wire GTest::gtest_main)
 gtest_discover_tests(augur_console_tests TEST_PREFIX "clients." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 20)
 
 add_executable(augur_console_dds_tests console_dds_test.cpp)

@@ -1,4 +1,4 @@
-// FleetView (clients/console/fleet_view.h): what the console knows, fed plain records
+// FleetView (clients/common/fleet_view.h): what the console knows, fed plain records
 // at fixed times: the fleet's order, events only on change, bounded rings, liveliness.
 #include <gtest/gtest.h>
 

@@ -230,8 +230,8 @@ int RunTrace(const EvalFlight& flight, const library::LibrarySnapshot& library, 
 }
 
 void PrintHelp() {
-  std::cout << kUsage << "\noptions:\n" << cli::FormatOptions(Options()) << "\nknobs of --tune: " << MonitorKnobList()
-            << "\n";
+  std::cout << kUsage << "\noptions:\n" << cli::FormatOptions(Options()) << "\nknobs of --tune (KNOB=VALUE):\n"
+            << MonitorKnobHelp();
 }
 
 int Main(int argc, char** argv) {

@@ -17,6 +17,7 @@ add_library(augur_monitor
   src/excitation.cpp
   src/aircraft_monitor.cpp
   src/monitor_settings.cpp
+  src/setting.cpp
   src/admission.cpp
   src/fleet.cpp)
 add_library(augur::monitor ALIAS augur_monitor)

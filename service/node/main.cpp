@@ -64,7 +64,8 @@ int Main(int argc, char** argv) {
   auto args = cli::Arguments::Parse(options, argc, argv, 1);
   if (!args.ok()) return BadInput(args.status());
   if (args->Has("help")) {
-    std::cout << kUsage << "\noptions:\n" << cli::FormatOptions(options) << "\nknobs of tune: " << MonitorKnobList() << "\n";
+    std::cout << kUsage << "\noptions:\n" << cli::FormatOptions(options) << "\nknobs of tune (KNOB=VALUE):\n"
+              << MonitorKnobHelp();
     return cli::kExitOk;
   }
   if (args->Has("version")) {
@@ -80,6 +81,10 @@ int Main(int argc, char** argv) {
   if (!config.ok()) return BadInput(config.status());
   if (args->Has("check-config")) {
     std::cout << FormatServiceConfig(*config);
+    auto monitor = MonitorConfigFrom(*config);  // valid: LoadServiceConfig checked it
+    if (!monitor.ok()) return BadInput(monitor.status());
+    std::cout << "# the monitor's knobs in effect (tune: \"KNOB=VALUE\" changes one):\n"
+              << MonitorKnobValues(*monitor, "#   ");
     return cli::kExitOk;
   }
 

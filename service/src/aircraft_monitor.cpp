@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "augur/service/monitor_settings.h"
+
 namespace augur::service {
 namespace {
 
@@ -61,20 +63,8 @@ Status MonitorConfig::Validate() const {
   const auto invalid = [](const std::string& what) { return Status::InvalidArgument(what); };
   if (initial_model.empty()) return invalid("the initial model is not named");
   if (detector.thesis.warmup_rows < 1) return invalid("detector.thesis.warmup_rows must be at least 1");
-  const auto& augur = detector.augur;
-  if (augur.warmup_rows < 3) return invalid("detector.augur.warmup_rows must be at least 3");
-  if (adopted_warmup_rows < 3) return invalid("adopted_warmup_rows must be at least 3");
-  if (!(augur.floor > 0 && augur.floor < 1)) return invalid("detector.augur.floor must be in (0, 1)");
-  if (!(augur.prior_weight >= 0) || !std::isfinite(augur.prior_weight))
-    return invalid("detector.augur.prior_weight must be finite and not negative");
-  if (!std::isfinite(augur.drift_bits)) return invalid("detector.augur.drift_bits must be finite");
-  if (!(augur.threshold_bits > 0) || !std::isfinite(augur.threshold_bits))
-    return invalid("detector.augur.threshold_bits must be positive and finite");
-  if (!(consultation.stabilisation_s >= 0) || !std::isfinite(consultation.stabilisation_s))
-    return invalid("consultation.stabilisation_s must not be negative");
-  if (consultation.past_rows < 3) return invalid("consultation.past_rows must be at least 3");
+  AUGUR_RETURN_IF_ERROR(CheckMonitorKnobs(*this));
   if (consultation.future_rows < 1) return invalid("consultation.future_rows must be at least 1");
-  AUGUR_RETURN_IF_ERROR(scoring.Validate());
   if (scoring.min_rows > consultation.past_rows + consultation.future_rows)
     return invalid("scoring.min_rows must not exceed consultation.past_rows + consultation.future_rows");
   if (!(max_gap_s > 0)) return invalid("max_gap_s must be positive");

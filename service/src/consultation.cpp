@@ -8,6 +8,7 @@
 #include "augur/reasoning/alarm_filter.h"
 #include "augur/reasoning/forecaster.h"
 #include "augur/reasoning/model_checks.h"
+#include "augur/service/monitor_settings.h"
 #include "augur_score.h"
 #include "data_model.h"
 
@@ -156,18 +157,9 @@ Result<ConsultationResult> ConsultThesis(std::span<const TelemetrySample> collec
 }
 
 Status AugurScoringConfig::Validate() const {
-  if (!(floor > 0 && floor < 1)) return Status::InvalidArgument("scoring.floor must be in (0, 1)");
-  if (!(level_weight >= 0)) return Status::InvalidArgument("scoring.level_weight must not be negative");
-  if (!std::isfinite(accept_bits)) return Status::InvalidArgument("scoring.accept_bits must be finite");
-  if (!std::isfinite(early_accept_bits)) return Status::InvalidArgument("scoring.early_accept_bits must be finite");
-  if (!(decisive_margin_bits >= 0)) return Status::InvalidArgument("scoring.decisive_margin_bits must not be negative");
-  if (min_rows < 3) return Status::InvalidArgument("scoring.min_rows must be at least 3");
-  if (!(max_operating_shift > 0)) return Status::InvalidArgument("scoring.max_operating_shift must be positive");
-  if (!(stabilisation_s >= 0) || !std::isfinite(stabilisation_s))
-    return Status::InvalidArgument("scoring.stabilisation_s must not be negative");
-  if (!(consult_every_s > 0) || !std::isfinite(consult_every_s))
-    return Status::InvalidArgument("scoring.consult_every_s must be positive");
-  return Status::Ok();
+  MonitorConfig config;  // the knobs are the monitor's; this checks those of its scoring
+  config.scoring = *this;
+  return CheckMonitorKnobs(config, "scoring.");
 }
 
 double SpanForRows(const library::LibrarySnapshot& library, int rows) {

@@ -1,61 +1,61 @@
 #include "augur/service/monitor_settings.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <vector>
 
 namespace augur::service {
-namespace {
 
-// A knob reaches into one of the config's parts; the accessor returns the field.
-struct KnobTarget {
-  std::string_view group;
-  std::string_view name;
-  double* (*real)(MonitorConfig&);
-  int* (*integer)(MonitorConfig&);
-};
+#define AUGUR_KNOB(path) AUGUR_SETTING_MEMBER(MonitorConfig, path)
 
-#define AUGUR_REAL(group, name, path) \
-  KnobTarget { group, name, [](MonitorConfig& c) -> double* { return &c.path; }, nullptr }
-#define AUGUR_INT(group, name, path) \
-  KnobTarget { group, name, nullptr, [](MonitorConfig& c) -> int* { return &c.path; } }
-
-const std::vector<KnobTarget>& Knobs() {
-  static const std::vector<KnobTarget> knobs = {
-      AUGUR_REAL("Detector", "prior_weight", detector.augur.prior_weight),
-      AUGUR_REAL("Detector", "floor", detector.augur.floor),
-      AUGUR_REAL("Detector", "drift_bits", detector.augur.drift_bits),
-      AUGUR_REAL("Detector", "threshold_bits", detector.augur.threshold_bits),
-      AUGUR_INT("Detector", "warmup_rows", detector.augur.warmup_rows),
-      AUGUR_INT("Detector", "adopted_warmup_rows", adopted_warmup_rows),
-      AUGUR_REAL("Scoring", "score_floor", scoring.floor),
-      AUGUR_REAL("Scoring", "level_weight", scoring.level_weight),
-      AUGUR_REAL("Scoring", "accept_bits", scoring.accept_bits),
-      AUGUR_REAL("Scoring", "early_accept_bits", scoring.early_accept_bits),
-      AUGUR_REAL("Scoring", "decisive_margin_bits", scoring.decisive_margin_bits),
-      AUGUR_INT("Scoring", "min_rows", scoring.min_rows),
-      AUGUR_REAL("Scoring", "max_operating_shift", scoring.max_operating_shift),
-      AUGUR_REAL("Scoring", "stabilisation_s", scoring.stabilisation_s),
-      AUGUR_REAL("Scoring", "consult_every_s", scoring.consult_every_s),
-      AUGUR_INT("Thesis", "past_rows", consultation.past_rows),
-      AUGUR_REAL("Thesis", "thesis_stabilisation_s", consultation.stabilisation_s),
+const std::vector<Setting<MonitorConfig>>& MonitorKnobs() {
+  // Group, name, member, unit, range, help. The ranges that take infinity leave the
+  // check to augur-eval --compare's variants (operating point ignored); nobody can
+  // give infinity as KNOB=VALUE.
+  static const std::vector<Setting<MonitorConfig>> knobs = {
+      {"Detector", "prior_weight", AUGUR_KNOB(detector.augur.prior_weight), "", AtLeast(0),
+       "pseudo-windows of training behaviour per input state"},
+      {"Detector", "floor", AUGUR_KNOB(detector.augur.floor), "", Inside(0, 1),
+       "share of probability spread evenly over all levels"},
+      {"Detector", "drift_bits", AUGUR_KNOB(detector.augur.drift_bits), "bits per row", AnyFinite(),
+       "surprise absorbed per row beyond the expected"},
+      {"Detector", "threshold_bits", AUGUR_KNOB(detector.augur.threshold_bits), "bits", MoreThan(0),
+       "accumulated surprise that raises the alarm"},
+      {"Detector", "warmup_rows", AUGUR_KNOB(detector.augur.warmup_rows), "rows", AtLeast(3),
+       "the flight's own past before judging starts"},
+      {"Detector", "adopted_warmup_rows", AUGUR_KNOB(adopted_warmup_rows), "rows", AtLeast(3),
+       "the warm-up of a model adopted after a consultation, from the data collected for it"},
+      {"Scoring", "score_floor", AUGUR_KNOB(scoring.floor), "", Inside(0, 1),
+       "share of probability spread evenly over all levels"},
+      {"Scoring", "level_weight", AUGUR_KNOB(scoring.level_weight), "", OrInfinity(AtLeast(0)),
+       "weight of the recoded levels' divergence in a model's score"},
+      {"Scoring", "accept_bits", AUGUR_KNOB(scoring.accept_bits), "bits per row", AnyFinite(),
+       "a model's score at most this is accepted"},
+      {"Scoring", "early_accept_bits", AUGUR_KNOB(scoring.early_accept_bits), "bits per row", AnyFinite(),
+       "the best model's score that can end a consultation early"},
+      {"Scoring", "decisive_margin_bits", AUGUR_KNOB(scoring.decisive_margin_bits), "bits per row",
+       OrInfinity(AtLeast(0)), "lead over the runner-up that ends a consultation early"},
+      {"Scoring", "min_rows", AUGUR_KNOB(scoring.min_rows), "rows", AtLeast(3),
+       "rows a model needs before it is scored"},
+      {"Scoring", "max_operating_shift", AUGUR_KNOB(scoring.max_operating_shift), "central-level widths",
+       OrInfinity(MoreThan(0)), "how far the watched model's operating point may move before it is ruled out"},
+      {"Scoring", "stabilisation_s", AUGUR_KNOB(scoring.stabilisation_s), "s", AtLeast(0),
+       "after the alarm, before collecting"},
+      {"Scoring", "consult_every_s", AUGUR_KNOB(scoring.consult_every_s), "s", MoreThan(0),
+       "between the sequential consultations"},
+      {"Thesis", "past_rows", AUGUR_KNOB(consultation.past_rows), "rows", AtLeast(3),
+       "the past rows of a consultation's data model (thesis 5.7); with the future rows, the most Augur scores"},
+      {"Thesis", "thesis_stabilisation_s", AUGUR_KNOB(consultation.stabilisation_s), "s", AtLeast(0),
+       "after the alarm, before collecting (thesis 5.6)"},
   };
   return knobs;
 }
 
-#undef AUGUR_REAL
-#undef AUGUR_INT
-
-}  // namespace
+#undef AUGUR_KNOB
 
 Status TuneMonitor(MonitorConfig& config, std::string_view name, double value) {
-  for (const auto& knob : Knobs()) {
-    if (knob.name != name) continue;
-    if (knob.real) return *knob.real(config) = value, Status::Ok();
-    if (value != std::floor(value) || std::abs(value) > 1e9)
-      return Status::InvalidArgument(std::string(name) + " must be an integer of at most 1e9");
-    return *knob.integer(config) = static_cast<int>(value), Status::Ok();
-  }
+  for (const auto& knob : MonitorKnobs())
+    if (knob.name == name) return knob.Set(config, value);
   return Status::InvalidArgument("unknown knob '" + std::string(name) + "' (knobs: " + MonitorKnobList() + ")");
 }
 
@@ -71,10 +71,16 @@ Status TuneMonitor(MonitorConfig& config, std::string_view assignment) {
   return TuneMonitor(config, name, value);
 }
 
+Status CheckMonitorKnobs(const MonitorConfig& config, std::string_view within) {
+  for (const auto& knob : MonitorKnobs())
+    if (knob.member.path.starts_with(within)) AUGUR_RETURN_IF_ERROR(knob.Check(config));
+  return Status::Ok();
+}
+
 std::string MonitorKnobList() {
   std::string out;
   std::string_view group;
-  for (const auto& knob : Knobs()) {
+  for (const auto& knob : MonitorKnobs()) {
     if (knob.group != group) {
       if (!group.empty()) out += ". ";
       group = knob.group;
@@ -83,6 +89,30 @@ std::string MonitorKnobList() {
       out += ", ";
     }
     out += knob.name;
+  }
+  return out;
+}
+
+std::string MonitorKnobHelp() {
+  std::size_t width = 0;
+  for (const auto& knob : MonitorKnobs()) width = std::max(width, knob.name.size());
+  std::string out;
+  std::string_view group;
+  for (const auto& knob : MonitorKnobs()) {
+    if (knob.group != group) out += std::string(group = knob.group) + ":\n";
+    std::string name(knob.name);
+    name.resize(width, ' ');
+    out += "  " + name + "  " + knob.Describe() + "\n";
+  }
+  return out;
+}
+
+std::string MonitorKnobValues(const MonitorConfig& config, std::string_view line_prefix) {
+  std::string out;
+  for (const auto& knob : MonitorKnobs()) {
+    const std::string units = knob.unit.empty() ? "" : " " + std::string(knob.unit);
+    out += std::string(line_prefix) + std::string(knob.name) + "=" + SettingNumber(knob.Of(config)) + " (" +
+           knob.range.Text(knob.unit) + "; default " + SettingNumber(knob.Default()) + units + ")\n";
   }
   return out;
 }

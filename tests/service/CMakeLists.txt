@@ -7,7 +7,8 @@ add_executable(augur_service_tests
   likelihood_watch_test.cpp
   consultation_test.cpp
   excitation_test.cpp
-  aircraft_monitor_test.cpp)
+  aircraft_monitor_test.cpp
+  monitor_settings_test.cpp)
 target_include_directories(augur_service_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_link_libraries(augur_service_tests PRIVATE augur::monitor augur::library_learning augur::plant GTest::gtest_main)
 gtest_discover_tests(augur_service_tests DISCOVERY_TIMEOUT 60)

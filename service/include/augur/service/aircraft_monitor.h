@@ -70,6 +70,8 @@ struct MonitorConfig {
   // after the 200 of a new aircraft's watch).
   int adopted_warmup_rows = 60;
 
+  // The knobs in their ranges (monitor_settings.h), and what no knob reaches: the
+  // initial model named, the other row counts, max_gap_s, max_time_jump_s.
   Status Validate() const;
   // The wait after an alarm before collecting, in the detector's mode.
   double stabilisation_s() const {

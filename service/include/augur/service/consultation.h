@@ -80,6 +80,7 @@ struct AugurScoringConfig {
   double consult_every_s = 60.0;      // between the sequential consultations
   bool scale_excitation = true;       // scale the outputs to the training excitation
 
+  // Its knobs in their ranges (monitor_settings.h), with the errors MonitorConfig::Validate gives.
   Status Validate() const;
 };
 

@@ -33,6 +33,7 @@ add_library(augur_node node/service_config.cpp node/wire_messages.cpp
 add_library(augur::node ALIAS augur_node)
 target_include_directories(augur_node PUBLIC node)
 target_link_libraries(augur_node PUBLIC augur::monitor augur::library augur::wire augur::service_config_proto)
+target_sources(augur_node PRIVATE node/service_settings.cpp)  # the settings' table
 add_executable(augur-service node/main.cpp node/supervisor.cpp)
 target_link_libraries(augur-service PRIVATE augur::node PkgConfig::SYSTEMD Threads::Threads)
 install(TARGETS augur-service RUNTIME DESTINATION bin)

@@ -11,7 +11,7 @@
 
 #include "augur/service/monitor_settings.h"
 #include "augur/text_proto.h"
-#include "augur/wire_qos.h"
+#include "service_settings.h"
 
 extern char** environ;
 
@@ -96,37 +96,29 @@ Result<ServiceConfig> ReadConfigFile(const std::string& path) {
   return ParseTextProto<ServiceConfig>(text, path, "service configuration (text format)", kMaxNesting);
 }
 
-std::string Number(double value) {
-  char buffer[32];
-  const auto [end, error] = std::to_chars(buffer, buffer + sizeof buffer, value);
-  return std::string(buffer, end);
-}
-
-// `value` of `field` within low..high.
-Status InRange(const char* field, double value, double low, double high, std::string_view unit = "") {
-  if (value >= low && value <= high) return Status::Ok();
-  return Status::InvalidArgument(std::string(field) + " must be " + Number(low) + ".." + Number(high) +
-                                 std::string(unit) + " (is " + Number(value) + ")");
+// A numeric field's value, whichever its type (the table's test keeps them int32 or double).
+double NumberOf(const ServiceConfig& config, const FieldDescriptor* field) {
+  const auto* reflection = config.GetReflection();
+  return field->cpp_type() == FieldDescriptor::CPPTYPE_INT32 ? reflection->GetInt32(config, field)
+                                                             : reflection->GetDouble(config, field);
 }
 
 }  // namespace
 
 ServiceConfig DefaultServiceConfig() {
   ServiceConfig config;
-  config.set_domain(0);
-  config.set_service_id(1);
-  config.set_mode("augur");
-  config.set_initial_model("B4");
-  config.set_stale_after_s(10);
-  config.set_status_period_s(5);
-  config.set_health_period_s(2);
-  config.set_library_poll_s(2);
-  config.set_max_aircraft(20000);
-  config.set_max_aircraft_rate_hz(5000);
-  config.set_forget_after_s(3600);
-  config.set_max_time_jump_s(MonitorConfig{}.max_time_jump_s);
-  config.set_max_new_aircraft_rate_hz(100);
-  config.set_forget_unproven_after_s(30);
+  const auto* descriptor = ServiceConfig::descriptor();
+  const auto* reflection = config.GetReflection();
+  for (const auto& setting : NumericSettings()) {  // each names a field of its type (config_test)
+    const FieldDescriptor* field = descriptor->FindFieldByName(std::string(setting.name));
+    if (field->cpp_type() == FieldDescriptor::CPPTYPE_INT32)
+      reflection->SetInt32(&config, field, static_cast<std::int32_t>(setting.Default()));
+    else
+      reflection->SetDouble(&config, field, setting.Default());
+  }
+  for (const auto& setting : TextSettings())
+    if (setting.default_value)
+      reflection->SetString(&config, descriptor->FindFieldByName(std::string(setting.name)), setting.default_value());
   return config;
 }
 
@@ -144,7 +136,7 @@ const std::vector<cli::Option>& ConfigOptions() {
                                                          : field->is_repeated()                   ? "A,B"
                                                                                                   : "TEXT");
       const std::string& help =
-          texts.emplace_back(field->options().GetExtension(v1::help) + " [" + EnvironmentName(field->name()) + "]");
+          texts.emplace_back(SettingHelp(field->name()) + " [" + EnvironmentName(field->name()) + "]");
       list.push_back({name, value_name, help, field->is_repeated()});
     }
     return list;
@@ -237,30 +229,15 @@ Status ValidateServiceConfig(const ServiceConfig& config) {
   if (config.library().empty())
     return Status::InvalidArgument("library is required: the mask library's file (--library, AUGUR_LIBRARY or "
                                    "`library:` in the configuration file)");
-  AUGUR_RETURN_IF_ERROR(InRange("domain", config.domain(), 0, 232));
-  AUGUR_RETURN_IF_ERROR(InRange("service_id", config.service_id(), 0, 2147483647));
+  const auto* descriptor = ServiceConfig::descriptor();
+  for (int i = 0; i < descriptor->field_count(); ++i) {
+    const FieldDescriptor* field = descriptor->field(i);
+    if (const auto* setting = FindNumericSetting(field->name()))
+      AUGUR_RETURN_IF_ERROR(setting->CheckValue(NumberOf(config, field)));
+  }
   for (const auto& partition : config.partitions())
     if (partition.empty() || partition.size() > 256)
       return Status::InvalidArgument("partitions: a partition name has 1..256 characters");
-  const double deadline_s = static_cast<double>(AUGUR_WIRE_TELEMETRY_DEADLINE) / 1e9;
-  if (config.stale_after_s() < deadline_s)
-    return Status::InvalidArgument("stale_after_s must be at least the Telemetry deadline the publishers offer, " +
-                                   Number(deadline_s) + " s (is " + Number(config.stale_after_s()) + ")");
-  AUGUR_RETURN_IF_ERROR(InRange("stale_after_s", config.stale_after_s(), deadline_s, 86400, " s"));
-  AUGUR_RETURN_IF_ERROR(InRange("status_period_s", config.status_period_s(), 0.05, 3600, " s"));
-  AUGUR_RETURN_IF_ERROR(InRange("health_period_s", config.health_period_s(), 0.05, 3600, " s"));
-  AUGUR_RETURN_IF_ERROR(InRange("library_poll_s", config.library_poll_s(), 0.05, 3600, " s"));
-  AUGUR_RETURN_IF_ERROR(InRange("max_aircraft", config.max_aircraft(), 1, 1000000));
-  AUGUR_RETURN_IF_ERROR(InRange("max_aircraft_rate_hz", config.max_aircraft_rate_hz(), 0.01, 1e9, " Hz"));
-  // Independent of stale_after_s: an aircraft may be forgotten before it would be stale.
-  constexpr double kMonth_s = 30 * 86400.0;
-  for (const auto& [field, forget] : {std::pair{"forget_after_s", config.forget_after_s()},
-                                      std::pair{"forget_unproven_after_s", config.forget_unproven_after_s()}})
-    if (forget != 0 && !(forget >= deadline_s && forget <= kMonth_s))
-      return Status::InvalidArgument(std::string(field) + " must be 0 (never) or " + Number(deadline_s) + ".." +
-                                     Number(kMonth_s) + " s (is " + Number(forget) + ")");
-  AUGUR_RETURN_IF_ERROR(InRange("max_new_aircraft_rate_hz", config.max_new_aircraft_rate_hz(), 0.01, 1e9, " Hz"));
-  AUGUR_RETURN_IF_ERROR(InRange("max_time_jump_s", config.max_time_jump_s(), 1, kMaxTime_s, " s"));
   auto monitor = MonitorConfigFrom(config);
   return monitor.ok() ? Status::Ok() : monitor.status();
 }
@@ -289,7 +266,7 @@ std::string FormatServiceConfig(const ServiceConfig& config) {
   std::string out;
   for (int i = 0; i < descriptor->field_count(); ++i) {
     const FieldDescriptor* field = descriptor->field(i);
-    out += "# " + field->options().GetExtension(v1::help) + "\n";
+    out += "# " + SettingHelp(field->name()) + "\n";
     const int count = field->is_repeated() ? reflection->FieldSize(config, field) : reflection->HasField(config, field);
     if (count == 0) out += "# " + field->name() + ": (none)\n";
     for (int k = 0; k < count; ++k) {

@@ -1,8 +1,9 @@
 // The configuration of augur-service: idl/service_config.proto's ServiceConfig, read
 // from a text-format file, then AUGUR_<FIELD> environment variables, then --<field>
 // flags, each layer overriding the one before field by field (a repeated field given
-// in a layer replaces the earlier layers' list). The proto's `help` option is the one
-// description of every setting: the flags, the variables and --help come from it.
+// in a layer replaces the earlier layers' list). The flags and the variables are the
+// proto's fields; each field's default, range, unit and help are its row of the
+// settings' table (service_settings.h).
 //
 // Thread safety: pure functions.
 #pragma once

@@ -8,6 +8,8 @@ target_include_directories(augur_node_tests PRIVATE
   ${PROJECT_SOURCE_DIR}/tests/service
   ${PROJECT_SOURCE_DIR}/tests/library
   ${PROJECT_SOURCE_DIR}/tests/support)
+target_compile_definitions(augur_node_tests PRIVATE
+  AUGUR_EXAMPLE_CONFIG="${PROJECT_SOURCE_DIR}/deploy/augur-service.conf")
 target_link_libraries(augur_node_tests PRIVATE
   augur::node augur::library_learning augur::plant GTest::gtest_main)
 gtest_discover_tests(augur_node_tests TEST_PREFIX "node." DISCOVERY_TIMEOUT 60)

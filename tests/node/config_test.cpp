@@ -14,7 +14,9 @@
 #include <string>
 #include <vector>
 
+#include "augur/service/monitor_settings.h"
 #include "augur/wire_qos.h"
+#include "service_settings.h"
 
 namespace augur::service::node {
 namespace {
@@ -65,7 +67,7 @@ bool Contains(const std::string& text, const std::string& part) { return text.fi
 // ---- the layers ----------------------------------------------------------------
 
 TEST(ServiceConfig, DefaultsAreTheProtosDocumentedValues) {
-  // The defaults the proto's help texts promise.
+  // The defaults the help texts promise.
   const ServiceConfig defaults = DefaultServiceConfig();
   EXPECT_FALSE(defaults.has_library());  // required, no default
   EXPECT_EQ(defaults.domain(), 0);
@@ -425,8 +427,120 @@ TEST(ServiceConfig, HelpNamesEveryFieldsFlagAndEnvironmentVariable) {
     EXPECT_TRUE(Contains(help, "--" + std::string(expected[i].flag) + " ")) << help;
     EXPECT_TRUE(Contains(help, "[" + std::string(expected[i].variable) + "]")) << help;
   }
-  // The proto's help text is the flag's.
+  // The settings table's help, with the range and the default, is the flag's.
   EXPECT_TRUE(Contains(help, "DDS domain id, 0..232 (default 0) [AUGUR_DOMAIN]")) << help;
+}
+
+
+// ---- the settings' table -----------------------------------------------------------
+
+using google::protobuf::FieldDescriptor;
+
+TEST(ServiceSettings, EveryFieldOfTheProtoHasOneRowOfItsTypeAndEveryRowAField) {
+  const auto* descriptor = ServiceConfig::descriptor();
+  for (int i = 0; i < descriptor->field_count(); ++i) {
+    const FieldDescriptor* field = descriptor->field(i);
+    SCOPED_TRACE(field->name());
+    const auto* number = FindNumericSetting(field->name());
+    const auto* text = FindTextSetting(field->name());
+    ASSERT_TRUE((number != nullptr) != (text != nullptr)) << "a field needs exactly one row";
+    if (number) {
+      EXPECT_FALSE(field->is_repeated());
+      EXPECT_EQ(field->cpp_type(),
+                number->integer() ? FieldDescriptor::CPPTYPE_INT32 : FieldDescriptor::CPPTYPE_DOUBLE);
+    } else {
+      EXPECT_EQ(field->cpp_type(), FieldDescriptor::CPPTYPE_STRING);
+      EXPECT_TRUE(!text->default_value || !field->is_repeated()) << "a list has no default";
+    }
+  }
+  for (const auto& setting : NumericSettings())
+    EXPECT_NE(descriptor->FindFieldByName(std::string(setting.name)), nullptr) << setting.name;
+  for (const auto& setting : TextSettings())
+    EXPECT_NE(descriptor->FindFieldByName(std::string(setting.name)), nullptr) << setting.name;
+  EXPECT_EQ(NumericSettings().size() + TextSettings().size(), static_cast<std::size_t>(descriptor->field_count()));
+}
+
+TEST(ServiceSettings, TheRowsComeInTheProtosOrder) {
+  // The help and --check-config list the fields in the proto's order; the tables read alike.
+  const auto* descriptor = ServiceConfig::descriptor();
+  std::size_t number = 0, text = 0;
+  for (int i = 0; i < descriptor->field_count(); ++i) {
+    const std::string& name = descriptor->field(i)->name();
+    if (number < NumericSettings().size() && NumericSettings()[number].name == name)
+      ++number;
+    else if (text < TextSettings().size() && TextSettings()[text].name == name)
+      ++text;
+    else
+      ADD_FAILURE() << name << " out of order";
+  }
+}
+
+TEST(ServiceSettings, EveryDefaultLiesWithinItsRange) {
+  for (const auto& setting : NumericSettings()) {
+    SCOPED_TRACE(std::string(setting.name));
+    EXPECT_LE(setting.range.low, setting.Default());
+    EXPECT_LE(setting.Default(), setting.range.high);
+    EXPECT_TRUE(setting.CheckValue(setting.Default()).ok()) << setting.CheckValue(setting.Default()).message();
+  }
+}
+
+TEST(ServiceSettings, TheDefaultsAreTheInitialisersOfWhatTheServiceRuns) {
+  // One default each: the fleet's and the monitor's own, not a copy.
+  const ServiceConfig defaults = DefaultServiceConfig();
+  const FleetConfig fleet;
+  EXPECT_EQ(defaults.stale_after_s(), fleet.stale_after_s);
+  EXPECT_EQ(defaults.forget_after_s(), fleet.forget_after_s);
+  EXPECT_EQ(defaults.max_aircraft(), fleet.max_aircraft);
+  EXPECT_EQ(defaults.max_aircraft_rate_hz(), fleet.max_aircraft_rate_hz);
+  EXPECT_EQ(defaults.max_new_aircraft_rate_hz(), fleet.max_new_aircraft_rate_hz);
+  EXPECT_EQ(defaults.forget_unproven_after_s(), fleet.forget_unproven_after_s);
+  EXPECT_EQ(defaults.max_time_jump_s(), MonitorConfig{}.max_time_jump_s);
+  EXPECT_EQ(defaults.initial_model(), MonitorConfig{}.initial_model);
+  EXPECT_EQ(defaults.mode(), DecisionModeName(MonitorConfig{}.detector.mode));
+  EXPECT_EQ(defaults.status_period_s(), ServiceSettings{}.status_period_s);
+}
+
+TEST(ServiceSettings, AValueOutOfRangeNamesTheFieldTheRangeAndTheUnit) {
+  EXPECT_EQ(ErrorOf({std::nullopt, With(kWithLibrary, "AUGUR_STATUS_PERIOD_S", "0.01"), nullptr}),
+            "status_period_s must be 0.05..3600 s (is 0.01) [set by AUGUR_STATUS_PERIOD_S]");
+  EXPECT_EQ(ErrorOf({std::nullopt, With(kWithLibrary, "AUGUR_MAX_NEW_AIRCRAFT_RATE_HZ", "0"), nullptr}),
+            "max_new_aircraft_rate_hz must be 0.01..1e+09 Hz (is 0) [set by AUGUR_MAX_NEW_AIRCRAFT_RATE_HZ]");
+  EXPECT_EQ(ErrorOf({std::nullopt, With(kWithLibrary, "AUGUR_MAX_TIME_JUMP_S", "0.5"), nullptr}),
+            "max_time_jump_s must be 1..1e+10 s (is 0.5) [set by AUGUR_MAX_TIME_JUMP_S]");
+  EXPECT_EQ(ErrorOf({std::nullopt, With(kWithLibrary, "AUGUR_STALE_AFTER_S", "5"), nullptr}),
+            "stale_after_s must be at least the Telemetry deadline the publishers offer, 10 s (is 5) "
+            "[set by AUGUR_STALE_AFTER_S]");
+  // A tuned knob out of range: its name, member, range and unit, under tune.
+  EXPECT_EQ(ErrorOf({std::nullopt, With(kWithLibrary, "AUGUR_TUNE", "threshold_bits=0"), nullptr}),
+            "tune: threshold_bits (detector.augur.threshold_bits) must be more than 0 bits (is 0) [set by AUGUR_TUNE]");
+}
+
+TEST(ServiceSettings, TheHelpOfEveryFieldSaysItsRangeAndDefault) {
+  const std::string help = cli::FormatOptions(ConfigOptions());
+  for (const auto& setting : NumericSettings()) {
+    SCOPED_TRACE(std::string(setting.name));
+    EXPECT_TRUE(Contains(help, setting.Describe() + " [")) << help;
+    EXPECT_TRUE(Contains(setting.Describe(), setting.range.Text(setting.unit)));
+    EXPECT_TRUE(Contains(setting.Describe(), "(default " + SettingNumber(setting.Default())));
+  }
+  EXPECT_TRUE(
+      Contains(help, "STALE; at least the Telemetry deadline, 10..86400 s (default 10 s) [AUGUR_STALE_AFTER_S]"))
+      << help;
+  EXPECT_TRUE(Contains(help, "0 (never) or 10..2592000 s (default 3600 s) [AUGUR_FORGET_AFTER_S]")) << help;
+  EXPECT_TRUE(Contains(help, "(default augur) [AUGUR_MODE]")) << help;
+  EXPECT_TRUE(Contains(help, "(default B4) [AUGUR_INITIAL_MODEL]")) << help;
+  // --check-config prints the same line above each field.
+  const std::string printed = FormatServiceConfig(DefaultServiceConfig());
+  EXPECT_TRUE(Contains(printed, "# " + SettingHelp("stale_after_s") + "\nstale_after_s: 10\n")) << printed;
+}
+
+TEST(ServiceSettings, TheExampleConfigurationLoadsAndSetsTheDefaults) {
+  // deploy/augur-service.conf shows the settings at their defaults: they agree with the table.
+  auto example = LoadServiceConfig({AUGUR_EXAMPLE_CONFIG, {}, nullptr});
+  ASSERT_TRUE(example.ok()) << example.status().message();
+  ServiceConfig expected = DefaultServiceConfig();
+  expected.set_library(example->library());
+  EXPECT_TRUE(google::protobuf::util::MessageDifferencer::Equals(*example, expected)) << example->DebugString();
 }
 
 }  // namespace

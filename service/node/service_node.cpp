@@ -10,6 +10,7 @@
 #include <ctime>
 #include <optional>
 #include <thread>
+#include <variant>
 #include <vector>
 
 #include "augur.h"
@@ -112,7 +113,7 @@ struct ServiceNode::Impl {
   void Publish(const FleetOutcome& outcome);
   void Unregister(const Forgotten& aircraft);
   void Unregister(dds_entity_t writer, const void* key, const char* topic);
-  void WriteStatus(const AircraftRecord& record, Clock::time_point now);
+  void Write(const Publication& p, Clock::time_point now);
   HealthFigures Figures() const;
   void HandReport() { board.Hand({Figures(), samples_taken, Clock::now()}); }
   void RepublishStatusSlice(Clock::time_point now);
@@ -245,33 +246,27 @@ void ServiceNode::Impl::Publish(const FleetOutcome& outcome) {
   for (const auto& line : outcome.log) LogLine(line);
   if (outcome.error) Error(*outcome.error);
   for (const Forgotten& aircraft : outcome.forgotten) Unregister(aircraft);
-  for (const Publication& p : outcome.publish) {
-    const AircraftRecord* record = fleet.Find(p.aircraft);
-    if (!record) continue;
-    switch (p.topic) {
-      case Publication::Topic::kAlarm: {
-        const AlarmMessage message(p.aircraft, record->alarm, mode);
-        Write(alarm_writer, &message.sample(), "Alarm");
-        break;
-      }
-      case Publication::Topic::kHypotheses: {
-        const HypothesesMessage message(p.aircraft, record->consultations, record->hypotheses_time_s,
-                                        *record->hypotheses, mode, *fleet.library());
-        Write(hypotheses_writer, &message.sample(), "Hypotheses");
-        // Only the latest consultation stays an instance: late consoles get it alone.
-        if (record->consultations > 1) {
-          augur_wire_Hypotheses older{};
-          older.aircraft_id = p.aircraft;
-          older.consultation = record->consultations - 1;
-          if (dds_return_t rc = dds_unregister_instance(hypotheses_writer, &older); rc < 0)
-            Error(DdsError("unregistering an older Hypotheses instance", rc));
-        }
-        break;
-      }
-      case Publication::Topic::kStatus:
-        WriteStatus(*record, Clock::now());
-        break;
+  for (const Publication& p : outcome.publish) Write(p, Clock::now());
+}
+
+void ServiceNode::Impl::Write(const Publication& p, Clock::time_point now) {
+  if (const auto* alarm = std::get_if<AlarmRecord>(&p.record)) {
+    const AlarmMessage message(p.aircraft, *alarm, mode);
+    Write(alarm_writer, &message.sample(), "Alarm");
+  } else if (const auto* hypotheses = std::get_if<HypothesesRecord>(&p.record)) {
+    const HypothesesMessage message(p.aircraft, *hypotheses, mode);
+    Write(hypotheses_writer, &message.sample(), "Hypotheses");
+    // Only the latest consultation stays an instance: late consoles get it alone.
+    if (hypotheses->consultation > 1) {
+      augur_wire_Hypotheses older{};
+      older.aircraft_id = p.aircraft;
+      older.consultation = hypotheses->consultation - 1;
+      if (dds_return_t rc = dds_unregister_instance(hypotheses_writer, &older); rc < 0)
+        Error(DdsError("unregistering an older Hypotheses instance", rc));
     }
+  } else {
+    const StatusMessage message(p.aircraft, std::get<StatusRecord>(p.record), config.service_id(), mode, now);
+    Write(status_writer, &message.sample(), "MonitorStatus");
   }
 }
 
@@ -297,18 +292,13 @@ void ServiceNode::Impl::Unregister(dds_entity_t writer, const void* key, const c
     Error(DdsError(std::string("unregistering a forgotten aircraft's ") + topic, rc));
 }
 
-void ServiceNode::Impl::WriteStatus(const AircraftRecord& record, Clock::time_point now) {
-  const StatusMessage message(record, config.service_id(), mode, now);
-  Write(status_writer, &message.sample(), "MonitorStatus");
-}
-
 void ServiceNode::Impl::RepublishStatusSlice(Clock::time_point now) {
   // The share of the fleet due in this slice, its fraction carried to the next.
   status_budget += std::chrono::duration<double>(kStatusSlice).count() / config.status_period_s() *
                    static_cast<double>(fleet.order().size());
   const auto count = std::min(fleet.order().size(), static_cast<std::size_t>(status_budget));
   status_budget -= static_cast<double>(count);
-  for (const AircraftId id : fleet.NextToRepublish(count)) WriteStatus(*fleet.Find(id), now);
+  for (const Publication& p : fleet.StatusRound(count)) Write(p, now);
 }
 
 // The figures of ServiceHealth that the ingest thread knows; those left 0 are the
@@ -465,7 +455,7 @@ Status ServiceNode::Run() {
   }
   // Stopping: every aircraft's last word (the health thread publishes the last health).
   now = Clock::now();
-  for (const auto& [id, record] : s.fleet.aircraft()) s.WriteStatus(record, now);
+  for (const Publication& p : s.fleet.AllStatuses()) s.Write(p, now);
   s.HandReport();
   return Status::Ok();
 }

@@ -111,12 +111,11 @@ AlarmMessage::AlarmMessage(AircraftId aircraft, const AlarmRecord& alarm, Decisi
                      outputs_.data(), false};
 }
 
-HypothesesMessage::HypothesesMessage(AircraftId aircraft, int consultation, double time_s,
-                                     const ConsultationResult& result, DecisionMode mode,
-                                     const library::LibrarySnapshot& library) {
+HypothesesMessage::HypothesesMessage(AircraftId aircraft, const HypothesesRecord& hypotheses, DecisionMode mode) {
+  const ConsultationResult& result = hypotheses.result;
   sample_.aircraft_id = aircraft;
-  sample_.consultation = consultation;
-  sample_.time_s = time_s;
+  sample_.consultation = hypotheses.consultation;
+  sample_.time_s = hypotheses.time_s;
   sample_.mode = WireMode(mode);
   sample_.complete = result.complete;
   sample_.recognised = result.recognised.has_value();
@@ -149,31 +148,29 @@ HypothesesMessage::HypothesesMessage(AircraftId aircraft, int consultation, doub
     h.excitation_factor = e.excitation_factor;
     h.alarms = e.alarms;
     h.error_sum_levels = e.error_sum;
-    if (const auto* loaded = library.Find(e.model)) CopyText(h.strategy, loaded->stored.strategy().text());
+    if (i < hypotheses.strategies.size()) CopyText(h.strategy, hypotheses.strategies[i]);
   }
   sample_.ranked = {static_cast<std::uint32_t>(listed), static_cast<std::uint32_t>(listed), ranked_.data(), false};
 }
 
-StatusMessage::StatusMessage(const AircraftRecord& record, std::int32_t service_id, DecisionMode mode,
-                             MonotonicTime now) {
-  const AircraftMonitor& m = record.monitor;
-  sample_.aircraft_id = m.aircraft();
+StatusMessage::StatusMessage(AircraftId aircraft, const StatusRecord& status, std::int32_t service_id,
+                             DecisionMode mode, MonotonicTime now) {
+  sample_.aircraft_id = aircraft;
   sample_.service_id = service_id;
-  sample_.state = static_cast<augur_wire_MonitorState>(m.state());
-  sample_.state_since_s = record.state_since_s;
+  sample_.state = static_cast<augur_wire_MonitorState>(status.state);
+  sample_.state_since_s = status.state_since_s;
   sample_.mode = WireMode(mode);
-  CopyText(sample_.current_model, m.current_model());
-  sample_.samples_seen = m.samples_seen();
+  CopyText(sample_.current_model, status.current_model);
+  sample_.samples_seen = status.samples_seen;
   std::uint32_t n = 0;
-  for (RejectCause cause : {RejectCause::kNonFinite, RejectCause::kNotIncreasing, RejectCause::kWrongAircraft,
-                            RejectCause::kNotALevel, RejectCause::kTimeJump, RejectCause::kTimeRange})
-    if (m.rejected(cause) > 0) rejected_[n++] = {WireCause(cause), m.rejected(cause)};
-  if (record.refused_rate > 0) rejected_[n++] = {augur_wire_REJECT_RATE, record.refused_rate};
+  for (const auto& [cause, samples] : status.rejected)  // in the monitor's order of its causes
+    if (samples > 0) rejected_[n++] = {WireCause(cause), samples};
+  if (status.refused_rate > 0) rejected_[n++] = {augur_wire_REJECT_RATE, status.refused_rate};
   sample_.rejected = {n, n, rejected_.data(), false};
-  sample_.gaps = record.gaps;
-  sample_.last_sample_time_s = m.last_sample_time_s().value_or(0);
-  sample_.feed = static_cast<augur_wire_FeedState>(record.feed);
-  sample_.data_age_s = std::chrono::duration<double>(now - record.last_arrival).count();
+  sample_.gaps = status.gaps;
+  sample_.last_sample_time_s = status.last_sample_time_s.value_or(0);
+  sample_.feed = static_cast<augur_wire_FeedState>(status.feed);
+  sample_.data_age_s = std::chrono::duration<double>(now - status.last_arrival).count();
 }
 
 augur_wire_ServiceHealth HealthSample(const HealthFigures& f) {

@@ -1,6 +1,7 @@
 // The service's side of the wire: a Telemetry sample read into the monitor's
 // TelemetrySample, and the Alarm, Hypotheses, MonitorStatus and ServiceHealth samples
-// built from the fleet's records (idl/augur.idl).
+// built from the records a Publication carries (augur/service/publication.h) and the
+// health's figures (idl/augur.idl).
 //
 // A message object owns the storage its sample's sequences point into, so it is
 // neither copied nor moved; build it, write its sample(), let it go. Texts longer than
@@ -15,7 +16,7 @@
 #include <vector>
 
 #include "augur.h"
-#include "augur/service/fleet.h"
+#include "augur/service/publication.h"
 
 namespace augur::service::node {
 
@@ -35,8 +36,7 @@ class AlarmMessage {
 
 class HypothesesMessage {
  public:
-  HypothesesMessage(AircraftId aircraft, int consultation, double time_s, const ConsultationResult& result,
-                    DecisionMode mode, const library::LibrarySnapshot& library);
+  HypothesesMessage(AircraftId aircraft, const HypothesesRecord& hypotheses, DecisionMode mode);
   HypothesesMessage(const HypothesesMessage&) = delete;
   HypothesesMessage& operator=(const HypothesesMessage&) = delete;
   const augur_wire_Hypotheses& sample() const { return sample_; }
@@ -49,7 +49,9 @@ class HypothesesMessage {
 
 class StatusMessage {
  public:
-  StatusMessage(const AircraftRecord& record, std::int32_t service_id, DecisionMode mode, MonotonicTime now);
+  // The data's age is `now` less the status's last arrival.
+  StatusMessage(AircraftId aircraft, const StatusRecord& status, std::int32_t service_id, DecisionMode mode,
+                MonotonicTime now);
   StatusMessage(const StatusMessage&) = delete;
   StatusMessage& operator=(const StatusMessage&) = delete;
   const augur_wire_MonitorStatus& sample() const { return sample_; }

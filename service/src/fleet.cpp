@@ -48,6 +48,58 @@ std::vector<std::string> Fleet::OutputFields(const std::string& model) const {
   return fields;
 }
 
+Publication::Topic Publication::topic() const {
+  if (std::holds_alternative<AlarmRecord>(record)) return Topic::kAlarm;
+  if (std::holds_alternative<HypothesesRecord>(record)) return Topic::kHypotheses;
+  return Topic::kStatus;
+}
+
+HypothesesRecord HypothesesOf(int consultation, double time_s, ConsultationResult result,
+                              const library::LibrarySnapshot& library) {
+  std::vector<std::string> strategies;
+  for (const ModelEvidence& e : result.ranked) {
+    const auto* loaded = library.Find(e.model);
+    strategies.push_back(loaded ? loaded->stored.strategy().text() : "");
+  }
+  return {consultation, time_s, std::move(result), std::move(strategies)};
+}
+
+StatusRecord StatusOf(const AircraftRecord& record) {
+  const AircraftMonitor& m = record.monitor;
+  return {m.state(),   record.state_since_s, m.current_model(),      m.samples_seen(), m.rejected(),
+          record.refused_rate, record.gaps,    m.last_sample_time_s(), record.feed,      record.last_arrival};
+}
+
+Publication Fleet::PublicationOf(Publication::Topic topic, const AircraftRecord& record) const {
+  const AircraftId id = record.monitor.aircraft();
+  switch (topic) {
+    case Publication::Topic::kAlarm: return {id, record.alarm};
+    case Publication::Topic::kHypotheses:
+      return {id, HypothesesOf(record.consultations, record.hypotheses_time_s, *record.hypotheses, *library_)};
+    case Publication::Topic::kStatus: break;
+  }
+  return {id, StatusOf(record)};
+}
+
+FleetOutcome Fleet::Done(FleetOutcome outcome) {
+  for (const auto& [topic, id] : asked_)
+    if (const AircraftRecord* record = Find(id)) outcome.publish.push_back(PublicationOf(topic, *record));
+  asked_.clear();
+  return outcome;
+}
+
+std::vector<Publication> Fleet::StatusRound(std::size_t count) {
+  std::vector<Publication> due;
+  for (const AircraftId id : NextToRepublish(count)) due.push_back(PublicationOf(Publication::Topic::kStatus, *Find(id)));
+  return due;
+}
+
+std::vector<Publication> Fleet::AllStatuses() const {
+  std::vector<Publication> all;
+  for (const auto& [id, record] : aircraft_) all.push_back(PublicationOf(Publication::Topic::kStatus, record));
+  return all;
+}
+
 const AircraftRecord* Fleet::Find(AircraftId aircraft) const {
   const auto it = aircraft_.find(aircraft);
   return it == aircraft_.end() ? nullptr : &it->second;
@@ -113,15 +165,15 @@ AircraftRecord* Fleet::Start(const TelemetrySample& sample, MonotonicTime arrive
   order_.push_back(id);
   outcome.log.push_back(Prefix(id) + "new aircraft, watching with " + config_.monitor.initial_model + " (" +
                         std::to_string(aircraft_.size()) + " monitored)");
-  outcome.publish.push_back({Publication::Topic::kAlarm, id});
-  outcome.publish.push_back({Publication::Topic::kStatus, id});
+  Ask(Publication::Topic::kAlarm, id);
+  Ask(Publication::Topic::kStatus, id);
   return &record;
 }
 
 FleetOutcome Fleet::Ingest(const TelemetrySample& sample, MonotonicTime arrived) {
   FleetOutcome outcome;
   AircraftRecord* record = Admit(sample, arrived, outcome);
-  if (!record) return outcome;
+  if (!record) return Done(std::move(outcome));
   AircraftMonitor& monitor = record->monitor;
   const std::optional<double> previous_s = monitor.last_sample_time_s();
   const std::int64_t seen = monitor.samples_seen(), restarts = monitor.time_base_restarts();
@@ -133,18 +185,18 @@ FleetOutcome Fleet::Ingest(const TelemetrySample& sample, MonotonicTime arrived)
     if (record->feed != FeedState::kLive) {
       outcome.log.push_back(Prefix(sample.aircraft_id) + "feed live again after being " + FeedStateName(record->feed));
       record->feed = FeedState::kLive;
-      outcome.publish.push_back({Publication::Topic::kStatus, sample.aircraft_id});
+      Ask(Publication::Topic::kStatus, sample.aircraft_id);
     }
   }
   if (!events.ok()) {
     outcome.error = events.status().WithContext(Prefix(sample.aircraft_id) + "the monitor failed");
-    return outcome;
+    return Done(std::move(outcome));
   }
   // A restarted time base counts as a gap of its own (Apply), whichever way the clock went.
   if (accepted && monitor.time_base_restarts() == restarts && previous_s && sample.time_s - *previous_s > gap_s)
     ++record->gaps;
   for (const auto& event : *events) Apply(*record, event, outcome);
-  return outcome;
+  return Done(std::move(outcome));
 }
 
 // What one monitor event changes in the published state.
@@ -162,19 +214,19 @@ void Fleet::Apply(AircraftRecord& record, const MonitorEvent& event, FleetOutcom
     }
     case MonitorEvent::Kind::kTimeBaseRestarted:
       ++record.gaps;
-      outcome.publish.push_back({Publication::Topic::kStatus, id});
+      Ask(Publication::Topic::kStatus, id);
       outcome.log.push_back(Prefix(id) + event.detail);
       return;
     case MonitorEvent::Kind::kAlarm:
       alarm = {AlarmState::kRaised, event.time_s, event.time_s, record.monitor.current_model(), OutputFields(record.monitor.current_model()), event.alarm, "", 0};
-      outcome.publish.push_back({Publication::Topic::kAlarm, id});
+      Ask(Publication::Topic::kAlarm, id);
       outcome.log.push_back(Prefix(id) + "ALARM at " + Seconds(event.time_s) + ": " + event.detail);
       return;
     case MonitorEvent::Kind::kHypotheses: {
       ++record.consultations;
       record.hypotheses = event.hypotheses;
       record.hypotheses_time_s = event.time_s;
-      outcome.publish.push_back({Publication::Topic::kHypotheses, id});
+      Ask(Publication::Topic::kHypotheses, id);
       outcome.log.push_back(Prefix(id) + "hypotheses #" + std::to_string(record.consultations) + " at " +
                             Seconds(event.time_s) + ": " + event.detail);
       return;
@@ -192,10 +244,10 @@ void Fleet::Apply(AircraftRecord& record, const MonitorEvent& event, FleetOutcom
           alarm.since_s = event.time_s;
           alarm.recognised_model = model;
           alarm.confidence = recognised ? record.hypotheses->confidence : 0;
-          outcome.publish.push_back({Publication::Topic::kAlarm, id});
+          Ask(Publication::Topic::kAlarm, id);
         }
       }
-      outcome.publish.push_back({Publication::Topic::kStatus, id});
+      Ask(Publication::Topic::kStatus, id);
       outcome.log.push_back(Prefix(id) + MonitorStateName(event.state) + " at " + Seconds(event.time_s) + ": " +
                             event.detail);
       return;
@@ -231,12 +283,12 @@ FleetOutcome Fleet::CheckFeeds(MonotonicTime now) {
   for (auto& [id, record] : aircraft_) {
     if (record.feed != FeedState::kLive || now - record.last_arrival <= stale_after) continue;
     record.feed = FeedState::kStale;
-    outcome.publish.push_back({Publication::Topic::kStatus, id});
+    Ask(Publication::Topic::kStatus, id);
     outcome.log.push_back(Prefix(id) + "STALE: no sample for " +
                           Seconds(std::chrono::duration<double>(now - record.last_arrival).count()) + " (stale_after_s " +
                           Seconds(config_.stale_after_s) + ")");
   }
-  return outcome;
+  return Done(std::move(outcome));
 }
 
 std::vector<AircraftId> Fleet::NextToRepublish(std::size_t count) {
@@ -251,11 +303,11 @@ std::vector<AircraftId> Fleet::NextToRepublish(std::size_t count) {
 FleetOutcome Fleet::FeedLost(AircraftId aircraft) {
   FleetOutcome outcome;
   const auto it = aircraft_.find(aircraft);
-  if (it == aircraft_.end() || it->second.feed == FeedState::kLost) return outcome;
+  if (it == aircraft_.end() || it->second.feed == FeedState::kLost) return Done(std::move(outcome));
   it->second.feed = FeedState::kLost;
-  outcome.publish.push_back({Publication::Topic::kStatus, aircraft});
+  Ask(Publication::Topic::kStatus, aircraft);
   outcome.log.push_back(Prefix(aircraft) + "feed LOST: no live publisher");
-  return outcome;
+  return Done(std::move(outcome));
 }
 
 }  // namespace augur::service

@@ -95,8 +95,8 @@ TEST(TelemetryFuzz, EverySampleIsAcceptedOrRefusedOnceTheMonitorNeverFailsAndAnI
                std::to_string(counted) + " times as refused";
       (taken ? accepted : refused) += 1;
       for (const Publication& p : out.publish) {
-        alarms += p.topic == Publication::Topic::kAlarm && after && after->alarm.state == AlarmState::kRaised;
-        consultations += p.topic == Publication::Topic::kHypotheses;
+        alarms += p.topic() == Publication::Topic::kAlarm && after && after->alarm.state == AlarmState::kRaised;
+        consultations += p.topic() == Publication::Topic::kHypotheses;
       }
       return std::nullopt;
     };

@@ -69,7 +69,7 @@ struct ManualClock {
 
 Published Topics(const FleetOutcome& outcome) {
   Published out;
-  for (const auto& p : outcome.publish) out.emplace_back(p.topic, p.aircraft);
+  for (const auto& p : outcome.publish) out.emplace_back(p.topic(), p.aircraft);
   return out;
 }
 
@@ -562,8 +562,8 @@ TEST(Fleet, AnAccidentIsRaisedConsultedAndRecognisedAsB747) {
     const AircraftRecord& record = Record(fleet, kId);
     for (const auto& p : outcome.publish) {
       EXPECT_EQ(p.aircraft, kId);
-      if (p.topic == Topic::kAlarm) alarms.push_back(record.alarm);
-      if (p.topic == Topic::kHypotheses) {
+      if (p.topic() == Topic::kAlarm) alarms.push_back(record.alarm);
+      if (p.topic() == Topic::kHypotheses) {
         consultations.push_back(record.consultations);
         hypotheses_times.push_back(record.hypotheses_time_s);
         EXPECT_EQ(record.hypotheses_time_s, sample.time_s);
@@ -628,8 +628,9 @@ TEST(Fleet, AnAccidentIsRaisedConsultedAndRecognisedAsB747) {
   ASSERT_EQ(message.sample().outputs._length, 3u);
   EXPECT_STREQ(message.sample().outputs._buffer[0].output, "lift_lbf");
   EXPECT_STREQ(message.sample().outputs._buffer[2].output, "flight_path_rad");
-  HypothesesMessage hypotheses(kId, record.consultations, record.hypotheses_time_s, *record.hypotheses,
-                               DecisionMode::kAugur, *Library());
+  HypothesesMessage hypotheses(
+      kId, HypothesesOf(record.consultations, record.hypotheses_time_s, *record.hypotheses, *Library()),
+      DecisionMode::kAugur);
   EXPECT_EQ(hypotheses.sample().ranked._length, 5u);
   EXPECT_STREQ(hypotheses.sample().recognised_model, "B747");
 }
@@ -652,7 +653,7 @@ TEST(Fleet, AnUnrecognisedAlarmKeepsTheTimeItBecameUnrecognised) {
     for (const auto& line : outcome.log)
       if (line.rfind("aircraft 12: unrecognised at ", 0) == 0) ++unrecognised_decisions;
     for (const auto& p : outcome.publish)
-      if (p.topic == Topic::kAlarm) alarms.push_back(Record(fleet, kId).alarm);
+      if (p.topic() == Topic::kAlarm) alarms.push_back(Record(fleet, kId).alarm);
   }
   ASSERT_EQ(unrecognised_decisions, 2);
   ASSERT_GE(alarms.size(), 3u);  // CLEAR, RAISED, UNRECOGNISED (, ...)

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "augur/library/model_validation.h"
+#include "augur/service/fleet.h"
 #include "thesis_models.h"
 
 namespace augur::service::node {
@@ -284,7 +285,7 @@ TEST(WireMessages, HypothesesKeepTheRankingTheReasonsAndTheScores) {
   result.recognised = "B747";
   result.confidence = 0.75;
   result.complete = false;
-  const HypothesesMessage message(7, 4, 7186, result, DecisionMode::kAugur, *ThesisLibrary());
+  const HypothesesMessage message(7, HypothesesOf(4, 7186, result, *ThesisLibrary()), DecisionMode::kAugur);
   const augur_wire_Hypotheses& h = message.sample();
   EXPECT_EQ(h.aircraft_id, 7);
   EXPECT_EQ(h.consultation, 4);
@@ -327,7 +328,7 @@ TEST(WireMessages, AReasonLongerThanItsBoundIsCutTo256CharactersEndingWithDots) 
   ConsultationResult result;
   result.ranked.push_back(
       Evidence("B747", 1, Verdict::kAccepted, {long_reason, std::string(256, 'a'), std::string(257, 'b')}));
-  const HypothesesMessage message(7, 1, 7000, result, DecisionMode::kAugur, *ThesisLibrary());
+  const HypothesesMessage message(7, HypothesesOf(1, 7000, result, *ThesisLibrary()), DecisionMode::kAugur);
   const auto& reasons = message.sample().ranked._buffer[0].reasons;
   ASSERT_EQ(reasons._length, 3u);
   // MAX_REASON_CHARS 256: the first 253 characters and "...".
@@ -344,7 +345,7 @@ TEST(WireMessages, MoreReasonsThanTheBoundListTheFirstEight) {
   ConsultationResult result;
   result.ranked.push_back(Evidence("B4", 1, Verdict::kRejected, reasons));
   result.ranked.push_back(Evidence("B747", 2, Verdict::kRejected, {"after the cut"}));
-  const HypothesesMessage message(7, 1, 7000, result, DecisionMode::kThesis, *ThesisLibrary());
+  const HypothesesMessage message(7, HypothesesOf(1, 7000, result, *ThesisLibrary()), DecisionMode::kThesis);
   const auto& first = message.sample().ranked._buffer[0].reasons;
   ASSERT_EQ(first._length, static_cast<std::uint32_t>(augur_wire_MAX_REASONS));  // 8
   EXPECT_EQ(Text(first._buffer[0]), "reason 1");
@@ -359,7 +360,7 @@ TEST(WireMessages, MoreModelsThanMaxHypothesesListTheFirst64AndCountAll) {
   ConsultationResult result;
   for (int i = 1; i <= 70; ++i)
     result.ranked.push_back(Evidence("M" + std::to_string(i), i, Verdict::kRejected, {"reason of M" + std::to_string(i)}));
-  const HypothesesMessage message(7, 2, 7000, result, DecisionMode::kAugur, *ThesisLibrary());
+  const HypothesesMessage message(7, HypothesesOf(2, 7000, result, *ThesisLibrary()), DecisionMode::kAugur);
   const augur_wire_Hypotheses& h = message.sample();
   EXPECT_EQ(h.models_consulted, 70);
   ASSERT_EQ(h.ranked._length, static_cast<std::uint32_t>(augur_wire_MAX_HYPOTHESES));  // 64
@@ -375,7 +376,7 @@ TEST(WireMessages, TheStrategyComesFromTheLibraryModel) {
   result.ranked.push_back(Evidence("B747", 1, Verdict::kAccepted, {}));
   result.ranked.push_back(Evidence("B4", 2, Verdict::kRejected, {}));
   result.ranked.push_back(Evidence("B99", 3, Verdict::kNotTried, {}));  // not in the library
-  const HypothesesMessage message(7, 1, 7000, result, DecisionMode::kAugur, *ThesisLibrary());
+  const HypothesesMessage message(7, HypothesesOf(1, 7000, result, *ThesisLibrary()), DecisionMode::kAugur);
   const auto& ranked = message.sample().ranked;
   ASSERT_EQ(ranked._length, 3u);
   EXPECT_EQ(Text(ranked._buffer[0].strategy), "reduce speed; keep the approach configuration");
@@ -419,7 +420,8 @@ TEST(WireMessages, TheStatusListsOnlyTheRejectionCausesSeenWithTheirCounts) {
   const AircraftRecord& record = *fleet.Find(5);
   ASSERT_EQ(record.refused_rate, 1);
 
-  const StatusMessage message(record, 12, DecisionMode::kThesis, t0 + std::chrono::milliseconds(3250));
+  const StatusMessage message(record.monitor.aircraft(), StatusOf(record), 12, DecisionMode::kThesis,
+                              t0 + std::chrono::milliseconds(3250));
   const augur_wire_MonitorStatus& s = message.sample();
   ASSERT_EQ(s.rejected._length, 3u);  // NaN twice, not a level once, rate once; the other causes never seen
   EXPECT_EQ(s.rejected._buffer[0].cause, augur_wire_REJECT_NON_FINITE);
@@ -450,7 +452,7 @@ TEST(WireMessages, ACleanFeedsStatusListsNoRejectionsAndItsFeedState) {
   EXPECT_FALSE(fleet.Ingest(Sample(1), t0).error.has_value());
   EXPECT_FALSE(fleet.Ingest(Sample(30), t0 + std::chrono::seconds(29)).error.has_value());  // a gap
   (void)fleet.FeedLost(5);
-  const StatusMessage message(*fleet.Find(5), 1, DecisionMode::kAugur, t0 + std::chrono::seconds(29));
+  const StatusMessage message(5, StatusOf(*fleet.Find(5)), 1, DecisionMode::kAugur, t0 + std::chrono::seconds(29));
   EXPECT_EQ(message.sample().rejected._length, 0u);
   EXPECT_EQ(message.sample().gaps, 1);
   EXPECT_EQ(message.sample().feed, augur_wire_FEED_LOST);

@@ -117,6 +117,8 @@ class AircraftMonitor {
   double watch_gap_s() const { return resampler_->max_gap_s(); }
   std::int64_t samples_seen() const { return samples_seen_; }
   std::int64_t rejected(RejectCause cause) const;
+  // The samples refused, by cause: only the causes seen.
+  const std::map<RejectCause, std::int64_t>& rejected() const { return rejected_; }
   std::optional<double> last_sample_time_s() const { return last_time_s_; }
   std::int64_t time_base_restarts() const { return time_base_restarts_; }
 

@@ -1,7 +1,8 @@
 // The aircraft one service instance monitors: an AircraftMonitor per aircraft id it
 // hears, what the Alarm, Hypotheses and MonitorStatus topics say about each, and the
 // service's own rules for bad feeds. DDS-free and clock-free: the node hands in each
-// sample with the monotonic time it arrived, and publishes what Ingest says changed.
+// sample with the monotonic time it arrived, and publishes what Ingest says changed,
+// each Publication with its record (publication.h).
 //
 // Rules (README "Bad input"):
 // - an aircraft id never heard before gets a monitor watching with the initial model,
@@ -45,14 +46,10 @@
 #include "augur/service/admission.h"
 #include "augur/library/snapshot.h"
 #include "augur/service/aircraft_monitor.h"
+#include "augur/service/publication.h"
 #include "augur/status.h"
 
 namespace augur::service {
-
-enum class FeedState { kLive, kStale, kLost };
-const char* FeedStateName(FeedState feed);
-
-enum class AlarmState { kClear, kRaised, kRecognised, kUnrecognised };
 
 // The service's refusals, beside the monitor's RejectCause.
 enum class FleetReject { kRate };
@@ -68,18 +65,6 @@ struct FleetConfig {
   double forget_after_s = 3600;  // 0: never
   double max_new_aircraft_rate_hz = 100;
   double forget_unproven_after_s = 30;
-};
-
-// Where an aircraft's alarm stands: the Alarm topic's content.
-struct AlarmRecord {
-  AlarmState state = AlarmState::kClear;
-  double since_s = 0;                    // sample time the state began
-  double raised_s = 0;                   // sample time of the row that raised the alarm
-  std::string watching_model;            // whose forecasts failed
-  std::vector<std::string> output_fields;  // its outputs' telemetry fields, as when it raised
-  std::optional<Judgement> evidence;     // that row
-  std::string recognised_model;
-  double confidence = 0;
 };
 
 struct AircraftRecord {
@@ -99,27 +84,10 @@ struct AircraftRecord {
   std::int64_t gaps = 0;
 };
 
-// One thing to publish about one aircraft.
-struct Publication {
-  enum class Topic { kAlarm, kHypotheses, kStatus };
-  Topic topic;
-  AircraftId aircraft;
-};
-
-// An aircraft dropped from the fleet: its instances are to be unregistered.
-struct Forgotten {
-  AircraftId aircraft;
-  int consultations;  // the latest Hypotheses instance; 0 when none was published
-};
-
-// What one call changed: the publications in order, the aircraft forgotten, the log
-// lines, and a failure of the monitor itself (counted by the node as a service error).
-struct FleetOutcome {
-  std::vector<Publication> publish;
-  std::vector<Forgotten> forgotten;
-  std::vector<std::string> log;
-  std::optional<Status> error;
-};
+// The records of an aircraft's Hypotheses and MonitorStatus, as Publications carry them.
+HypothesesRecord HypothesesOf(int consultation, double time_s, ConsultationResult result,
+                              const library::LibrarySnapshot& library);
+StatusRecord StatusOf(const AircraftRecord& record);
 
 class Fleet {
  public:
@@ -142,6 +110,10 @@ class Fleet {
   // The next `count` aircraft of a round over order() (each once while count <= the
   // fleet), where the last call stopped: the periodic republishing of every status.
   std::vector<AircraftId> NextToRepublish(std::size_t count);
+  // The statuses of NextToRepublish(count), to publish.
+  std::vector<Publication> StatusRound(std::size_t count);
+  // Every aircraft's status, to publish: the service's last word when it stops.
+  std::vector<Publication> AllStatuses() const;
   std::int64_t refused_fleet_full() const { return refused_fleet_full_; }
   // Samples of aircraft not admitted: the fleet was full, or new ids came too fast.
   std::int64_t new_aircraft_refused() const { return refused_fleet_full_ + refused_admission_; }
@@ -160,6 +132,11 @@ class Fleet {
   void RefuseNew(AircraftId aircraft, MonotonicTime arrived);
   void Apply(AircraftRecord& record, const MonitorEvent& event, FleetOutcome& outcome);
   std::vector<std::string> OutputFields(const std::string& model) const;
+  // A publication the running call asks for; Done gives each its record once the call
+  // has made every change, and ends the call.
+  void Ask(Publication::Topic topic, AircraftId aircraft) { asked_.push_back({topic, aircraft}); }
+  FleetOutcome Done(FleetOutcome outcome);
+  Publication PublicationOf(Publication::Topic topic, const AircraftRecord& record) const;
 
   std::shared_ptr<const library::LibrarySnapshot> library_;
   FleetConfig config_;
@@ -172,6 +149,11 @@ class Fleet {
   std::optional<Refusal> last_refused_;
   std::int64_t failed_starts_ = 0;
   std::int64_t samples_rejected_ = 0;
+  struct Asked {
+    Publication::Topic topic;
+    AircraftId aircraft;
+  };
+  std::vector<Asked> asked_;  // by the running call
 };
 
 }  // namespace augur::service

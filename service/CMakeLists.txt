@@ -24,11 +24,12 @@ target_include_directories(augur_monitor PUBLIC include PRIVATE src)
 target_link_libraries(augur_monitor PUBLIC augur::base augur::reasoning augur::library_model)
 
 # augur-service: the DDS edge around the core (service/node): configuration, the wire
-# messages, the ingest loop, the supervisor. DDS stays in this folder.
+# messages, the ingest (reader and takes), the outbox (writers), the node wiring them,
+# the supervisor. DDS stays in this folder.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
-add_library(augur_node node/service_config.cpp node/wire_messages.cpp
-  node/ingest_watch.cpp node/service_node.cpp)
+add_library(augur_node node/service_config.cpp node/wire_messages.cpp node/service_log.cpp
+  node/ingest.cpp node/outbox.cpp node/ingest_watch.cpp node/service_node.cpp)
 add_library(augur::node ALIAS augur_node)
 target_include_directories(augur_node PUBLIC node)
 target_link_libraries(augur_node PUBLIC augur::monitor augur::library augur::wire augur::service_config_proto)

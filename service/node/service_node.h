@@ -1,6 +1,8 @@
 // The DDS node of augur-service (DESIGN §2, §6): takes Telemetry from any publisher
 // in its partitions, runs the fleet's monitors, and publishes Alarm, Hypotheses,
-// MonitorStatus and ServiceHealth.
+// MonitorStatus and ServiceHealth. It wires the library, the fleet (the DDS-free
+// core), the ingest (ingest.h: the reader, the waitset, the takes) and the outbox
+// (outbox.h: the writers), and does the periodic work between the turns.
 //
 // One ingest thread (the one that calls Run) waits on a waitset for telemetry, the
 // reader's missed deadlines, the stop guard and the periodic work (feed checks, status
@@ -14,8 +16,6 @@
 // Summary on the health thread; Stop from any thread.
 #pragma once
 
-#include <dds/dds.h>
-
 #include <functional>
 #include <memory>
 #include <string>
@@ -24,12 +24,9 @@
 #include "augur/status.h"
 #include "ingest_report.h"
 #include "service_config.h"
+#include "service_log.h"
 
 namespace augur::service::node {
-
-// One line on stderr with the wall-clock time in front, Printable: it may quote what a
-// library or the wire holds (a skipped model's reason, an error), and stays one line.
-void LogLine(std::string_view line);
 
 class ServiceNode {
  public:

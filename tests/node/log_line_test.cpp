@@ -1,11 +1,11 @@
-// The service's log (service_node.h LogLine): one line per event, whatever the event
+// The service's log (service_log.h LogLine): one line per event, whatever the event
 // quotes from a library or the wire.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <string>
 
-#include "service_node.h"
+#include "service_log.h"
 #include "terminal_safe.h"
 
 namespace augur::service::node {

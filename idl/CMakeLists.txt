@@ -36,3 +36,10 @@ target_include_directories(augur_wire PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
 target_include_directories(augur_wire SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
 set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/augur.c PROPERTIES COMPILE_OPTIONS -w)
 
+# base/'s C++ mirror of the wire's enums and their names (augur/wire_names.h), checked
+# against the generated enumerators whenever augur::wire is built; nothing links it.
+add_library(augur_wire_names_check OBJECT wire_names_check.cpp ${CMAKE_CURRENT_BINARY_DIR}/augur.h)
+target_include_directories(augur_wire_names_check SYSTEM PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(augur_wire_names_check PRIVATE CycloneDDS::ddsc augur::base)
+add_dependencies(augur_wire augur_wire_names_check)
+

@@ -1,5 +1,7 @@
 #include "events.h"
 
+#include <cctype>
+
 #include "text.h"
 
 namespace augur::console {
@@ -45,13 +47,12 @@ std::string Ranked(const HypothesesRecord& h) {
   return out;
 }
 
+// The feed's words, in capitals when it is not live: "live", "STALE", "LOST".
 std::string FeedWords(FeedState feed) {
-  switch (feed) {
-    case FeedState::kLive: return "live";
-    case FeedState::kStale: return "STALE";
-    case FeedState::kLost: return "LOST";
-  }
-  return "?";
+  std::string words(Words(feed));
+  if (feed != FeedState::kLive)
+    for (char& c : words) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return words;
 }
 
 }  // namespace

@@ -3,8 +3,9 @@
 // comments define every field). DDS-free: wire_copy.h converts the generated C structs
 // into these, so the model (fleet_view.h), the views and the tests never see DDS.
 //
-// The enums follow the wire's enumerators in order (wire_copy.cpp checks it), and each
-// has the one lowercase name the console prints for it (--follow, --json, the views).
+// The enums are the wire's (augur/wire_names.h, held to the generated enumerators), and
+// each has the one lowercase name the console prints for it (--follow, --json, the
+// views), from that header's table.
 //
 // Thread safety: plain values.
 #pragma once
@@ -19,6 +20,7 @@
 #include <vector>
 
 #include "augur/telemetry_channels.h"
+#include "augur/wire_names.h"
 
 namespace augur::console {
 
@@ -34,21 +36,16 @@ struct Arrival {
   WallTime wall;
 };
 
-enum class DecisionMode { kThesis, kAugur };
-enum class MonitorState { kWarmingUp, kNominal, kAlarm, kStabilising, kCollecting, kConsulting, kRecognised, kUnrecognised };
-enum class RejectCause { kNonFinite, kNotIncreasing, kWrongAircraft, kRate, kNotALevel, kTimeJump, kTimeRange };
-enum class Verdict { kAccepted, kPutAside, kRejected, kNotTried };
-enum class AlarmState { kClear, kRaised, kRecognised, kUnrecognised };
-enum class FeedState { kLive, kStale, kLost };
+using DecisionMode = wire_names::DecisionMode;
+using MonitorState = wire_names::MonitorState;
+using RejectCause = wire_names::RejectCause;
+using Verdict = wire_names::Verdict;
+using AlarmState = wire_names::AlarmState;
+using FeedState = wire_names::FeedState;
 
 // "thesis", "augur"; "warming_up", "nominal", ...; "non_finite", ...; "accepted",
 // "put_aside", ...; "clear", "raised", ...; "live", "stale", "lost".
-std::string_view Name(DecisionMode mode);
-std::string_view Name(MonitorState state);
-std::string_view Name(RejectCause cause);
-std::string_view Name(Verdict verdict);
-std::string_view Name(AlarmState state);
-std::string_view Name(FeedState feed);
+using wire_names::Name;
 
 // One output's share of the evidence behind an alarm (wire AlarmOutput).
 struct AlarmOutputRecord {

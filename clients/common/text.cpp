@@ -163,17 +163,4 @@ std::string FollowValue(std::string_view value) {
   return "\"" + Printable(quoted) + "\"";
 }
 
-namespace {
-// A record's name in words: "warming_up" -> "warming up".
-std::string Spaced(std::string_view name) {
-  std::string words(name);
-  for (char& c : words)
-    if (c == '_') c = ' ';
-  return words;
-}
-}  // namespace
-
-std::string Words(MonitorState state) { return Spaced(Name(state)); }
-std::string Words(Verdict verdict) { return Spaced(Name(verdict)); }
-
 }  // namespace augur::console

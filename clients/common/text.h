@@ -54,8 +54,7 @@ WallTime FromUtcSeconds(double utc_s);
 // \n, \u202e), which the escaped backslash keeps unambiguous.
 std::string FollowValue(std::string_view value);
 
-// People's words for the enums: "warming up", "put aside", "STALE", ...
-std::string Words(MonitorState state);
-std::string Words(Verdict verdict);
+// People's words for the enums: "warming up", "put aside", ... (augur/wire_names.h).
+using wire_names::Words;
 
 }  // namespace augur::console

@@ -8,20 +8,8 @@
 namespace augur::console {
 namespace {
 
-// The console's enums follow the wire's enumerators in order (records.h).
-static_assert(augur_wire_MODE_THESIS == static_cast<int>(DecisionMode::kThesis));
-static_assert(augur_wire_MODE_AUGUR == static_cast<int>(DecisionMode::kAugur));
-static_assert(augur_wire_MONITOR_WARMING_UP == static_cast<int>(MonitorState::kWarmingUp));
-static_assert(augur_wire_MONITOR_UNRECOGNISED == static_cast<int>(MonitorState::kUnrecognised));
-static_assert(augur_wire_REJECT_NON_FINITE == static_cast<int>(RejectCause::kNonFinite));
-static_assert(augur_wire_REJECT_NOT_A_LEVEL == static_cast<int>(RejectCause::kNotALevel));
-static_assert(augur_wire_REJECT_TIME_RANGE == static_cast<int>(RejectCause::kTimeRange));
-static_assert(augur_wire_VERDICT_ACCEPTED == static_cast<int>(Verdict::kAccepted));
-static_assert(augur_wire_VERDICT_NOT_TRIED == static_cast<int>(Verdict::kNotTried));
-static_assert(augur_wire_ALARM_CLEAR == static_cast<int>(AlarmState::kClear));
-static_assert(augur_wire_ALARM_UNRECOGNISED == static_cast<int>(AlarmState::kUnrecognised));
-static_assert(augur_wire_FEED_LIVE == static_cast<int>(FeedState::kLive));
-static_assert(augur_wire_FEED_LOST == static_cast<int>(FeedState::kLost));
+// The console's enums are the wire's (records.h: augur/wire_names.h, held to the
+// generated enumerators by idl/wire_names_check.cpp).
 // The console calls a service stalled where the service stops its watchdog's pings.
 static_assert(kIngestStalledAfter_s == AUGUR_WIRE_INGEST_STALLED_S);
 

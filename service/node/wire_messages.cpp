@@ -8,46 +8,9 @@
 namespace augur::service::node {
 namespace {
 
-// The wire's enums follow the monitor's order (idl/augur.idl says so); kept honest here.
-static_assert(augur_wire_MONITOR_WARMING_UP == static_cast<int>(MonitorState::kWarmingUp));
-static_assert(augur_wire_MONITOR_NOMINAL == static_cast<int>(MonitorState::kNominal));
-static_assert(augur_wire_MONITOR_ALARM == static_cast<int>(MonitorState::kAlarm));
-static_assert(augur_wire_MONITOR_STABILISING == static_cast<int>(MonitorState::kStabilising));
-static_assert(augur_wire_MONITOR_COLLECTING == static_cast<int>(MonitorState::kCollecting));
-static_assert(augur_wire_MONITOR_CONSULTING == static_cast<int>(MonitorState::kConsulting));
-static_assert(augur_wire_MONITOR_RECOGNISED == static_cast<int>(MonitorState::kRecognised));
-static_assert(augur_wire_MONITOR_UNRECOGNISED == static_cast<int>(MonitorState::kUnrecognised));
-static_assert(augur_wire_VERDICT_ACCEPTED == static_cast<int>(Verdict::kAccepted));
-static_assert(augur_wire_VERDICT_PUT_ASIDE == static_cast<int>(Verdict::kPutAside));
-static_assert(augur_wire_VERDICT_REJECTED == static_cast<int>(Verdict::kRejected));
-static_assert(augur_wire_VERDICT_NOT_TRIED == static_cast<int>(Verdict::kNotTried));
-static_assert(augur_wire_ALARM_CLEAR == static_cast<int>(AlarmState::kClear));
-static_assert(augur_wire_ALARM_RAISED == static_cast<int>(AlarmState::kRaised));
-static_assert(augur_wire_ALARM_RECOGNISED == static_cast<int>(AlarmState::kRecognised));
-static_assert(augur_wire_ALARM_UNRECOGNISED == static_cast<int>(AlarmState::kUnrecognised));
-static_assert(augur_wire_FEED_LIVE == static_cast<int>(FeedState::kLive));
-static_assert(augur_wire_FEED_STALE == static_cast<int>(FeedState::kStale));
-static_assert(augur_wire_FEED_LOST == static_cast<int>(FeedState::kLost));
-static_assert(augur_wire_REJECT_NON_FINITE == static_cast<int>(RejectCause::kNonFinite));
-static_assert(augur_wire_REJECT_NOT_INCREASING == static_cast<int>(RejectCause::kNotIncreasing));
-static_assert(augur_wire_REJECT_WRONG_AIRCRAFT == static_cast<int>(RejectCause::kWrongAircraft));
-
 // The service takes the sample times the wire promises publishers (wire_qos.h).
 static_assert(kMaxTime_s == AUGUR_WIRE_MAX_TIME_S);
 static_assert(MonitorConfig{}.max_time_jump_s == AUGUR_WIRE_DEFAULT_MAX_TIME_JUMP_S);
-
-augur_wire_RejectCause WireCause(RejectCause cause) {
-  // The wire's REJECT_RATE (the service's own) comes between the monitor's causes.
-  switch (cause) {
-    case RejectCause::kNonFinite: return augur_wire_REJECT_NON_FINITE;
-    case RejectCause::kNotIncreasing: return augur_wire_REJECT_NOT_INCREASING;
-    case RejectCause::kWrongAircraft: return augur_wire_REJECT_WRONG_AIRCRAFT;
-    case RejectCause::kNotALevel: return augur_wire_REJECT_NOT_A_LEVEL;
-    case RejectCause::kTimeJump: return augur_wire_REJECT_TIME_JUMP;
-    case RejectCause::kTimeRange: return augur_wire_REJECT_TIME_RANGE;
-  }
-  return augur_wire_REJECT_NON_FINITE;
-}
 
 // `text` into a bounded string of `size` bytes (its bound + 1), cut short with "...".
 void CopyText(char* to, std::size_t size, std::string_view text) {
@@ -164,7 +127,7 @@ StatusMessage::StatusMessage(AircraftId aircraft, const StatusRecord& status, st
   sample_.samples_seen = status.samples_seen;
   std::uint32_t n = 0;
   for (const auto& [cause, samples] : status.rejected)  // in the monitor's order of its causes
-    if (samples > 0) rejected_[n++] = {WireCause(cause), samples};
+    if (samples > 0) rejected_[n++] = {static_cast<augur_wire_RejectCause>(WireCause(cause)), samples};
   if (status.refused_rate > 0) rejected_[n++] = {augur_wire_REJECT_RATE, status.refused_rate};
   sample_.rejected = {n, n, rejected_.data(), false};
   sample_.gaps = status.gaps;

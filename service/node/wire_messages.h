@@ -3,6 +3,10 @@
 // built from the records a Publication carries (augur/service/publication.h) and the
 // health's figures (idl/augur.idl).
 //
+// The core's enums are the wire's (augur/wire_names.h, held to the generated ones by
+// idl/wire_names_check.cpp), so they are cast; the monitor's RejectCause goes through
+// WireCause.
+//
 // A message object owns the storage its sample's sequences point into, so it is
 // neither copied nor moved; build it, write its sample(), let it go. Texts longer than
 // their bound are cut short and end with "...".

@@ -31,31 +31,21 @@ std::string Number(double x) {
 
 }  // namespace
 
-const char* MonitorStateName(MonitorState state) {
-  switch (state) {
-    case MonitorState::kWarmingUp: return "warming up";
-    case MonitorState::kNominal: return "nominal";
-    case MonitorState::kAlarm: return "alarm";
-    case MonitorState::kStabilising: return "stabilising";
-    case MonitorState::kCollecting: return "collecting";
-    case MonitorState::kConsulting: return "consulting";
-    case MonitorState::kRecognised: return "recognised";
-    case MonitorState::kUnrecognised: return "unrecognised";
+const char* MonitorStateName(MonitorState state) { return wire_names::Words(state).data(); }
+
+wire_names::RejectCause WireCause(RejectCause cause) {
+  switch (cause) {
+    case RejectCause::kNonFinite: return wire_names::RejectCause::kNonFinite;
+    case RejectCause::kNotIncreasing: return wire_names::RejectCause::kNotIncreasing;
+    case RejectCause::kWrongAircraft: return wire_names::RejectCause::kWrongAircraft;
+    case RejectCause::kNotALevel: return wire_names::RejectCause::kNotALevel;
+    case RejectCause::kTimeJump: return wire_names::RejectCause::kTimeJump;
+    case RejectCause::kTimeRange: return wire_names::RejectCause::kTimeRange;
   }
-  return "?";
+  return wire_names::RejectCause::kNonFinite;
 }
 
-const char* RejectCauseName(RejectCause cause) {
-  switch (cause) {
-    case RejectCause::kNonFinite: return "non-finite channel";
-    case RejectCause::kNotIncreasing: return "time not increasing";
-    case RejectCause::kWrongAircraft: return "another aircraft's id";
-    case RejectCause::kNotALevel: return "not a level";
-    case RejectCause::kTimeJump: return "time jump";
-    case RejectCause::kTimeRange: return "time out of range";
-  }
-  return "?";
-}
+const char* RejectCauseName(RejectCause cause) { return wire_names::Words(WireCause(cause)).data(); }
 
 Status MonitorConfig::Validate() const {
   const auto invalid = [](const std::string& what) { return Status::InvalidArgument(what); };

@@ -87,14 +87,7 @@ int VerdictRank(Verdict v) {
 
 }  // namespace
 
-const char* VerdictName(Verdict verdict) {
-  switch (verdict) {
-    case Verdict::kAccepted: return "accepted";
-    case Verdict::kPutAside: return "put aside";
-    case Verdict::kRejected: return "rejected";
-    default: return "not tried";
-  }
-}
+const char* VerdictName(Verdict verdict) { return wire_names::Words(verdict).data(); }
 
 double RequiredSpan_s(const library::LibrarySnapshot& library, const ConsultationConfig& config) {
   return SpanForRows(library, config.past_rows + config.future_rows);

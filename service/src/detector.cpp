@@ -2,7 +2,7 @@
 
 namespace augur::service {
 
-const char* DecisionModeName(DecisionMode mode) { return mode == DecisionMode::kThesis ? "thesis" : "augur"; }
+const char* DecisionModeName(DecisionMode mode) { return wire_names::Name(mode).data(); }
 
 Result<Detector> Detector::Create(const library::LoadedModel& model, const DetectorConfig& config) {
   Detector d;

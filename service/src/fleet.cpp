@@ -30,14 +30,7 @@ std::string Seconds(double s) {
 
 }  // namespace
 
-const char* FeedStateName(FeedState feed) {
-  switch (feed) {
-    case FeedState::kLive: return "live";
-    case FeedState::kStale: return "stale";
-    case FeedState::kLost: return "lost";
-  }
-  return "?";
-}
+const char* FeedStateName(FeedState feed) { return wire_names::Words(feed).data(); }
 
 // The output variables' telemetry fields of a library model, in output order.
 std::vector<std::string> Fleet::OutputFields(const std::string& model) const {

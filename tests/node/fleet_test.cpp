@@ -21,10 +21,14 @@
 #include "plant_flights.h"
 #include "wire_messages.h"
 
+// Names in gtest's messages, beside the enums (augur/wire_names.h).
+namespace augur::wire_names {
+[[maybe_unused]] static void PrintTo(MonitorState state, std::ostream* os) { *os << Words(state); }
+[[maybe_unused]] static void PrintTo(FeedState feed, std::ostream* os) { *os << Words(feed); }
+}  // namespace augur::wire_names
+
 namespace augur::service {
-[[maybe_unused]] static void PrintTo(MonitorState state, std::ostream* os) { *os << MonitorStateName(state); }
 namespace node {
-[[maybe_unused]] static void PrintTo(FeedState feed, std::ostream* os) { *os << FeedStateName(feed); }
 
 namespace {
 

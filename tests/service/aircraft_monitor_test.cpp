@@ -26,12 +26,15 @@
 
 #include "plant_flights.h"
 
+// Names in gtest's messages, beside each enum (the wire's are augur/wire_names.h's).
+namespace augur::wire_names {
+[[maybe_unused]] static void PrintTo(MonitorState state, std::ostream* os) { *os << Words(state); }
+[[maybe_unused]] static void PrintTo(Verdict verdict, std::ostream* os) { *os << Words(verdict); }
+}  // namespace augur::wire_names
+
 namespace augur::service {
 
-// Names in gtest's messages.
-[[maybe_unused]] static void PrintTo(MonitorState state, std::ostream* os) { *os << MonitorStateName(state); }
 [[maybe_unused]] static void PrintTo(RejectCause cause, std::ostream* os) { *os << RejectCauseName(cause); }
-[[maybe_unused]] static void PrintTo(Verdict verdict, std::ostream* os) { *os << VerdictName(verdict); }
 
 namespace {
 

@@ -42,20 +42,13 @@
 #include "augur/service/grid_resampler.h"
 #include "augur/service/telemetry.h"
 #include "augur/status.h"
+#include "augur/wire_names.h"
 
 namespace augur::service {
 
-enum class MonitorState {
-  kWarmingUp,
-  kNominal,
-  kAlarm,
-  kStabilising,
-  kCollecting,
-  kConsulting,
-  kRecognised,
-  kUnrecognised,
-};
-const char* MonitorStateName(MonitorState state);
+// The wire's enum, with its names (augur/wire_names.h).
+using MonitorState = wire_names::MonitorState;
+const char* MonitorStateName(MonitorState state);  // for people: "warming up"
 
 struct MonitorConfig {
   std::string initial_model = "B4";  // watches a new aircraft
@@ -77,8 +70,11 @@ struct MonitorConfig {
   }
 };
 
+// The monitor's refusals; the wire's RejectCause also has the service's own
+// REJECT_RATE, between them.
 enum class RejectCause { kNonFinite, kNotIncreasing, kWrongAircraft, kNotALevel, kTimeJump, kTimeRange };
-const char* RejectCauseName(RejectCause cause);
+wire_names::RejectCause WireCause(RejectCause cause);
+const char* RejectCauseName(RejectCause cause);  // for people: "non-finite channel"
 
 // Refused samples in a row that agree on a new time base before it is accepted.
 inline constexpr int kRestartSamples = 3;

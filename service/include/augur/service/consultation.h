@@ -26,6 +26,7 @@
 #include "augur/library/priority_rules.h"
 #include "augur/service/telemetry.h"
 #include "augur/status.h"
+#include "augur/wire_names.h"
 
 namespace augur::service {
 
@@ -91,8 +92,9 @@ struct OperatingPoint {
   TelemetrySample mean;
 };
 
-enum class Verdict { kAccepted, kPutAside, kRejected, kNotTried };
-const char* VerdictName(Verdict verdict);
+// The wire's enum, with its names (augur/wire_names.h).
+using Verdict = wire_names::Verdict;
+const char* VerdictName(Verdict verdict);  // for people: "put aside"
 
 struct OutputEvidence {
   std::string output;

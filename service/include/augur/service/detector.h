@@ -15,14 +15,15 @@
 #include "augur/service/likelihood_watch.h"
 #include "augur/service/nominal_watch.h"
 #include "augur/status.h"
+#include "augur/wire_names.h"
 
 namespace augur::service {
 
 // Which decision rules the monitor follows: chapter 5 of the thesis literally, or
 // Augur's (detection by accumulated surprise; recognition by the thesis's rules until
-// Augur's scoring arrives).
-enum class DecisionMode { kThesis, kAugur };
-const char* DecisionModeName(DecisionMode mode);
+// Augur's scoring arrives). The wire's enum, with its names (augur/wire_names.h).
+using DecisionMode = wire_names::DecisionMode;
+const char* DecisionModeName(DecisionMode mode);  // "thesis", "augur"
 
 struct DetectorConfig {
   DecisionMode mode = DecisionMode::kAugur;

@@ -19,13 +19,14 @@
 #include "augur/service/admission.h"
 #include "augur/service/aircraft_monitor.h"
 #include "augur/status.h"
+#include "augur/wire_names.h"
 
 namespace augur::service {
 
-enum class FeedState { kLive, kStale, kLost };
-const char* FeedStateName(FeedState feed);
-
-enum class AlarmState { kClear, kRaised, kRecognised, kUnrecognised };
+// The wire's enums, with their names (augur/wire_names.h).
+using FeedState = wire_names::FeedState;
+const char* FeedStateName(FeedState feed);  // "live", "stale", "lost"
+using AlarmState = wire_names::AlarmState;
 
 // Where an aircraft's alarm stands: the Alarm topic's content.
 struct AlarmRecord {

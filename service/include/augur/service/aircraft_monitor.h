@@ -42,20 +42,13 @@
 #include "augur/service/grid_resampler.h"
 #include "augur/service/telemetry.h"
 #include "augur/status.h"
+#include "augur/wire_names.h"
 
 namespace augur::service {
 
-enum class MonitorState {
-  kWarmingUp,
-  kNominal,
-  kAlarm,
-  kStabilising,
-  kCollecting,
-  kConsulting,
-  kRecognised,
-  kUnrecognised,
-};
-const char* MonitorStateName(MonitorState state);
+// The wire's enum, with its names (augur/wire_names.h).
+using MonitorState = wire_names::MonitorState;
+const char* MonitorStateName(MonitorState state);  // for people: "warming up"
 
 struct MonitorConfig {
   std::string initial_model = "B4";  // watches a new aircraft
@@ -79,8 +72,11 @@ struct MonitorConfig {
   }
 };
 
+// The monitor's refusals; the wire's RejectCause also has the service's own
+// REJECT_RATE, between them.
 enum class RejectCause { kNonFinite, kNotIncreasing, kWrongAircraft, kNotALevel, kTimeJump, kTimeRange };
-const char* RejectCauseName(RejectCause cause);
+wire_names::RejectCause WireCause(RejectCause cause);
+const char* RejectCauseName(RejectCause cause);  // for people: "non-finite channel"
 
 // Refused samples in a row that agree on a new time base before it is accepted.
 inline constexpr int kRestartSamples = 3;
@@ -119,6 +115,8 @@ class AircraftMonitor {
   double watch_gap_s() const { return resampler_->max_gap_s(); }
   std::int64_t samples_seen() const { return samples_seen_; }
   std::int64_t rejected(RejectCause cause) const;
+  // The samples refused, by cause: only the causes seen.
+  const std::map<RejectCause, std::int64_t>& rejected() const { return rejected_; }
   std::optional<double> last_sample_time_s() const { return last_time_s_; }
   std::int64_t time_base_restarts() const { return time_base_restarts_; }
 

@@ -16,6 +16,7 @@
 #include "augur/library/learning.h"
 #include "augur/library/library_reader.h"
 #include "augur/library/model_validation.h"
+#include "augur/number_text.h"
 #include "augur/plant/aircraft_catalog.h"
 #include "augur/printable.h"
 #include "augur/service/monitor_settings.h"
@@ -77,10 +78,10 @@ Result<std::pair<std::uint64_t, std::uint64_t>> SeedRange(const std::string& tex
   return std::pair{first, last};
 }
 
-Result<double> Seconds(const cli::Arguments& args, const char* option, double fallback) {
+Result<double> SecondsOption(const cli::Arguments& args, const char* option, double fallback) {
   const auto text = args.Value(option);
   if (!text) return fallback;
-  auto value = plant::ParseNumber(*text);
+  auto value = ParseNumber(*text);
   if (!value.ok()) return value.status().WithContext(std::string("--") + option);
   if (*value < 0) return Status::InvalidArgument(std::string("--") + option + " must not be negative");
   return *value;
@@ -181,7 +182,7 @@ int RunTrace(const EvalFlight& flight, const library::LibrarySnapshot& library, 
   if (!events.ok()) return Fail(events.status(), cli::kExitFailure);
   std::printf("B4 in normal flight (INPT=4, CINT=1 s, seed %llu)%s\n",
               static_cast<unsigned long long>(options.first_seed),
-              flight.broken ? (", becoming " + flight.truth + " at " + plant::FormatNumber(flight.accident_s) + " s").c_str()
+              flight.broken ? (", becoming " + flight.truth + " at " + FormatNumber(flight.accident_s) + " s").c_str()
                             : "");
   for (const auto& e : *events) {
     switch (e.kind) {
@@ -192,8 +193,8 @@ int RunTrace(const EvalFlight& flight, const library::LibrarySnapshot& library, 
         std::printf("%8.0f s  ALARM        %s: saturation [%s], %s\n", e.time_s, e.detail.c_str(),
                     Levels(e.alarm->saturation).c_str(),
                     e.alarm->errors.empty()
-                        ? ("evidence " + plant::FormatNumber(std::round(e.alarm->evidence * 10) / 10) + " bits").c_str()
-                        : ("errors [" + Levels(e.alarm->errors) + "], filter " + plant::FormatNumber(e.alarm->evidence)).c_str());
+                        ? ("evidence " + FormatNumber(std::round(e.alarm->evidence * 10) / 10) + " bits").c_str()
+                        : ("errors [" + Levels(e.alarm->errors) + "], filter " + FormatNumber(e.alarm->evidence)).c_str());
         break;
       case MonitorEvent::Kind::kHypotheses: {
         const auto& h = *e.hypotheses;
@@ -255,8 +256,8 @@ int Main(int argc, char** argv) {
 
   const std::string truths = args->Value("true").value_or("");
   if (truths.empty()) return Fail(Status::InvalidArgument("give --true CONDITION"), cli::kExitBadInput);
-  auto at = Seconds(*args, "at", 6000);
-  auto duration = Seconds(*args, "duration", 0);
+  auto at = SecondsOption(*args, "at", 6000);
+  auto duration = SecondsOption(*args, "duration", 0);
   if (!at.ok()) return Fail(at.status(), cli::kExitBadInput);
   if (!duration.ok()) return Fail(duration.status(), cli::kExitBadInput);
   std::vector<EvalFlight> flights;
@@ -296,7 +297,7 @@ int Main(int argc, char** argv) {
   for (const auto& text : args->Values("tune"))
     if (Status s = TuneMonitor(options.monitor, text); !s.ok()) return Fail(s.WithContext("--tune"), cli::kExitBadInput);
   if (auto threads = args->Value("threads")) {
-    auto n = plant::ParseNumber(*threads);
+    auto n = ParseNumber(*threads);
     if (!n.ok() || *n < 1 || *n > 256 || *n != std::floor(*n))
       return Fail(Status::InvalidArgument("--threads must be an integer 1..256"), cli::kExitBadInput);
     options.threads = static_cast<int>(*n);

@@ -11,6 +11,7 @@
 #include <system_error>
 
 #include "augur/atomic_file.h"
+#include "augur/number_text.h"
 #include "svg.h"
 
 namespace augur::service::eval {
@@ -58,9 +59,10 @@ std::vector<double> WholeNumberTicks(int low, int high) {
   return IntegerTicks(NiceTicks(low, high, 5));
 }
 
-std::string Percent(double fraction) { return FormatNumber(std::round(fraction * 1000) / 10) + "%"; }
+std::string Percent(double fraction) { return FormatPlainNumber(std::round(fraction * 1000) / 10) + "%"; }
 
-std::string Seconds(double value_s) { return FormatNumber(std::round(value_s * 10) / 10) + " s"; }
+// A span in seconds rounded to a tenth, without trailing zeros: "16.5 s", "6000 s".
+std::string TenthsOfSeconds(double value_s) { return FormatPlainNumber(std::round(value_s * 10) / 10) + " s"; }
 
 // Text for markdown prose: '<' would start raw HTML.
 std::string MarkdownText(std::string_view text) {
@@ -107,11 +109,11 @@ Status CheckReportData(const ReportData& data) {
                                      " accuracies for " + std::to_string(data.confusion.size()) + " true conditions");
   if (!data.detection_delay_s.empty() && !(data.sample_interval_s > 0 && std::isfinite(data.sample_interval_s)))
     return Status::InvalidArgument("the sampling interval must be positive, got " +
-                                   FormatNumber(data.sample_interval_s));
+                                   FormatPlainNumber(data.sample_interval_s));
   const auto finite = [](double v) { return std::isfinite(v); };
   for (const auto& delay : data.detection_delay_s)
     if (delay && !finite(*delay))
-      return Status::InvalidArgument("a detection delay is not a number: " + FormatNumber(*delay));
+      return Status::InvalidArgument("a detection delay is not a number: " + FormatPlainNumber(*delay));
   if (!std::all_of(data.time_to_recognition_s.begin(), data.time_to_recognition_s.end(), finite))
     return Status::InvalidArgument("a time to recognition is not a finite number");
   const std::size_t outputs = data.output_names.size();
@@ -120,7 +122,7 @@ Status CheckReportData(const ReportData& data) {
                       (row.surprise_bits.empty() || row.surprise_bits.size() == outputs) &&
                       (row.errors.empty() || row.errors.size() == outputs);
     if (!fits)
-      return Status::InvalidArgument("the trace row at " + FormatNumber(row.time_s) +
+      return Status::InvalidArgument("the trace row at " + FormatPlainNumber(row.time_s) +
                                      " s does not have one value per output (" + std::to_string(outputs) + ")");
   }
   return Status::Ok();
@@ -294,11 +296,11 @@ std::optional<std::string> DelayFigure(const ReportData& data) {
   }
   const double first_edge = std::floor(std::round(*low) / bin_samples) * bin_samples - 0.5;
   const double median = Median(samples);
-  const std::string interval = FormatNumber(data.sample_interval_s);
+  const std::string interval = FormatPlainNumber(data.sample_interval_s);
   HistogramLabels labels{
       .x_axis = "detection delay (samples of " + interval + " s after the accident)",
-      .median = "median " + FormatNumber(std::round(median * 10) / 10) +
-                " samples = " + Seconds(median * data.sample_interval_s),
+      .median = "median " + FormatPlainNumber(std::round(median * 10) / 10) +
+                " samples = " + TenthsOfSeconds(median * data.sample_interval_s),
       .note = "not detected: " + std::to_string(MissedDetections(data)) + " of " +
               std::to_string(data.detection_delay_s.size()) + " flights",
       .whole_number_ticks = true,
@@ -314,7 +316,7 @@ std::optional<std::string> RecognitionTimeFigure(const ReportData& data) {
   const double median = Median(times);
   HistogramLabels labels{
       .x_axis = "time to recognition (s)",
-      .median = "median " + Seconds(median),
+      .median = "median " + TenthsOfSeconds(median),
       .note = std::to_string(times.size()) + " recognised flights",
   };
   return HistogramFigure(Bin(times, edges.front(), edges[1] - edges[0]), median, labels);
@@ -527,7 +529,7 @@ std::optional<std::string> FlightFigure(const ReportData& data) {
   if (data.accident_s && *data.accident_s >= t_first && *data.accident_s <= t_last) {
     const double at = x(*data.accident_s);
     svg.Line({at, top - 4}, {at, axis_y}, {.stroke = std::string(kMarkColor), .stroke_width = 1.5, .dash = "5 3"});
-    svg.Text({at + 4, top - 8}, "accident " + Seconds(*data.accident_s),
+    svg.Text({at + 4, top - 8}, "accident " + TenthsOfSeconds(*data.accident_s),
              {.size = 10, .color = std::string(kMarkColor), .halo = true});
   }
   for (std::size_t p = 0; p < panels.size(); ++p) DrawPanelTitle(svg, panels[p], {left, title_y[p]});
@@ -648,7 +650,7 @@ std::string MethodsSection(const ReportData& data) {
   for (const Method& method : data.methods) {
     std::vector<std::string> cells = {MarkdownCell(method.name)};
     for (const double a : method.accuracy) cells.push_back(Percent(a));
-    cells.push_back(method.median_time_s ? Seconds(*method.median_time_s) : "none");
+    cells.push_back(method.median_time_s ? TenthsOfSeconds(*method.median_time_s) : "none");
     md += TableRow(cells);
   }
   return md + "\nThe accuracy is the share of a true condition's flights whose top hypothesis is that condition.\n\n";
@@ -661,7 +663,7 @@ std::string DelaySection(const ReportData& data, const Figures& figures) {
   if (!figures.delays.svg) return "## Detection delay\n\nNone of the " + flights + " flights was detected.\n\n";
   return "## Detection delay\n\n" +
          Embed(figures.delays, "Each bar counts the flights whose first alarm came that many samples of " +
-                                   FormatNumber(data.sample_interval_s) +
+                                   FormatPlainNumber(data.sample_interval_s) +
                                    " s after the accident; the dashed line marks the median. " +
                                    std::to_string(missed) + " of " + flights + " flights were not detected.");
 }

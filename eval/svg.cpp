@@ -6,6 +6,8 @@
 #include <charconv>
 #include <cmath>
 
+#include "augur/number_text.h"
+
 namespace augur::service::eval {
 namespace {
 
@@ -23,7 +25,7 @@ std::string PaintAttributes(const Paint& paint) {
   std::string out = " stroke=\"" + EscapeXml(paint.stroke) + "\" fill=\"" + EscapeXml(paint.fill) + "\"";
   if (paint.stroke != "none" && paint.stroke_width != 1) out += " stroke-width=\"" + Pixels(paint.stroke_width) + "\"";
   if (!paint.dash.empty()) out += " stroke-dasharray=\"" + EscapeXml(paint.dash) + "\"";
-  if (paint.opacity != 1) out += " opacity=\"" + FormatNumber(std::round(paint.opacity * 100) / 100) + "\"";
+  if (paint.opacity != 1) out += " opacity=\"" + FormatPlainNumber(std::round(paint.opacity * 100) / 100) + "\"";
   return out;
 }
 
@@ -148,16 +150,6 @@ std::vector<double> NiceTicks(double min, double max, int count) {
   return ticks;
 }
 
-std::string FormatNumber(double value) {
-  if (value == 0) return "0";
-  char buffer[64];
-  // Plain digits for everyday sizes (100000, not 1e+05), exponents only beyond them.
-  const bool everyday = std::abs(value) >= 1e-6 && std::abs(value) < 1e15;
-  const auto end = everyday ? std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed).ptr
-                            : std::to_chars(buffer, buffer + sizeof buffer, value).ptr;
-  return std::string(buffer, end);
-}
-
 std::string EscapeXml(std::string_view text) {
   std::string out;
   out.reserve(text.size());
@@ -191,7 +183,7 @@ void DrawXAxis(Svg& svg, const LinearScale& x, double y, const std::vector<doubl
   for (const double tick : ticks) {
     if (!InsideDomain(x, tick)) continue;
     svg.Line({x(tick), y}, {x(tick), y + 4}, axis);
-    svg.Text({x(tick), y + 15}, FormatNumber(tick), {.size = 10, .anchor = Anchor::kMiddle, .color = "#444"});
+    svg.Text({x(tick), y + 15}, FormatPlainNumber(tick), {.size = 10, .anchor = Anchor::kMiddle, .color = "#444"});
   }
   if (!label.empty()) svg.Text({(x.range_min + x.range_max) / 2, y + 30}, label, {.anchor = Anchor::kMiddle});
 }
@@ -204,7 +196,7 @@ void DrawYAxis(Svg& svg, const LinearScale& y, double x, const std::vector<doubl
     if (!InsideDomain(y, tick)) continue;
     if (grid_width > 0) svg.Line({x, y(tick)}, {x + grid_width, y(tick)}, {.stroke = "#e6e6e6"});
     svg.Line({x - 4, y(tick)}, {x, y(tick)}, axis);
-    const std::string number = FormatNumber(tick);
+    const std::string number = FormatPlainNumber(tick);
     widest = std::max(widest, number.size());
     svg.Text({x - 6, y(tick) + 3.5}, number, {.size = 10, .anchor = Anchor::kEnd, .color = "#444"});
   }

@@ -79,10 +79,6 @@ struct LinearScale {
 // is widened so that there are always at least two ticks.
 std::vector<double> NiceTicks(double min, double max, int count);
 
-// The shortest decimal that reads back as `value` ("20", "0.2", "-1.5", "100000"), with
-// an exponent only below 1e-6 or from 1e15 on; -0 is "0".
-std::string FormatNumber(double value);
-
 // `text` with &, <, >, " and ' replaced by their XML entities.
 std::string EscapeXml(std::string_view text);
 

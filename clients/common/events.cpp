@@ -14,7 +14,7 @@ class Fields {
     return *this;
   }
   Fields& Add(std::string_view key, double value, int significant = 4) { return Add(key, Number(value, significant)); }
-  Fields& Seconds(std::string_view key, double t_s) { return Add(key, Number(t_s, 10)); }
+  Fields& SampleTime(std::string_view key, double t_s) { return Add(key, Number(t_s, 10)); }
   Fields& Int(std::string_view key, long long value) { return Add(key, std::to_string(value)); }
   Fields& Bool(std::string_view key, bool value) { return Add(key, value ? "true" : "false"); }
   Fields& Word(std::string_view word) {
@@ -107,7 +107,8 @@ std::string RankingWords(const HypothesesRecord& h, std::size_t models) {
 
 Event AlarmEvent(const AlarmRecord& a, WallTime at) {
   Fields f;
-  f.Int("aircraft", a.aircraft).Add("state", Name(a.state)).Seconds("since_s", a.since_s).Seconds("raised_s", a.raised_s);
+  f.Int("aircraft", a.aircraft).Add("state", Name(a.state)).SampleTime("since_s", a.since_s);
+  f.SampleTime("raised_s", a.raised_s);
   f.Add("model", a.watching_model).Add("mode", Name(a.mode));
   if (a.state != AlarmState::kClear) {
     if (a.mode == DecisionMode::kAugur)
@@ -126,7 +127,7 @@ Event AlarmEvent(const AlarmRecord& a, WallTime at) {
 
 Event HypothesesEvent(const HypothesesRecord& h, WallTime at) {
   Fields f;
-  f.Int("aircraft", h.aircraft).Int("consultation", h.consultation).Seconds("time_s", h.time_s);
+  f.Int("aircraft", h.aircraft).Int("consultation", h.consultation).SampleTime("time_s", h.time_s);
   f.Add("mode", Name(h.mode)).Bool("complete", h.complete).Add("recognised", h.recognised ? h.recognised_model : "");
   f.Add("confidence", h.confidence, 3);
   f.Add("first", h.ranked.empty() ? "" : h.ranked.front().model);
@@ -140,7 +141,7 @@ Event HypothesesEvent(const HypothesesRecord& h, WallTime at) {
 Event StatusEvent(const StatusRecord& s, const StatusRecord* before, bool back, WallTime at) {
   Fields f;
   f.Int("aircraft", s.aircraft).Int("service", s.service_id).Add("state", Name(s.state));
-  f.Seconds("since_s", s.state_since_s).Add("feed", Name(s.feed)).Add("model", s.current_model);
+  f.SampleTime("since_s", s.state_since_s).Add("feed", Name(s.feed)).Add("model", s.current_model);
   f.Int("samples", s.samples_seen);
   std::string summary;
   if (before == nullptr || back) {

@@ -6,6 +6,7 @@
 #include <ctime>
 #include <optional>
 
+#include "augur/number_text.h"
 #include "augur/printable.h"
 
 namespace augur::console {
@@ -21,12 +22,6 @@ bool OneColumn(char32_t c) {
       {0x2010, 0x2027}, {0x2030, 0x205E}, {0x2070, 0x20CF}, {0x2100, 0x22FF}, {0x2500, 0x25FC}};
   return std::any_of(std::begin(kRanges), std::end(kRanges),
                      [c](const auto& r) { return c >= r.first && c <= r.second; });
-}
-
-std::string Printf(const char* format, double value, int precision) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, format, precision, value);
-  return buffer;
 }
 
 }  // namespace
@@ -101,10 +96,10 @@ std::vector<std::string> Wrap(std::string_view text, std::size_t width, bool uni
 std::string Number(double value, int significant) {
   if (!std::isfinite(value)) return std::isnan(value) ? "nan" : (value > 0 ? "inf" : "-inf");
   if (value == 0) return "0";
-  return Printf("%.*g", value, significant);
+  return FormatSignificant(value, significant);
 }
 
-std::string SampleSeconds(double t_s) { return Printf("%.*g", t_s, 10) + " s"; }
+std::string SampleSeconds(double t_s) { return FormatSignificant(t_s, 10) + " s"; }
 
 std::string Age(double seconds) {
   if (!std::isfinite(seconds) || seconds < 0) seconds = 0;

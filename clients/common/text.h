@@ -35,7 +35,8 @@ std::string FitRight(std::string_view text, std::size_t width, bool unicode);
 std::vector<std::string> Wrap(std::string_view text, std::size_t width, bool unicode);
 
 // A number with `significant` digits, without trailing zeros or exponent for the
-// console's ranges: 23.1, 0.21, 6012, 4.97e+05.
+// console's ranges: 23.1, 0.21, 6012, 4.97e+05 (FormatSignificant, augur/number_text.h,
+// but NaN is "nan" and -0 is "0" whatever their sign).
 std::string Number(double value, int significant = 4);
 // Sample time in seconds as the views show it: "6012 s", "6012.5 s".
 std::string SampleSeconds(double t_s);

@@ -9,6 +9,8 @@
 #include <thread>
 #include <utility>
 
+#include "augur/number_text.h"
+
 namespace augur::publishing {
 namespace {
 
@@ -54,12 +56,6 @@ Result<double> SecondsOf(const cli::Arguments& args, std::string_view option, do
 std::chrono::nanoseconds Nanoseconds(double seconds) {
   // Clamped far beyond any flight, so the conversion cannot overflow.
   return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double>(std::min(seconds, 1e9)));
-}
-
-std::string Number(double value) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  return std::string(buffer, result.ptr);
 }
 
 }  // namespace
@@ -108,18 +104,16 @@ std::vector<cli::Option> FeedOptions() {
 }
 
 Status CheckSampleTime(std::optional<double> previous_s, double time_s, const FeedSettings& settings) {
-  const auto number = [](double x) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.10g", x);
-    return std::string(text);
-  };
   if (!(std::abs(time_s) <= AUGUR_WIRE_MAX_TIME_S))
-    return Status::InvalidArgument("t = " + number(time_s) + " s is beyond ±" + number(AUGUR_WIRE_MAX_TIME_S) +
+    return Status::InvalidArgument("t = " + FormatSignificant(time_s, 10) + " s is beyond ±" +
+                                   FormatSignificant(AUGUR_WIRE_MAX_TIME_S, 10) +
                                    " s, the sample times augur-service takes");
   if (previous_s && time_s - *previous_s > settings.max_time_jump_s)
-    return Status::InvalidArgument("t = " + number(time_s) + " s is " + number(time_s - *previous_s) +
+    return Status::InvalidArgument("t = " + FormatSignificant(time_s, 10) + " s is " +
+                                   FormatSignificant(time_s - *previous_s, 10) +
                                    " s after the previous sample, more than --max-time-jump-s " +
-                                   number(settings.max_time_jump_s) + " (augur-service refuses such a jump)");
+                                   FormatSignificant(settings.max_time_jump_s, 10) +
+                                   " (augur-service refuses such a jump)");
   return Status::Ok();
 }
 
@@ -180,7 +174,7 @@ Result<Feed> Feed::Open(const FeedSettings& settings) {
     if (!waited.ok()) return waited.status();
     if (*waited == WaitOutcome::kTimedOut)
       return Status::FailedPrecondition("no subscriber matched on " + settings.Where() + " within " +
-                                        Number(settings.wait_for_service_s) + " s");
+                                        FormatNumber(settings.wait_for_service_s) + " s");
   }
   return Feed(settings, std::move(signals), std::move(*writer));
 }
@@ -210,7 +204,7 @@ Status Feed::Finish() {
   return Status::Internal("dds_wait_for_acks: " + std::string(dds_strretcode(DDS_RETCODE_TIMEOUT)) + ": " +
                           (readers.ok() ? std::to_string(*readers) : std::string("the")) +
                           " matched reader(s) did not acknowledge the last samples within --linger " +
-                          Number(settings_.linger_s) + " s");
+                          FormatNumber(settings_.linger_s) + " s");
 }
 
 bool Feed::stopped() const { return g_stop.load(); }

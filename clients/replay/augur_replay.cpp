@@ -13,6 +13,7 @@
 #include <span>
 
 #include "augur/cli.h"
+#include "augur/number_text.h"
 #include "augur/plant/parameters.h"
 #include "augur/plant/recording.h"
 #include "augur/printable.h"
@@ -129,8 +130,8 @@ Result<Replay> Load(const std::string& path, const cli::Arguments& args, const p
     const auto where = [&] { return path + ":" + std::to_string(LineOfRow(path, row)) + ": column '" + time_column + "'"; };
     const std::optional<double> previous = row == 0 ? std::nullopt : std::optional(replay.time_s[row - 1]);
     if (previous && !(replay.time_s[row] > *previous))
-      return Status::InvalidArgument(where() + ": " + plant::FormatNumber(replay.time_s[row]) +
-                                     " is not after the previous row's " + plant::FormatNumber(*previous) +
+      return Status::InvalidArgument(where() + ": " + FormatNumber(replay.time_s[row]) +
+                                     " is not after the previous row's " + FormatNumber(*previous) +
                                      "; the times must increase");
     AUGUR_RETURN_IF_ERROR(publishing::CheckSampleTime(previous, replay.time_s[row], feed).WithContext(where()));
   }
@@ -175,7 +176,7 @@ int Main(int argc, char** argv) {
   if (feed->stopped()) std::cerr << "augur-replay: stopped by " << feed->StoppedBy() << "\n";
   std::cerr << "augur-replay: aircraft " << replay->aircraft_id << ", " << written << " samples, ";
   if (written > 0)
-    std::cerr << plant::FormatNumber(replay->time_s[0]) << ".." << plant::FormatNumber(replay->time_s[written - 1])
+    std::cerr << FormatNumber(replay->time_s[0]) << ".." << FormatNumber(replay->time_s[written - 1])
               << " s, ";
   std::cerr << "domain " << settings->domain << "\n";
   return lingered.ok() ? cli::kExitOk : Fail(lingered, cli::kExitFailure);

@@ -9,6 +9,7 @@
 
 #include "augur/json.h"
 #include "augur/library/model_validation.h"
+#include "augur/number_text.h"
 #include "augur/plant/aircraft_catalog.h"
 #include "augur/plant/linearization.h"
 #include "augur/reasoning/behaviour_table.h"
@@ -342,12 +343,12 @@ Result<v1::Model> LearnFromScenario(const ScenarioLearnRequest& request, const P
   // CINT = 1 s (thesis 5.3), or the largest step below it that divides the interval.
   normal.settings.communication_interval_s = interval / std::ceil(interval - 1e-9);
 
-  if (progress) progress("shaken flight (INPT=2) at CINT=" + plant::FormatNumber(interval) + " s");
+  if (progress) progress("shaken flight (INPT=2) at CINT=" + FormatNumber(interval) + " s");
   auto shaken_records = plant::Simulate(shaken);
   if (!shaken_records.ok()) return shaken_records.status().WithContext("shaken flight");
   if (progress)
-    progress("normal flight (INPT=4) at CINT=" + plant::FormatNumber(normal.settings.communication_interval_s) +
-             " s, sampled every " + plant::FormatNumber(interval) + " s");
+    progress("normal flight (INPT=4) at CINT=" + FormatNumber(normal.settings.communication_interval_s) +
+             " s, sampled every " + FormatNumber(interval) + " s");
   auto normal_records = plant::Simulate(normal);
   if (!normal_records.ok()) return normal_records.status().WithContext("normal flight");
   auto shaken_table = plant::RecordingTable::FromRecords(*shaken_records);
@@ -412,7 +413,7 @@ Result<std::vector<v1::Model>> LearnThesisLibrary(const ThesisLibraryRequest& re
     learn.learn.provenance.set_tool_version(request.tool_version);
     learn.learn.provenance.set_scenario("--aircraft B4" + std::string(condition.broken ? " --broken " : "") +
                                         (condition.broken ? condition.broken : "") + " --sampling-interval " +
-                                        plant::FormatNumber(learn.learn.sampling_interval_s) + " --seed " +
+                                        FormatNumber(learn.learn.sampling_interval_s) + " --seed " +
                                         std::to_string(request.seed));
     const Progress progress = progress_for ? progress_for(condition.name) : Progress{};
     auto model = LearnFromScenario(learn, progress);

@@ -1,11 +1,11 @@
 #include "augur/library/model_validation.h"
 
-#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <string>
 
 #include "augur/library/rule_features.h"
+#include "augur/number_text.h"
 #include "augur/telemetry_channels.h"
 #include "model_counts.h"
 
@@ -28,13 +28,6 @@ bool ValidName(const std::string& name) {
     if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.'))
       return false;
   return true;
-}
-
-// Shortest round-trip form: 1e-300 stays 1e-300, 0.1 stays 0.1.
-std::string Seconds(double value) {
-  char buffer[32];
-  const auto end = std::to_chars(buffer, buffer + sizeof buffer, value).ptr;
-  return std::string(buffer, end);
 }
 
 Status Invalid(const std::string& where, const std::string& what) {
@@ -161,9 +154,9 @@ Status ValidateModel(const v1::Model& model) {
   if (!ValidName(model.name()))
     return Invalid(where, "name must be 1..64 characters of A-Z a-z 0-9 _ . -");
   if (!(model.sampling_interval_s() >= kMinSamplingInterval_s && model.sampling_interval_s() <= kMaxSamplingInterval_s))
-    return Invalid(where, "sampling_interval_s must be " + Seconds(kMinSamplingInterval_s) + ".." +
-                              Seconds(kMaxSamplingInterval_s) + " s, the intervals the monitor runs; got " +
-                              Seconds(model.sampling_interval_s()));
+    return Invalid(where, "sampling_interval_s must be " + FormatNumber(kMinSamplingInterval_s) + ".." +
+                              FormatNumber(kMaxSamplingInterval_s) + " s, the intervals the monitor runs; got " +
+                              FormatNumber(model.sampling_interval_s()));
   AUGUR_RETURN_IF_ERROR(CheckPriority(where, "priority", model.priority()));
   if (model.variables().empty()) return Invalid(where, "variables are missing");
   bool seen_output = false;

@@ -6,16 +6,11 @@
 #include <sstream>
 
 #include "augur/library/rule_features.h"
+#include "augur/number_text.h"
 #include "augur/printable.h"
 
 namespace augur::library {
 namespace {
-
-std::string Number(double value) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  return std::string(buffer, result.ptr);
-}
 
 const char* ComparisonText(v1::Comparison c) {
   switch (c) {
@@ -52,8 +47,8 @@ bool Holds(const v1::Clause& clause, const ConsultationContext& context, std::st
         case v1::COMPARISON_GREATER_EQUAL: holds = x >= v; break;
         default: holds = false;
       }
-      because = test.feature() + " " + Number(x) + " " + ComparisonText(test.comparison()) + " " +
-                Number(v);
+      because = test.feature() + " " + FormatNumber(x) + " " + ComparisonText(test.comparison()) + " " +
+                FormatNumber(v);
       return holds;
     }
     case v1::Clause::kAircraftTag:

@@ -8,6 +8,7 @@
 
 #include "augur/library/learning.h"
 #include "augur/library/model_validation.h"
+#include "augur/number_text.h"
 #include "augur/plant/aircraft_catalog.h"
 #include "commands.h"
 
@@ -120,7 +121,7 @@ std::string ScenarioText(const std::string& aircraft, const std::string& broken,
                          std::uint64_t seed) {
   std::string text = "--aircraft " + aircraft;
   if (!broken.empty()) text += " --broken " + broken;
-  return text + " --sampling-interval " + plant::FormatNumber(interval) + " --seed " + std::to_string(seed);
+  return text + " --sampling-interval " + FormatNumber(interval) + " --seed " + std::to_string(seed);
 }
 
 // The models, as one all-or-nothing import.
@@ -141,8 +142,8 @@ int RunLearn(const cli::Arguments& args) {
   if (!interval.ok()) return Fail(interval.status());
   if (!seed.ok()) return Fail(seed.status());
   if (args.Has("sampling-interval") && !(*interval >= kMinSamplingInterval_s && *interval <= kMaxSamplingInterval_s))
-    return Usage("learn: --sampling-interval must be " + plant::FormatNumber(kMinSamplingInterval_s) + ".." +
-                 plant::FormatNumber(kMaxSamplingInterval_s) + " s, the intervals the monitor runs");
+    return Usage("learn: --sampling-interval must be " + FormatNumber(kMinSamplingInterval_s) + ".." +
+                 FormatNumber(kMaxSamplingInterval_s) + " s, the intervals the monitor runs");
   const bool from_recordings = args.Has("shaken") || args.Has("normal");
   for (const char* scenario_only : {"aircraft", "broken", "seed"})
     if (from_recordings && args.Has(scenario_only))
@@ -204,7 +205,7 @@ int RunLearn(const cli::Arguments& args) {
       auto suggested = SuggestedSamplingInterval(request.aircraft, request.broken);
       if (!suggested.ok()) return Fail(suggested.status());
       request.learn.sampling_interval_s = *suggested;
-      progress("sampling interval " + plant::FormatNumber(*suggested) + " s, from the linearization");
+      progress("sampling interval " + FormatNumber(*suggested) + " s, from the linearization");
     }
     request.learn.provenance.set_scenario(ScenarioText(args.Value("aircraft").value_or("B4"), broken_name,
                                                        request.learn.sampling_interval_s, request.seed));

@@ -8,17 +8,12 @@
 
 #include "augur/library/exchange.h"
 #include "augur/library/priority_rules.h"
+#include "augur/number_text.h"
 #include "augur/printable.h"
 #include "commands.h"
 
 namespace augur::library::tool {
 namespace {
-
-std::string Fixed(double value, const char* format = "%.6g") {
-  char buffer[48];
-  std::snprintf(buffer, sizeof buffer, format, value);
-  return buffer;
-}
 
 Result<int> ParseInt(const std::string& text, const std::string& what) {
   int value = 0;
@@ -58,7 +53,7 @@ int RunList(const cli::Arguments& args) {
     // Names are validated when they enter, not when a file written behind the tool's
     // back is read: every text of a model is shown Printable.
     std::printf("%-16s %-8s %8d %8s s  %-18s %s\n", Printable(m.name).c_str(), m.enabled ? "enabled" : "disabled",
-                m.priority, Fixed(m.sampling_interval_s).c_str(), Printable(outputs).c_str(),
+                m.priority, FormatSignificant(m.sampling_interval_s).c_str(), Printable(outputs).c_str(),
                 Printable(tags).c_str());
   }
   return cli::kExitOk;
@@ -94,7 +89,7 @@ std::string Hanging(const std::string& label, const std::string& text) {
 void PrintModel(const v1::Model& m) {
   std::cout << Hanging("model " + Printable(m.name()) + ": ", m.description()) << "\n"
             << "  " << (m.enabled() ? "enabled" : "disabled") << ", priority " << m.priority()
-            << ", sampling interval " << Fixed(m.sampling_interval_s()) << " s";
+            << ", sampling interval " << FormatSignificant(m.sampling_interval_s()) << " s";
   if (!m.tags().empty()) {
     std::cout << ", tags";
     for (const auto& t : m.tags()) std::cout << " " << Printable(t);
@@ -116,7 +111,7 @@ void PrintModel(const v1::Model& m) {
   if (!m.excitation().empty()) {
     std::cout << "  excitation (rms deviation on the normal flight)";
     for (const auto& e : m.excitation())
-      std::cout << " " << Printable(e.telemetry_field()) << " " << Fixed(e.rms_deviation());
+      std::cout << " " << Printable(e.telemetry_field()) << " " << FormatSignificant(e.rms_deviation());
     std::cout << "\n";
   }
   std::cout << "  variables\n";
@@ -126,9 +121,9 @@ void PrintModel(const v1::Model& m) {
     const auto& v = m.variables(i);
     std::string limits;
     if (v.preprocessing() != v1::PREPROCESSING_LEVELS) {
-      limits = Fixed(v.lower_limit()) + " |";
-      for (double l : v.inner_landmarks()) limits += " " + Fixed(l);
-      limits += " | " + Fixed(v.upper_limit());
+      limits = FormatSignificant(v.lower_limit()) + " |";
+      for (double l : v.inner_landmarks()) limits += " " + FormatSignificant(l);
+      limits += " | " + FormatSignificant(v.upper_limit());
     }
     const char* prep = v.preprocessing() == v1::PREPROCESSING_LEVELS      ? "levels"
                        : v.preprocessing() == v1::PREPROCESSING_DEVIATION ? "deviation"
@@ -140,8 +135,8 @@ void PrintModel(const v1::Model& m) {
   std::cout << "  masks (rows oldest first, columns as the variables)\n";
   for (const auto& masks : m.masks()) {
     const auto& r = masks.mask();
-    std::cout << "    " << Printable(masks.output()) << ": Q " << Fixed(r.quality(), "%.4f") << ", H_m "
-              << Fixed(r.entropy_hm(), "%.4f") << ", H_r " << Fixed(r.entropy_hr(), "%.4f") << ", "
+    std::cout << "    " << Printable(masks.output()) << ": Q " << FormatFixed(r.quality(), 4) << ", H_m "
+              << FormatFixed(r.entropy_hm(), 4) << ", H_r " << FormatFixed(r.entropy_hr(), 4) << ", "
               << masks.runner_ups_size() << " runner-up(s), " << masks.training_counts_size()
               << " training states\n"
               << MaskRows(r.mask(), "      ");
@@ -284,7 +279,7 @@ std::string DescribeRule(const v1::Rule& rule) {
                : c.feature().comparison() == v1::COMPARISON_LESS_EQUAL    ? "<="
                : c.feature().comparison() == v1::COMPARISON_GREATER       ? ">"
                                                                           : ">=") +
-              " " + Fixed(c.feature().value());
+              " " + FormatSignificant(c.feature().value());
     else if (c.test_case() == v1::Clause::kAircraftTag)
       text += "the aircraft is tagged " + c.aircraft_tag();
     else

@@ -7,6 +7,7 @@
 #include <set>
 #include <sstream>
 
+#include "augur/number_text.h"
 #include "shipped_aircraft.h"
 
 namespace augur::plant {

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <string>
 
+#include "augur/number_text.h"
+
 namespace augur::plant {
 namespace {
 

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <string>
 
+#include "augur/number_text.h"
+
 namespace augur::plant {
 namespace {
 

@@ -1,8 +1,9 @@
 #include "augur/plant/parameters.h"
 
-#include <charconv>
 #include <cmath>
 #include <string>
+
+#include "augur/number_text.h"
 
 namespace augur::plant {
 namespace {
@@ -182,32 +183,6 @@ Status F::Validate() const {
     return Status::InvalidArgument("the pulse spread must satisfy 0 <= DELTA1 <= DELTA2, got " +
                                    FormatNumber(pulse_spread_low) + " and " + FormatNumber(pulse_spread_high));
   return Status::Ok();
-}
-
-Result<double> ParseNumber(std::string_view text) {
-  while (!text.empty() && (text.front() == ' ' || text.front() == '\t')) text.remove_prefix(1);
-  while (!text.empty() && (text.back() == ' ' || text.back() == '\t')) text.remove_suffix(1);
-  // from_chars takes no '+'; one is allowed, but not before another sign.
-  if (text.size() > 1 && text.front() == '+' && text[1] != '-' && text[1] != '+') text.remove_prefix(1);
-  double value = 0.0;
-  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (text.empty() || error != std::errc() || end != text.data() + text.size())
-    return Status::InvalidArgument("'" + std::string(text) + "' is not a number");
-  if (!std::isfinite(value))
-    return Status::InvalidArgument("'" + std::string(text) + "' is not a finite number");
-  return value;
-}
-
-void AppendNumber(std::string& out, double value) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  out.append(buffer, result.ptr);
-}
-
-std::string FormatNumber(double value) {
-  std::string out;
-  AppendNumber(out, value);
-  return out;
 }
 
 Result<Assignment> ParseAssignment(std::string_view text) {

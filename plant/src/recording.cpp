@@ -7,6 +7,8 @@
 #include <set>
 #include <sstream>
 
+#include "augur/number_text.h"
+
 namespace augur::plant {
 
 void AppendCsvHeader(std::string& out) {

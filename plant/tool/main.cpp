@@ -1,5 +1,4 @@
 // augur-plant: the quantitative aircraft of the thesis as a command-line tool.
-#include <cstdio>
 #include <exception>
 #include <iostream>
 #include <string>
@@ -7,6 +6,7 @@
 #include "augur/atomic_file.h"
 #include "augur/cli.h"
 #include "augur/json.h"
+#include "augur/number_text.h"
 #include "augur/plant/aircraft_catalog.h"
 #include "augur/plant/linearization.h"
 #include "augur/plant/recording.h"
@@ -85,29 +85,23 @@ int RunPublish(const cli::Arguments& args) {
   return cli::kExitOk;
 }
 
-std::string Fixed(double value, int decimals) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
-  return buffer;
-}
-
 void PrintLinearizationText(const Linearization& lin, const std::string& where) {
   std::cout << "linearization " << where << "\n"
             << "states (GA, Q, TH, V); H and X frozen\nA =\n";
   for (int i = 0; i < 4; ++i) {
     std::cout << " ";
     for (int j = 0; j < 4; ++j) {
-      const std::string cell = Fixed(lin.a(i, j), 4);
+      const std::string cell = FormatFixed(lin.a(i, j), 4);
       std::cout << std::string(10 - std::min<std::size_t>(cell.size(), 10), ' ') << cell;
     }
     std::cout << "\n";
   }
   std::cout << "eigenvalues:\n";
   for (const auto& l : lin.eigenvalues)
-    std::cout << "  " << Fixed(l.real(), 4) << (l.imag() < 0 ? " - " : " + ")
-              << Fixed(std::abs(l.imag()), 4) << "i\n";
+    std::cout << "  " << FormatFixed(l.real(), 4) << (l.imag() < 0 ? " - " : " + ")
+              << FormatFixed(std::abs(l.imag()), 4) << "i\n";
   std::cout << "time constants:";
-  for (double tau : lin.time_constants_s) std::cout << " " << Fixed(tau, 2) << " s";
+  for (double tau : lin.time_constants_s) std::cout << " " << FormatFixed(tau, 2) << " s";
   std::cout << "\n";
   if (lin.sampling_interval_s)
     std::cout << "suggested sampling interval: " << FormatNumber(*lin.sampling_interval_s)

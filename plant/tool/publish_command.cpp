@@ -7,6 +7,7 @@
 #include <optional>
 #include <set>
 
+#include "augur/number_text.h"
 #include "augur/plant/parameters.h"
 
 namespace augur::plant::tool {

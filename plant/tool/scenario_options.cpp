@@ -1,5 +1,6 @@
 #include "scenario_options.h"
 
+#include "augur/number_text.h"
 #include "augur/plant/aircraft_catalog.h"
 
 namespace augur::plant::tool {

@@ -2,19 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <numeric>
 
+#include "augur/number_text.h"
+
 namespace augur::reasoning {
-namespace {
-
-std::string Num(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.17g", v);
-  return buffer;
-}
-
-}  // namespace
 
 Result<Recoding> Recoding::Create(int levels, std::vector<double> inner_landmarks,
                                   double lower_limit, double upper_limit) {
@@ -32,18 +24,21 @@ Result<Recoding> Recoding::Create(int levels, std::vector<double> inner_landmark
       return Status::InvalidArgument("inner landmark " + std::to_string(k + 1) + " is not finite");
     if (k > 0 && !(inner_landmarks[k] > inner_landmarks[k - 1]))
       return Status::InvalidArgument("landmarks not increasing: inner landmark " +
-                                     std::to_string(k + 1) + " (" + Num(inner_landmarks[k]) +
-                                     ") <= landmark " + std::to_string(k) + " (" +
-                                     Num(inner_landmarks[k - 1]) + ")");
+                                     std::to_string(k + 1) + " (" +
+                                     FormatSignificant(inner_landmarks[k], 17) + ") <= landmark " +
+                                     std::to_string(k) + " (" +
+                                     FormatSignificant(inner_landmarks[k - 1], 17) + ")");
   }
   if (lower_limit > inner_landmarks.front())
-    return Status::InvalidArgument("landmarks not increasing: the lower limit " + Num(lower_limit) +
+    return Status::InvalidArgument("landmarks not increasing: the lower limit " +
+                                   FormatSignificant(lower_limit, 17) +
                                    " is above the first inner landmark " +
-                                   Num(inner_landmarks.front()));
+                                   FormatSignificant(inner_landmarks.front(), 17));
   if (upper_limit < inner_landmarks.back())
-    return Status::InvalidArgument("landmarks not increasing: the upper limit " + Num(upper_limit) +
+    return Status::InvalidArgument("landmarks not increasing: the upper limit " +
+                                   FormatSignificant(upper_limit, 17) +
                                    " is below the last inner landmark " +
-                                   Num(inner_landmarks.back()));
+                                   FormatSignificant(inner_landmarks.back(), 17));
   return Recoding(levels, std::move(inner_landmarks), lower_limit, upper_limit);
 }
 
@@ -51,8 +46,10 @@ Result<int> Recoding::LevelOf(double value) const {
   if (std::isnan(value)) return Status::InvalidArgument("cannot recode NaN");
   if (value < lower_ || value > upper_) {
     if (!saturation_)
-      return Status::InvalidArgument("value " + Num(value) + " is outside the recoding range [" +
-                                     Num(lower_) + ", " + Num(upper_) +
+      return Status::InvalidArgument("value " + FormatSignificant(value, 17) +
+                                     " is outside the recoding range [" +
+                                     FormatSignificant(lower_, 17) + ", " +
+                                     FormatSignificant(upper_, 17) +
                                      "] and there are no saturation levels");
     return value < lower_ ? 0 : levels_ + 1;
   }
@@ -150,7 +147,7 @@ Result<std::vector<Level>> LevelsFromNumbers(std::span<const double> values, int
   for (std::size_t i = 0; i < values.size(); ++i) {
     const double v = values[i];
     if (!std::isfinite(v) || v != std::floor(v) || v < 0 || v > levels + 1)
-      return Status::InvalidArgument("value " + Num(v) + " at row " + std::to_string(i) +
+      return Status::InvalidArgument("value " + FormatSignificant(v, 17) + " at row " + std::to_string(i) +
                                      " is not a level in 0.." + std::to_string(levels + 1));
     out.push_back(static_cast<Level>(v));
   }

@@ -1,16 +1,13 @@
 #include "ingest_watch.h"
 
 #include <algorithm>
-#include <cstdio>
+
+#include "augur/number_text.h"
 
 namespace augur::service::node {
 namespace {
 
-std::string Seconds(IngestWatch::Duration d) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.1f s", std::chrono::duration<double>(d).count());
-  return text;
-}
+std::string DurationText(IngestWatch::Duration d) { return FormatSeconds(std::chrono::duration<double>(d).count(), 1); }
 
 }  // namespace
 
@@ -20,11 +17,11 @@ IngestWatch::Judgement IngestWatch::Judge(MonotonicTime last_turn, MonotonicTime
   j.stalled = j.age > stalled_after_;
   if (j.stalled && !stalled_turn_) {
     stalled_turn_ = last_turn;
-    j.change = "ingest stalled: no turn completed for " + Seconds(j.age) +
+    j.change = "ingest stalled: no turn completed for " + DurationText(j.age) +
                "; no aircraft is monitored until it turns again" +
                (ping_every_ ? "; systemd's watchdog is no longer told the service is alive" : "");
   } else if (!j.stalled && stalled_turn_) {
-    j.change = "ingest turning again: its turn took " + Seconds(last_turn - *stalled_turn_);
+    j.change = "ingest turning again: its turn took " + DurationText(last_turn - *stalled_turn_);
     stalled_turn_.reset();
   }
   if (ping_every_ && !j.stalled && (!last_ping_ || now - *last_ping_ >= *ping_every_)) {

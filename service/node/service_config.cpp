@@ -9,6 +9,7 @@
 #include <fstream>
 #include <iterator>
 
+#include "augur/number_text.h"
 #include "augur/service/monitor_settings.h"
 #include "augur/text_proto.h"
 #include "augur/wire_qos.h"
@@ -96,17 +97,11 @@ Result<ServiceConfig> ReadConfigFile(const std::string& path) {
   return ParseTextProto<ServiceConfig>(text, path, "service configuration (text format)", kMaxNesting);
 }
 
-std::string Number(double value) {
-  char buffer[32];
-  const auto [end, error] = std::to_chars(buffer, buffer + sizeof buffer, value);
-  return std::string(buffer, end);
-}
-
 // `value` of `field` within low..high.
 Status InRange(const char* field, double value, double low, double high, std::string_view unit = "") {
   if (value >= low && value <= high) return Status::Ok();
-  return Status::InvalidArgument(std::string(field) + " must be " + Number(low) + ".." + Number(high) +
-                                 std::string(unit) + " (is " + Number(value) + ")");
+  return Status::InvalidArgument(std::string(field) + " must be " + FormatNumber(low) + ".." + FormatNumber(high) +
+                                 std::string(unit) + " (is " + FormatNumber(value) + ")");
 }
 
 }  // namespace
@@ -245,7 +240,7 @@ Status ValidateServiceConfig(const ServiceConfig& config) {
   const double deadline_s = static_cast<double>(AUGUR_WIRE_TELEMETRY_DEADLINE) / 1e9;
   if (config.stale_after_s() < deadline_s)
     return Status::InvalidArgument("stale_after_s must be at least the Telemetry deadline the publishers offer, " +
-                                   Number(deadline_s) + " s (is " + Number(config.stale_after_s()) + ")");
+                                   FormatNumber(deadline_s) + " s (is " + FormatNumber(config.stale_after_s()) + ")");
   AUGUR_RETURN_IF_ERROR(InRange("stale_after_s", config.stale_after_s(), deadline_s, 86400, " s"));
   AUGUR_RETURN_IF_ERROR(InRange("status_period_s", config.status_period_s(), 0.05, 3600, " s"));
   AUGUR_RETURN_IF_ERROR(InRange("health_period_s", config.health_period_s(), 0.05, 3600, " s"));
@@ -257,8 +252,8 @@ Status ValidateServiceConfig(const ServiceConfig& config) {
   for (const auto& [field, forget] : {std::pair{"forget_after_s", config.forget_after_s()},
                                       std::pair{"forget_unproven_after_s", config.forget_unproven_after_s()}})
     if (forget != 0 && !(forget >= deadline_s && forget <= kMonth_s))
-      return Status::InvalidArgument(std::string(field) + " must be 0 (never) or " + Number(deadline_s) + ".." +
-                                     Number(kMonth_s) + " s (is " + Number(forget) + ")");
+      return Status::InvalidArgument(std::string(field) + " must be 0 (never) or " + FormatNumber(deadline_s) + ".." +
+                                     FormatNumber(kMonth_s) + " s (is " + FormatNumber(forget) + ")");
   AUGUR_RETURN_IF_ERROR(InRange("max_new_aircraft_rate_hz", config.max_new_aircraft_rate_hz(), 0.01, 1e9, " Hz"));
   AUGUR_RETURN_IF_ERROR(InRange("max_time_jump_s", config.max_time_jump_s(), 1, kMaxTime_s, " s"));
   auto monitor = MonitorConfigFrom(config);

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "augur/number_text.h"
+
 namespace augur::service {
 namespace {
 
@@ -15,18 +17,6 @@ v1::Verdict ToLibraryVerdict(Verdict verdict) {
     case Verdict::kPutAside: return v1::VERDICT_PUT_ASIDE;
     default: return v1::VERDICT_REJECTED;
   }
-}
-
-std::string Seconds(double t) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.0f s", t);
-  return buffer;
-}
-
-std::string Number(double x) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%g", x);
-  return buffer;
 }
 
 }  // namespace
@@ -79,7 +69,7 @@ Status MonitorConfig::Validate() const {
     return invalid("scoring.min_rows must not exceed consultation.past_rows + consultation.future_rows");
   if (!(max_gap_s > 0)) return invalid("max_gap_s must be positive");
   if (!(max_time_jump_s > 0) || max_time_jump_s > kMaxTime_s)
-    return invalid("max_time_jump_s must be positive and at most " + Number(kMaxTime_s));
+    return invalid("max_time_jump_s must be positive and at most " + FormatSignificant(kMaxTime_s));
   return Status::Ok();
 }
 
@@ -193,7 +183,7 @@ Status AircraftMonitor::Watch(const TelemetrySample& sample, std::vector<Monitor
                            watch_model_ + " (" + DecisionModeName(config_.detector.mode) + " mode)"};
     state_ = MonitorState::kAlarm;
     events.push_back(std::move(event));
-    Enter(MonitorState::kStabilising, j.time_s, "waiting " + Seconds(config_.stabilisation_s()) +
+    Enter(MonitorState::kStabilising, j.time_s, "waiting " + FormatSeconds(config_.stabilisation_s(), 0) +
                                                     " for the transients", events);
     return Status::Ok();
   }
@@ -280,8 +270,9 @@ void AircraftMonitor::RestartTimeBase(const TelemetrySample& sample, std::vector
   last_consult_s_.reset();
   if (state_ == MonitorState::kStabilising) alarm_time_s_ = sample.time_s;
   events.push_back({MonitorEvent::Kind::kTimeBaseRestarted, sample.time_s, state_, {}, {}, {},
-                    std::to_string(kRestartSamples) + " samples in a row agree on t = " + Number(sample.time_s) +
-                        " s, after " + Number(*last_time_s_) + " s: the feed's time base restarted"});
+                    std::to_string(kRestartSamples) + " samples in a row agree on t = " +
+                        FormatSignificant(sample.time_s) + " s, after " + FormatSignificant(*last_time_s_) +
+                        " s: the feed's time base restarted"});
 }
 
 Result<std::vector<MonitorEvent>> AircraftMonitor::Observe(const TelemetrySample& sample) {
@@ -296,11 +287,12 @@ Result<std::vector<MonitorEvent>> AircraftMonitor::Observe(const TelemetrySample
   if (auto channel = FirstNonFiniteChannel(sample))
     return reject(RejectCause::kNonFinite, std::string(*channel) + " is not finite");
   if (std::abs(sample.time_s) > kMaxTime_s)
-    return reject(RejectCause::kTimeRange, "t = " + Number(sample.time_s) + " s is beyond ±" + Number(kMaxTime_s) + " s");
+    return reject(RejectCause::kTimeRange,
+                  "t = " + FormatSignificant(sample.time_s) + " s is beyond ±" + FormatSignificant(kMaxTime_s) + " s");
   for (const auto& [channel, top] : level_fields_)
     if (const double x = sample.*(channel->member); x != std::floor(x) || x < 0 || x > top)
-      return reject(RejectCause::kNotALevel, std::string(channel->name) + " = " + Number(x) + " is not a level 0.." +
-                                                 std::to_string(top));
+      return reject(RejectCause::kNotALevel,
+                    std::string(channel->name) + " = " + FormatSignificant(x) + " is not a level 0.." + std::to_string(top));
   if (last_time_s_) {
     const double step_s = sample.time_s - *last_time_s_;
     const bool back = !(step_s > 0), jump = step_s > config_.max_time_jump_s;
@@ -312,9 +304,10 @@ Result<std::vector<MonitorEvent>> AircraftMonitor::Observe(const TelemetrySample
       return reject(RejectCause::kNotIncreasing, "t = " + std::to_string(sample.time_s) + " s after " +
                                                      std::to_string(*last_time_s_) + " s");
     } else {
-      return reject(RejectCause::kTimeJump, "t = " + Number(sample.time_s) + " s is " + Number(step_s) +
-                                                " s after " + Number(*last_time_s_) + " s (max_time_jump_s " +
-                                                Number(config_.max_time_jump_s) + ")");
+      return reject(RejectCause::kTimeJump, "t = " + FormatSignificant(sample.time_s) + " s is " +
+                                                FormatSignificant(step_s) + " s after " +
+                                                FormatSignificant(*last_time_s_) + " s (max_time_jump_s " +
+                                                FormatSignificant(config_.max_time_jump_s) + ")");
     }
   }
   last_time_s_ = sample.time_s;
@@ -328,7 +321,8 @@ Result<std::vector<MonitorEvent>> AircraftMonitor::Observe(const TelemetrySample
     case MonitorState::kStabilising:
       if (sample.time_s >= alarm_time_s_ + config_.stabilisation_s()) {
         Enter(MonitorState::kCollecting, sample.time_s,
-              "collecting up to " + Seconds(RequiredSpan_s(*library_, config_.consultation)) + " of data", events);
+              "collecting up to " + FormatSeconds(RequiredSpan_s(*library_, config_.consultation), 0) + " of data",
+              events);
         last_consult_s_.reset();
         AUGUR_RETURN_IF_ERROR(Collect(sample, events));
       }

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "augur/number_text.h"
+
 namespace augur::service {
 namespace {
 
@@ -15,18 +17,6 @@ bool PowerOfTen(std::int64_t n) {
 std::string Ordinal(std::int64_t n) { return std::to_string(n) + (n == 1 ? "st" : "th"); }
 
 std::string Prefix(AircraftId aircraft) { return "aircraft " + std::to_string(aircraft) + ": "; }
-
-std::string Number(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", value);
-  return text;
-}
-
-std::string Seconds(double s) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.0f s", s);
-  return text;
-}
 
 }  // namespace
 
@@ -73,7 +63,8 @@ AircraftRecord* Fleet::Admit(const TelemetrySample& sample, MonotonicTime arrive
     ++samples_rejected_;
     if (PowerOfTen(++record->refused_rate))
       outcome.log.push_back(Prefix(id) + "refused a sample: faster than max_aircraft_rate_hz = " +
-                            Number(config_.max_aircraft_rate_hz) + " Hz (" + Ordinal(record->refused_rate) + ")");
+                            FormatSignificant(config_.max_aircraft_rate_hz) + " Hz (" + Ordinal(record->refused_rate) +
+                            ")");
     return nullptr;
   }
   return record;
@@ -94,8 +85,8 @@ AircraftRecord* Fleet::Start(const TelemetrySample& sample, MonotonicTime arrive
     RefuseNew(id, arrived);
     if (PowerOfTen(++refused_admission_))
       outcome.log.push_back(Prefix(id) + "refused for now: new aircraft come faster than max_new_aircraft_rate_hz = " +
-                            Number(config_.max_new_aircraft_rate_hz) + " Hz (" + Ordinal(refused_admission_) +
-                            " sample refused so; an aircraft that keeps sending gets in)");
+                            FormatSignificant(config_.max_new_aircraft_rate_hz) + " Hz (" +
+                            Ordinal(refused_admission_) + " sample refused so; an aircraft that keeps sending gets in)");
     return nullptr;
   }
   auto monitor = AircraftMonitor::Create(id, library_, config_.monitor);
@@ -168,7 +159,7 @@ void Fleet::Apply(AircraftRecord& record, const MonitorEvent& event, FleetOutcom
     case MonitorEvent::Kind::kAlarm:
       alarm = {AlarmState::kRaised, event.time_s, event.time_s, record.monitor.current_model(), OutputFields(record.monitor.current_model()), event.alarm, "", 0};
       outcome.publish.push_back({Publication::Topic::kAlarm, id});
-      outcome.log.push_back(Prefix(id) + "ALARM at " + Seconds(event.time_s) + ": " + event.detail);
+      outcome.log.push_back(Prefix(id) + "ALARM at " + FormatSeconds(event.time_s, 0) + ": " + event.detail);
       return;
     case MonitorEvent::Kind::kHypotheses: {
       ++record.consultations;
@@ -176,7 +167,7 @@ void Fleet::Apply(AircraftRecord& record, const MonitorEvent& event, FleetOutcom
       record.hypotheses_time_s = event.time_s;
       outcome.publish.push_back({Publication::Topic::kHypotheses, id});
       outcome.log.push_back(Prefix(id) + "hypotheses #" + std::to_string(record.consultations) + " at " +
-                            Seconds(event.time_s) + ": " + event.detail);
+                            FormatSeconds(event.time_s, 0) + ": " + event.detail);
       return;
     }
     case MonitorEvent::Kind::kStateChanged:
@@ -196,8 +187,8 @@ void Fleet::Apply(AircraftRecord& record, const MonitorEvent& event, FleetOutcom
         }
       }
       outcome.publish.push_back({Publication::Topic::kStatus, id});
-      outcome.log.push_back(Prefix(id) + MonitorStateName(event.state) + " at " + Seconds(event.time_s) + ": " +
-                            event.detail);
+      outcome.log.push_back(Prefix(id) + MonitorStateName(event.state) + " at " + FormatSeconds(event.time_s, 0) +
+                            ": " + event.detail);
       return;
   }
 }
@@ -215,8 +206,8 @@ FleetOutcome Fleet::CheckFeeds(MonotonicTime now) {
     }
     outcome.forgotten.push_back({id, record.consultations});
     outcome.log.push_back(Prefix(id) + "forgotten: no sample for " +
-                          Seconds(std::chrono::duration<double>(now - record.last_arrival).count()) + " (" +
-                          (unproven ? "forget_unproven_after_s " : "forget_after_s ") + Seconds(limit_s) +
+                          FormatSeconds(std::chrono::duration<double>(now - record.last_arrival).count(), 0) + " (" +
+                          (unproven ? "forget_unproven_after_s " : "forget_after_s ") + FormatSeconds(limit_s, 0) +
                           (unproven ? ", fewer than " + std::to_string(kProvenSamples) + " samples accepted" : "") +
                           "); a later sample starts afresh");
     it = aircraft_.erase(it);
@@ -233,8 +224,8 @@ FleetOutcome Fleet::CheckFeeds(MonotonicTime now) {
     record.feed = FeedState::kStale;
     outcome.publish.push_back({Publication::Topic::kStatus, id});
     outcome.log.push_back(Prefix(id) + "STALE: no sample for " +
-                          Seconds(std::chrono::duration<double>(now - record.last_arrival).count()) + " (stale_after_s " +
-                          Seconds(config_.stale_after_s) + ")");
+                          FormatSeconds(std::chrono::duration<double>(now - record.last_arrival).count(), 0) +
+                          " (stale_after_s " + FormatSeconds(config_.stale_after_s, 0) + ")");
   }
   return outcome;
 }

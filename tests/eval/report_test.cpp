@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "augur/number_text.h"
 #include "process.h"
 #include "svg.h"
 
@@ -241,10 +242,10 @@ TEST(NiceTicks, AreOneTwoOrFiveTimesAPowerOfTenApartAndCoverTheData) {
   EXPECT_LT(single.front(), 5);
   EXPECT_GT(single.back(), 5);
   EXPECT_EQ(NiceTicks(std::nan(""), 1, 5), (std::vector<double>{0, 0.2, 0.4, 0.6, 0.8, 1}));
-  EXPECT_EQ(FormatNumber(NiceTicks(0.3, 0.7, 5)[0]), "0.3");
-  EXPECT_EQ(FormatNumber(-0.0), "0");
-  EXPECT_EQ(FormatNumber(100000), "100000");
-  EXPECT_EQ(FormatNumber(-1.5), "-1.5");
+  EXPECT_EQ(FormatPlainNumber(NiceTicks(0.3, 0.7, 5)[0]), "0.3");
+  EXPECT_EQ(FormatPlainNumber(-0.0), "0");
+  EXPECT_EQ(FormatPlainNumber(100000), "100000");
+  EXPECT_EQ(FormatPlainNumber(-1.5), "-1.5");
 }
 
 TEST_F(Report, TextWithMarkupCharactersIsEscaped) {

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "augur/number_text.h"
 #include "augur/plant/aircraft_catalog.h"
 
 namespace augur::plant {
@@ -65,13 +66,6 @@ TEST(Parameters, AssignmentsNameTheirConstant) {
   EXPECT_NE(bad.status().message().find("KTH"), std::string::npos);
   EXPECT_FALSE(ParseAssignment("KTH").ok());
   EXPECT_FALSE(ParseAssignment("=1").ok());
-}
-
-TEST(Parameters, NumbersAreWrittenInTheirShortestExactForm) {
-  EXPECT_EQ(FormatNumber(0.1), "0.1");
-  EXPECT_EQ(FormatNumber(33005.5), "33005.5");
-  const double third = 1.0 / 3.0;
-  EXPECT_EQ(*ParseNumber(FormatNumber(third)), third);
 }
 
 TEST(AircraftCatalog, ShipsTheThesisConditionsAndTheirLiteralVariants) {

@@ -167,12 +167,6 @@ Status SetAircraftParameter(AircraftParameters& set, std::string_view name, doub
 Status SetFlightSetting(FlightSettings& settings, std::string_view name, double value);
 std::optional<double> GetAircraftParameter(const AircraftParameters& set, std::string_view name);
 
-// Parses a finite number, the whole text (no trailing characters, no NaN or inf).
-Result<double> ParseNumber(std::string_view text);
-// The shortest text that parses back to exactly `value` ("0.1", "33005.5", "1e-05").
-void AppendNumber(std::string& out, double value);
-std::string FormatNumber(double value);
-
 // Parses "NAME=VALUE" (spaces allowed around '=').
 struct Assignment {
   std::string name;

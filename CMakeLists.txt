@@ -52,6 +52,7 @@ augur_forbid(augur_evaluation ${augur_dds})
 augur_forbid(augur_client_model ${augur_dds} PkgConfig::NCURSESW augur_monitor augur_plant)
 augur_forbid(augur_console_view ${augur_dds} PkgConfig::NCURSESW augur_monitor augur_plant)
 augur_forbid(augur_telemetry_writer augur_monitor augur_plant)
+augur_forbid(augur-replay augur_monitor augur_plant)
 
 if(AUGUR_BUILD_TESTS)
   enable_testing()

@@ -14,10 +14,9 @@
 
 #include "augur/cli.h"
 #include "augur/number_text.h"
-#include "augur/plant/parameters.h"
-#include "augur/plant/recording.h"
 #include "augur/printable.h"
 #include "augur/publishing/telemetry_feed.h"
+#include "augur/recording.h"
 #include "augur/wire_columns.h"
 
 namespace augur::replay {
@@ -89,7 +88,7 @@ Result<Replay> Load(const std::string& path, const cli::Arguments& args, const p
   auto id = publishing::IntegerOption(args, "aircraft-id", 0, std::numeric_limits<std::int32_t>::min(),
                                       std::numeric_limits<std::int32_t>::max());
   if (!id.ok()) return id.status();
-  auto table = plant::ReadCsvFile(path);  // names the line and column of a bad field
+  auto table = ReadCsvFile(path);  // names the line and column of a bad field
   if (!table.ok()) return table.status();
   Replay replay{static_cast<std::int32_t>(*id), {}, {}};
 

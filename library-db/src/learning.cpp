@@ -12,6 +12,7 @@
 #include "augur/number_text.h"
 #include "augur/plant/aircraft_catalog.h"
 #include "augur/plant/linearization.h"
+#include "augur/plant/recording.h"
 #include "augur/reasoning/behaviour_table.h"
 
 namespace augur::library {
@@ -71,7 +72,7 @@ Result<std::vector<double>> Deviations(std::span<const double> values) {
 
 }  // namespace
 
-Result<Analysis> Analyze(const plant::RecordingTable& recording, const AnalysisRequest& request) {
+Result<Analysis> Analyze(const RecordingTable& recording, const AnalysisRequest& request) {
   if (request.inputs.empty() || request.outputs.empty())
     return Status::InvalidArgument("the analysis needs at least one input and one output");
   std::vector<reasoning::Variable> variables;
@@ -196,8 +197,8 @@ std::string AnalysisText(const Analysis& analysis) {
   return out.str();
 }
 
-Result<v1::Model> LearnFromRecordings(const plant::RecordingTable& shaken,
-                                      const plant::RecordingTable& normal,
+Result<v1::Model> LearnFromRecordings(const RecordingTable& shaken,
+                                      const RecordingTable& normal,
                                       const LearnRequest& request, const Progress& progress) {
   AnalysisRequest analysis_request = request.analysis;
   analysis_request.deviation = true;
@@ -351,8 +352,8 @@ Result<v1::Model> LearnFromScenario(const ScenarioLearnRequest& request, const P
              " s, sampled every " + FormatNumber(interval) + " s");
   auto normal_records = plant::Simulate(normal);
   if (!normal_records.ok()) return normal_records.status().WithContext("normal flight");
-  auto shaken_table = plant::RecordingTable::FromRecords(*shaken_records);
-  auto normal_table = plant::RecordingTable::FromRecords(*normal_records).SampledEvery(interval);
+  auto shaken_table = plant::RecordingOf(*shaken_records);
+  auto normal_table = plant::RecordingOf(*normal_records).SampledEvery(interval);
   if (!normal_table.ok()) return normal_table.status();
   const std::size_t first = broken ? kDiscarded : 0;
 

@@ -10,6 +10,7 @@
 #include "augur/library/model_validation.h"
 #include "augur/number_text.h"
 #include "augur/plant/aircraft_catalog.h"
+#include "augur/recording.h"
 #include "commands.h"
 
 namespace augur::library::tool {
@@ -93,7 +94,7 @@ int RunAnalyze(const cli::Arguments& args) {
   if (args.positional().size() != 1) return Usage("analyze: give one recording (CSV)");
   auto request = AnalysisFromArguments(args);
   if (!request.ok()) return Fail(request.status());
-  auto recording = plant::ReadCsvFile(args.positional().front());
+  auto recording = ReadCsvFile(args.positional().front());
   if (!recording.ok()) return Fail(recording.status());
   if (args.Has("every")) {
     auto every = Number(args, "every", 0);
@@ -173,9 +174,9 @@ int RunLearn(const cli::Arguments& args) {
   if (from_recordings) {
     if (!args.Has("shaken") || !args.Has("normal") || *interval <= 0)
       return Usage("learn: from recordings give --shaken FILE, --normal FILE and --sampling-interval S");
-    auto shaken = plant::ReadCsvFile(*args.Value("shaken"));
+    auto shaken = ReadCsvFile(*args.Value("shaken"));
     if (!shaken.ok()) return Fail(shaken.status());
-    auto normal = plant::ReadCsvFile(*args.Value("normal"));
+    auto normal = ReadCsvFile(*args.Value("normal"));
     if (!normal.ok()) return Fail(normal.status());
     // A recording made at a finer interval is read at the model's.
     auto shaken_rows = shaken->SampledEvery(*interval);

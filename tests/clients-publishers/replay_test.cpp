@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "augur.h"
+#include "augur/recording.h"
 #include "augur/wire_columns.h"
-#include "augur/plant/recording.h"
 #include "child_process.h"
 #include "process.h"
 #include "telemetry_reader.h"
@@ -50,7 +50,7 @@ TEST_F(ReplayTest, ASimulatedRecordingArrivesCompleteWithEveryChannelEqual) {
   const std::string csv = Path("shaken.csv");
   const ToolRun simulate = RunTool(AUGUR_PLANT_BIN, "simulate --inpt 2 --tmx 600 --cint 1 --seed 7 --output " + csv);
   ASSERT_EQ(simulate.exit_code, 0) << simulate.output;
-  const auto expected = plant::ReadCsvFile(csv);
+  const auto expected = ReadCsvFile(csv);
   ASSERT_TRUE(expected.ok()) << expected.status().message();
   ASSERT_EQ(expected->rows(), 601u);
 

@@ -25,8 +25,8 @@
 #include <vector>
 
 #include "augur.h"
+#include "augur/recording.h"
 #include "augur/wire_columns.h"
-#include "augur/plant/recording.h"
 #include "augur/wire_qos.h"
 #include "child_process.h"
 #include "process.h"
@@ -137,11 +137,11 @@ class PublisherTest : public augur::testing::TempDirTest {
   }
 
   // The recording `augur-plant simulate` writes for the scenario.
-  augur::Result<augur::plant::RecordingTable> Simulated(const std::string& scenario) {
+  augur::Result<augur::RecordingTable> Simulated(const std::string& scenario) {
     const std::string csv = Path("simulated.csv");
     const auto run = augur::testing::RunTool(AUGUR_PLANT_BIN, "simulate " + scenario + " --output " + csv);
     EXPECT_EQ(run.exit_code, 0) << run.output;
-    return augur::plant::ReadCsvFile(csv);
+    return augur::ReadCsvFile(csv);
   }
 
   dds_entity_t participant_ = 0;
@@ -161,7 +161,7 @@ TEST_F(PublisherTest, FlightArrivesCompleteInOrderWithTheSimulatedValues) {
   const std::string scenario = "--inpt 2 --tmx 60 --cint 1 --seed 7";
   const auto simulated = Simulated(scenario);
   ASSERT_TRUE(simulated.ok()) << simulated.status().message();
-  const augur::plant::RecordingTable& expected = *simulated;
+  const augur::RecordingTable& expected = *simulated;
   ASSERT_EQ(expected.rows(), 61u);
   const dds_entity_t reader = Reader();
   ChildProcess publisher = Publish(Split(scenario + " --aircraft-id 7"));

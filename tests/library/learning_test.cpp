@@ -85,7 +85,7 @@ TEST(Learning, ModelsCarryWhatConsultationNeedsFromTraining) {
 }
 
 TEST(Learning, AnalysisNamesAMissingField) {
-  auto recording = plant::RecordingTable::Create({"t_s", "pde"}, {{0, 6}, {1, 2}});
+  auto recording = RecordingTable::Create({"t_s", "pde"}, {{0, 6}, {1, 2}});
   AnalysisRequest request;
   request.inputs = {"pde"};
   request.outputs = {"lift_lbf"};

@@ -20,9 +20,9 @@
 
 #include "augur/idl/library.pb.h"
 #include "augur/plant/flight.h"
-#include "augur/plant/recording.h"
 #include "augur/reasoning/mask_search.h"
 #include "augur/reasoning/recoding.h"
+#include "augur/recording.h"
 #include "augur/status.h"
 
 namespace augur::library {
@@ -60,7 +60,7 @@ struct Analysis {
   std::vector<std::string> warnings;  // e.g. the data-size rule of eq. 4.1
 };
 
-Result<Analysis> Analyze(const plant::RecordingTable& recording, const AnalysisRequest& request);
+Result<Analysis> Analyze(const RecordingTable& recording, const AnalysisRequest& request);
 
 // The documented --json form: {"landmarks": {VAR: [..]}, "outputs": {VAR: {"optimal":
 // MASK, "runner_up": MASK, "history": [{"complexity", "mask", "hm", "hr", "q"}]}}}.
@@ -82,8 +82,8 @@ using Progress = std::function<void(std::string_view)>;
 // Masks and inner landmarks from the shaken flight, outer limits from the normal
 // flight (its deviations' extremes), training counts and normal level counts for
 // consultation. Both recordings hold one row per sampling interval.
-Result<v1::Model> LearnFromRecordings(const plant::RecordingTable& shaken,
-                                      const plant::RecordingTable& normal,
+Result<v1::Model> LearnFromRecordings(const RecordingTable& shaken,
+                                      const RecordingTable& normal,
                                       const LearnRequest& request, const Progress& progress = {});
 
 struct ScenarioLearnRequest {

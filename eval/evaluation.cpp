@@ -10,6 +10,7 @@
 #include "augur/service/consultation.h"
 #include "augur/service/grid_resampler.h"
 #include "augur/service/nominal_watch.h"
+#include "augur/telemetry_channels.h"
 
 namespace augur::service::eval {
 namespace {
@@ -32,8 +33,8 @@ Result<std::vector<TelemetrySample>> Fly(const EvalFlight& flight, std::uint64_t
   samples.reserve(records->size());
   for (const auto& r : *records) {
     TelemetrySample sample;
-    for (const auto& column : plant::RecordColumns())
-      if (auto channel = FindChannel(column.name)) sample.*(*channel) = r.*(column.member);
+    sample.time_s = r.t_s;
+    CopyTelemetryChannels(r, sample);
     samples.push_back(sample);
   }
   return samples;

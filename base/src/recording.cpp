@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "augur/number_text.h"
+#include "augur/telemetry_channels.h"
 
 namespace augur {
 
@@ -38,7 +39,7 @@ Result<std::span<const double>> RecordingTable::Column(std::string_view name) co
 
 Result<RecordingTable> RecordingTable::SampledEvery(double interval_s) const {
   if (!(interval_s > 0)) return Status::InvalidArgument("the sampling interval must be positive");
-  auto t = Column("t_s");
+  auto t = Column(kTelemetryTimeChannel);
   if (!t.ok()) return t.status();
   std::vector<std::vector<double>> columns(columns_.size());
   std::optional<double> previous;

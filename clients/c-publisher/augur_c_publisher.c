@@ -53,7 +53,10 @@ static void sleep_until(double due_s) {
 
 /* One measurement of every channel. Here: B4 trimmed in level cruise at 20000 ft and
  * 500 ft/s, the first row of `augur-plant simulate --tmx 0 --cint 1` (t = 0 s, the
- * plant's trim), held constant. The units are in the field names; Augur converts none. */
+ * plant's trim), held constant. The units are in the field names; Augur converts none.
+ * The channels are spelt out here on purpose, as a stranger's code would: Augur's own
+ * C++ takes them from its one list (base/include/augur/telemetry_channels.h), which a C
+ * publisher neither needs nor sees. */
 static void read_sensors(augur_wire_Telemetry* sample) {
   sample->pde = 0.0; /* the listing's perturbation levels: 0 = this publisher does not know them */
   sample->ptr = 0.0;

@@ -141,18 +141,20 @@ struct HealthRecord {
   double health_period_s = 0;           // how often the service reports
 };
 
-// The Telemetry channels, in the wire's field order (time_s apart).
-enum class Channel {
-  kPde, kPtr, kElevator, kElevatorTrim, kThrust, kThrustTrim, kLift, kDrag, kAirspeed,
-  kFlightPath, kPitch, kPitchRate, kAlpha, kAltitude, kRange
+// The Telemetry channels, in the wire's field order (time_s apart), each named as its
+// channel (Channel::lift_lbf): made from AUGUR_TELEMETRY_CHANNELS.
+enum class Channel : std::size_t {
+#define AUGUR_CONSOLE_CHANNEL_(name, ...) name,
+  AUGUR_TELEMETRY_CHANNELS(AUGUR_CONSOLE_CHANNEL_)
+#undef AUGUR_CONSOLE_CHANNEL_
 };
-inline constexpr std::size_t kChannelCount = 15;
-inline constexpr std::array<std::string_view, kChannelCount> kChannelNames = {
-    "pde",      "ptr",           "elevator_rad",     "elevator_trim_rad", "thrust_lbf",
-    "thrust_trim_lbf", "lift_lbf", "drag_lbf",       "airspeed_ft_s",     "flight_path_rad",
-    "pitch_rad", "pitch_rate_rad_s", "alpha_rad",    "altitude_ft",       "range_ft"};
-static_assert(NamesTelemetryChannels(kChannelNames, 1, [](std::string_view name) { return name; }),
-              "the console's channels are augur/telemetry_channels.h's after the time, in its order");
+inline constexpr std::size_t kChannelCount = kTelemetryChannels.size() - 1;
+// kChannelNames[k]: the Telemetry field name of Channel k ("lift_lbf").
+inline constexpr std::array<std::string_view, kChannelCount> kChannelNames = [] {
+  std::array<std::string_view, kChannelCount> names{};
+  for (std::size_t k = 0; k < kChannelCount; ++k) names[k] = kTelemetryChannels[k + 1].name;
+  return names;
+}();
 // The channel of a Telemetry field name ("lift_lbf"); nullopt for any other name.
 std::optional<Channel> ChannelNamed(std::string_view field);
 

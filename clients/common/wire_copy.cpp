@@ -2,6 +2,7 @@
 
 #include <cstring>
 
+#include "augur/wire_columns.h"
 #include "augur/wire_qos.h"
 #include "fleet_view.h"
 
@@ -151,12 +152,10 @@ HealthRecord Copy(const augur_wire_ServiceHealth& w) {
 }
 
 TelemetryRecord Copy(const augur_wire_Telemetry& w) {
-  // In Channel's order (records.h kChannelNames).
-  return {w.aircraft_id,
-          w.time_s,
-          {w.pde, w.ptr, w.elevator_rad, w.elevator_trim_rad, w.thrust_lbf, w.thrust_trim_lbf, w.lift_lbf, w.drag_lbf,
-           w.airspeed_ft_s, w.flight_path_rad, w.pitch_rad, w.pitch_rate_rad_s, w.alpha_rad, w.altitude_ft,
-           w.range_ft}};
+  TelemetryRecord record{w.aircraft_id, w.time_s, {}};
+  // In Channel's order: the wire's columns after the time.
+  for (std::size_t k = 0; k < kChannelCount; ++k) record.values[k] = w.*wire::kRecordingColumns[k + 1].member;
+  return record;
 }
 
 }  // namespace augur::console

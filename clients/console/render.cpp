@@ -541,7 +541,7 @@ std::vector<Channel> MonitoredChannels(const AircraftView& a) {
     for (const auto& o : a.alarm->outputs)
       if (const auto c = ChannelNamed(o.output); c && std::find(channels.begin(), channels.end(), *c) == channels.end())
         channels.push_back(*c);
-  if (channels.empty()) channels = {Channel::kLift, Channel::kAirspeed, Channel::kFlightPath};
+  if (channels.empty()) channels = {Channel::lift_lbf, Channel::airspeed_ft_s, Channel::flight_path_rad};
   return channels;
 }
 

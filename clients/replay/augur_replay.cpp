@@ -17,6 +17,7 @@
 #include "augur/printable.h"
 #include "augur/publishing/telemetry_feed.h"
 #include "augur/recording.h"
+#include "augur/telemetry_channels.h"
 #include "augur/wire_columns.h"
 
 namespace augur::replay {
@@ -101,7 +102,7 @@ Result<Replay> Load(const std::string& path, const cli::Arguments& args, const p
   }
   if (wanted.empty())
     for (const wire::RecordingColumn& field : kFields) wanted.emplace_back(field.name, field.name);
-  const std::string time_column = args.Value("time-column").value_or("t_s");
+  const std::string time_column = args.Value("time-column").value_or(std::string(kTelemetryTimeChannel));
   auto time = table->Column(time_column);
   if (!time.ok()) return time.status().WithContext(path + ": the time column");
   replay.time_s.assign(time->begin(), time->end());
@@ -117,11 +118,11 @@ Result<Replay> Load(const std::string& path, const cli::Arguments& args, const p
       return Status::InvalidArgument(where + ": no Telemetry field '" + name + "' (one of " + known + ")");
     }
     for (const Mapped& m : replay.mapped)
-      if (m.member == field->field) return Status::InvalidArgument(where + ": " + name + " is mapped twice");
+      if (m.member == field->member) return Status::InvalidArgument(where + ": " + name + " is mapped twice");
     auto values = table->Column(column);
     if (!values.ok())
       return values.status().WithContext(args.Has("map") ? where : path + " (not the plant's format? give --map)");
-    replay.mapped.push_back({field->field, std::vector<double>(values->begin(), values->end())});
+    replay.mapped.push_back({field->member, std::vector<double>(values->begin(), values->end())});
   }
 
   if (replay.time_s.empty()) return Status::InvalidArgument(path + ": no rows after the header");

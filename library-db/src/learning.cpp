@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
-#include <map>
 #include <sstream>
 
 #include "augur/json.h"
@@ -14,19 +13,18 @@
 #include "augur/plant/linearization.h"
 #include "augur/plant/recording.h"
 #include "augur/reasoning/behaviour_table.h"
+#include "augur/telemetry_channels.h"
 
 namespace augur::library {
 namespace {
 
 using reasoning::Role;
 
-// Short names for the plant's channels, as the thesis writes them.
+// Short names for the plant's channels, as the thesis writes them; the field's own name
+// for a channel the thesis does not name and for any other column.
 std::string VariableName(const std::string& field) {
-  static const std::map<std::string, std::string, std::less<>> kNames = {
-      {"lift_lbf", "l"}, {"drag_lbf", "d"}, {"airspeed_ft_s", "v"}, {"flight_path_rad", "ga"},
-      {"pitch_rad", "th"}, {"pitch_rate_rad_s", "q"}, {"alpha_rad", "al"}};
-  const auto it = kNames.find(field);
-  return it == kNames.end() ? field : it->second;
+  const TelemetryChannelSpec* channel = FindTelemetryChannel(field);
+  return channel && !channel->thesis_name.empty() ? std::string(channel->thesis_name) : field;
 }
 
 bool AreLevels(std::span<const double> values, int levels) {

@@ -39,18 +39,18 @@ Status Invalid(const std::string& where, const std::string& what) {
 std::string ChannelNames(bool levels_only) {
   std::string names;
   for (const auto& channel : kTelemetryChannels)
-    if (channel.name != kTelemetryTimeChannel && (channel.levels || !levels_only))
+    if (channel.name != kTelemetryTimeChannel && (channel.levels() || !levels_only))
       names += (names.empty() ? "" : ", ") + std::string(channel.name);
   return names;
 }
 
 // The Telemetry channel a variable or an excitation reads: a real channel, not the
 // time. A model reading another name would have every aircraft's samples refused.
-Result<const TelemetryChannelName*> ChannelOf(const std::string& field, const std::string& where) {
+Result<const TelemetryChannelSpec*> ChannelOf(const std::string& field, const std::string& where) {
   if (field.empty()) return Invalid(where, "telemetry_field is empty");
   if (field == kTelemetryTimeChannel)
     return Invalid(where, "telemetry_field '" + field + "' is the sample's time, not a channel a model can read");
-  const TelemetryChannelName* channel = FindTelemetryChannel(field);
+  const TelemetryChannelSpec* channel = FindTelemetryChannel(field);
   if (!channel)
     return Invalid(where, "telemetry_field '" + field + "' is not a Telemetry channel (" + ChannelNames(false) + ")");
   return channel;
@@ -73,7 +73,7 @@ Status ValidateVariable(const v1::Variable& v, const std::string& where) {
         return Invalid(where, "inner_landmarks must be empty for PREPROCESSING_LEVELS");
       // The service refuses every sample whose level channels do not hold whole levels:
       // lift_lbf read as levels would refuse every aircraft's samples.
-      if (!(*channel)->levels)
+      if (!(*channel)->levels())
         return Invalid(where, "PREPROCESSING_LEVELS reads '" + v.telemetry_field() +
                                   "', which carries no levels (only " + ChannelNames(/*levels_only=*/true) + " do)");
       return Status::Ok();

@@ -8,24 +8,7 @@
 namespace augur::plant {
 namespace {
 
-constexpr RecordColumn kColumns[] = {
-    {"t_s", &Record::t_s},
-    {"pde", &Record::pde},
-    {"ptr", &Record::ptr},
-    {"elevator_rad", &Record::elevator_rad},
-    {"elevator_trim_rad", &Record::elevator_trim_rad},
-    {"thrust_lbf", &Record::thrust_lbf},
-    {"thrust_trim_lbf", &Record::thrust_trim_lbf},
-    {"lift_lbf", &Record::lift_lbf},
-    {"drag_lbf", &Record::drag_lbf},
-    {"airspeed_ft_s", &Record::airspeed_ft_s},
-    {"flight_path_rad", &Record::flight_path_rad},
-    {"pitch_rad", &Record::pitch_rad},
-    {"pitch_rate_rad_s", &Record::pitch_rate_rad_s},
-    {"alpha_rad", &Record::alpha_rad},
-    {"altitude_ft", &Record::altitude_ft},
-    {"range_ft", &Record::range_ft},
-};
+constexpr auto kColumns = TelemetryMembers<Record, &Record::t_s>();
 
 // Instants are k·CINT; comparisons with event times forgive rounding of that product.
 constexpr double kRelativeTimeTolerance = 1e-9;
@@ -176,22 +159,22 @@ void Flight::RunInstant() {
   const double t = static_cast<double>(instant_) * settings_.communication_interval_s;
   const Evaluation e = model_.Evaluate(refs_, state_);
   RunDynamic(t);
-  record_ = Record{t,
-                   pde_,
-                   ptr_,
-                   e.elevator_rad,
-                   refs_.elevator_trim_rad,
-                   e.thrust_lbf,
-                   refs_.thrust_trim_lbf,
-                   e.lift_lbf,
-                   e.drag_lbf,
-                   state_.airspeed_ft_s,
-                   state_.flight_path_rad,
-                   state_.pitch_rad,
-                   state_.pitch_rate_rad_s,
-                   e.alpha_rad,
-                   state_.altitude_ft,
-                   state_.range_ft};
+  record_ = Record{.t_s = t,
+                   .pde = pde_,
+                   .ptr = ptr_,
+                   .elevator_rad = e.elevator_rad,
+                   .elevator_trim_rad = refs_.elevator_trim_rad,
+                   .thrust_lbf = e.thrust_lbf,
+                   .thrust_trim_lbf = refs_.thrust_trim_lbf,
+                   .lift_lbf = e.lift_lbf,
+                   .drag_lbf = e.drag_lbf,
+                   .airspeed_ft_s = state_.airspeed_ft_s,
+                   .flight_path_rad = state_.flight_path_rad,
+                   .pitch_rad = state_.pitch_rad,
+                   .pitch_rate_rad_s = state_.pitch_rate_rad_s,
+                   .alpha_rad = e.alpha_rad,
+                   .altitude_ft = state_.altitude_ft,
+                   .range_ft = state_.range_ft};
 }
 
 Status Flight::Advance() {

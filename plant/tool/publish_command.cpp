@@ -9,6 +9,7 @@
 
 #include "augur/number_text.h"
 #include "augur/plant/parameters.h"
+#include "augur/telemetry_channels.h"
 
 namespace augur::plant::tool {
 namespace {
@@ -21,21 +22,7 @@ augur_wire_Telemetry ToTelemetry(const Record& record, std::int32_t aircraft_id)
   augur_wire_Telemetry sample{};
   sample.aircraft_id = aircraft_id;
   sample.time_s = record.t_s;
-  sample.pde = record.pde;
-  sample.ptr = record.ptr;
-  sample.elevator_rad = record.elevator_rad;
-  sample.elevator_trim_rad = record.elevator_trim_rad;
-  sample.thrust_lbf = record.thrust_lbf;
-  sample.thrust_trim_lbf = record.thrust_trim_lbf;
-  sample.lift_lbf = record.lift_lbf;
-  sample.drag_lbf = record.drag_lbf;
-  sample.airspeed_ft_s = record.airspeed_ft_s;
-  sample.flight_path_rad = record.flight_path_rad;
-  sample.pitch_rad = record.pitch_rad;
-  sample.pitch_rate_rad_s = record.pitch_rate_rad_s;
-  sample.alpha_rad = record.alpha_rad;
-  sample.altitude_ft = record.altitude_ft;
-  sample.range_ft = record.range_ft;
+  CopyTelemetryChannels(record, sample);
   return sample;
 }
 

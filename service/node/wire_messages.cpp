@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstring>
 
+#include "augur/telemetry_channels.h"
 #include "augur/wire_qos.h"
 
 namespace augur::service::node {
@@ -73,12 +74,11 @@ augur_wire_DecisionMode WireMode(DecisionMode mode) {
 }  // namespace
 
 TelemetrySample FromWire(const augur_wire_Telemetry& w) {
-  return {w.aircraft_id,      w.time_s,         w.pde,
-          w.ptr,              w.elevator_rad,   w.elevator_trim_rad,
-          w.thrust_lbf,       w.thrust_trim_lbf, w.lift_lbf,
-          w.drag_lbf,         w.airspeed_ft_s,  w.flight_path_rad,
-          w.pitch_rad,        w.pitch_rate_rad_s, w.alpha_rad,
-          w.altitude_ft,      w.range_ft};
+  TelemetrySample s;
+  s.aircraft_id = w.aircraft_id;
+  s.time_s = w.time_s;
+  CopyTelemetryChannels(w, s);
+  return s;
 }
 
 AlarmMessage::AlarmMessage(AircraftId aircraft, const AlarmRecord& alarm, DecisionMode mode) {

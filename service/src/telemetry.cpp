@@ -2,32 +2,10 @@
 
 #include <cmath>
 
-#include "augur/telemetry_channels.h"
-
 namespace augur::service {
 namespace {
 
-using S = TelemetrySample;
-constexpr TelemetryChannel kChannels[] = {
-    {"t_s", &S::time_s},
-    {"pde", &S::pde},
-    {"ptr", &S::ptr},
-    {"elevator_rad", &S::elevator_rad},
-    {"elevator_trim_rad", &S::elevator_trim_rad},
-    {"thrust_lbf", &S::thrust_lbf},
-    {"thrust_trim_lbf", &S::thrust_trim_lbf},
-    {"lift_lbf", &S::lift_lbf},
-    {"drag_lbf", &S::drag_lbf},
-    {"airspeed_ft_s", &S::airspeed_ft_s},
-    {"flight_path_rad", &S::flight_path_rad},
-    {"pitch_rad", &S::pitch_rad},
-    {"pitch_rate_rad_s", &S::pitch_rate_rad_s},
-    {"alpha_rad", &S::alpha_rad},
-    {"altitude_ft", &S::altitude_ft},
-    {"range_ft", &S::range_ft},
-};
-static_assert(NamesTelemetryChannels(kChannels, 0, [](const TelemetryChannel& c) { return c.name; }),
-              "the sample's channels are augur/telemetry_channels.h's, in its order");
+constexpr auto kChannels = TelemetryMembers<TelemetrySample, &TelemetrySample::time_s>();
 
 }  // namespace
 

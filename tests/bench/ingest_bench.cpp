@@ -66,6 +66,7 @@
 #include "augur/json.h"
 #include "augur/plant/aircraft_catalog.h"
 #include "augur/plant/flight.h"
+#include "augur/telemetry_channels.h"
 #include "augur/wire_qos.h"
 #include "child_process.h"
 #include "ingest_probe.h"
@@ -160,21 +161,7 @@ std::string Format(const char* format, double value) {
 augur_wire_Telemetry ToWire(const plant::Record& r) {
   augur_wire_Telemetry t{};
   t.time_s = r.t_s;
-  t.pde = r.pde;
-  t.ptr = r.ptr;
-  t.elevator_rad = r.elevator_rad;
-  t.elevator_trim_rad = r.elevator_trim_rad;
-  t.thrust_lbf = r.thrust_lbf;
-  t.thrust_trim_lbf = r.thrust_trim_lbf;
-  t.lift_lbf = r.lift_lbf;
-  t.drag_lbf = r.drag_lbf;
-  t.airspeed_ft_s = r.airspeed_ft_s;
-  t.flight_path_rad = r.flight_path_rad;
-  t.pitch_rad = r.pitch_rad;
-  t.pitch_rate_rad_s = r.pitch_rate_rad_s;
-  t.alpha_rad = r.alpha_rad;
-  t.altitude_ft = r.altitude_ft;
-  t.range_ft = r.range_ft;
+  CopyTelemetryChannels(r, t);
   return t;
 }
 

@@ -26,6 +26,7 @@
 #include "augur/plant/recording.h"
 #include "augur/service/aircraft_monitor.h"
 #include "augur/service/consultation.h"
+#include "augur/telemetry_channels.h"
 
 namespace {
 
@@ -61,8 +62,8 @@ std::vector<TelemetrySample> Fly(std::optional<std::string> broken, double accid
   samples.reserve(records.size());
   for (const auto& r : records) {
     TelemetrySample sample;
-    for (const auto& column : plant::RecordColumns())
-      if (auto channel = service::FindChannel(column.name)) sample.*(*channel) = r.*(column.member);
+    sample.time_s = r.t_s;
+    CopyTelemetryChannels(r, sample);
     samples.push_back(sample);
   }
   return samples;

@@ -62,7 +62,7 @@ TEST_F(ReplayTest, ASimulatedRecordingArrivesCompleteWithEveryChannelEqual) {
   for (std::size_t row = 0; row < expected->rows(); ++row) {
     EXPECT_EQ(received[row].aircraft_id, 7);
     for (const auto& channel : wire::kRecordingColumns)
-      ASSERT_EQ(received[row].*channel.field, (*expected->Column(channel.name))[row])
+      ASSERT_EQ(received[row].*channel.member, (*expected->Column(channel.name))[row])
           << channel.name << " at row " << row;
   }
   EXPECT_NE(replay.Output().find("augur-replay: aircraft 7, 601 samples, 0..600 s, domain " +

@@ -100,7 +100,7 @@ TEST(ConsoleFleetView, ATraceKeepsTheLastSixtyPointsOnePerSpacingOfSampleTime) {
   ASSERT_EQ(trace->times_s.size(), 60u);
   EXPECT_EQ(trace->times_s.Newest(), 594);   // 0, 6, ..., 594 were kept: the last 60
   EXPECT_EQ(trace->times_s[0], 594 - 59 * 6);
-  EXPECT_EQ(trace->channels[static_cast<std::size_t>(Channel::kLift)].Newest(), 497594);
+  EXPECT_EQ(trace->channels[static_cast<std::size_t>(Channel::lift_lbf)].Newest(), 497594);
   // A time that goes back is a new flight: the trace starts again.
   fleet.Observe(Telemetry(1, 10, 1, 1, 1));
   EXPECT_EQ(fleet.TraceOf(1)->times_s.size(), 1u);

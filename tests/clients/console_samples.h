@@ -158,9 +158,9 @@ inline TelemetryRecord Telemetry(AircraftId aircraft, double time_s, double lift
   TelemetryRecord t;
   t.aircraft = aircraft;
   t.time_s = time_s;
-  t.values[static_cast<std::size_t>(Channel::kLift)] = lift_lbf;
-  t.values[static_cast<std::size_t>(Channel::kAirspeed)] = airspeed_ft_s;
-  t.values[static_cast<std::size_t>(Channel::kFlightPath)] = flight_path_rad;
+  t.values[static_cast<std::size_t>(Channel::lift_lbf)] = lift_lbf;
+  t.values[static_cast<std::size_t>(Channel::airspeed_ft_s)] = airspeed_ft_s;
+  t.values[static_cast<std::size_t>(Channel::flight_path_rad)] = flight_path_rad;
   return t;
 }
 

@@ -1,7 +1,8 @@
 # The DDS wire over Cyclone on the loopback-only configuration: in one process
 # (wire_test.cpp), and between this process and the real `augur-plant publish`
-# (publisher_test.cpp). The prefix lets `ctest -R dds` select these tests.
-add_executable(augur_dds_tests wire_test.cpp publisher_test.cpp)
+# (publisher_test.cpp); the channel list against the generated Telemetry type
+# (telemetry_channels_test.cpp). The prefix lets `ctest -R dds` select these tests.
+add_executable(augur_dds_tests wire_test.cpp publisher_test.cpp telemetry_channels_test.cpp)
 target_include_directories(augur_dds_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_compile_definitions(augur_dds_tests PRIVATE
   AUGUR_LOOPBACK_CONFIG="${PROJECT_SOURCE_DIR}/deploy/cyclonedds-loopback.xml"

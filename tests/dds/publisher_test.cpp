@@ -173,7 +173,7 @@ TEST_F(PublisherTest, FlightArrivesCompleteInOrderWithTheSimulatedValues) {
     const augur_wire_Telemetry& got = received[row].sample;
     EXPECT_EQ(got.aircraft_id, 7);
     for (const auto& channel : augur::wire::kRecordingColumns)
-      EXPECT_EQ(got.*channel.field, (*expected.Column(channel.name))[row])
+      EXPECT_EQ(got.*channel.member, (*expected.Column(channel.name))[row])
           << channel.name << " at row " << row << " (t = " << got.time_s << " s)";
   }
   EXPECT_NE(publisher.Output().find("augur-plant publish: aircraft 7, 61 samples, 0..60 s, domain " +
@@ -322,7 +322,7 @@ TEST_F(PublisherTest, TwoAircraftOfAFleetArriveCompleteEachEqualToItsOwnSimulati
     ASSERT_EQ(own.size(), member.samples);
     for (std::size_t row = 0; row < own.size(); ++row)
       for (const auto& channel : augur::wire::kRecordingColumns)
-        ASSERT_EQ(own[row].*channel.field, (*simulated->Column(channel.name))[row])
+        ASSERT_EQ(own[row].*channel.member, (*simulated->Column(channel.name))[row])
             << channel.name << " at row " << row << " (t = " << own[row].time_s << " s)";
     EXPECT_NE(publisher.Output().find("augur-plant publish: aircraft " + std::to_string(member.id) + ", " +
                                       std::to_string(member.samples) + " samples, 0..120 s"),

@@ -13,13 +13,14 @@
 #include "augur/library/model_validation.h"
 #include "augur/plant/aircraft_catalog.h"
 #include "augur/service/telemetry.h"
+#include "augur/telemetry_channels.h"
 
 namespace augur::service::testing {
 
 inline TelemetrySample ToSample(const plant::Record& r) {
   TelemetrySample s;
-  for (const auto& column : plant::RecordColumns())
-    if (auto channel = FindChannel(column.name)) s.*(*channel) = r.*(column.member);
+  s.time_s = r.t_s;
+  CopyTelemetryChannels(r, s);
   return s;
 }
 

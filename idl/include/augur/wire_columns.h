@@ -1,6 +1,7 @@
-// The wire's Telemetry fields by the plant recording's column names (plant/ recording
-// header: the same names, the time as t_s), for C++ code that maps a recording onto
-// samples or compares the two: one table instead of one per tool and test.
+// The wire's Telemetry fields by the recording's column names (augur/recording.h: the
+// same names, the time as t_s), for C++ code that maps a recording onto samples or
+// compares the two, generated from the one list of the channels
+// (augur/telemetry_channels.h): a channel the IDL lacks does not compile.
 //
 // Thread safety: constants.
 #pragma once
@@ -12,31 +13,10 @@
 
 namespace augur::wire {
 
-struct RecordingColumn {
-  std::string_view name;                 // the recording's column
-  double augur_wire_Telemetry::*field;   // the sample's field
-};
+// A recording's column (`name`) and the sample's field that carries it (`member`).
+using RecordingColumn = TelemetryMember<augur_wire_Telemetry>;
 
 // t_s (time_s) first, then the channels in recording order.
-inline constexpr RecordingColumn kRecordingColumns[] = {
-    {"t_s", &augur_wire_Telemetry::time_s},
-    {"pde", &augur_wire_Telemetry::pde},
-    {"ptr", &augur_wire_Telemetry::ptr},
-    {"elevator_rad", &augur_wire_Telemetry::elevator_rad},
-    {"elevator_trim_rad", &augur_wire_Telemetry::elevator_trim_rad},
-    {"thrust_lbf", &augur_wire_Telemetry::thrust_lbf},
-    {"thrust_trim_lbf", &augur_wire_Telemetry::thrust_trim_lbf},
-    {"lift_lbf", &augur_wire_Telemetry::lift_lbf},
-    {"drag_lbf", &augur_wire_Telemetry::drag_lbf},
-    {"airspeed_ft_s", &augur_wire_Telemetry::airspeed_ft_s},
-    {"flight_path_rad", &augur_wire_Telemetry::flight_path_rad},
-    {"pitch_rad", &augur_wire_Telemetry::pitch_rad},
-    {"pitch_rate_rad_s", &augur_wire_Telemetry::pitch_rate_rad_s},
-    {"alpha_rad", &augur_wire_Telemetry::alpha_rad},
-    {"altitude_ft", &augur_wire_Telemetry::altitude_ft},
-    {"range_ft", &augur_wire_Telemetry::range_ft},
-};
-static_assert(NamesTelemetryChannels(kRecordingColumns, 0, [](const RecordingColumn& c) { return c.name; }),
-              "the wire's columns are augur/telemetry_channels.h's, in its order");
+inline constexpr auto kRecordingColumns = TelemetryMembers<augur_wire_Telemetry, &augur_wire_Telemetry::time_s>();
 
 }  // namespace augur::wire

@@ -21,6 +21,7 @@
 #include "augur/plant/parameters.h"
 #include "augur/plant/random.h"
 #include "augur/status.h"
+#include "augur/telemetry_channels.h"
 
 namespace augur::plant {
 
@@ -28,29 +29,15 @@ namespace augur::plant {
 // variables (elevator, thrust, lift, drag, alpha) are those of the derivative
 // evaluation at t_k made before the DYNAMIC section changed the trim references or the
 // parameters; the trim references and the perturbation levels are those it set.
+// The members are the Telemetry channels (augur/telemetry_channels.h, with the
+// listing's names), pde and ptr the perturbation levels (1..3 for INPT 2, 4).
 struct Record {
-  double t_s;
-  double pde;                 // elevator perturbation level (1..3 for INPT 2, 4)
-  double ptr;                 // thrust perturbation level
-  double elevator_rad;        // DE
-  double elevator_trim_rad;   // DETRIM
-  double thrust_lbf;          // TR
-  double thrust_trim_lbf;     // TRTRIM
-  double lift_lbf;            // L
-  double drag_lbf;            // D
-  double airspeed_ft_s;       // V
-  double flight_path_rad;     // GA
-  double pitch_rad;           // TH
-  double pitch_rate_rad_s;    // Q
-  double alpha_rad;           // AL
-  double altitude_ft;         // H
-  double range_ft;            // X
+  double t_s = 0.0;
+  AUGUR_TELEMETRY_CHANNEL_MEMBERS
 };
 
-struct RecordColumn {
-  std::string_view name;  // the CSV header, with the unit in the name
-  double Record::*member;
-};
+// A column of a recording: the CSV header, with the unit in the name, and its member.
+using RecordColumn = TelemetryMember<Record>;
 // The columns of a recording in their CSV order.
 std::span<const RecordColumn> RecordColumns();
 

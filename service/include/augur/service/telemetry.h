@@ -1,6 +1,7 @@
 // One telemetry sample of one aircraft, as the monitor sees it: the sample time and the
-// longitudinal channels of the plant's recording, each with its unit in its name. The
-// DDS Telemetry type (idl/) carries the same fields; recordings map onto them by name.
+// longitudinal channels of the plant's recording, each with its unit in its name, declared
+// from the one list of them (augur/telemetry_channels.h). The DDS Telemetry type (idl/)
+// carries the same fields; recordings map onto them by name.
 //
 // Time is simulation or publisher time in seconds, as carried by the sample: the
 // monitor never reads a clock.
@@ -12,6 +13,8 @@
 #include <optional>
 #include <span>
 #include <string_view>
+
+#include "augur/telemetry_channels.h"
 
 namespace augur::service {
 
@@ -26,27 +29,12 @@ inline constexpr double kMaxTime_s = 1e10;
 struct TelemetrySample {
   AircraftId aircraft_id = 0;
   double time_s = 0.0;
-  double pde = 0.0;                // elevator perturbation level, 0 when unknown
-  double ptr = 0.0;                // thrust perturbation level, 0 when unknown
-  double elevator_rad = 0.0;
-  double elevator_trim_rad = 0.0;
-  double thrust_lbf = 0.0;
-  double thrust_trim_lbf = 0.0;
-  double lift_lbf = 0.0;
-  double drag_lbf = 0.0;
-  double airspeed_ft_s = 0.0;
-  double flight_path_rad = 0.0;
-  double pitch_rad = 0.0;
-  double pitch_rate_rad_s = 0.0;
-  double alpha_rad = 0.0;
-  double altitude_ft = 0.0;
-  double range_ft = 0.0;
+  // pde, ptr (the perturbation levels, 0 when unknown), elevator_rad .. range_ft.
+  AUGUR_TELEMETRY_CHANNEL_MEMBERS
 };
 
-struct TelemetryChannel {
-  std::string_view name;  // as a model's variable names it (telemetry_field)
-  double TelemetrySample::*member;
-};
+// A channel by the name a model's variable gives it (telemetry_field), and its member.
+using TelemetryChannel = TelemetryMember<TelemetrySample>;
 
 // Every numeric channel, time included, in recording column order.
 std::span<const TelemetryChannel> TelemetryChannels();

@@ -13,10 +13,11 @@
 #include <span>
 
 #include "augur/cli.h"
-#include "augur/plant/parameters.h"
-#include "augur/plant/recording.h"
+#include "augur/number_text.h"
 #include "augur/printable.h"
 #include "augur/publishing/telemetry_feed.h"
+#include "augur/recording.h"
+#include "augur/telemetry_channels.h"
 #include "augur/wire_columns.h"
 
 namespace augur::replay {
@@ -88,7 +89,7 @@ Result<Replay> Load(const std::string& path, const cli::Arguments& args, const p
   auto id = publishing::IntegerOption(args, "aircraft-id", 0, std::numeric_limits<std::int32_t>::min(),
                                       std::numeric_limits<std::int32_t>::max());
   if (!id.ok()) return id.status();
-  auto table = plant::ReadCsvFile(path);  // names the line and column of a bad field
+  auto table = ReadCsvFile(path);  // names the line and column of a bad field
   if (!table.ok()) return table.status();
   Replay replay{static_cast<std::int32_t>(*id), {}, {}};
 
@@ -101,7 +102,7 @@ Result<Replay> Load(const std::string& path, const cli::Arguments& args, const p
   }
   if (wanted.empty())
     for (const wire::RecordingColumn& field : kFields) wanted.emplace_back(field.name, field.name);
-  const std::string time_column = args.Value("time-column").value_or("t_s");
+  const std::string time_column = args.Value("time-column").value_or(std::string(kTelemetryTimeChannel));
   auto time = table->Column(time_column);
   if (!time.ok()) return time.status().WithContext(path + ": the time column");
   replay.time_s.assign(time->begin(), time->end());
@@ -117,11 +118,11 @@ Result<Replay> Load(const std::string& path, const cli::Arguments& args, const p
       return Status::InvalidArgument(where + ": no Telemetry field '" + name + "' (one of " + known + ")");
     }
     for (const Mapped& m : replay.mapped)
-      if (m.member == field->field) return Status::InvalidArgument(where + ": " + name + " is mapped twice");
+      if (m.member == field->member) return Status::InvalidArgument(where + ": " + name + " is mapped twice");
     auto values = table->Column(column);
     if (!values.ok())
       return values.status().WithContext(args.Has("map") ? where : path + " (not the plant's format? give --map)");
-    replay.mapped.push_back({field->field, std::vector<double>(values->begin(), values->end())});
+    replay.mapped.push_back({field->member, std::vector<double>(values->begin(), values->end())});
   }
 
   if (replay.time_s.empty()) return Status::InvalidArgument(path + ": no rows after the header");
@@ -129,8 +130,8 @@ Result<Replay> Load(const std::string& path, const cli::Arguments& args, const p
     const auto where = [&] { return path + ":" + std::to_string(LineOfRow(path, row)) + ": column '" + time_column + "'"; };
     const std::optional<double> previous = row == 0 ? std::nullopt : std::optional(replay.time_s[row - 1]);
     if (previous && !(replay.time_s[row] > *previous))
-      return Status::InvalidArgument(where() + ": " + plant::FormatNumber(replay.time_s[row]) +
-                                     " is not after the previous row's " + plant::FormatNumber(*previous) +
+      return Status::InvalidArgument(where() + ": " + FormatNumber(replay.time_s[row]) +
+                                     " is not after the previous row's " + FormatNumber(*previous) +
                                      "; the times must increase");
     AUGUR_RETURN_IF_ERROR(publishing::CheckSampleTime(previous, replay.time_s[row], feed).WithContext(where()));
   }
@@ -175,7 +176,7 @@ int Main(int argc, char** argv) {
   if (feed->stopped()) std::cerr << "augur-replay: stopped by " << feed->StoppedBy() << "\n";
   std::cerr << "augur-replay: aircraft " << replay->aircraft_id << ", " << written << " samples, ";
   if (written > 0)
-    std::cerr << plant::FormatNumber(replay->time_s[0]) << ".." << plant::FormatNumber(replay->time_s[written - 1])
+    std::cerr << FormatNumber(replay->time_s[0]) << ".." << FormatNumber(replay->time_s[written - 1])
               << " s, ";
   std::cerr << "domain " << settings->domain << "\n";
   return lingered.ok() ? cli::kExitOk : Fail(lingered, cli::kExitFailure);

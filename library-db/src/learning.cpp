@@ -4,27 +4,27 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
-#include <map>
 #include <sstream>
 
 #include "augur/json.h"
 #include "augur/library/model_validation.h"
+#include "augur/number_text.h"
 #include "augur/plant/aircraft_catalog.h"
 #include "augur/plant/linearization.h"
+#include "augur/plant/recording.h"
 #include "augur/reasoning/behaviour_table.h"
+#include "augur/telemetry_channels.h"
 
 namespace augur::library {
 namespace {
 
 using reasoning::Role;
 
-// Short names for the plant's channels, as the thesis writes them.
+// Short names for the plant's channels, as the thesis writes them; the field's own name
+// for a channel the thesis does not name and for any other column.
 std::string VariableName(const std::string& field) {
-  static const std::map<std::string, std::string, std::less<>> kNames = {
-      {"lift_lbf", "l"}, {"drag_lbf", "d"}, {"airspeed_ft_s", "v"}, {"flight_path_rad", "ga"},
-      {"pitch_rad", "th"}, {"pitch_rate_rad_s", "q"}, {"alpha_rad", "al"}};
-  const auto it = kNames.find(field);
-  return it == kNames.end() ? field : it->second;
+  const TelemetryChannelSpec* channel = FindTelemetryChannel(field);
+  return channel && !channel->thesis_name.empty() ? std::string(channel->thesis_name) : field;
 }
 
 bool AreLevels(std::span<const double> values, int levels) {
@@ -70,7 +70,7 @@ Result<std::vector<double>> Deviations(std::span<const double> values) {
 
 }  // namespace
 
-Result<Analysis> Analyze(const plant::RecordingTable& recording, const AnalysisRequest& request) {
+Result<Analysis> Analyze(const RecordingTable& recording, const AnalysisRequest& request) {
   if (request.inputs.empty() || request.outputs.empty())
     return Status::InvalidArgument("the analysis needs at least one input and one output");
   std::vector<reasoning::Variable> variables;
@@ -195,8 +195,8 @@ std::string AnalysisText(const Analysis& analysis) {
   return out.str();
 }
 
-Result<v1::Model> LearnFromRecordings(const plant::RecordingTable& shaken,
-                                      const plant::RecordingTable& normal,
+Result<v1::Model> LearnFromRecordings(const RecordingTable& shaken,
+                                      const RecordingTable& normal,
                                       const LearnRequest& request, const Progress& progress) {
   AnalysisRequest analysis_request = request.analysis;
   analysis_request.deviation = true;
@@ -342,16 +342,16 @@ Result<v1::Model> LearnFromScenario(const ScenarioLearnRequest& request, const P
   // CINT = 1 s (thesis 5.3), or the largest step below it that divides the interval.
   normal.settings.communication_interval_s = interval / std::ceil(interval - 1e-9);
 
-  if (progress) progress("shaken flight (INPT=2) at CINT=" + plant::FormatNumber(interval) + " s");
+  if (progress) progress("shaken flight (INPT=2) at CINT=" + FormatNumber(interval) + " s");
   auto shaken_records = plant::Simulate(shaken);
   if (!shaken_records.ok()) return shaken_records.status().WithContext("shaken flight");
   if (progress)
-    progress("normal flight (INPT=4) at CINT=" + plant::FormatNumber(normal.settings.communication_interval_s) +
-             " s, sampled every " + plant::FormatNumber(interval) + " s");
+    progress("normal flight (INPT=4) at CINT=" + FormatNumber(normal.settings.communication_interval_s) +
+             " s, sampled every " + FormatNumber(interval) + " s");
   auto normal_records = plant::Simulate(normal);
   if (!normal_records.ok()) return normal_records.status().WithContext("normal flight");
-  auto shaken_table = plant::RecordingTable::FromRecords(*shaken_records);
-  auto normal_table = plant::RecordingTable::FromRecords(*normal_records).SampledEvery(interval);
+  auto shaken_table = plant::RecordingOf(*shaken_records);
+  auto normal_table = plant::RecordingOf(*normal_records).SampledEvery(interval);
   if (!normal_table.ok()) return normal_table.status();
   const std::size_t first = broken ? kDiscarded : 0;
 
@@ -412,7 +412,7 @@ Result<std::vector<v1::Model>> LearnThesisLibrary(const ThesisLibraryRequest& re
     learn.learn.provenance.set_tool_version(request.tool_version);
     learn.learn.provenance.set_scenario("--aircraft B4" + std::string(condition.broken ? " --broken " : "") +
                                         (condition.broken ? condition.broken : "") + " --sampling-interval " +
-                                        plant::FormatNumber(learn.learn.sampling_interval_s) + " --seed " +
+                                        FormatNumber(learn.learn.sampling_interval_s) + " --seed " +
                                         std::to_string(request.seed));
     const Progress progress = progress_for ? progress_for(condition.name) : Progress{};
     auto model = LearnFromScenario(learn, progress);

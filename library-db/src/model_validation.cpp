@@ -1,11 +1,11 @@
 #include "augur/library/model_validation.h"
 
-#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <string>
 
 #include "augur/library/rule_features.h"
+#include "augur/number_text.h"
 #include "augur/telemetry_channels.h"
 #include "model_counts.h"
 
@@ -30,13 +30,6 @@ bool ValidName(const std::string& name) {
   return true;
 }
 
-// Shortest round-trip form: 1e-300 stays 1e-300, 0.1 stays 0.1.
-std::string Seconds(double value) {
-  char buffer[32];
-  const auto end = std::to_chars(buffer, buffer + sizeof buffer, value).ptr;
-  return std::string(buffer, end);
-}
-
 Status Invalid(const std::string& where, const std::string& what) {
   return Status::InvalidArgument(where + ": " + what);
 }
@@ -46,18 +39,18 @@ Status Invalid(const std::string& where, const std::string& what) {
 std::string ChannelNames(bool levels_only) {
   std::string names;
   for (const auto& channel : kTelemetryChannels)
-    if (channel.name != kTelemetryTimeChannel && (channel.levels || !levels_only))
+    if (channel.name != kTelemetryTimeChannel && (channel.levels() || !levels_only))
       names += (names.empty() ? "" : ", ") + std::string(channel.name);
   return names;
 }
 
 // The Telemetry channel a variable or an excitation reads: a real channel, not the
 // time. A model reading another name would have every aircraft's samples refused.
-Result<const TelemetryChannelName*> ChannelOf(const std::string& field, const std::string& where) {
+Result<const TelemetryChannelSpec*> ChannelOf(const std::string& field, const std::string& where) {
   if (field.empty()) return Invalid(where, "telemetry_field is empty");
   if (field == kTelemetryTimeChannel)
     return Invalid(where, "telemetry_field '" + field + "' is the sample's time, not a channel a model can read");
-  const TelemetryChannelName* channel = FindTelemetryChannel(field);
+  const TelemetryChannelSpec* channel = FindTelemetryChannel(field);
   if (!channel)
     return Invalid(where, "telemetry_field '" + field + "' is not a Telemetry channel (" + ChannelNames(false) + ")");
   return channel;
@@ -80,7 +73,7 @@ Status ValidateVariable(const v1::Variable& v, const std::string& where) {
         return Invalid(where, "inner_landmarks must be empty for PREPROCESSING_LEVELS");
       // The service refuses every sample whose level channels do not hold whole levels:
       // lift_lbf read as levels would refuse every aircraft's samples.
-      if (!(*channel)->levels)
+      if (!(*channel)->levels())
         return Invalid(where, "PREPROCESSING_LEVELS reads '" + v.telemetry_field() +
                                   "', which carries no levels (only " + ChannelNames(/*levels_only=*/true) + " do)");
       return Status::Ok();
@@ -161,9 +154,9 @@ Status ValidateModel(const v1::Model& model) {
   if (!ValidName(model.name()))
     return Invalid(where, "name must be 1..64 characters of A-Z a-z 0-9 _ . -");
   if (!(model.sampling_interval_s() >= kMinSamplingInterval_s && model.sampling_interval_s() <= kMaxSamplingInterval_s))
-    return Invalid(where, "sampling_interval_s must be " + Seconds(kMinSamplingInterval_s) + ".." +
-                              Seconds(kMaxSamplingInterval_s) + " s, the intervals the monitor runs; got " +
-                              Seconds(model.sampling_interval_s()));
+    return Invalid(where, "sampling_interval_s must be " + FormatNumber(kMinSamplingInterval_s) + ".." +
+                              FormatNumber(kMaxSamplingInterval_s) + " s, the intervals the monitor runs; got " +
+                              FormatNumber(model.sampling_interval_s()));
   AUGUR_RETURN_IF_ERROR(CheckPriority(where, "priority", model.priority()));
   if (model.variables().empty()) return Invalid(where, "variables are missing");
   bool seen_output = false;

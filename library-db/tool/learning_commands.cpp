@@ -8,7 +8,9 @@
 
 #include "augur/library/learning.h"
 #include "augur/library/model_validation.h"
+#include "augur/number_text.h"
 #include "augur/plant/aircraft_catalog.h"
+#include "augur/recording.h"
 #include "commands.h"
 
 namespace augur::library::tool {
@@ -92,7 +94,7 @@ int RunAnalyze(const cli::Arguments& args) {
   if (args.positional().size() != 1) return Usage("analyze: give one recording (CSV)");
   auto request = AnalysisFromArguments(args);
   if (!request.ok()) return Fail(request.status());
-  auto recording = plant::ReadCsvFile(args.positional().front());
+  auto recording = ReadCsvFile(args.positional().front());
   if (!recording.ok()) return Fail(recording.status());
   if (args.Has("every")) {
     auto every = Number(args, "every", 0);
@@ -120,7 +122,7 @@ std::string ScenarioText(const std::string& aircraft, const std::string& broken,
                          std::uint64_t seed) {
   std::string text = "--aircraft " + aircraft;
   if (!broken.empty()) text += " --broken " + broken;
-  return text + " --sampling-interval " + plant::FormatNumber(interval) + " --seed " + std::to_string(seed);
+  return text + " --sampling-interval " + FormatNumber(interval) + " --seed " + std::to_string(seed);
 }
 
 // The models, as one all-or-nothing import.
@@ -141,8 +143,8 @@ int RunLearn(const cli::Arguments& args) {
   if (!interval.ok()) return Fail(interval.status());
   if (!seed.ok()) return Fail(seed.status());
   if (args.Has("sampling-interval") && !(*interval >= kMinSamplingInterval_s && *interval <= kMaxSamplingInterval_s))
-    return Usage("learn: --sampling-interval must be " + plant::FormatNumber(kMinSamplingInterval_s) + ".." +
-                 plant::FormatNumber(kMaxSamplingInterval_s) + " s, the intervals the monitor runs");
+    return Usage("learn: --sampling-interval must be " + FormatNumber(kMinSamplingInterval_s) + ".." +
+                 FormatNumber(kMaxSamplingInterval_s) + " s, the intervals the monitor runs");
   const bool from_recordings = args.Has("shaken") || args.Has("normal");
   for (const char* scenario_only : {"aircraft", "broken", "seed"})
     if (from_recordings && args.Has(scenario_only))
@@ -172,9 +174,9 @@ int RunLearn(const cli::Arguments& args) {
   if (from_recordings) {
     if (!args.Has("shaken") || !args.Has("normal") || *interval <= 0)
       return Usage("learn: from recordings give --shaken FILE, --normal FILE and --sampling-interval S");
-    auto shaken = plant::ReadCsvFile(*args.Value("shaken"));
+    auto shaken = ReadCsvFile(*args.Value("shaken"));
     if (!shaken.ok()) return Fail(shaken.status());
-    auto normal = plant::ReadCsvFile(*args.Value("normal"));
+    auto normal = ReadCsvFile(*args.Value("normal"));
     if (!normal.ok()) return Fail(normal.status());
     // A recording made at a finer interval is read at the model's.
     auto shaken_rows = shaken->SampledEvery(*interval);
@@ -204,7 +206,7 @@ int RunLearn(const cli::Arguments& args) {
       auto suggested = SuggestedSamplingInterval(request.aircraft, request.broken);
       if (!suggested.ok()) return Fail(suggested.status());
       request.learn.sampling_interval_s = *suggested;
-      progress("sampling interval " + plant::FormatNumber(*suggested) + " s, from the linearization");
+      progress("sampling interval " + FormatNumber(*suggested) + " s, from the linearization");
     }
     request.learn.provenance.set_scenario(ScenarioText(args.Value("aircraft").value_or("B4"), broken_name,
                                                        request.learn.sampling_interval_s, request.seed));

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <iterator>
 
+#include "augur/number_text.h"
 #include "augur/service/monitor_settings.h"
 #include "augur/text_proto.h"
 #include "service_settings.h"

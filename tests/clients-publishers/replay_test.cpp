@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "augur.h"
+#include "augur/recording.h"
 #include "augur/wire_columns.h"
-#include "augur/plant/recording.h"
 #include "child_process.h"
 #include "process.h"
 #include "telemetry_reader.h"
@@ -50,7 +50,7 @@ TEST_F(ReplayTest, ASimulatedRecordingArrivesCompleteWithEveryChannelEqual) {
   const std::string csv = Path("shaken.csv");
   const ToolRun simulate = RunTool(AUGUR_PLANT_BIN, "simulate --inpt 2 --tmx 600 --cint 1 --seed 7 --output " + csv);
   ASSERT_EQ(simulate.exit_code, 0) << simulate.output;
-  const auto expected = plant::ReadCsvFile(csv);
+  const auto expected = ReadCsvFile(csv);
   ASSERT_TRUE(expected.ok()) << expected.status().message();
   ASSERT_EQ(expected->rows(), 601u);
 
@@ -62,7 +62,7 @@ TEST_F(ReplayTest, ASimulatedRecordingArrivesCompleteWithEveryChannelEqual) {
   for (std::size_t row = 0; row < expected->rows(); ++row) {
     EXPECT_EQ(received[row].aircraft_id, 7);
     for (const auto& channel : wire::kRecordingColumns)
-      ASSERT_EQ(received[row].*channel.field, (*expected->Column(channel.name))[row])
+      ASSERT_EQ(received[row].*channel.member, (*expected->Column(channel.name))[row])
           << channel.name << " at row " << row;
   }
   EXPECT_NE(replay.Output().find("augur-replay: aircraft 7, 601 samples, 0..600 s, domain " +

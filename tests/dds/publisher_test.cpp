@@ -25,8 +25,8 @@
 #include <vector>
 
 #include "augur.h"
+#include "augur/recording.h"
 #include "augur/wire_columns.h"
-#include "augur/plant/recording.h"
 #include "augur/wire_qos.h"
 #include "child_process.h"
 #include "process.h"
@@ -137,11 +137,11 @@ class PublisherTest : public augur::testing::TempDirTest {
   }
 
   // The recording `augur-plant simulate` writes for the scenario.
-  augur::Result<augur::plant::RecordingTable> Simulated(const std::string& scenario) {
+  augur::Result<augur::RecordingTable> Simulated(const std::string& scenario) {
     const std::string csv = Path("simulated.csv");
     const auto run = augur::testing::RunTool(AUGUR_PLANT_BIN, "simulate " + scenario + " --output " + csv);
     EXPECT_EQ(run.exit_code, 0) << run.output;
-    return augur::plant::ReadCsvFile(csv);
+    return augur::ReadCsvFile(csv);
   }
 
   dds_entity_t participant_ = 0;
@@ -161,7 +161,7 @@ TEST_F(PublisherTest, FlightArrivesCompleteInOrderWithTheSimulatedValues) {
   const std::string scenario = "--inpt 2 --tmx 60 --cint 1 --seed 7";
   const auto simulated = Simulated(scenario);
   ASSERT_TRUE(simulated.ok()) << simulated.status().message();
-  const augur::plant::RecordingTable& expected = *simulated;
+  const augur::RecordingTable& expected = *simulated;
   ASSERT_EQ(expected.rows(), 61u);
   const dds_entity_t reader = Reader();
   ChildProcess publisher = Publish(Split(scenario + " --aircraft-id 7"));
@@ -173,7 +173,7 @@ TEST_F(PublisherTest, FlightArrivesCompleteInOrderWithTheSimulatedValues) {
     const augur_wire_Telemetry& got = received[row].sample;
     EXPECT_EQ(got.aircraft_id, 7);
     for (const auto& channel : augur::wire::kRecordingColumns)
-      EXPECT_EQ(got.*channel.field, (*expected.Column(channel.name))[row])
+      EXPECT_EQ(got.*channel.member, (*expected.Column(channel.name))[row])
           << channel.name << " at row " << row << " (t = " << got.time_s << " s)";
   }
   EXPECT_NE(publisher.Output().find("augur-plant publish: aircraft 7, 61 samples, 0..60 s, domain " +
@@ -322,7 +322,7 @@ TEST_F(PublisherTest, TwoAircraftOfAFleetArriveCompleteEachEqualToItsOwnSimulati
     ASSERT_EQ(own.size(), member.samples);
     for (std::size_t row = 0; row < own.size(); ++row)
       for (const auto& channel : augur::wire::kRecordingColumns)
-        ASSERT_EQ(own[row].*channel.field, (*simulated->Column(channel.name))[row])
+        ASSERT_EQ(own[row].*channel.member, (*simulated->Column(channel.name))[row])
             << channel.name << " at row " << row << " (t = " << own[row].time_s << " s)";
     EXPECT_NE(publisher.Output().find("augur-plant publish: aircraft " + std::to_string(member.id) + ", " +
                                       std::to_string(member.samples) + " samples, 0..120 s"),

@@ -17,10 +17,13 @@ namespace augur::testing {
 
 // A Telemetry writer in `participant` that keeps every sample until acknowledged, so
 // nothing is lost on the test's side, once it has matched the service's reader: the
-// reader is VOLATILE, and what is written before the match never reaches it.
+// reader is VOLATILE, and what is written before the match never reaches it. A write
+// may wait up to 10 s for the reader's acknowledgements: on a loaded machine a flood
+// outruns the service's reader for longer than the shared QoS's AUGUR_WIRE_MAX_BLOCKING.
 inline dds_entity_t ThirdPartyWriter(dds_entity_t participant) {
   dds_qos_t* qos = augur_wire_telemetry_qos();
   dds_qset_history(qos, DDS_HISTORY_KEEP_ALL, 0);
+  dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, DDS_SECS(10));
   const dds_entity_t topic = dds_create_topic(participant, &augur_wire_Telemetry_desc, AUGUR_WIRE_TELEMETRY_TOPIC, qos, nullptr);
   const dds_entity_t writer = dds_create_writer(participant, topic, qos, nullptr);
   dds_delete_qos(qos);

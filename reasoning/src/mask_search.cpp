@@ -98,6 +98,105 @@ std::uint64_t MaxBins(const Problem& p) {
   return bins;
 }
 
+constexpr int kBatch = 4;
+
+// Extends a mask by one cell: the codes parent[w] + digit[w] * mult of every window go
+// to `child` (the parent of the next level) and are counted into tables[0..bins). Four
+// interleaved tables (tables + k * slot), one per window modulo 4, are counted and then
+// summed into the first: consecutive rows of real data often share a state, and
+// incrementing one counter back to back waits for the previous store each time.
+template <class Code>
+void ExtendAndCount(const Code* parent, const std::uint8_t* __restrict__ digit, std::uint32_t mult, int windows,
+                    std::uint32_t bins, std::uint32_t* __restrict__ tables, std::uint64_t slot,
+                    Code* __restrict__ child) {
+  std::uint32_t* __restrict__ counts = tables;
+  std::uint32_t* __restrict__ c1 = tables + slot;
+  std::uint32_t* __restrict__ c2 = tables + 2 * slot;
+  std::uint32_t* __restrict__ c3 = tables + 3 * slot;
+  std::fill(counts, counts + bins, 0u);
+  std::fill(c1, c1 + bins, 0u);
+  std::fill(c2, c2 + bins, 0u);
+  std::fill(c3, c3 + bins, 0u);
+  int w = 0;
+  for (; w + 4 <= windows; w += 4) {
+    const Code a = static_cast<Code>(parent[w] + digit[w] * mult);
+    const Code b = static_cast<Code>(parent[w + 1] + digit[w + 1] * mult);
+    const Code c = static_cast<Code>(parent[w + 2] + digit[w + 2] * mult);
+    const Code d = static_cast<Code>(parent[w + 3] + digit[w + 3] * mult);
+    child[w] = a;
+    child[w + 1] = b;
+    child[w + 2] = c;
+    child[w + 3] = d;
+    ++counts[a];
+    ++c1[b];
+    ++c2[c];
+    ++c3[d];
+  }
+  for (; w < windows; ++w) {
+    const Code a = static_cast<Code>(parent[w] + digit[w] * mult);
+    child[w] = a;
+    ++counts[a];
+  }
+  for (std::uint32_t i = 0; i < bins; ++i) counts[i] += c1[i] + c2[i] + c3[i];
+}
+
+// Counts the codes parent[w] + digit[w] * mult of a mask with no children into
+// `counts`, which the caller has cleared.
+template <class Code>
+void CountExtension(const Code* __restrict__ parent, const std::uint8_t* __restrict__ digit, std::uint32_t mult,
+                    int windows, std::uint32_t* __restrict__ counts) {
+  for (int w = 0; w < windows; ++w) ++counts[parent[w] + digit[w] * mult];
+}
+
+// Counts four masks that differ only in their last cell (digits[0..3]) in one pass
+// over the parent's codes, into four cleared tables: the codes are read once and the
+// CPU gets four independent increment streams.
+template <class Code>
+void CountFourExtensions(const Code* __restrict__ parent, const std::uint8_t* const* digits, std::uint32_t mult,
+                         int windows, std::uint32_t* const* tables) {
+  std::uint32_t* __restrict__ h0 = tables[0];
+  std::uint32_t* __restrict__ h1 = tables[1];
+  std::uint32_t* __restrict__ h2 = tables[2];
+  std::uint32_t* __restrict__ h3 = tables[3];
+  const std::uint8_t* __restrict__ d0 = digits[0];
+  const std::uint8_t* __restrict__ d1 = digits[1];
+  const std::uint8_t* __restrict__ d2 = digits[2];
+  const std::uint8_t* __restrict__ d3 = digits[3];
+  for (int w = 0; w < windows; ++w) {
+    const std::uint32_t code = parent[w];
+    ++h0[code + d0[w] * mult];
+    ++h1[code + d1[w] * mult];
+    ++h2[code + d2[w] * mult];
+    ++h3[code + d3[w] * mult];
+  }
+}
+
+// A behaviour table's sums over its input states (the output digit least significant):
+// Σ_i (n_i log2 n_i − Σ_o n_io log2 n_io), N·H_m; and the states' observations counted
+// up to 5 each, the observation ratio's numerator.
+struct TableSums {
+  double entropy = 0.0;
+  double observed = 0.0;
+};
+
+TableSums SumTable(const std::uint32_t* counts, std::uint32_t bins, std::uint32_t radix,
+                   const std::vector<double>& nlogn) {
+  TableSums sums;
+  for (std::uint32_t base = 0; base < bins; base += radix) {
+    std::uint32_t n_i = 0;
+    double inner = 0.0;
+    for (std::uint32_t o = 0; o < radix; ++o) {
+      const std::uint32_t n = counts[base + o];
+      n_i += n;
+      inner += nlogn[n];
+    }
+    if (n_i == 0) continue;
+    sums.observed += n_i >= 5 ? 5.0 : static_cast<double>(n_i);
+    sums.entropy += nlogn[n_i] - inner;
+  }
+  return sums;
+}
+
 // The depth-first walk over one subtree: all masks whose first cell is `first`. A
 // mask's codes are its parent's plus one digit; the last level of the tree (the most
 // complex masks, most of the work) is counted four masks per pass over the parent's
@@ -106,15 +205,12 @@ std::uint64_t MaxBins(const Problem& p) {
 template <class Code>
 class Walker {
  public:
-  static constexpr int kBatch = 4;
-
   Walker(const Problem& p, Ranking& ranking) : p_(p), ranking_(ranking) {
     codes_.resize(static_cast<std::size_t>(p.max_inputs));
     for (auto& c : codes_) c.resize(static_cast<std::size_t>(p.windows));
     base_.assign(p.output_digits.begin(), p.output_digits.end());
     slot_ = MaxBins(p);
     hist_.resize(slot_ * kBatch);
-
   }
 
   void Run(int first) {
@@ -129,45 +225,12 @@ class Walker {
     current_.inputs = depth + 1;
     const std::uint32_t bins = mult * p_.radix[cell];
     const bool has_children = depth + 1 < p_.max_inputs && cell + 1 < cells();
-    std::uint32_t* __restrict__ counts = hist_.data();
-    const std::uint8_t* __restrict__ digit = p_.digits[cell];
-    const int windows = p_.windows;
+    std::uint32_t* counts = hist_.data();
     if (has_children) {
-      // Four interleaved tables, one per row modulo 4: consecutive rows of real data
-      // often share a state, and incrementing one counter back to back waits for the
-      // previous store each time.
-      std::uint32_t* __restrict__ c1 = counts + slot_;
-      std::uint32_t* __restrict__ c2 = counts + 2 * slot_;
-      std::uint32_t* __restrict__ c3 = counts + 3 * slot_;
-      std::fill(counts, counts + bins, 0u);
-      std::fill(c1, c1 + bins, 0u);
-      std::fill(c2, c2 + bins, 0u);
-      std::fill(c3, c3 + bins, 0u);
-      Code* __restrict__ child = codes_[depth].data();
-      int w = 0;
-      for (; w + 4 <= windows; w += 4) {
-        const Code a = static_cast<Code>(parent[w] + digit[w] * mult);
-        const Code b = static_cast<Code>(parent[w + 1] + digit[w + 1] * mult);
-        const Code c = static_cast<Code>(parent[w + 2] + digit[w + 2] * mult);
-        const Code d = static_cast<Code>(parent[w + 3] + digit[w + 3] * mult);
-        child[w] = a;
-        child[w + 1] = b;
-        child[w + 2] = c;
-        child[w + 3] = d;
-        ++counts[a];
-        ++c1[b];
-        ++c2[c];
-        ++c3[d];
-      }
-      for (; w < windows; ++w) {
-        const Code a = static_cast<Code>(parent[w] + digit[w] * mult);
-        child[w] = a;
-        ++counts[a];
-      }
-      for (std::uint32_t i = 0; i < bins; ++i) counts[i] += c1[i] + c2[i] + c3[i];
+      ExtendAndCount(parent, p_.digits[cell], mult, p_.windows, bins, counts, slot_, codes_[depth].data());
     } else {
       std::fill(counts, counts + bins, 0u);
-      for (int w = 0; w < windows; ++w) ++counts[parent[w] + digit[w] * mult];
+      CountExtension(parent, p_.digits[cell], mult, p_.windows, counts);
     }
     const double child_legal = legal * p_.legal[cell];
     Score(counts, bins, child_legal);
@@ -183,11 +246,8 @@ class Walker {
   }
 
   // The last level: masks differing only in their last cell share the parent's codes,
-  // so four of them are counted in one pass, which reads those codes once and gives
-  // the CPU four independent increment streams.
-  void VisitLeaves(int depth, const Code* __restrict__ parent, std::uint32_t mult, int first,
-                   double legal) {
-    const int windows = p_.windows;
+  // so they are counted kBatch at a time.
+  void VisitLeaves(int depth, const Code* parent, std::uint32_t mult, int first, double legal) {
     for (int j = first; j < cells(); j += kBatch) {
       const int n = std::min(kBatch, cells() - j);
       std::uint32_t* slot[kBatch];
@@ -196,27 +256,9 @@ class Walker {
         std::fill(slot[b], slot[b] + mult * p_.radix[j + b], 0u);
       }
       if (n == kBatch) {
-        std::uint32_t* __restrict__ h0 = slot[0];
-        std::uint32_t* __restrict__ h1 = slot[1];
-        std::uint32_t* __restrict__ h2 = slot[2];
-        std::uint32_t* __restrict__ h3 = slot[3];
-        const std::uint8_t* __restrict__ d0 = p_.digits[j];
-        const std::uint8_t* __restrict__ d1 = p_.digits[j + 1];
-        const std::uint8_t* __restrict__ d2 = p_.digits[j + 2];
-        const std::uint8_t* __restrict__ d3 = p_.digits[j + 3];
-        for (int w = 0; w < windows; ++w) {
-          const std::uint32_t code = parent[w];
-          ++h0[code + d0[w] * mult];
-          ++h1[code + d1[w] * mult];
-          ++h2[code + d2[w] * mult];
-          ++h3[code + d3[w] * mult];
-        }
+        CountFourExtensions(parent, &p_.digits[j], mult, p_.windows, slot);
       } else {
-        for (int b = 0; b < n; ++b) {
-          std::uint32_t* __restrict__ h = slot[b];
-          const std::uint8_t* __restrict__ d = p_.digits[j + b];
-          for (int w = 0; w < windows; ++w) ++h[parent[w] + d[w] * mult];
-        }
+        for (int b = 0; b < n; ++b) CountExtension(parent, p_.digits[j + b], mult, p_.windows, slot[b]);
       }
       for (int b = 0; b < n; ++b) {
         current_.cells[depth] = static_cast<std::uint8_t>(j + b);
@@ -227,29 +269,14 @@ class Walker {
   }
 
   void Score(const std::uint32_t* counts, std::uint32_t bins, double legal_states) {
-    const auto& nlogn = *p_.nlogn;
-    const std::uint32_t radix = static_cast<std::uint32_t>(p_.output_radix);
-    double sum = 0.0;
-    double observed = 0.0;
-    for (std::uint32_t base = 0; base < bins; base += radix) {
-      std::uint32_t n_i = 0;
-      double inner = 0.0;
-      for (std::uint32_t o = 0; o < radix; ++o) {
-        const std::uint32_t n = counts[base + o];
-        n_i += n;
-        inner += nlogn[n];
-      }
-      if (n_i == 0) continue;
-      observed += n_i >= 5 ? 5.0 : static_cast<double>(n_i);
-      sum += nlogn[n_i] - inner;
-    }
-    const double h_m = std::max(0.0, sum / p_.windows);
+    const TableSums sums = SumTable(counts, bins, static_cast<std::uint32_t>(p_.output_radix), *p_.nlogn);
+    const double h_m = std::max(0.0, sums.entropy / p_.windows);
     const int inputs = current_.inputs;
     int top_row = p_.candidate_rows - 1;
     for (int k = 0; k < inputs; ++k) top_row = std::min(top_row, p_.cell_row[current_.cells[k]]);
     const MaskShape shape{p_.n_var, inputs + 1, p_.candidate_rows - top_row, p_.candidate_rows};
     current_.quality = QualityOf(p_.measure, shape, h_m, p_.output_levels,
-                                 observed / (5.0 * legal_states));
+                                 sums.observed / (5.0 * legal_states));
     current_.q = current_.quality.q;
     ranking_.Add(current_);
   }

@@ -178,6 +178,8 @@ Result<std::vector<StoredModel>> ModelIds(sqlite::Database& db) {
   }
 }
 
+namespace {
+
 // Reads every row of `sql` (bound to the model id) through `each`.
 template <class Each>
 Status ForEachRow(sqlite::Database& db, const char* sql, std::int64_t id, Each each) {
@@ -191,8 +193,8 @@ Status ForEachRow(sqlite::Database& db, const char* sql, std::int64_t id, Each e
   }
 }
 
-Result<v1::Model> LoadModel(sqlite::Database& db, std::int64_t id) {
-  v1::Model m;
+// The model's own row and what describes it: tags, strategy parameters, excitation.
+Status LoadDescription(sqlite::Database& db, std::int64_t id, v1::Model& m) {
   bool found = false;
   AUGUR_RETURN_IF_ERROR(ForEachRow(
       db,
@@ -222,14 +224,18 @@ Result<v1::Model> LoadModel(sqlite::Database& db, std::int64_t id) {
         (*m.mutable_strategy()->mutable_parameters())[s.Text(0)] = s.Real(1);
         return Status::Ok();
       }));
-  AUGUR_RETURN_IF_ERROR(ForEachRow(
+  return ForEachRow(
       db, "SELECT telemetry_field, rms_deviation FROM excitation WHERE model_id = ? ORDER BY telemetry_field", id,
       [&](sqlite::Statement& s) {
         auto* e = m.add_excitation();
         e->set_telemetry_field(s.Text(0));
         e->set_rms_deviation(s.Real(1));
         return Status::Ok();
-      }));
+      });
+}
+
+// The variables in their order, each with its landmarks and normal flight's level counts.
+Status LoadVariables(sqlite::Database& db, std::int64_t id, v1::Model& m) {
   // Child rows name their variable by its stored position; a hand edit can leave gaps,
   // so positions are looked up, never used as indices.
   std::map<std::int64_t, int> index_of_position;
@@ -269,7 +275,7 @@ Result<v1::Model> LoadModel(sqlite::Database& db, std::int64_t id) {
         (*v)->add_inner_landmarks(s.Real(1));
         return Status::Ok();
       }));
-  AUGUR_RETURN_IF_ERROR(ForEachRow(
+  return ForEachRow(
       db,
       "SELECT variable_position, count FROM normal_level_count WHERE model_id = ? "
       "ORDER BY variable_position, level",
@@ -278,8 +284,13 @@ Result<v1::Model> LoadModel(sqlite::Database& db, std::int64_t id) {
         if (!v.ok()) return v.status();
         (*v)->add_normal_level_counts(static_cast<std::uint64_t>(s.Int(1)));
         return Status::Ok();
-      }));
-  // Masks in the order of the outputs, rank 0 first.
+      });
+}
+
+// The masks of each output, in the order of the outputs and rank 0 first, with the
+// behaviour counts of the training and the normal flight; after the variables, which
+// name the outputs.
+Status LoadMasks(sqlite::Database& db, std::int64_t id, v1::Model& m) {
   std::map<std::string, v1::OutputMasks*> by_output;
   for (const auto& v : m.variables())
     if (v.role() == v1::ROLE_OUTPUT) {
@@ -307,7 +318,6 @@ Result<v1::Model> LoadModel(sqlite::Database& db, std::int64_t id) {
         ranked->set_quality(s.Real(7));
         return Status::Ok();
       }));
-  // Behaviour counts, training and normal flight.
   for (const bool training : {true, false}) {
     const std::string table = training ? "training_count" : "normal_count";
     AUGUR_RETURN_IF_ERROR(ForEachRow(
@@ -325,6 +335,16 @@ Result<v1::Model> LoadModel(sqlite::Database& db, std::int64_t id) {
           return Status::Ok();
         }));
   }
+  return Status::Ok();
+}
+
+}  // namespace
+
+Result<v1::Model> LoadModel(sqlite::Database& db, std::int64_t id) {
+  v1::Model m;
+  AUGUR_RETURN_IF_ERROR(LoadDescription(db, id, m));
+  AUGUR_RETURN_IF_ERROR(LoadVariables(db, id, m));
+  AUGUR_RETURN_IF_ERROR(LoadMasks(db, id, m));
   return m;
 }
 

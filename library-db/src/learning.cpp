@@ -195,15 +195,10 @@ std::string AnalysisText(const Analysis& analysis) {
   return out.str();
 }
 
-Result<v1::Model> LearnFromRecordings(const plant::RecordingTable& shaken,
-                                      const plant::RecordingTable& normal,
-                                      const LearnRequest& request, const Progress& progress) {
-  AnalysisRequest analysis_request = request.analysis;
-  analysis_request.deviation = true;
-  if (progress) progress("optimal mask analysis of " + std::to_string(shaken.rows()) + " rows");
-  auto analysis = Analyze(shaken, analysis_request);
-  if (!analysis.ok()) return analysis.status();
+namespace {
 
+// A new model as the request describes it, learned now unless its provenance says when.
+v1::Model DescribedModel(const LearnRequest& request) {
   v1::Model model;
   model.set_name(request.name);
   model.set_description(request.description);
@@ -212,55 +207,57 @@ Result<v1::Model> LearnFromRecordings(const plant::RecordingTable& shaken,
   *model.mutable_provenance() = request.provenance;
   if (model.provenance().learned_at_utc().empty()) model.mutable_provenance()->set_learned_at_utc(NowUtc());
   for (const auto& tag : request.tags) model.add_tags(tag);
+  return model;
+}
 
-  std::vector<int> level_counts;
-  std::vector<std::vector<reasoning::Level>> normal_columns;
-  for (int column = 0; column < analysis->source.size(); ++column) {
-    const AnalysedVariable& analysed = analysis->variables[static_cast<std::size_t>(column)];
-    const auto& variable = analysis->source.variable(column);
-    auto* v = model.add_variables();
-    v->set_name(VariableName(analysed.field));
-    v->set_role(variable.role == Role::kOutput ? v1::ROLE_OUTPUT : v1::ROLE_INPUT);
-    v->set_telemetry_field(analysed.field);
-    v->set_levels(static_cast<unsigned>(variable.levels));
-    auto normal_column = normal.Column(analysed.field);
-    if (!normal_column.ok()) return normal_column.status().WithContext("normal flight");
-    std::vector<reasoning::Level> normal_levels;
-    if (!analysed.recoding) {
-      v->set_preprocessing(v1::PREPROCESSING_LEVELS);
-      auto levels = reasoning::LevelsFromNumbers(*normal_column, variable.levels);
-      if (!levels.ok()) return levels.status().WithContext("normal flight " + analysed.field);
-      normal_levels = std::move(levels).value();
-    } else {
-      v->set_preprocessing(v1::PREPROCESSING_DEVIATION);
-      const auto inner = analysed.recoding->inner_landmarks();
-      for (double landmark : inner) v->add_inner_landmarks(landmark);
-      // Thesis 5.3: the outer limits are widened to the extremes of the normal flight's
-      // deviations. They also keep the shaken flight's own range, so the training counts
-      // (recoded within it) agree with the stored recoding.
-      auto deviations = Deviations(*normal_column);
-      if (!deviations.ok()) return deviations.status().WithContext("normal flight " + analysed.field);
-      const auto [lo, hi] = std::minmax_element(deviations->begin(), deviations->end());
-      v->set_lower_limit(std::min(*lo, analysed.recoding->lower_limit()));
-      v->set_upper_limit(std::max(*hi, analysed.recoding->upper_limit()));
-      auto recoding = reasoning::Recoding::Create(variable.levels, {inner.begin(), inner.end()},
-                                                  v->lower_limit(), v->upper_limit());
-      if (!recoding.ok()) return recoding.status().WithContext(analysed.field);
-      auto levels = recoding->Recode(*deviations);
-      if (!levels.ok()) return levels.status().WithContext("normal flight " + analysed.field);
-      normal_levels = std::move(levels).value();
-    }
-    std::vector<std::uint64_t> counts(static_cast<std::size_t>(variable.levels) + 2, 0);
-    for (auto level : normal_levels) ++counts[level];
-    for (auto count : counts) v->add_normal_level_counts(count);
-    level_counts.push_back(variable.levels);
-    normal_columns.push_back(std::move(normal_levels));
+// Adds the model's variable for an analysed column: its recoding from the shaken
+// flight, its level counts in the normal flight. Returns the normal flight's levels of
+// it, recoded as the model recodes.
+Result<std::vector<reasoning::Level>> AddVariable(const AnalysedVariable& analysed,
+                                                  const reasoning::Variable& variable,
+                                                  const plant::RecordingTable& normal, v1::Model& model) {
+  auto* v = model.add_variables();
+  v->set_name(VariableName(analysed.field));
+  v->set_role(variable.role == Role::kOutput ? v1::ROLE_OUTPUT : v1::ROLE_INPUT);
+  v->set_telemetry_field(analysed.field);
+  v->set_levels(static_cast<unsigned>(variable.levels));
+  auto normal_column = normal.Column(analysed.field);
+  if (!normal_column.ok()) return normal_column.status().WithContext("normal flight");
+  std::vector<reasoning::Level> normal_levels;
+  if (!analysed.recoding) {
+    v->set_preprocessing(v1::PREPROCESSING_LEVELS);
+    auto levels = reasoning::LevelsFromNumbers(*normal_column, variable.levels);
+    if (!levels.ok()) return levels.status().WithContext("normal flight " + analysed.field);
+    normal_levels = std::move(levels).value();
+  } else {
+    v->set_preprocessing(v1::PREPROCESSING_DEVIATION);
+    const auto inner = analysed.recoding->inner_landmarks();
+    for (double landmark : inner) v->add_inner_landmarks(landmark);
+    // Thesis 5.3: the outer limits are widened to the extremes of the normal flight's
+    // deviations. They also keep the shaken flight's own range, so the training counts
+    // (recoded within it) agree with the stored recoding.
+    auto deviations = Deviations(*normal_column);
+    if (!deviations.ok()) return deviations.status().WithContext("normal flight " + analysed.field);
+    const auto [lo, hi] = std::minmax_element(deviations->begin(), deviations->end());
+    v->set_lower_limit(std::min(*lo, analysed.recoding->lower_limit()));
+    v->set_upper_limit(std::max(*hi, analysed.recoding->upper_limit()));
+    auto recoding = reasoning::Recoding::Create(variable.levels, {inner.begin(), inner.end()},
+                                                v->lower_limit(), v->upper_limit());
+    if (!recoding.ok()) return recoding.status().WithContext(analysed.field);
+    auto levels = recoding->Recode(*deviations);
+    if (!levels.ok()) return levels.status().WithContext("normal flight " + analysed.field);
+    normal_levels = std::move(levels).value();
   }
-  auto normal_series = reasoning::QualitativeSeries::FromColumns(level_counts, std::move(normal_columns));
-  if (!normal_series.ok()) return normal_series.status().WithContext("normal flight");
+  std::vector<std::uint64_t> counts(static_cast<std::size_t>(variable.levels) + 2, 0);
+  for (auto level : normal_levels) ++counts[level];
+  for (auto count : counts) v->add_normal_level_counts(count);
+  return normal_levels;
+}
 
-  // The channels the pilot's inputs move (the plant's pde and ptr step the trim
-  // references), sorted by name; a recording without them leaves the model unscaled.
+// The channels the pilot's inputs move (the plant's pde and ptr step the trim
+// references), sorted by name, with their RMS deviation in the normal flight; a
+// recording without them leaves the model unscaled.
+Status AddExcitation(const plant::RecordingTable& normal, v1::Model& model) {
   for (const char* field : {"elevator_trim_rad", "thrust_trim_lbf"}) {
     auto column = normal.Column(field);
     if (!column.ok()) continue;
@@ -275,15 +272,20 @@ Result<v1::Model> LearnFromRecordings(const plant::RecordingTable& shaken,
       e->set_rms_deviation(rms);
     }
   }
+  return Status::Ok();
+}
 
-  for (const auto& output : analysis->outputs) {
+// Each output's optimal mask and runner-up, with the optimal mask's behaviour counts in
+// the shaken (training) and the normal flight.
+Status AddMasks(const Analysis& analysis, const reasoning::QualitativeSeries& normal_series, v1::Model& model) {
+  for (const auto& output : analysis.outputs) {
     auto* masks = model.add_masks();
     masks->set_output(VariableName(output.field));
     *masks->mutable_mask() = ToRanked(output.search.optimum);
     if (output.search.runner_up) *masks->add_runner_ups() = ToRanked(*output.search.runner_up);
     for (const bool training : {true, false}) {
       auto table = reasoning::BehaviourTable::Build(output.search.optimum.mask,
-                                                    training ? analysis->series : *normal_series);
+                                                    training ? analysis.series : normal_series);
       if (!table.ok()) return table.status();
       for (const auto& transition : table->Transitions()) {
         auto* count = training ? masks->add_training_counts() : masks->add_normal_counts();
@@ -293,6 +295,35 @@ Result<v1::Model> LearnFromRecordings(const plant::RecordingTable& shaken,
       }
     }
   }
+  return Status::Ok();
+}
+
+}  // namespace
+
+Result<v1::Model> LearnFromRecordings(const plant::RecordingTable& shaken,
+                                      const plant::RecordingTable& normal,
+                                      const LearnRequest& request, const Progress& progress) {
+  AnalysisRequest analysis_request = request.analysis;
+  analysis_request.deviation = true;
+  if (progress) progress("optimal mask analysis of " + std::to_string(shaken.rows()) + " rows");
+  auto analysis = Analyze(shaken, analysis_request);
+  if (!analysis.ok()) return analysis.status();
+
+  v1::Model model = DescribedModel(request);
+  std::vector<int> level_counts;
+  std::vector<std::vector<reasoning::Level>> normal_columns;
+  for (int column = 0; column < analysis->source.size(); ++column) {
+    const auto& variable = analysis->source.variable(column);
+    auto normal_levels =
+        AddVariable(analysis->variables[static_cast<std::size_t>(column)], variable, normal, model);
+    if (!normal_levels.ok()) return normal_levels.status();
+    level_counts.push_back(variable.levels);
+    normal_columns.push_back(std::move(normal_levels).value());
+  }
+  auto normal_series = reasoning::QualitativeSeries::FromColumns(level_counts, std::move(normal_columns));
+  if (!normal_series.ok()) return normal_series.status().WithContext("normal flight");
+  AUGUR_RETURN_IF_ERROR(AddExcitation(normal, model));
+  AUGUR_RETURN_IF_ERROR(AddMasks(*analysis, *normal_series, model));
   AUGUR_RETURN_IF_ERROR(ValidateModel(model));
   return model;
 }

@@ -455,54 +455,39 @@ std::string Tail(const std::string& text, std::size_t lines) {
   return text.substr(at);
 }
 
-RunFigures Run(Probe& probe, const Setup& setup, const RunSpec& spec) {
-  RunFigures f;
-  f.name = spec.name;
-  f.aircraft = spec.aircraft_total;
-  f.offered_target_per_s = spec.offered_target_per_s;
-  probe.Forget();
-  if (!probe.AwaitMatched(0, seconds(10))) Fail("a reader of an earlier service is still matched");
-  const std::string log = setup.work_dir + "/service-" + spec.name + ".log";
-  ChildProcess service(setup.service_bin,
-                       {"--library", setup.library, "--domain", std::to_string(setup.domain), "--status-period-s",
-                        Format("%g", setup.status_period_s), "--health-period-s", "0.5", "--max-aircraft",
-                        std::to_string(spec.aircraft_total + 16), "--max-aircraft-rate-hz", "1000000",
-                        // The whole fleet starts at once: a load, not a flood of fake ids.
-                        "--max-new-aircraft-rate-hz", "1000000"},
-                       {{"CYCLONEDDS_URI", kLoopbackUri}}, log);
+// Waits until the service just started reports its first health and its Telemetry
+// reader matches the bench's writer.
+void AwaitService(Probe& probe, ChildProcess& service, const std::string& log) {
   const int pid = service.pid();
   if (!probe.AwaitHealth([&](const SeenHealth& h) { return h.process_id == pid; }, seconds(20)))
     Fail("the service never reported (" + log + "):\n" + Tail(service.Output(), 20));
   if (!probe.AwaitMatched(1, seconds(10))) Fail("the service's Telemetry reader never matched");
   std::this_thread::sleep_for(milliseconds(300));  // discovery's last exchanges
-  f.rss_start_kib = ReadRssKiB(pid);
-  Progress(spec.name + ": service pid " + std::to_string(pid) + " up, " + std::to_string(f.rss_start_kib) +
-           " KiB resident");
+}
 
-  const auto drain = [&](Clock::time_point from) {
-    for (const bool batched : {false, true})
-      if (dds_return_t rc = dds_wait_for_acks(probe.writer(batched), DDS_SECS(60)); rc < 0)
-        Progress(spec.name + ": the service did not acknowledge every sample: " + dds_strretcode(rc));
-    const auto acked = Clock::now();
-    const auto idle = probe.AwaitHealth(
-        [&](const SeenHealth& h) { return h.process_id == pid && h.received > acked && h.ingest_samples_per_s == 0; },
-        seconds(120));
-    if (!idle) Progress(spec.name + ": the service still takes samples 120 s after the last write");
-    // The last report that took something ends the backlog (to the report period).
-    double last_busy_s = 0;
-    for (const auto& h : probe.Healths())
-      if (h.process_id == pid && h.received > from && h.ingest_samples_per_s > 0)
-        last_busy_s = std::max(last_busy_s, SecondsBetween(from, h.received));
-    return last_busy_s;
-  };
-  if (spec.warm_up) {
-    Progress(spec.name + ": warming the monitors up");
-    const Published warm = Publish(probe.writer(), *spec.warm_up, 1e9, [] {});
-    f.written += warm.written;
-    f.write_timeouts += warm.write_timeouts;
-    drain(warm.end);
-  }
+// Waits until the service has taken everything written up to now: every sample
+// acknowledged, then a health report with nothing taken. Returns the seconds from
+// `from` to the last report that took something, which ends the backlog (to the report
+// period).
+double Drain(Probe& probe, const RunSpec& spec, int pid, Clock::time_point from) {
+  for (const bool batched : {false, true})
+    if (dds_return_t rc = dds_wait_for_acks(probe.writer(batched), DDS_SECS(60)); rc < 0)
+      Progress(spec.name + ": the service did not acknowledge every sample: " + dds_strretcode(rc));
+  const auto acked = Clock::now();
+  const auto idle = probe.AwaitHealth(
+      [&](const SeenHealth& h) { return h.process_id == pid && h.received > acked && h.ingest_samples_per_s == 0; },
+      seconds(120));
+  if (!idle) Progress(spec.name + ": the service still takes samples 120 s after the last write");
+  double last_busy_s = 0;
+  for (const auto& h : probe.Healths())
+    if (h.process_id == pid && h.received > from && h.ingest_samples_per_s > 0)
+      last_busy_s = std::max(last_busy_s, SecondsBetween(from, h.received));
+  return last_busy_s;
+}
 
+// Publishes the run's streams into f.published, with the rates offered and the CPU of
+// the service (`pid`) and of the bench over the steady part.
+void PublishMeasured(Probe& probe, const RunSpec& spec, int pid, RunFigures& f) {
   CpuTimes service_cpu{}, bench_cpu{};
   f.published = Publish(
       probe.writer(spec.batched), spec.streams, spec.steady_after_s,
@@ -531,16 +516,14 @@ RunFigures Run(Probe& probe, const Setup& setup, const RunSpec& spec) {
     per_thread(service_cpu, service_cpu_end, f.service_cores_by_thread);
     per_thread(bench_cpu, bench_cpu_end, f.bench_cores_by_thread);
   }
-  f.drain_s = drain(p.end);
-  f.rss_end_kib = ReadRssKiB(pid);
-  if (spec.aircraft_total > 0)
-    f.rss_per_aircraft_kib = static_cast<double>(f.rss_end_kib - f.rss_start_kib) / spec.aircraft_total;
-  const std::vector<SeenHealth> healths = [&] {
-    std::vector<SeenHealth> mine;
-    for (const auto& h : probe.Healths())
-      if (h.process_id == pid) mine.push_back(h);
-    return mine;
-  }();
+}
+
+// What the service's health reports (`pid`'s) say it took of what was published.
+void AddHealthFigures(Probe& probe, int pid, RunFigures& f) {
+  const Published& p = f.published;
+  std::vector<SeenHealth> healths;
+  for (const auto& h : probe.Healths())
+    if (h.process_id == pid) healths.push_back(h);
   const MatchedRates matched = Matched(healths, p, p.steady_wall_ns, p.end_wall_ns);
   f.taken_per_s = matched.taken_per_s;
   f.offered_matched_per_s = matched.offered_per_s;
@@ -548,9 +531,12 @@ RunFigures Run(Probe& probe, const Setup& setup, const RunSpec& spec) {
     f.health_series.emplace_back(h.reported_utc_s - static_cast<double>(p.begin_wall_ns) / 1e9, h.ingest_samples_per_s);
   f.taken_health_total = std::llround(TakenUpTo(healths, std::numeric_limits<dds_time_t>::max() / 2));
   if (!healths.empty()) f.service_errors = healths.back().errors;
+}
 
-  // Stopping: the service publishes every aircraft's final status and waits (1 s at
-  // most) for the acknowledgements; what the reader holds then is the last word.
+// Stops the service and counts, from every aircraft's final MonitorStatus, the samples
+// it saw, rejected and found gaps in: the service publishes them on stopping and waits
+// (1 s at most) for the acknowledgements, so what the reader holds then is the last word.
+void StopAndCount(Probe& probe, ChildProcess& service, const RunSpec& spec, RunFigures& f) {
   service.Signal(SIGTERM);
   const auto code = service.Wait(seconds(60));
   f.exit_code = code ? *code : -1;
@@ -561,21 +547,55 @@ RunFigures Run(Probe& probe, const Setup& setup, const RunSpec& spec) {
     if (Clock::now() - quiet_since > milliseconds(300)) break;
     std::this_thread::sleep_for(milliseconds(20));
   }
-  for (int id : [&] {
-         std::vector<int> ids;
-         for (const Stream& st : spec.streams)
-           for (int i = 0; i < st.aircraft; ++i) ids.push_back(st.first_id + i);
-         return ids;
-       }()) {
-    const auto it = statuses.find(id);
-    if (it == statuses.end()) {
-      ++f.statuses_missing;
-      continue;
+  for (const Stream& st : spec.streams)
+    for (int i = 0; i < st.aircraft; ++i) {
+      const auto it = statuses.find(st.first_id + i);
+      if (it == statuses.end()) {
+        ++f.statuses_missing;
+        continue;
+      }
+      f.seen += it->second.samples_seen;
+      f.rejected += it->second.rejected;
+      f.gaps += it->second.gaps;
     }
-    f.seen += it->second.samples_seen;
-    f.rejected += it->second.rejected;
-    f.gaps += it->second.gaps;
+}
+
+RunFigures Run(Probe& probe, const Setup& setup, const RunSpec& spec) {
+  RunFigures f;
+  f.name = spec.name;
+  f.aircraft = spec.aircraft_total;
+  f.offered_target_per_s = spec.offered_target_per_s;
+  probe.Forget();
+  if (!probe.AwaitMatched(0, seconds(10))) Fail("a reader of an earlier service is still matched");
+  const std::string log = setup.work_dir + "/service-" + spec.name + ".log";
+  ChildProcess service(setup.service_bin,
+                       {"--library", setup.library, "--domain", std::to_string(setup.domain), "--status-period-s",
+                        Format("%g", setup.status_period_s), "--health-period-s", "0.5", "--max-aircraft",
+                        std::to_string(spec.aircraft_total + 16), "--max-aircraft-rate-hz", "1000000",
+                        // The whole fleet starts at once: a load, not a flood of fake ids.
+                        "--max-new-aircraft-rate-hz", "1000000"},
+                       {{"CYCLONEDDS_URI", kLoopbackUri}}, log);
+  const int pid = service.pid();
+  AwaitService(probe, service, log);
+  f.rss_start_kib = ReadRssKiB(pid);
+  Progress(spec.name + ": service pid " + std::to_string(pid) + " up, " + std::to_string(f.rss_start_kib) +
+           " KiB resident");
+
+  if (spec.warm_up) {
+    Progress(spec.name + ": warming the monitors up");
+    const Published warm = Publish(probe.writer(), *spec.warm_up, 1e9, [] {});
+    f.written += warm.written;
+    f.write_timeouts += warm.write_timeouts;
+    Drain(probe, spec, pid, warm.end);
   }
+  PublishMeasured(probe, spec, pid, f);
+  f.drain_s = Drain(probe, spec, pid, f.published.end);
+  f.rss_end_kib = ReadRssKiB(pid);
+  if (spec.aircraft_total > 0)
+    f.rss_per_aircraft_kib = static_cast<double>(f.rss_end_kib - f.rss_start_kib) / spec.aircraft_total;
+  AddHealthFigures(probe, pid, f);
+
+  StopAndCount(probe, service, spec, f);
   f.lost = f.written - f.seen - f.rejected;
   f.alarms = probe.Alarms();
   f.service_log = log;
@@ -864,6 +884,167 @@ LatencyFigures LatencyRun(Probe& probe, const Setup& setup, const Config& config
   return out;
 }
 
+// The options.
+
+// A number option at least `low` into `into`; false when it is given but is not one.
+bool NumberOption(const cli::Arguments& args, const char* name, double& into, double low) {
+  if (auto v = args.Value(name)) {
+    try {
+      into = std::stod(*v);
+    } catch (const std::exception&) {
+      return false;
+    }
+    return into >= low;
+  }
+  return true;
+}
+
+// What to run and for how long. A bad option is InvalidArgument with the message to print.
+Result<Config> ParseConfig(const cli::Arguments& args) {
+  Config config;
+  double max_rate_aircraft = config.max_rate_aircraft, refine = config.max_rate_refine, ddsperf_s = config.ddsperf_s;
+  double latency_aircraft = config.latency_aircraft;
+  for (auto [name, into, low] :
+       {std::tuple{"duration-s", &config.duration_s, 0.5}, std::tuple{"warm-up-rate", &config.warm_up_rate, 1.0},
+        std::tuple{"max-rate-aircraft", &max_rate_aircraft, 1.0},
+        std::tuple{"max-rate-start-hz", &config.max_rate_start_hz, 0.01},
+        std::tuple{"max-rate-limit-hz", &config.max_rate_limit_hz, 0.01},
+        std::tuple{"max-rate-step-s", &config.max_rate_step_s, 2.0}, std::tuple{"max-rate-refine", &refine, 0.0},
+        std::tuple{"ddsperf-s", &ddsperf_s, 3.0}, std::tuple{"latency-aircraft", &latency_aircraft, 1.0},
+        std::tuple{"latency-rate-hz", &config.latency_rate_hz, 0.1},
+        std::tuple{"latency-duration-s", &config.latency_duration_s, 5.0}})
+    if (!NumberOption(args, name, *into, low))
+      return Status::InvalidArgument(std::string("--") + name + ": not a number of at least " + Format("%g", low));
+  config.max_rate_aircraft = static_cast<int>(max_rate_aircraft);
+  config.max_rate_refine = static_cast<int>(refine);
+  config.ddsperf_s = static_cast<int>(ddsperf_s);
+  config.latency_aircraft = static_cast<int>(latency_aircraft);
+  if (args.Has("ingest")) {
+    config.ingest.clear();
+    for (const auto& text : args.Values("ingest")) {
+      const auto fleet = ParseFleet(text);
+      if (!fleet) return Status::InvalidArgument("--ingest: '" + text + "' is not NxR (e.g. 1000x10)");
+      config.ingest.push_back(*fleet);
+    }
+  }
+  if (auto text = args.Value("latency-background")) {
+    const auto fleet = ParseFleet(*text);
+    if (!fleet) return Status::InvalidArgument("--latency-background: '" + *text + "' is not NxR");
+    config.latency_background = *fleet;
+  }
+  if (auto parts = args.Value("parts")) {
+    config.parts_ingest = config.parts_max_rate = config.parts_latency = false;
+    std::istringstream list(*parts);
+    for (std::string part; std::getline(list, part, ',');) {
+      if (part == "ingest") config.parts_ingest = true;
+      else if (part == "max-rate") config.parts_max_rate = true;
+      else if (part == "latency") config.parts_latency = true;
+      else return Status::InvalidArgument("--parts: '" + part + "' is not ingest, max-rate or latency");
+    }
+  }
+  if (auto writes = args.Value("max-rate-writes")) {
+    if (*writes != "plain" && *writes != "batched" && *writes != "both")
+      return Status::InvalidArgument("--max-rate-writes: '" + *writes + "' is not plain, batched or both");
+    config.max_rate_plain = *writes != "batched";
+    config.max_rate_batched = *writes != "plain";
+  }
+  config.warm_up = args.Has("warm-up");
+  config.json = args.Has("json");
+  config.use_ddsperf = !args.Has("no-ddsperf");
+  if (auto path = args.Value("ddsperf")) config.ddsperf = *path;
+  if (config.use_ddsperf && config.parts_max_rate && ::access(config.ddsperf.c_str(), X_OK) != 0)
+    return Status::InvalidArgument("ddsperf not found at '" + config.ddsperf + "' (--ddsperf PATH or --no-ddsperf)");
+  return config;
+}
+
+// The service's status period and the domain (--domain's, or a free one claimed here);
+// the work folder and the library come later.
+Result<Setup> ParseSetup(const cli::Arguments& args) {
+  Setup setup;
+  if (!NumberOption(args, "status-period-s", setup.status_period_s, 0.05))
+    return Status::InvalidArgument("--status-period-s: not a number");
+  if (auto d = args.Value("domain")) {
+    try {
+      setup.domain = static_cast<dds_domainid_t>(std::stoi(*d));
+    } catch (const std::exception&) {
+      return Status::InvalidArgument("--domain: not an integer");
+    }
+    if (setup.domain > 230) return Status::InvalidArgument("--domain must be 0..230");
+  } else {
+    setup.domain = testing::TestDomain();
+  }
+  return setup;
+}
+
+// The work folder: --keep's, or a temporary one. True when it is temporary, to be
+// removed at the end.
+bool MakeWorkFolder(const cli::Arguments& args, Setup& setup) {
+  if (auto keep = args.Value("keep")) {
+    setup.work_dir = std::filesystem::absolute(*keep).string();
+    std::filesystem::create_directories(setup.work_dir);
+    return false;
+  }
+  std::string pattern = (std::filesystem::temp_directory_path() / "augur-bench-ingest-XXXXXX").string();
+  if (!::mkdtemp(pattern.data())) Fail("cannot create a temporary folder");
+  setup.work_dir = pattern;
+  return true;
+}
+
+// The library: --db's, or one bootstrapped afresh into the work folder.
+void MakeLibrary(const cli::Arguments& args, Setup& setup) {
+  if (auto db = args.Value("db")) {
+    setup.library = std::filesystem::absolute(*db).string();
+    return;
+  }
+  setup.library = setup.work_dir + "/library.db";
+  for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(setup.library + suffix);  // a kept folder's
+  ChildProcess bootstrap(AUGUR_LIBRARY_BIN, {"bootstrap", "--db", setup.library});
+  const auto code = bootstrap.Wait(seconds(300));
+  if (code != 0) Fail("augur-library bootstrap failed:\n" + bootstrap.Output());
+}
+
+// The whole bench.
+
+constexpr int kSampleBytes = sizeof(augur_wire_Telemetry);  // 136: the XCDR1 payload of @final Telemetry
+
+struct Figures {
+  std::vector<RunFigures> ingest;
+  std::vector<Ladder> ladders;
+  std::vector<DdsperfFigures> ddsperfs;  // [0] ddsperf's defaults: the reference of the target
+  std::optional<LatencyFigures> latency;
+  double elapsed_s = 0;
+};
+
+// Runs the parts asked for, in order: ingest, max-rate (and ddsperf), latency.
+Figures RunParts(const Config& config, const Setup& setup, Clock::time_point started) {
+  const std::vector<augur_wire_Telemetry> normal = Fly(1, kNormalFlight_s, std::nullopt);
+  const std::vector<augur_wire_Telemetry> accident =
+      Fly(kAccidentInterval_s, kAccident_s + kRowsAfterAccident * kAccidentInterval_s + 30, kAccidentTbreak_s);
+
+  Probe probe(setup.domain);
+  Figures figures;
+  if (config.parts_ingest)
+    for (const FleetSize& fleet : config.ingest)
+      figures.ingest.push_back(IngestRun(probe, setup, config, normal, fleet, config.duration_s,
+                                         "ingest-" + FleetName(fleet.aircraft, fleet.rate_hz), config.warm_up));
+
+  if (config.parts_max_rate) {
+    for (bool batched : {false, true})
+      if (batched ? config.max_rate_batched : config.max_rate_plain)
+        figures.ladders.push_back(MaxRateLadder(probe, setup, config, normal, batched));
+    if (config.use_ddsperf) {
+      Progress("ddsperf: 2 x " + std::to_string(config.ddsperf_s) + " s");
+      figures.ddsperfs.push_back(RunDdsperf(config.ddsperf, setup, config.ddsperf_s, kSampleBytes, 0, "default"));
+      figures.ddsperfs.push_back(RunDdsperf(config.ddsperf, setup, config.ddsperf_s, kSampleBytes,
+                                            config.max_rate_aircraft, "as-service"));
+    }
+  }
+
+  if (config.parts_latency) figures.latency = LatencyRun(probe, setup, config, normal, accident);
+  figures.elapsed_s = SecondsBetween(started, Clock::now());
+  return figures;
+}
+
 // The report.
 
 std::string Threads(const std::map<std::string, double>& by_thread) {
@@ -939,6 +1120,161 @@ void JsonRun(json::Writer& w, const RunFigures& f) {
   w.EndObject();
 }
 
+void JsonMaxRate(json::Writer& w, const Config& config, const Figures& figures) {
+  // The headline: the publisher that writes as ddsperf does, when it ran.
+  const auto& ladders = figures.ladders;
+  const auto& ddsperfs = figures.ddsperfs;
+  const double best_rate = ladders.empty() ? 0 : ladders.back().best_per_s(config.max_rate_aircraft);
+  w.Key("max_rate").BeginObject();
+  w.Key("ladders").BeginArray();
+  for (const Ladder& ladder : ladders) {
+    w.BeginObject();
+    w.Key("writes").String(ladder.batched ? "batched" : "plain");
+    w.Key("highest_passed_samples_per_s").Number(ladder.best_per_s(config.max_rate_aircraft));
+    w.Key("most_kept_up_samples_per_s").Number(ladder.kept_up_per_s());
+    w.Key("steps").BeginArray();
+    for (const auto& st : ladder.steps) {
+      w.BeginObject();
+      w.Key("rate_hz_per_aircraft").Number(st.rate_hz);
+      w.Key("passed").Bool(st.passed);
+      w.Key("why").String(st.why);
+      w.Key("run");
+      JsonRun(w, st.figures);
+      w.EndObject();
+    }
+    w.EndArray();
+    w.EndObject();
+  }
+  w.EndArray();
+  w.Key("highest_passed_samples_per_s").Number(best_rate);
+  w.Key("ddsperf").BeginArray();
+  for (const DdsperfFigures& d : ddsperfs) {
+    w.BeginObject();
+    w.Key("label").String(d.label);
+    w.Key("ran").Bool(d.ran);
+    w.Key("rate_per_s").Number(d.rate_per_s);
+    w.Key("received").Int(d.received);
+    w.Key("lost").Int(d.lost);
+    w.Key("commands").BeginArray();
+    for (const auto& c : d.commands) w.String(c);
+    w.EndArray();
+    w.EndObject();
+  }
+  w.EndArray();
+  w.Key("ratio").Number(!ddsperfs.empty() && ddsperfs[0].rate_per_s > 0 ? best_rate / ddsperfs[0].rate_per_s : NAN);
+  w.EndObject();
+}
+
+void JsonLatency(json::Writer& w, const LatencyFigures& latency) {
+  w.Key("latency").BeginObject();
+  w.Key("accident_aircraft").Int(latency.accident_aircraft);
+  w.Key("alarms").Int(latency.alarms);
+  w.Key("missed").Int(latency.missed);
+  w.Key("other_alarms").Int(latency.other_alarms);
+  for (auto [key, p] : {std::pair{"p50_ms", 50.0}, std::pair{"p90_ms", 90.0}, std::pair{"p99_ms", 99.0},
+                        std::pair{"max_ms", 100.0}})
+    w.Key(key).Number(Percentile(latency.latency_ms, p));
+  w.Key("service_p50_ms").Number(Percentile(latency.service_ms, 50));
+  w.Key("service_p99_ms").Number(Percentile(latency.service_ms, 99));
+  w.Key("run");
+  JsonRun(w, latency.run);
+  w.EndObject();
+}
+
+void PrintJson(const Config& config, const Setup& setup, const Figures& figures) {
+  json::Writer w;
+  w.BeginObject();
+  w.Key("domain").Int(setup.domain);
+  w.Key("status_period_s").Number(setup.status_period_s);
+  w.Key("sample_bytes").Int(kSampleBytes);
+  w.Key("elapsed_s").Number(figures.elapsed_s);
+  w.Key("ingest").BeginArray();
+  for (const auto& f : figures.ingest) JsonRun(w, f);
+  w.EndArray();
+  if (config.parts_max_rate) JsonMaxRate(w, config, figures);
+  if (figures.latency) JsonLatency(w, *figures.latency);
+  w.EndObject();
+  std::cout << w.str() << "\n";
+}
+
+void PrintLadder(const Config& config, const Ladder& ladder) {
+  std::printf("%s writes (%s)\n", ladder.batched ? "Batched" : "Plain",
+              ladder.batched ? "Cyclone write batching as ddsperf writes, flushed at most every millisecond"
+                             : "a datagram per sample, as augur-plant publish writes");
+  std::printf("%8s %10s %10s %10s %9s %6s %6s %7s %6s %5s  %s\n", "Hz/acft", "target/s", "offered/s", "taken/s",
+              "lost", "rej", "cores", "bench", "in-wr", "tmo", "verdict");
+  for (const auto& st : ladder.steps)
+    std::printf("%8g %10.0f %10.0f %10.0f %9lld %6lld %6.2f %7.2f %5.0f%% %5lld  %s\n", st.rate_hz,
+                st.figures.offered_target_per_s, st.figures.offered_per_s, st.figures.taken_per_s,
+                static_cast<long long>(st.figures.lost), static_cast<long long>(st.figures.rejected),
+                st.figures.service_cores, st.figures.bench_cores, 100 * st.figures.in_write_share,
+                static_cast<long long>(st.figures.write_timeouts), st.passed ? "pass" : ("FAIL: " + st.why).c_str());
+  for (const auto& st : ladder.steps)
+    std::printf("  %s: cores by thread: service %s; bench %s\n", st.figures.name.c_str(),
+                Threads(st.figures.service_cores_by_thread).c_str(),
+                Threads(st.figures.bench_cores_by_thread).c_str());
+  std::printf("  highest passed: %.0f samples/s", ladder.best_per_s(config.max_rate_aircraft));
+  if (ladder.best_hz) std::printf(" (%g Hz x %d aircraft)", *ladder.best_hz, config.max_rate_aircraft);
+  std::printf("; the most taken with nothing lost, refused or left: %.0f samples/s\n", ladder.kept_up_per_s());
+}
+
+void PrintDdsperf(const Config& config, const Setup& setup, const DdsperfFigures& d,
+                  const std::vector<Ladder>& ladders) {
+  if (!d.ran) {
+    std::printf("  ddsperf (%s): no rate in its output (%s/ddsperf-%s-sub.log)\n", d.label.c_str(),
+                setup.work_dir.c_str(), d.label.c_str());
+    return;
+  }
+  std::printf("  ddsperf reliable, %s, %d-byte samples: %.0f samples/s (%lld received, %lld lost; exit sub %d pub %d)\n",
+              d.label == "default" ? "its defaults (1 key, KEEP_ALL, listener)"
+                                   : "as the service reads (-n keys, sub KEEP_LAST 64 from a waitset)",
+              kSampleBytes, d.rate_per_s, static_cast<long long>(d.received), static_cast<long long>(d.lost),
+              d.sub_exit, d.pub_exit);
+  for (const auto& c : d.commands) std::printf("    %s\n", c.c_str());
+  for (const Ladder& ladder : ladders)
+    std::printf("    service (%s writes) / ddsperf (%s): highest passed %.0f / %.0f = %.2f, most taken %.0f / %.0f = "
+                "%.2f (target >= 0.5)\n",
+                ladder.batched ? "batched" : "plain", d.label.c_str(), ladder.best_per_s(config.max_rate_aircraft),
+                d.rate_per_s, ladder.best_per_s(config.max_rate_aircraft) / d.rate_per_s, ladder.kept_up_per_s(),
+                d.rate_per_s, ladder.kept_up_per_s() / d.rate_per_s);
+}
+
+void PrintLatency(const Config& config, const LatencyFigures& latency) {
+  std::printf("\nAlarm latency (%s background, %d accident aircraft at %g Hz, %g s)\n",
+              FleetName(config.latency_background.aircraft, config.latency_background.rate_hz).c_str(),
+              latency.accident_aircraft, config.latency_rate_hz, config.latency_duration_s);
+  PrintRunTable({latency.run});
+  std::printf("  alarms %d of %d aircraft (%d without an alarm; %d alarms of background aircraft)\n", latency.alarms,
+              latency.accident_aircraft, latency.missed, latency.other_alarms);
+  std::printf("  write -> Alarm received: p50 %.3f ms, p90 %.3f ms, p99 %.3f ms, max %.3f ms (target p99 <= 2 ms)\n",
+              Percentile(latency.latency_ms, 50), Percentile(latency.latency_ms, 90),
+              Percentile(latency.latency_ms, 99), Percentile(latency.latency_ms, 100));
+  std::printf("  of which write -> the service's Alarm write (source timestamp): p50 %.3f ms, p99 %.3f ms\n",
+              Percentile(latency.service_ms, 50), Percentile(latency.service_ms, 99));
+}
+
+void PrintText(const Config& config, const Setup& setup, const Figures& figures) {
+  std::printf("augur-bench-ingest: augur-service over Cyclone DDS %s on loopback, domain %d, %d-byte samples, "
+              "status every %g s, health every 0.5 s\n",
+              DDS_VERSION, setup.domain, kSampleBytes, setup.status_period_s);
+  if (!figures.ingest.empty()) {
+    std::printf("\nSustained ingest (%g s each; rates and CPU over the steady part: after the first 2 s or 5 "
+                "samples per aircraft%s)\n",
+                config.duration_s, config.warm_up ? "; monitors warmed up first" : "");
+    PrintRunTable(figures.ingest);
+    std::printf("  target: no sample lost; resident memory per monitored aircraft <= 32 KiB\n");
+  }
+  if (config.parts_max_rate) {
+    std::printf("\nMaximum sustainable ingest rate (%d aircraft, %g s steps; pass: nothing lost or rejected, "
+                ">= 98 %% offered and taken)\n",
+                config.max_rate_aircraft, config.max_rate_step_s);
+    for (const Ladder& ladder : figures.ladders) PrintLadder(config, ladder);
+    for (const DdsperfFigures& d : figures.ddsperfs) PrintDdsperf(config, setup, d, figures.ladders);
+  }
+  if (figures.latency) PrintLatency(config, *figures.latency);
+  std::printf("\n%.0f s in all\n", figures.elapsed_s);
+}
+
 int Main(int argc, char** argv) {
   auto args = cli::Arguments::Parse(kOptions, argc, argv, 1);
   if (!args.ok()) {
@@ -954,92 +1290,12 @@ int Main(int argc, char** argv) {
     return cli::kExitBadInput;
   };
   if (!args->positional().empty()) return bad("unexpected argument '" + args->positional().front() + "'");
-  Config config;
-  const auto number = [&](const char* name, double& into, double low) -> bool {
-    if (auto v = args->Value(name)) {
-      try {
-        into = std::stod(*v);
-      } catch (const std::exception&) {
-        return false;
-      }
-      return into >= low;
-    }
-    return true;
-  };
-  double max_rate_aircraft = config.max_rate_aircraft, refine = config.max_rate_refine, ddsperf_s = config.ddsperf_s;
-  double latency_aircraft = config.latency_aircraft;
-  for (auto [name, into, low] :
-       {std::tuple{"duration-s", &config.duration_s, 0.5}, std::tuple{"warm-up-rate", &config.warm_up_rate, 1.0},
-        std::tuple{"max-rate-aircraft", &max_rate_aircraft, 1.0},
-        std::tuple{"max-rate-start-hz", &config.max_rate_start_hz, 0.01},
-        std::tuple{"max-rate-limit-hz", &config.max_rate_limit_hz, 0.01},
-        std::tuple{"max-rate-step-s", &config.max_rate_step_s, 2.0}, std::tuple{"max-rate-refine", &refine, 0.0},
-        std::tuple{"ddsperf-s", &ddsperf_s, 3.0}, std::tuple{"latency-aircraft", &latency_aircraft, 1.0},
-        std::tuple{"latency-rate-hz", &config.latency_rate_hz, 0.1},
-        std::tuple{"latency-duration-s", &config.latency_duration_s, 5.0}})
-    if (!number(name, *into, low)) return bad(std::string("--") + name + ": not a number of at least " + Format("%g", low));
-  config.max_rate_aircraft = static_cast<int>(max_rate_aircraft);
-  config.max_rate_refine = static_cast<int>(refine);
-  config.ddsperf_s = static_cast<int>(ddsperf_s);
-  config.latency_aircraft = static_cast<int>(latency_aircraft);
-  if (args->Has("ingest")) {
-    config.ingest.clear();
-    for (const auto& text : args->Values("ingest")) {
-      const auto fleet = ParseFleet(text);
-      if (!fleet) return bad("--ingest: '" + text + "' is not NxR (e.g. 1000x10)");
-      config.ingest.push_back(*fleet);
-    }
-  }
-  if (auto text = args->Value("latency-background")) {
-    const auto fleet = ParseFleet(*text);
-    if (!fleet) return bad("--latency-background: '" + *text + "' is not NxR");
-    config.latency_background = *fleet;
-  }
-  if (auto parts = args->Value("parts")) {
-    config.parts_ingest = config.parts_max_rate = config.parts_latency = false;
-    std::istringstream list(*parts);
-    for (std::string part; std::getline(list, part, ',');) {
-      if (part == "ingest") config.parts_ingest = true;
-      else if (part == "max-rate") config.parts_max_rate = true;
-      else if (part == "latency") config.parts_latency = true;
-      else return bad("--parts: '" + part + "' is not ingest, max-rate or latency");
-    }
-  }
-  if (auto writes = args->Value("max-rate-writes")) {
-    if (*writes != "plain" && *writes != "batched" && *writes != "both")
-      return bad("--max-rate-writes: '" + *writes + "' is not plain, batched or both");
-    config.max_rate_plain = *writes != "batched";
-    config.max_rate_batched = *writes != "plain";
-  }
-  config.warm_up = args->Has("warm-up");
-  config.json = args->Has("json");
-  config.use_ddsperf = !args->Has("no-ddsperf");
-  if (auto path = args->Value("ddsperf")) config.ddsperf = *path;
-  if (config.use_ddsperf && config.parts_max_rate && ::access(config.ddsperf.c_str(), X_OK) != 0)
-    return bad("ddsperf not found at '" + config.ddsperf + "' (--ddsperf PATH or --no-ddsperf)");
+  const auto config = ParseConfig(*args);
+  if (!config.ok()) return bad(config.status().message());
+  auto setup = ParseSetup(*args);
+  if (!setup.ok()) return bad(setup.status().message());
 
-  Setup setup;
-  if (!number("status-period-s", setup.status_period_s, 0.05)) return bad("--status-period-s: not a number");
-  if (auto d = args->Value("domain")) {
-    try {
-      setup.domain = static_cast<dds_domainid_t>(std::stoi(*d));
-    } catch (const std::exception&) {
-      return bad("--domain: not an integer");
-    }
-    if (setup.domain > 230) return bad("--domain must be 0..230");
-  } else {
-    setup.domain = testing::TestDomain();
-  }
-  bool remove_work_dir = false;
-  if (auto keep = args->Value("keep")) {
-    setup.work_dir = std::filesystem::absolute(*keep).string();
-    std::filesystem::create_directories(setup.work_dir);
-  } else {
-    std::string pattern = (std::filesystem::temp_directory_path() / "augur-bench-ingest-XXXXXX").string();
-    if (!::mkdtemp(pattern.data())) Fail("cannot create a temporary folder");
-    setup.work_dir = pattern;
-    remove_work_dir = true;
-  }
+  const bool remove_work_dir = MakeWorkFolder(*args, *setup);
   // The bench's own participant may take more Cyclone settings (--bench-cyclone); the
   // service and ddsperf always run on the loopback file alone.
   const std::string bench_uri = std::string(kLoopbackUri) + (args->Has("bench-cyclone") ? "," + *args->Value("bench-cyclone") : "");
@@ -1047,186 +1303,15 @@ int Main(int argc, char** argv) {
   ::prctl(PR_SET_TIMERSLACK, 1UL);  // the pacing sleeps end when asked, not 50 µs later
 
   const auto started = Clock::now();
-  if (auto db = args->Value("db")) {
-    setup.library = std::filesystem::absolute(*db).string();
-  } else {
-    setup.library = setup.work_dir + "/library.db";
-    for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(setup.library + suffix);  // a kept folder's
-    ChildProcess bootstrap(AUGUR_LIBRARY_BIN, {"bootstrap", "--db", setup.library});
-    const auto code = bootstrap.Wait(seconds(300));
-    if (code != 0) Fail("augur-library bootstrap failed:\n" + bootstrap.Output());
-  }
-  Progress("library " + setup.library + ", domain " + std::to_string(setup.domain) + ", work folder " + setup.work_dir);
-  const std::vector<augur_wire_Telemetry> normal = Fly(1, kNormalFlight_s, std::nullopt);
-  const std::vector<augur_wire_Telemetry> accident =
-      Fly(kAccidentInterval_s, kAccident_s + kRowsAfterAccident * kAccidentInterval_s + 30, kAccidentTbreak_s);
-
-  Probe probe(setup.domain);
-  std::vector<RunFigures> ingest;
-  if (config.parts_ingest)
-    for (const FleetSize& fleet : config.ingest)
-      ingest.push_back(IngestRun(probe, setup, config, normal, fleet, config.duration_s,
-                                 "ingest-" + FleetName(fleet.aircraft, fleet.rate_hz), config.warm_up));
-
-  std::vector<Ladder> ladders;
-  std::vector<DdsperfFigures> ddsperfs;  // [0] ddsperf's defaults: the reference of the target
-  constexpr int kSampleBytes = sizeof(augur_wire_Telemetry);  // 136: the XCDR1 payload of @final Telemetry
-  if (config.parts_max_rate) {
-    for (bool batched : {false, true})
-      if (batched ? config.max_rate_batched : config.max_rate_plain)
-        ladders.push_back(MaxRateLadder(probe, setup, config, normal, batched));
-    if (config.use_ddsperf) {
-      Progress("ddsperf: 2 x " + std::to_string(config.ddsperf_s) + " s");
-      ddsperfs.push_back(RunDdsperf(config.ddsperf, setup, config.ddsperf_s, kSampleBytes, 0, "default"));
-      ddsperfs.push_back(RunDdsperf(config.ddsperf, setup, config.ddsperf_s, kSampleBytes, config.max_rate_aircraft,
-                                    "as-service"));
-    }
-  }
-
-  std::optional<LatencyFigures> latency;
-  if (config.parts_latency) latency = LatencyRun(probe, setup, config, normal, accident);
-  const double elapsed_s = SecondsBetween(started, Clock::now());
-
-  // The headline: the publisher that writes as ddsperf does, when it ran.
-  const double best_rate = ladders.empty() ? 0 : ladders.back().best_per_s(config.max_rate_aircraft);
-  if (config.json) {
-    json::Writer w;
-    w.BeginObject();
-    w.Key("domain").Int(setup.domain);
-    w.Key("status_period_s").Number(setup.status_period_s);
-    w.Key("sample_bytes").Int(kSampleBytes);
-    w.Key("elapsed_s").Number(elapsed_s);
-    w.Key("ingest").BeginArray();
-    for (const auto& f : ingest) JsonRun(w, f);
-    w.EndArray();
-    if (config.parts_max_rate) {
-      w.Key("max_rate").BeginObject();
-      w.Key("ladders").BeginArray();
-      for (const Ladder& ladder : ladders) {
-        w.BeginObject();
-        w.Key("writes").String(ladder.batched ? "batched" : "plain");
-        w.Key("highest_passed_samples_per_s").Number(ladder.best_per_s(config.max_rate_aircraft));
-        w.Key("most_kept_up_samples_per_s").Number(ladder.kept_up_per_s());
-        w.Key("steps").BeginArray();
-        for (const auto& st : ladder.steps) {
-          w.BeginObject();
-          w.Key("rate_hz_per_aircraft").Number(st.rate_hz);
-          w.Key("passed").Bool(st.passed);
-          w.Key("why").String(st.why);
-          w.Key("run");
-          JsonRun(w, st.figures);
-          w.EndObject();
-        }
-        w.EndArray();
-        w.EndObject();
-      }
-      w.EndArray();
-      w.Key("highest_passed_samples_per_s").Number(best_rate);
-      w.Key("ddsperf").BeginArray();
-      for (const DdsperfFigures& d : ddsperfs) {
-        w.BeginObject();
-        w.Key("label").String(d.label);
-        w.Key("ran").Bool(d.ran);
-        w.Key("rate_per_s").Number(d.rate_per_s);
-        w.Key("received").Int(d.received);
-        w.Key("lost").Int(d.lost);
-        w.Key("commands").BeginArray();
-        for (const auto& c : d.commands) w.String(c);
-        w.EndArray();
-        w.EndObject();
-      }
-      w.EndArray();
-      w.Key("ratio").Number(!ddsperfs.empty() && ddsperfs[0].rate_per_s > 0 ? best_rate / ddsperfs[0].rate_per_s : NAN);
-      w.EndObject();
-    }
-    if (latency) {
-      w.Key("latency").BeginObject();
-      w.Key("accident_aircraft").Int(latency->accident_aircraft);
-      w.Key("alarms").Int(latency->alarms);
-      w.Key("missed").Int(latency->missed);
-      w.Key("other_alarms").Int(latency->other_alarms);
-      for (auto [key, p] : {std::pair{"p50_ms", 50.0}, std::pair{"p90_ms", 90.0}, std::pair{"p99_ms", 99.0},
-                            std::pair{"max_ms", 100.0}})
-        w.Key(key).Number(Percentile(latency->latency_ms, p));
-      w.Key("service_p50_ms").Number(Percentile(latency->service_ms, 50));
-      w.Key("service_p99_ms").Number(Percentile(latency->service_ms, 99));
-      w.Key("run");
-      JsonRun(w, latency->run);
-      w.EndObject();
-    }
-    w.EndObject();
-    std::cout << w.str() << "\n";
-  } else {
-    std::printf("augur-bench-ingest: augur-service over Cyclone DDS %s on loopback, domain %d, %d-byte samples, "
-                "status every %g s, health every 0.5 s\n",
-                DDS_VERSION, setup.domain, kSampleBytes, setup.status_period_s);
-    if (!ingest.empty()) {
-      std::printf("\nSustained ingest (%g s each; rates and CPU over the steady part: after the first 2 s or 5 "
-                  "samples per aircraft%s)\n",
-                  config.duration_s, config.warm_up ? "; monitors warmed up first" : "");
-      PrintRunTable(ingest);
-      std::printf("  target: no sample lost; resident memory per monitored aircraft <= 32 KiB\n");
-    }
-    if (config.parts_max_rate) {
-      std::printf("\nMaximum sustainable ingest rate (%d aircraft, %g s steps; pass: nothing lost or rejected, "
-                  ">= 98 %% offered and taken)\n",
-                  config.max_rate_aircraft, config.max_rate_step_s);
-      for (const Ladder& ladder : ladders) {
-        std::printf("%s writes (%s)\n", ladder.batched ? "Batched" : "Plain",
-                    ladder.batched ? "Cyclone write batching as ddsperf writes, flushed at most every millisecond"
-                                   : "a datagram per sample, as augur-plant publish writes");
-        std::printf("%8s %10s %10s %10s %9s %6s %6s %7s %6s %5s  %s\n", "Hz/acft", "target/s", "offered/s", "taken/s",
-                    "lost", "rej", "cores", "bench", "in-wr", "tmo", "verdict");
-        for (const auto& st : ladder.steps)
-          std::printf("%8g %10.0f %10.0f %10.0f %9lld %6lld %6.2f %7.2f %5.0f%% %5lld  %s\n", st.rate_hz,
-                      st.figures.offered_target_per_s, st.figures.offered_per_s, st.figures.taken_per_s,
-                      static_cast<long long>(st.figures.lost), static_cast<long long>(st.figures.rejected),
-                      st.figures.service_cores, st.figures.bench_cores, 100 * st.figures.in_write_share,
-                      static_cast<long long>(st.figures.write_timeouts), st.passed ? "pass" : ("FAIL: " + st.why).c_str());
-        for (const auto& st : ladder.steps)
-          std::printf("  %s: cores by thread: service %s; bench %s\n", st.figures.name.c_str(),
-                      Threads(st.figures.service_cores_by_thread).c_str(),
-                      Threads(st.figures.bench_cores_by_thread).c_str());
-        std::printf("  highest passed: %.0f samples/s", ladder.best_per_s(config.max_rate_aircraft));
-        if (ladder.best_hz) std::printf(" (%g Hz x %d aircraft)", *ladder.best_hz, config.max_rate_aircraft);
-        std::printf("; the most taken with nothing lost, refused or left: %.0f samples/s\n", ladder.kept_up_per_s());
-      }
-      for (const DdsperfFigures& d : ddsperfs) {
-        if (!d.ran) {
-          std::printf("  ddsperf (%s): no rate in its output (%s/ddsperf-%s-sub.log)\n", d.label.c_str(),
-                      setup.work_dir.c_str(), d.label.c_str());
-          continue;
-        }
-        std::printf("  ddsperf reliable, %s, %d-byte samples: %.0f samples/s (%lld received, %lld lost; exit sub %d pub %d)\n",
-                    d.label == "default" ? "its defaults (1 key, KEEP_ALL, listener)"
-                                         : "as the service reads (-n keys, sub KEEP_LAST 64 from a waitset)",
-                    kSampleBytes, d.rate_per_s, static_cast<long long>(d.received), static_cast<long long>(d.lost),
-                    d.sub_exit, d.pub_exit);
-        for (const auto& c : d.commands) std::printf("    %s\n", c.c_str());
-        for (const Ladder& ladder : ladders)
-          std::printf("    service (%s writes) / ddsperf (%s): highest passed %.0f / %.0f = %.2f, most taken %.0f / %.0f = "
-                      "%.2f (target >= 0.5)\n",
-                      ladder.batched ? "batched" : "plain", d.label.c_str(), ladder.best_per_s(config.max_rate_aircraft),
-                      d.rate_per_s, ladder.best_per_s(config.max_rate_aircraft) / d.rate_per_s, ladder.kept_up_per_s(),
-                      d.rate_per_s, ladder.kept_up_per_s() / d.rate_per_s);
-      }
-    }
-    if (latency) {
-      std::printf("\nAlarm latency (%s background, %d accident aircraft at %g Hz, %g s)\n",
-                  FleetName(config.latency_background.aircraft, config.latency_background.rate_hz).c_str(),
-                  latency->accident_aircraft, config.latency_rate_hz, config.latency_duration_s);
-      PrintRunTable({latency->run});
-      std::printf("  alarms %d of %d aircraft (%d without an alarm; %d alarms of background aircraft)\n", latency->alarms,
-                  latency->accident_aircraft, latency->missed, latency->other_alarms);
-      std::printf("  write -> Alarm received: p50 %.3f ms, p90 %.3f ms, p99 %.3f ms, max %.3f ms (target p99 <= 2 ms)\n",
-                  Percentile(latency->latency_ms, 50), Percentile(latency->latency_ms, 90),
-                  Percentile(latency->latency_ms, 99), Percentile(latency->latency_ms, 100));
-      std::printf("  of which write -> the service's Alarm write (source timestamp): p50 %.3f ms, p99 %.3f ms\n",
-                  Percentile(latency->service_ms, 50), Percentile(latency->service_ms, 99));
-    }
-    std::printf("\n%.0f s in all\n", elapsed_s);
-  }
-  if (remove_work_dir) std::filesystem::remove_all(setup.work_dir);
+  MakeLibrary(*args, *setup);
+  Progress("library " + setup->library + ", domain " + std::to_string(setup->domain) + ", work folder " +
+           setup->work_dir);
+  const Figures figures = RunParts(*config, *setup, started);
+  if (config->json)
+    PrintJson(*config, *setup, figures);
+  else
+    PrintText(*config, *setup, figures);
+  if (remove_work_dir) std::filesystem::remove_all(setup->work_dir);
   return cli::kExitOk;
 }
 

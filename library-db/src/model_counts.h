@@ -28,8 +28,6 @@
 
 namespace augur::library {
 
-namespace v1 = ::augur::library::v1;
-
 // `model`'s masks and variables have been validated against `source` already; errors
 // start with `where` (the model) and name the mask or variable and the field.
 Status ValidateCounts(const v1::Model& model, const reasoning::SourceModel& source, const std::string& where);

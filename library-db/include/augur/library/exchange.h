@@ -15,8 +15,6 @@
 
 namespace augur::library {
 
-namespace v1 = ::augur::library::v1;
-
 enum class FileFormat { kBinary, kText };
 
 // Files larger than this are refused before they are parsed.

@@ -27,8 +27,6 @@
 
 namespace augur::library {
 
-namespace v1 = ::augur::library::v1;
-
 struct AnalysisRequest {
   std::vector<std::string> inputs;   // recording fields, e.g. pde, ptr
   std::vector<std::string> outputs;  // e.g. lift_lbf, airspeed_ft_s, flight_path_rad

@@ -27,8 +27,6 @@
 
 namespace augur::library {
 
-namespace v1 = ::augur::library::v1;
-
 // The version of the exchange format this build writes and reads.
 inline constexpr std::uint32_t kFormatVersion = 1;
 

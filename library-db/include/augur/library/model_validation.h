@@ -24,8 +24,6 @@
 
 namespace augur::library {
 
-namespace v1 = ::augur::library::v1;
-
 // Priorities and the rules' raise/lower stay within this, so their sums cannot overflow.
 inline constexpr int kMaxPriority = 1'000'000;
 

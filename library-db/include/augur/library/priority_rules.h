@@ -21,8 +21,6 @@
 
 namespace augur::library {
 
-namespace v1 = ::augur::library::v1;
-
 // What a consultation knows when it asks for the list.
 struct ConsultationContext {
   std::map<std::string, double, std::less<>> features;   // e.g. mean_airspeed_ft_s

@@ -16,8 +16,6 @@
 
 namespace augur::library {
 
-namespace v1 = ::augur::library::v1;
-
 struct LoadedModel {
   v1::Model stored;                  // as curated: tags, priority, training evidence, ...
   reasoning::GenerativeModel model;  // what the monitor runs

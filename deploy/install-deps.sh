@@ -14,6 +14,7 @@ packages=(
   libncurses-dev                                  # clients/ console
   libsystemd-dev                                  # sd_notify readiness and watchdog of the service
   systemd                                         # systemd-analyze: the unit's security score (tests/deploy)
+  clang-format clang-tidy                         # .ci/check-format, .ci/run-tidy (clang 14)
 )
 
 missing=()

@@ -39,25 +39,24 @@ Stats Summarise(std::vector<double> values) {
 
 Status AddExampleFlight(const EvalFlight& flight, const library::LibrarySnapshot& library, std::uint64_t seed,
                         const MonitorConfig& config, ReportData& report) {
-  auto example = FlyExample(flight, library, seed, config);
-  if (!example.ok()) return example.status();
+  AUGUR_ASSIGN_OR_RETURN(auto example, FlyExample(flight, library, seed, config));
   // The panels show the hour around the accident and the decision after it.
-  double end = flight.broken ? flight.accident_s + 1800 : example->rows.empty() ? 0 : example->rows.back().time_s;
-  for (const auto& e : example->events)
+  double end = flight.broken ? flight.accident_s + 1800 : example.rows.empty() ? 0 : example.rows.back().time_s;
+  for (const auto& e : example.events)
     if (e.kind == MonitorEvent::Kind::kHypotheses && e.hypotheses->recognised) end = std::max(end, e.time_s + 600);
   const double begin = flight.broken ? flight.accident_s - 1200 : end - 3600;
-  report.output_names = example->outputs;
+  report.output_names = example.outputs;
   const library::LoadedModel* cruise = library.Find(config.initial_model);
   if (!cruise) return Status::NotFound("the library has no enabled model '" + config.initial_model + "'");
   const auto outputs = cruise->model.source_model().output_columns();
-  for (auto& row : example->rows) {
+  for (auto& row : example.rows) {
     if (row.time_s < begin || row.time_s > end) continue;
     ReportData::TraceRow r{row.time_s, {}, row.surprise_bits, row.errors, row.evidence, row.alarm};
     for (int column : outputs) r.levels.push_back(row.levels[static_cast<std::size_t>(column)]);
     report.trace.push_back(std::move(r));
   }
   if (flight.broken) report.accident_s = flight.accident_s;
-  for (const auto& e : example->events) {
+  for (const auto& e : example.events) {
     if (e.time_s < begin || e.time_s > end) continue;
     if (e.kind == MonitorEvent::Kind::kHypotheses) {
       std::vector<std::string> ranking;

@@ -27,11 +27,10 @@ Result<std::vector<TelemetrySample>> Fly(const EvalFlight& flight, std::uint64_t
   s.settings.seed = static_cast<double>(seed);
   s.settings.duration_s = duration_s;
   if (flight.broken) s.settings.accident_time_s = flight.accident_s;
-  auto records = plant::Simulate(s);
-  if (!records.ok()) return records.status();
+  AUGUR_ASSIGN_OR_RETURN(auto records, plant::Simulate(s));
   std::vector<TelemetrySample> samples;
-  samples.reserve(records->size());
-  for (const auto& r : *records) {
+  samples.reserve(records.size());
+  for (const auto& r : records) {
     TelemetrySample sample;
     sample.time_s = r.t_s;
     CopyTelemetryChannels(r, sample);
@@ -77,9 +76,8 @@ Status ForEachSeed(const EvalOptions& options, const Progress& progress, Task ta
 
 Result<std::vector<MonitorEvent>> TraceFlight(const EvalFlight& flight, const library::LibrarySnapshot& library,
                                               std::uint64_t seed, const MonitorConfig& config) {
-  auto example = FlyExample(flight, library, seed, config);
-  if (!example.ok()) return example.status();
-  return std::move(example->events);
+  AUGUR_ASSIGN_OR_RETURN(auto example, FlyExample(flight, library, seed, config));
+  return std::move(example.events);
 }
 
 Result<ExampleFlight> FlyExample(const EvalFlight& flight, const library::LibrarySnapshot& library,
@@ -89,26 +87,20 @@ Result<ExampleFlight> FlyExample(const EvalFlight& flight, const library::Librar
   const double duration = flight.duration_s > 0 ? flight.duration_s
                                                 : flight.accident_s + config.stabilisation_s() +
                                                       RequiredSpan_s(library, config.consultation) + 120;
-  auto samples = Fly(flight, seed, duration);
-  if (!samples.ok()) return samples.status();
-  auto monitor = AircraftMonitor::Create(0, std::make_shared<const library::LibrarySnapshot>(library), config);
-  if (!monitor.ok()) return monitor.status();
-  auto detector = Detector::Create(*cruise, config.detector);
-  if (!detector.ok()) return detector.status();
+  AUGUR_ASSIGN_OR_RETURN(auto samples, Fly(flight, seed, duration));
+  AUGUR_ASSIGN_OR_RETURN(auto monitor, AircraftMonitor::Create(0, std::make_shared<const library::LibrarySnapshot>(library), config));
+  AUGUR_ASSIGN_OR_RETURN(auto detector, Detector::Create(*cruise, config.detector));
   const double interval = cruise->model.sampling_interval_s();
-  auto resampler = GridResampler::Create(interval, std::max(interval, config.max_gap_s));
-  if (!resampler.ok()) return resampler.status();
+  AUGUR_ASSIGN_OR_RETURN(auto resampler, GridResampler::Create(interval, std::max(interval, config.max_gap_s)));
   ExampleFlight example;
   for (int column : cruise->model.source_model().output_columns())
     example.outputs.push_back(cruise->model.source_model().variable(column).name);
-  for (const auto& sample : *samples) {
-    auto events = monitor->Observe(sample);
-    if (!events.ok()) return events.status();
-    for (auto& e : *events) example.events.push_back(std::move(e));
-    for (const auto& row : resampler->Push(sample)) {
-      auto judged = detector->Observe(row);
-      if (!judged.ok()) return judged.status();
-      if (*judged) example.rows.push_back(std::move(**judged));
+  for (const auto& sample : samples) {
+    AUGUR_ASSIGN_OR_RETURN(auto events, monitor.Observe(sample));
+    for (auto& e : events) example.events.push_back(std::move(e));
+    for (const auto& row : resampler.Push(sample)) {
+      AUGUR_ASSIGN_OR_RETURN(auto judged, detector.Observe(row));
+      if (judged) example.rows.push_back(std::move(*judged));
     }
   }
   return example;
@@ -131,19 +123,15 @@ Result<DetectionReport> EvaluateDetection(const EvalFlight& flight, const librar
   std::vector<int> episodes(seeds, 0);
   std::vector<double> watched_s(seeds, 0.0);
   AUGUR_RETURN_IF_ERROR(ForEachSeed(options, progress, [&](std::uint64_t seed, std::size_t slot) -> Status {
-    auto samples = Fly(flight, seed, duration);
-    if (!samples.ok()) return samples.status();
-    auto detector = Detector::Create(*cruise, detector_config);
-    if (!detector.ok()) return detector.status();
-    auto resampler = GridResampler::Create(interval, std::max(interval, options.monitor.max_gap_s));
-    if (!resampler.ok()) return resampler.status();
+    AUGUR_ASSIGN_OR_RETURN(auto samples, Fly(flight, seed, duration));
+    AUGUR_ASSIGN_OR_RETURN(auto detector, Detector::Create(*cruise, detector_config));
+    AUGUR_ASSIGN_OR_RETURN(auto resampler, GridResampler::Create(interval, std::max(interval, options.monitor.max_gap_s)));
     bool in_alarm = false;
-    for (const auto& sample : *samples)
-      for (const auto& row : resampler->Push(sample)) {
-        auto judged = detector->Observe(row);
-        if (!judged.ok()) return judged.status();
-        if (!*judged) continue;
-        const bool alarm = (*judged)->alarm;
+    for (const auto& sample : samples)
+      for (const auto& row : resampler.Push(sample)) {
+        AUGUR_ASSIGN_OR_RETURN(auto judged, detector.Observe(row));
+        if (!judged) continue;
+        const bool alarm = judged->alarm;
         const bool before_accident = !flight.broken || row.time_s <= flight.accident_s;
         if (before_accident) {
           watched_s[slot] += interval;
@@ -189,17 +177,14 @@ Result<RecognitionReport> EvaluateRecognition(const EvalFlight& flight, const li
   const auto seeds = static_cast<std::size_t>(options.last_seed - options.first_seed + 1);
   std::vector<RecognitionOutcome> outcomes(seeds);
   AUGUR_RETURN_IF_ERROR(ForEachSeed(options, progress, [&](std::uint64_t seed, std::size_t slot) -> Status {
-    auto samples = Fly(flight, seed, duration);
-    if (!samples.ok()) return samples.status();
-    auto monitor = AircraftMonitor::Create(0, snapshot, options.monitor);
-    if (!monitor.ok()) return monitor.status();
+    AUGUR_ASSIGN_OR_RETURN(auto samples, Fly(flight, seed, duration));
+    AUGUR_ASSIGN_OR_RETURN(auto monitor, AircraftMonitor::Create(0, snapshot, options.monitor));
     RecognitionOutcome& outcome = outcomes[slot];
     outcome.top = "undetected";
-    for (const auto& sample : *samples) {
+    for (const auto& sample : samples) {
       if (sample.time_s < start) continue;
-      auto events = monitor->Observe(sample);
-      if (!events.ok()) return events.status();
-      for (auto& e : *events) {
+      AUGUR_ASSIGN_OR_RETURN(auto events, monitor.Observe(sample));
+      for (auto& e : events) {
         if (e.time_s <= flight.accident_s) continue;
         if (e.kind == MonitorEvent::Kind::kAlarm && !outcome.alarm_s) outcome.alarm_s = e.time_s;
         if (e.kind != MonitorEvent::Kind::kHypotheses) continue;

@@ -99,19 +99,16 @@ Status ApplySets(const cli::Arguments& args, const char* option, plant::Aircraft
 
 Result<library::LibrarySnapshot> LoadLibrary(const cli::Arguments& args) {
   if (auto db = args.Value("db")) {
-    auto reader = library::LibraryReader::Open(*db);
-    if (!reader.ok()) return reader.status();
-    return *reader->snapshot();
+    AUGUR_ASSIGN_OR_RETURN(auto reader, library::LibraryReader::Open(*db));
+    return *reader.snapshot();
   }
   std::cerr << "augur-eval: learning the thesis's library from the plant\n";
-  auto models = library::LearnThesisLibrary({});
-  if (!models.ok()) return models.status();
+  AUGUR_ASSIGN_OR_RETURN(auto models, library::LearnThesisLibrary({}));
   library::LibrarySnapshot snapshot;
-  for (const auto& model : *models) {
-    auto runnable = library::ToGenerativeModel(model);
-    if (!runnable.ok()) return runnable.status();
+  for (const auto& model : models) {
+    AUGUR_ASSIGN_OR_RETURN(auto runnable, library::ToGenerativeModel(model));
     snapshot.all.push_back(model);
-    snapshot.models.push_back({model, std::move(runnable).value()});
+    snapshot.models.push_back({model, std::move(runnable)});
   }
   return snapshot;
 }

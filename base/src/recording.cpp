@@ -39,20 +39,19 @@ Result<std::span<const double>> RecordingTable::Column(std::string_view name) co
 
 Result<RecordingTable> RecordingTable::SampledEvery(double interval_s) const {
   if (!(interval_s > 0)) return Status::InvalidArgument("the sampling interval must be positive");
-  auto t = Column(kTelemetryTimeChannel);
-  if (!t.ok()) return t.status();
+  AUGUR_ASSIGN_OR_RETURN(auto t, Column(kTelemetryTimeChannel));
   std::vector<std::vector<double>> columns(columns_.size());
   std::optional<double> previous;
   for (std::size_t row = 0; row < rows(); ++row) {
-    const double k = std::round((*t)[row] / interval_s);
-    if (std::abs((*t)[row] - k * interval_s) > 1e-6) continue;
+    const double k = std::round(t[row] / interval_s);
+    if (std::abs(t[row] - k * interval_s) > 1e-6) continue;
     // Kept rows must follow each other at the interval: a recording whose own step does
     // not divide it would silently be read at a multiple of it.
-    if (previous && std::abs((*t)[row] - *previous - interval_s) > 1e-6)
+    if (previous && std::abs(t[row] - *previous - interval_s) > 1e-6)
       return Status::InvalidArgument("the recording cannot be read every " + FormatNumber(interval_s) +
                                      " s: after t = " + FormatNumber(*previous) + " s the next row on that grid is t = " +
-                                     FormatNumber((*t)[row]) + " s");
-    previous = (*t)[row];
+                                     FormatNumber(t[row]) + " s");
+    previous = t[row];
     for (std::size_t c = 0; c < columns_.size(); ++c) columns[c].push_back(columns_[c][row]);
   }
   return RecordingTable(names_, std::move(columns));

@@ -50,15 +50,12 @@ struct ConsoleSubscriber::Impl {
   Result<dds_entity_t> Reader(dds_entity_t subscriber, const dds_topic_descriptor_t* type, const char* name,
                               dds_qos_t* (*qos_of)()) {
     DdsQos qos{qos_of()};
-    auto topic = DdsEntity(dds_create_topic(participant, type, name, qos.qos, nullptr), std::string("creating topic ") + name);
-    if (!topic.ok()) return topic.status();
-    auto reader = DdsEntity(dds_create_reader(subscriber, *topic, qos.qos, nullptr), std::string("creating the reader of ") + name);
-    if (!reader.ok()) return reader.status();
-    auto condition = DdsEntity(dds_create_readcondition(*reader, DDS_ANY_STATE), std::string("creating the read condition of ") + name);
-    if (!condition.ok()) return condition.status();
-    if (dds_return_t rc = dds_waitset_attach(waitset, *condition, *reader); rc < 0)
+    AUGUR_ASSIGN_OR_RETURN(auto topic, DdsEntity(dds_create_topic(participant, type, name, qos.qos, nullptr), std::string("creating topic ") + name));
+    AUGUR_ASSIGN_OR_RETURN(auto reader, DdsEntity(dds_create_reader(subscriber, topic, qos.qos, nullptr), std::string("creating the reader of ") + name));
+    AUGUR_ASSIGN_OR_RETURN(auto condition, DdsEntity(dds_create_readcondition(reader, DDS_ANY_STATE), std::string("creating the read condition of ") + name));
+    if (dds_return_t rc = dds_waitset_attach(waitset, condition, reader); rc < 0)
       return DdsError(std::string("attaching the reader of ") + name + " to the waitset", rc);
-    return *reader;
+    return reader;
   }
 
   // Takes up to kBatchesPerPoll loans from `reader`, handing each sample and its info
@@ -87,16 +84,13 @@ ConsoleSubscriber::~ConsoleSubscriber() = default;
 
 Result<std::unique_ptr<ConsoleSubscriber>> ConsoleSubscriber::Create(const SubscriberOptions& options) {
   auto impl = std::make_unique<Impl>();
-  auto participant = DdsEntity(dds_create_participant(options.domain, nullptr, nullptr),
+  AUGUR_ASSIGN_OR_RETURN(auto participant, DdsEntity(dds_create_participant(options.domain, nullptr, nullptr),
                                "creating the DDS participant on domain " + std::to_string(options.domain) +
-                                   " (is CYCLONEDDS_URI a valid configuration?)");
-  if (!participant.ok()) return participant.status();
-  impl->participant = *participant;
-  auto waitset = DdsEntity(dds_create_waitset(impl->participant), "creating the waitset");
-  if (!waitset.ok()) return waitset.status();
-  impl->waitset = *waitset;
-  auto outputs = DdsEntity(dds_create_subscriber(impl->participant, nullptr, nullptr), "creating the subscriber");
-  if (!outputs.ok()) return outputs.status();
+                                   " (is CYCLONEDDS_URI a valid configuration?)"));
+  impl->participant = participant;
+  AUGUR_ASSIGN_OR_RETURN(auto waitset, DdsEntity(dds_create_waitset(impl->participant), "creating the waitset"));
+  impl->waitset = waitset;
+  AUGUR_ASSIGN_OR_RETURN(auto outputs, DdsEntity(dds_create_subscriber(impl->participant, nullptr, nullptr), "creating the subscriber"));
   for (auto [entity, type, name, qos_of] :
        {std::tuple{&impl->alarm, &augur_wire_Alarm_desc, AUGUR_WIRE_ALARM_TOPIC, &augur_wire_alarm_qos},
         std::tuple{&impl->hypotheses, &augur_wire_Hypotheses_desc, AUGUR_WIRE_HYPOTHESES_TOPIC, &augur_wire_hypotheses_qos},
@@ -104,9 +98,8 @@ Result<std::unique_ptr<ConsoleSubscriber>> ConsoleSubscriber::Create(const Subsc
                    &augur_wire_monitor_status_qos},
         std::tuple{&impl->health, &augur_wire_ServiceHealth_desc, AUGUR_WIRE_SERVICE_HEALTH_TOPIC,
                    &augur_wire_service_health_qos}}) {
-    auto reader = impl->Reader(*outputs, type, name, qos_of);
-    if (!reader.ok()) return reader.status();
-    *entity = *reader;
+    AUGUR_ASSIGN_OR_RETURN(auto reader, impl->Reader(outputs, type, name, qos_of));
+    *entity = reader;
   }
   if (options.telemetry) {
     DdsQos subscriber_qos{dds_create_qos()};
@@ -114,12 +107,10 @@ Result<std::unique_ptr<ConsoleSubscriber>> ConsoleSubscriber::Create(const Subsc
     for (const auto& p : options.telemetry_partitions) partitions.push_back(p.c_str());
     if (!partitions.empty())
       dds_qset_partition(subscriber_qos.qos, static_cast<std::uint32_t>(partitions.size()), partitions.data());
-    auto subscriber = DdsEntity(dds_create_subscriber(impl->participant, subscriber_qos.qos, nullptr),
-                                "creating the Telemetry subscriber");
-    if (!subscriber.ok()) return subscriber.status();
-    auto reader = impl->Reader(*subscriber, &augur_wire_Telemetry_desc, AUGUR_WIRE_TELEMETRY_TOPIC, &SparklineTelemetryQos);
-    if (!reader.ok()) return reader.status();
-    impl->telemetry = *reader;
+    AUGUR_ASSIGN_OR_RETURN(auto subscriber, DdsEntity(dds_create_subscriber(impl->participant, subscriber_qos.qos, nullptr),
+                                "creating the Telemetry subscriber"));
+    AUGUR_ASSIGN_OR_RETURN(auto reader, impl->Reader(subscriber, &augur_wire_Telemetry_desc, AUGUR_WIRE_TELEMETRY_TOPIC, &SparklineTelemetryQos));
+    impl->telemetry = reader;
   }
   return std::unique_ptr<ConsoleSubscriber>(new ConsoleSubscriber(std::move(impl)));
 }

@@ -44,13 +44,12 @@ Result<double> NumberOf(const cli::Arguments& args, std::string_view option, dou
 }
 
 Result<double> SecondsOf(const cli::Arguments& args, std::string_view option, double fallback) {
-  auto value = NumberOf(args, option, fallback);
-  if (!value.ok()) return value.status();
-  if (*value < 0 || *value > FeedSettings::kMaxWait_s)
+  AUGUR_ASSIGN_OR_RETURN(auto value, NumberOf(args, option, fallback));
+  if (value < 0 || value > FeedSettings::kMaxWait_s)
     return Status::InvalidArgument("--" + std::string(option) + " must be a number of seconds in 0.." +
                                    std::to_string(static_cast<long>(FeedSettings::kMaxWait_s)) + ", not " +
                                    *args.Value(option));
-  return *value;
+  return value;
 }
 
 std::chrono::nanoseconds Nanoseconds(double seconds) {
@@ -127,35 +126,30 @@ Result<std::int32_t> ParseInt32(std::string_view text) {
 
 Result<std::int64_t> IntegerOption(const cli::Arguments& args, std::string_view option, std::int64_t fallback,
                                    std::int64_t low, std::int64_t high) {
-  auto value = NumberOf(args, option, static_cast<double>(fallback));
-  if (!value.ok()) return value.status();
-  if (*value != std::floor(*value) || *value < static_cast<double>(low) || *value > static_cast<double>(high))
+  AUGUR_ASSIGN_OR_RETURN(auto value, NumberOf(args, option, static_cast<double>(fallback)));
+  if (value != std::floor(value) || value < static_cast<double>(low) || value > static_cast<double>(high))
     return Status::InvalidArgument("--" + std::string(option) + " must be an integer in " + std::to_string(low) + ".." +
                                    std::to_string(high) + ", not " + *args.Value(option));
-  return static_cast<std::int64_t>(*value);
+  return static_cast<std::int64_t>(value);
 }
 
 Result<FeedSettings> FeedSettingsFromArguments(const cli::Arguments& args) {
   FeedSettings settings;
-  auto domain = IntegerOption(args, "domain", settings.domain, 0, FeedSettings::kMaxDomain);
-  if (!domain.ok()) return domain.status();
-  settings.domain = static_cast<std::uint32_t>(*domain);
+  AUGUR_ASSIGN_OR_RETURN(auto domain, IntegerOption(args, "domain", settings.domain, 0, FeedSettings::kMaxDomain));
+  settings.domain = static_cast<std::uint32_t>(domain);
   settings.partition = args.Value("partition").value_or("");
   if (auto text = args.Value("speed"); text && *text != "max") {
     auto speed = ParseFinite(*text);
     if (!speed.ok() || *speed <= 0) return Status::InvalidArgument("--speed must be a number > 0 or 'max', not " + *text);
     settings.speed = *speed;
   }
-  auto wait = SecondsOf(args, "wait-for-service", settings.wait_for_service_s);
-  if (!wait.ok()) return wait.status();
-  settings.wait_for_service_s = *wait;
-  auto linger = SecondsOf(args, "linger", settings.linger_s);
-  if (!linger.ok()) return linger.status();
-  settings.linger_s = *linger;
-  auto jump = SecondsOf(args, "max-time-jump-s", settings.max_time_jump_s);
-  if (!jump.ok()) return jump.status();
-  if (!(*jump > 0)) return Status::InvalidArgument("--max-time-jump-s must be more than 0 seconds");
-  settings.max_time_jump_s = *jump;
+  AUGUR_ASSIGN_OR_RETURN(auto wait, SecondsOf(args, "wait-for-service", settings.wait_for_service_s));
+  settings.wait_for_service_s = wait;
+  AUGUR_ASSIGN_OR_RETURN(auto linger, SecondsOf(args, "linger", settings.linger_s));
+  settings.linger_s = linger;
+  AUGUR_ASSIGN_OR_RETURN(auto jump, SecondsOf(args, "max-time-jump-s", settings.max_time_jump_s));
+  if (!(jump > 0)) return Status::InvalidArgument("--max-time-jump-s must be more than 0 seconds");
+  settings.max_time_jump_s = jump;
   return settings;
 }
 
@@ -167,16 +161,14 @@ Feed::~Feed() = default;
 
 Result<Feed> Feed::Open(const FeedSettings& settings) {
   auto signals = std::make_unique<SignalGuard>();
-  auto writer = TelemetryWriter::Open(settings.domain, settings.partition, g_stop);
-  if (!writer.ok()) return writer.status();
+  AUGUR_ASSIGN_OR_RETURN(auto writer, TelemetryWriter::Open(settings.domain, settings.partition, g_stop));
   if (settings.wait_for_service_s > 0) {
-    auto waited = writer->WaitForReader(Nanoseconds(settings.wait_for_service_s));
-    if (!waited.ok()) return waited.status();
-    if (*waited == WaitOutcome::kTimedOut)
+    AUGUR_ASSIGN_OR_RETURN(auto waited, writer.WaitForReader(Nanoseconds(settings.wait_for_service_s)));
+    if (waited == WaitOutcome::kTimedOut)
       return Status::FailedPrecondition("no subscriber matched on " + settings.Where() + " within " +
                                         FormatNumber(settings.wait_for_service_s) + " s");
   }
-  return Feed(settings, std::move(signals), std::move(*writer));
+  return Feed(settings, std::move(signals), std::move(writer));
 }
 
 Result<WaitOutcome> Feed::Send(const augur_wire_Telemetry& sample) {
@@ -197,9 +189,8 @@ Result<WaitOutcome> Feed::Send(const augur_wire_Telemetry& sample) {
 
 Status Feed::Finish() {
   if (settings_.linger_s <= 0) return Status::Ok();
-  auto acked = writer_.WaitForAcks(Nanoseconds(settings_.linger_s));
-  if (!acked.ok()) return acked.status();
-  if (*acked == WaitOutcome::kDone) return Status::Ok();
+  AUGUR_ASSIGN_OR_RETURN(auto acked, writer_.WaitForAcks(Nanoseconds(settings_.linger_s)));
+  if (acked == WaitOutcome::kDone) return Status::Ok();
   auto readers = writer_.MatchedReaders();
   return Status::Internal("dds_wait_for_acks: " + std::string(dds_strretcode(DDS_RETCODE_TIMEOUT)) + ": " +
                           (readers.ok() ? std::to_string(*readers) : std::string("the")) +

@@ -105,11 +105,9 @@ Result<WaitOutcome> TelemetryWriter::WaitForReader(std::chrono::nanoseconds pati
   for (;;) {
     // Reading the status resets its trigger, so the waitset wakes on the next change.
     // Only a RELIABLE reader is a service: a console's sparklines read best-effort.
-    auto matched = MatchedReaders();
-    if (!matched.ok()) return matched.status();
-    auto reliable = *matched > 0 ? ReliableReaders() : Result<std::uint32_t>(0u);
-    if (!reliable.ok()) return reliable.status();
-    if (*reliable >= 1) return WaitOutcome::kDone;
+    AUGUR_ASSIGN_OR_RETURN(auto matched, MatchedReaders());
+    AUGUR_ASSIGN_OR_RETURN(auto reliable, matched > 0 ? ReliableReaders() : Result<std::uint32_t>(0u));
+    if (reliable >= 1) return WaitOutcome::kDone;
     if (stop_->load()) return WaitOutcome::kStopped;
     if (Clock::now() >= deadline) return WaitOutcome::kTimedOut;
     if (const dds_return_t rc = dds_waitset_wait(waitset_, nullptr, 0, Slice(deadline)); rc < 0)
@@ -137,10 +135,9 @@ Result<WaitOutcome> TelemetryWriter::WaitForAcks(std::chrono::nanoseconds patien
 
 Result<WaitOutcome> TelemetryWriter::Write(const augur_wire_Telemetry& sample) {
   if (unacknowledged_ >= kAckEvery) {
-    auto acked = AwaitAcks(kAckPatience, /*interruptible=*/true);
-    if (!acked.ok()) return acked.status();
-    if (*acked == WaitOutcome::kStopped) return WaitOutcome::kStopped;
-    if (*acked == WaitOutcome::kTimedOut) {
+    AUGUR_ASSIGN_OR_RETURN(auto acked, AwaitAcks(kAckPatience, /*interruptible=*/true));
+    if (acked == WaitOutcome::kStopped) return WaitOutcome::kStopped;
+    if (acked == WaitOutcome::kTimedOut) {
       auto readers = MatchedReaders();
       return Status::Internal("dds_wait_for_acks: " + std::string(dds_strretcode(DDS_RETCODE_TIMEOUT)) + ": " +
                               (readers.ok() ? std::to_string(*readers) : std::string("the")) +

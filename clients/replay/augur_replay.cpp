@@ -86,12 +86,11 @@ std::size_t LineOfRow(const std::string& path, std::size_t row) {
 
 Result<Replay> Load(const std::string& path, const cli::Arguments& args, const publishing::FeedSettings& feed) {
   if (!args.Has("aircraft-id")) return Status::InvalidArgument("--aircraft-id is required: the aircraft's Telemetry key");
-  auto id = publishing::IntegerOption(args, "aircraft-id", 0, std::numeric_limits<std::int32_t>::min(),
-                                      std::numeric_limits<std::int32_t>::max());
-  if (!id.ok()) return id.status();
+  AUGUR_ASSIGN_OR_RETURN(auto id, publishing::IntegerOption(args, "aircraft-id", 0, std::numeric_limits<std::int32_t>::min(),
+                                      std::numeric_limits<std::int32_t>::max()));
   auto table = ReadCsvFile(path);  // names the line and column of a bad field
   if (!table.ok()) return table.status();
-  Replay replay{static_cast<std::int32_t>(*id), {}, {}};
+  Replay replay{static_cast<std::int32_t>(id), {}, {}};
 
   // The mapping: --map's, or every field from the column of its name.
   std::vector<std::pair<std::string, std::string>> wanted;  // field, column

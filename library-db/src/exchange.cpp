@@ -31,9 +31,8 @@ Result<v1::LibraryFile> ParseLibraryFile(std::string_view bytes, FileFormat form
                                    std::to_string(kMaxExchangeFileBytes >> 20) + " MiB");
   v1::LibraryFile file;
   if (format == FileFormat::kText) {
-    auto parsed = ParseTextProto<v1::LibraryFile>(bytes, origin, "library text file", kMaxNesting);
-    if (!parsed.ok()) return parsed.status();
-    file = std::move(parsed).value();
+    AUGUR_ASSIGN_OR_RETURN(auto parsed, ParseTextProto<v1::LibraryFile>(bytes, origin, "library text file", kMaxNesting));
+    file = std::move(parsed);
   } else {
     google::protobuf::io::CodedInputStream input(reinterpret_cast<const std::uint8_t*>(bytes.data()),
                                                  static_cast<int>(bytes.size()));

@@ -63,9 +63,8 @@ v1::RankedMask ToRanked(const reasoning::RankedMask& ranked) {
 }
 
 Result<std::vector<double>> Deviations(std::span<const double> values) {
-  auto deviations = reasoning::DeviationsFromMean(values);
-  if (!deviations.ok()) return deviations.status();
-  return std::move(deviations->values);
+  AUGUR_ASSIGN_OR_RETURN(auto deviations, reasoning::DeviationsFromMean(values));
+  return std::move(deviations.values);
 }
 
 }  // namespace
@@ -78,15 +77,14 @@ Result<Analysis> Analyze(const RecordingTable& recording, const AnalysisRequest&
   std::vector<std::vector<reasoning::Level>> columns;
   for (const auto* fields : {&request.inputs, &request.outputs}) {
     for (const auto& field : *fields) {
-      auto column = recording.Column(field);
-      if (!column.ok()) return column.status();
-      AnalysedVariable v{field, AreLevels(*column, request.levels), std::nullopt, 0.0};
+      AUGUR_ASSIGN_OR_RETURN(auto column, recording.Column(field));
+      AnalysedVariable v{field, AreLevels(column, request.levels), std::nullopt, 0.0};
       if (v.already_levels) {
-        auto levels = reasoning::LevelsFromNumbers(*column, request.levels);
+        auto levels = reasoning::LevelsFromNumbers(column, request.levels);
         if (!levels.ok()) return levels.status().WithContext(field);
         columns.push_back(std::move(levels).value());
       } else {
-        std::vector<double> values(column->begin(), column->end());
+        std::vector<double> values(column.begin(), column.end());
         if (request.deviation) {
           auto deviations = reasoning::DeviationsFromMean(values);
           if (!deviations.ok()) return deviations.status().WithContext(field);
@@ -105,23 +103,19 @@ Result<Analysis> Analyze(const RecordingTable& recording, const AnalysisRequest&
       analysed.push_back(std::move(v));
     }
   }
-  auto source = reasoning::SourceModel::Create(variables);
-  if (!source.ok()) return source.status();
-  auto series = reasoning::QualitativeSeries::FromColumns(
-      std::vector<int>(variables.size(), request.levels), std::move(columns));
-  if (!series.ok()) return series.status();
-  auto candidates = reasoning::OmhisCandidates(*source, request.depth);
-  if (!candidates.ok()) return candidates.status();
+  AUGUR_ASSIGN_OR_RETURN(auto source, reasoning::SourceModel::Create(variables));
+  AUGUR_ASSIGN_OR_RETURN(auto series, reasoning::QualitativeSeries::FromColumns(
+      std::vector<int>(variables.size(), request.levels), std::move(columns)));
+  AUGUR_ASSIGN_OR_RETURN(auto candidates, reasoning::OmhisCandidates(source, request.depth));
   reasoning::SearchOptions options;
   options.max_complexity = request.max_complexity;
   options.measure = request.quality;
   options.workers = std::max(1, request.workers);
-  auto searches = reasoning::SearchOptimalMasks(*source, *series, *candidates, options);
-  if (!searches.ok()) return searches.status();
+  AUGUR_ASSIGN_OR_RETURN(auto searches, reasoning::SearchOptimalMasks(source, series, candidates, options));
 
-  Analysis analysis{*source, std::move(analysed), *series, {}, {}};
-  for (std::size_t i = 0; i < searches->size(); ++i) {
-    auto& search = (*searches)[i];
+  Analysis analysis{source, std::move(analysed), series, {}, {}};
+  for (std::size_t i = 0; i < searches.size(); ++i) {
+    auto& search = searches[i];
     if (search.data_size_warning) analysis.warnings.push_back(request.outputs[i] + ": " + *search.data_size_warning);
     analysis.outputs.push_back({request.outputs[i], std::move(search)});
   }
@@ -284,10 +278,9 @@ Status AddMasks(const Analysis& analysis, const reasoning::QualitativeSeries& no
     *masks->mutable_mask() = ToRanked(output.search.optimum);
     if (output.search.runner_up) *masks->add_runner_ups() = ToRanked(*output.search.runner_up);
     for (const bool training : {true, false}) {
-      auto table = reasoning::BehaviourTable::Build(output.search.optimum.mask,
-                                                    training ? analysis.series : normal_series);
-      if (!table.ok()) return table.status();
-      for (const auto& transition : table->Transitions()) {
+      AUGUR_ASSIGN_OR_RETURN(auto table, reasoning::BehaviourTable::Build(output.search.optimum.mask,
+                                                    training ? analysis.series : normal_series));
+      for (const auto& transition : table.Transitions()) {
         auto* count = training ? masks->add_training_counts() : masks->add_normal_counts();
         for (int level : transition.input_levels) count->add_input_levels(static_cast<unsigned>(level));
         count->set_output_level(static_cast<unsigned>(transition.output_level));
@@ -306,16 +299,15 @@ Result<v1::Model> LearnFromRecordings(const RecordingTable& shaken,
   AnalysisRequest analysis_request = request.analysis;
   analysis_request.deviation = true;
   if (progress) progress("optimal mask analysis of " + std::to_string(shaken.rows()) + " rows");
-  auto analysis = Analyze(shaken, analysis_request);
-  if (!analysis.ok()) return analysis.status();
+  AUGUR_ASSIGN_OR_RETURN(auto analysis, Analyze(shaken, analysis_request));
 
   v1::Model model = DescribedModel(request);
   std::vector<int> level_counts;
   std::vector<std::vector<reasoning::Level>> normal_columns;
-  for (int column = 0; column < analysis->source.size(); ++column) {
-    const auto& variable = analysis->source.variable(column);
+  for (int column = 0; column < analysis.source.size(); ++column) {
+    const auto& variable = analysis.source.variable(column);
     auto normal_levels =
-        AddVariable(analysis->variables[static_cast<std::size_t>(column)], variable, normal, model);
+        AddVariable(analysis.variables[static_cast<std::size_t>(column)], variable, normal, model);
     if (!normal_levels.ok()) return normal_levels.status();
     level_counts.push_back(variable.levels);
     normal_columns.push_back(std::move(normal_levels).value());
@@ -323,7 +315,7 @@ Result<v1::Model> LearnFromRecordings(const RecordingTable& shaken,
   auto normal_series = reasoning::QualitativeSeries::FromColumns(level_counts, std::move(normal_columns));
   if (!normal_series.ok()) return normal_series.status().WithContext("normal flight");
   AUGUR_RETURN_IF_ERROR(AddExcitation(normal, model));
-  AUGUR_RETURN_IF_ERROR(AddMasks(*analysis, *normal_series, model));
+  AUGUR_RETURN_IF_ERROR(AddMasks(analysis, *normal_series, model));
   AUGUR_RETURN_IF_ERROR(ValidateModel(model));
   return model;
 }
@@ -335,13 +327,11 @@ Result<double> SuggestedSamplingInterval(const plant::AircraftParameters& aircra
   scenario.broken = broken;
   plant::Linearization lin;
   if (broken) {
-    auto point = plant::SettleAfterAccident(scenario);
-    if (!point.ok()) return point.status();
-    lin = plant::Linearize(point->model, point->references, point->state);
+    AUGUR_ASSIGN_OR_RETURN(auto point, plant::SettleAfterAccident(scenario));
+    lin = plant::Linearize(point.model, point.references, point.state);
   } else {
-    auto flight = plant::Flight::Start(scenario);
-    if (!flight.ok()) return flight.status();
-    lin = plant::Linearize(flight->model(), flight->references(), flight->state());
+    AUGUR_ASSIGN_OR_RETURN(auto flight, plant::Flight::Start(scenario));
+    lin = plant::Linearize(flight.model(), flight.references(), flight.state());
   }
   if (!lin.sampling_interval_s || *lin.sampling_interval_s <= 0)
     return Status::FailedPrecondition("the linearized aircraft is not stable: no sampling interval");
@@ -351,9 +341,8 @@ Result<double> SuggestedSamplingInterval(const plant::AircraftParameters& aircra
 Result<v1::Model> LearnFromScenario(const ScenarioLearnRequest& request, const Progress& progress) {
   double interval = request.learn.sampling_interval_s;
   if (interval <= 0) {
-    auto suggested = SuggestedSamplingInterval(request.aircraft, request.broken);
-    if (!suggested.ok()) return suggested.status();
-    interval = *suggested;
+    AUGUR_ASSIGN_OR_RETURN(auto suggested, SuggestedSamplingInterval(request.aircraft, request.broken));
+    interval = suggested;
   }
   // Thesis 5.4: flights start as B4 and break at the tenth interval; the first 100
   // records, where the transients are, are discarded. 2501 rows remain either way.
@@ -382,15 +371,14 @@ Result<v1::Model> LearnFromScenario(const ScenarioLearnRequest& request, const P
   auto normal_records = plant::Simulate(normal);
   if (!normal_records.ok()) return normal_records.status().WithContext("normal flight");
   auto shaken_table = plant::RecordingOf(*shaken_records);
-  auto normal_table = plant::RecordingOf(*normal_records).SampledEvery(interval);
-  if (!normal_table.ok()) return normal_table.status();
+  AUGUR_ASSIGN_OR_RETURN(auto normal_table, plant::RecordingOf(*normal_records).SampledEvery(interval));
   const std::size_t first = broken ? kDiscarded : 0;
 
   LearnRequest learn = request.learn;
   learn.sampling_interval_s = interval;
   learn.provenance.set_method("scenario");
   learn.provenance.add_seeds(request.seed);
-  return LearnFromRecordings(shaken_table.Rows(first, kRows), normal_table->Rows(first, kRows), learn,
+  return LearnFromRecordings(shaken_table.Rows(first, kRows), normal_table.Rows(first, kRows), learn,
                              progress);
 }
 
@@ -415,16 +403,14 @@ constexpr ThesisCondition kThesisLibrary[] = {
 
 Result<std::vector<v1::Model>> LearnThesisLibrary(const ThesisLibraryRequest& request,
                                                   const std::function<Progress(const std::string&)>& progress_for) {
-  auto b4 = plant::LoadAircraft("B4");
-  if (!b4.ok()) return b4.status();
+  AUGUR_ASSIGN_OR_RETURN(auto b4, plant::LoadAircraft("B4"));
   std::vector<v1::Model> models;
   for (const auto& condition : kThesisLibrary) {
     ScenarioLearnRequest learn;
-    learn.aircraft = *b4;
+    learn.aircraft = b4;
     if (condition.broken) {
-      auto broken = plant::LoadAircraft(condition.broken);
-      if (!broken.ok()) return broken.status();
-      learn.broken = *broken;
+      AUGUR_ASSIGN_OR_RETURN(auto broken, plant::LoadAircraft(condition.broken));
+      learn.broken = broken;
     }
     learn.seed = request.seed;
     learn.learn.name = condition.name;
@@ -436,9 +422,8 @@ Result<std::vector<v1::Model>> LearnThesisLibrary(const ThesisLibraryRequest& re
     learn.learn.tags = {condition.tag};
     learn.learn.sampling_interval_s = request.derive_intervals ? 0 : condition.interval_s;
     if (learn.learn.sampling_interval_s <= 0) {
-      auto suggested = SuggestedSamplingInterval(learn.aircraft, learn.broken);
-      if (!suggested.ok()) return suggested.status();
-      learn.learn.sampling_interval_s = *suggested;
+      AUGUR_ASSIGN_OR_RETURN(auto suggested, SuggestedSamplingInterval(learn.aircraft, learn.broken));
+      learn.learn.sampling_interval_s = suggested;
     }
     learn.learn.provenance.set_tool_version(request.tool_version);
     learn.learn.provenance.set_scenario("--aircraft B4" + std::string(condition.broken ? " --broken " : "") +

@@ -20,43 +20,37 @@ using Names = std::set<std::string, std::less<>>;
 std::string Quoted(const std::string& s) { return "'" + s + "'"; }
 
 Result<Names> ModelNames(sqlite::Database& db) {
-  auto ids = rows::ModelIds(db);
-  if (!ids.ok()) return ids.status();
+  AUGUR_ASSIGN_OR_RETURN(auto ids, rows::ModelIds(db));
   Names names;
-  for (const auto& stored : *ids) names.insert(stored.name);
+  for (const auto& stored : ids) names.insert(stored.name);
   return names;
 }
 
 Result<std::optional<std::int64_t>> FindId(sqlite::Database& db, const std::string& name) {
-  auto s = db.Prepare("SELECT id FROM model WHERE name = ?", name);
-  if (!s.ok()) return s.status();
-  auto row = s->Step();
-  if (!row.ok()) return row.status();
-  if (!*row) return std::optional<std::int64_t>();
-  return std::optional<std::int64_t>(s->Int(0));
+  AUGUR_ASSIGN_OR_RETURN(auto s, db.Prepare("SELECT id FROM model WHERE name = ?", name));
+  AUGUR_ASSIGN_OR_RETURN(auto row, s.Step());
+  if (!row) return std::optional<std::int64_t>();
+  return std::optional<std::int64_t>(s.Int(0));
 }
 
 Result<std::vector<v1::Rule>> LoadRules(sqlite::Database& db) {
-  auto s = db.Prepare("SELECT name, definition FROM rule ORDER BY rule_order, name");
-  if (!s.ok()) return s.status();
+  AUGUR_ASSIGN_OR_RETURN(auto s, db.Prepare("SELECT name, definition FROM rule ORDER BY rule_order, name"));
   std::vector<v1::Rule> rules;
   for (;;) {
-    auto row = s->Step();
-    if (!row.ok()) return row.status();
-    if (!*row) return rules;
+    AUGUR_ASSIGN_OR_RETURN(auto row, s.Step());
+    if (!row) return rules;
     v1::Rule rule;
-    if (!rule.ParseFromString(s->Blob(1)))
-      return Status::DataLoss("rule " + Quoted(s->Text(0)) + " is not readable");
+    if (!rule.ParseFromString(s.Blob(1)))
+      return Status::DataLoss("rule " + Quoted(s.Text(0)) + " is not readable");
     rules.push_back(std::move(rule));
   }
 }
 
 Status InsertRule(sqlite::Database& db, const v1::Rule& rule) {
-  auto s = db.Prepare("INSERT INTO rule (name, rule_order, definition) VALUES (?, ?, ?)",
-                      rule.name(), rule.order());
-  if (!s.ok()) return s.status();
-  AUGUR_RETURN_IF_ERROR(s->BindBlob(3, rule.SerializeAsString()));
-  return s->Run();
+  AUGUR_ASSIGN_OR_RETURN(auto s, db.Prepare("INSERT INTO rule (name, rule_order, definition) VALUES (?, ?, ?)",
+                      rule.name(), rule.order()));
+  AUGUR_RETURN_IF_ERROR(s.BindBlob(3, rule.SerializeAsString()));
+  return s.Run();
 }
 
 // The names of the rules that mention `model`, in a condition or as their target.
@@ -72,15 +66,13 @@ std::vector<std::string> RulesNaming(const std::vector<v1::Rule>& rules, const s
 }
 
 Status DeleteModel(sqlite::Database& db, std::int64_t id) {
-  auto s = db.Prepare("DELETE FROM model WHERE id = ?", id);
-  if (!s.ok()) return s.status();
-  return s->Run();
+  AUGUR_ASSIGN_OR_RETURN(auto s, db.Prepare("DELETE FROM model WHERE id = ?", id));
+  return s.Run();
 }
 
 Status DeleteRule(sqlite::Database& db, const std::string& name) {
-  auto s = db.Prepare("DELETE FROM rule WHERE name = ?", name);
-  if (!s.ok()) return s.status();
-  return s->Run();
+  AUGUR_ASSIGN_OR_RETURN(auto s, db.Prepare("DELETE FROM rule WHERE name = ?", name));
+  return s.Run();
 }
 
 }  // namespace
@@ -118,19 +110,17 @@ void RemoveLibraryFiles(const std::string& path) {
 
 // Opens, refuses what is not a library (an empty file unless `create`) and migrates.
 Result<sqlite::Database> OpenAndMigrate(const std::string& path, bool create) {
-  auto db = sqlite::Database::Open(path, create ? sqlite::OpenMode::kReadWriteCreate : sqlite::OpenMode::kReadWrite);
-  if (!db.ok()) return db.status();
+  AUGUR_ASSIGN_OR_RETURN(auto db, sqlite::Database::Open(path, create ? sqlite::OpenMode::kReadWriteCreate : sqlite::OpenMode::kReadWrite));
   // Refuse a file we must not touch before the first write to it.
-  auto version = schema::CheckVersion(*db);
-  if (!version.ok()) return version.status();
-  if (*version == 0 && !create)
+  AUGUR_ASSIGN_OR_RETURN(auto version, schema::CheckVersion(db));
+  if (version == 0 && !create)
     return Status::FailedPrecondition("'" + path + "' is empty, not an Augur library (create one with augur-library "
                                       "init); it was not changed");
-  if (create) AUGUR_RETURN_IF_ERROR(db->UseWal());
-  if (*version == 0) AUGUR_RETURN_IF_ERROR(schema::Migrate(*db));  // a new library
-  else if (*version < schema::kCurrentVersion)
-    AUGUR_RETURN_IF_ERROR(schema::Migrate(*db).WithContext(
-        "'" + path + "' is at schema version " + std::to_string(*version) + " and must be migrated to " +
+  if (create) AUGUR_RETURN_IF_ERROR(db.UseWal());
+  if (version == 0) AUGUR_RETURN_IF_ERROR(schema::Migrate(db));  // a new library
+  else if (version < schema::kCurrentVersion)
+    AUGUR_RETURN_IF_ERROR(schema::Migrate(db).WithContext(
+        "'" + path + "' is at schema version " + std::to_string(version) + " and must be migrated to " +
         std::to_string(schema::kCurrentVersion) + " before use"));
   return db;
 }
@@ -162,10 +152,9 @@ void Library::Discard(Library library) {
 }
 
 Result<std::vector<ModelSummary>> Library::List() {
-  auto all = GetAll();
-  if (!all.ok()) return all.status();
+  AUGUR_ASSIGN_OR_RETURN(auto all, GetAll());
   std::vector<ModelSummary> out;
-  for (const auto& m : *all) {
+  for (const auto& m : all) {
     ModelSummary s{m.name(), m.description(), m.enabled(), m.priority(), m.sampling_interval_s(),
                    {m.tags().begin(), m.tags().end()}, {}};
     for (const auto& v : m.variables())
@@ -176,23 +165,19 @@ Result<std::vector<ModelSummary>> Library::List() {
 }
 
 Result<v1::Model> Library::Get(const std::string& name) {
-  auto read = sqlite::Transaction::BeginRead(impl_->db);
-  if (!read.ok()) return read.status();
-  auto id = FindId(impl_->db, name);
-  if (!id.ok()) return id.status();
-  if (!*id) return Status::NotFound("no model " + Quoted(name) + " in " + path());
-  auto model = rows::LoadModel(impl_->db, **id);
+  AUGUR_ASSIGN_OR_RETURN(auto read, sqlite::Transaction::BeginRead(impl_->db));
+  AUGUR_ASSIGN_OR_RETURN(auto id, FindId(impl_->db, name));
+  if (!id) return Status::NotFound("no model " + Quoted(name) + " in " + path());
+  auto model = rows::LoadModel(impl_->db, *id);
   if (!model.ok()) return model.status().WithContext("model " + Quoted(name));
   return Canonical(std::move(model).value());
 }
 
 Result<std::vector<v1::Model>> Library::GetAll() {
-  auto read = sqlite::Transaction::BeginRead(impl_->db);
-  if (!read.ok()) return read.status();
-  auto ids = rows::ModelIds(impl_->db);
-  if (!ids.ok()) return ids.status();
+  AUGUR_ASSIGN_OR_RETURN(auto read, sqlite::Transaction::BeginRead(impl_->db));
+  AUGUR_ASSIGN_OR_RETURN(auto ids, rows::ModelIds(impl_->db));
   std::vector<v1::Model> out;
-  for (const auto& stored : *ids) {
+  for (const auto& stored : ids) {
     auto model = rows::LoadModel(impl_->db, stored.id);
     if (!model.ok()) return model.status().WithContext("model " + Quoted(stored.name));
     out.push_back(Canonical(std::move(model).value()));
@@ -207,47 +192,39 @@ Status Library::Add(const v1::Model& model) {
 }
 
 Status Library::Remove(const std::string& name) {
-  auto write = sqlite::Transaction::BeginImmediate(impl_->db);
-  if (!write.ok()) return write.status();
-  auto id = FindId(impl_->db, name);
-  if (!id.ok()) return id.status();
-  if (!*id) return Status::NotFound("no model " + Quoted(name) + " in " + path());
-  auto rules = LoadRules(impl_->db);
-  if (!rules.ok()) return rules.status();
-  if (auto naming = RulesNaming(*rules, name); !naming.empty())
+  AUGUR_ASSIGN_OR_RETURN(auto write, sqlite::Transaction::BeginImmediate(impl_->db));
+  AUGUR_ASSIGN_OR_RETURN(auto id, FindId(impl_->db, name));
+  if (!id) return Status::NotFound("no model " + Quoted(name) + " in " + path());
+  AUGUR_ASSIGN_OR_RETURN(auto rules, LoadRules(impl_->db));
+  if (auto naming = RulesNaming(rules, name); !naming.empty())
     return Status::FailedPrecondition("model " + Quoted(name) + " is named by rule " +
                                       Quoted(naming.front()) + "; remove the rule first");
-  AUGUR_RETURN_IF_ERROR(DeleteModel(impl_->db, **id));
-  return write->Commit();
+  AUGUR_RETURN_IF_ERROR(DeleteModel(impl_->db, *id));
+  return write.Commit();
 }
 
 Status Library::SetEnabled(const std::string& name, bool enabled) {
-  auto write = sqlite::Transaction::BeginImmediate(impl_->db);
-  if (!write.ok()) return write.status();
-  auto s = impl_->db.Prepare("UPDATE model SET enabled = ? WHERE name = ?", enabled ? 1 : 0, name);
-  if (!s.ok()) return s.status();
-  AUGUR_RETURN_IF_ERROR(s->Run());
+  AUGUR_ASSIGN_OR_RETURN(auto write, sqlite::Transaction::BeginImmediate(impl_->db));
+  AUGUR_ASSIGN_OR_RETURN(auto s, impl_->db.Prepare("UPDATE model SET enabled = ? WHERE name = ?", enabled ? 1 : 0, name));
+  AUGUR_RETURN_IF_ERROR(s.Run());
   if (sqlite3_changes(impl_->db.handle()) == 0)
     return Status::NotFound("no model " + Quoted(name) + " in " + path());
-  return write->Commit();
+  return write.Commit();
 }
 
 Status Library::SetPriority(const std::string& name, int priority) {
   if (priority < -kMaxPriority || priority > kMaxPriority)
     return Status::InvalidArgument("priority must be within ±" + std::to_string(kMaxPriority));
-  auto write = sqlite::Transaction::BeginImmediate(impl_->db);
-  if (!write.ok()) return write.status();
-  auto s = impl_->db.Prepare("UPDATE model SET priority = ? WHERE name = ?", priority, name);
-  if (!s.ok()) return s.status();
-  AUGUR_RETURN_IF_ERROR(s->Run());
+  AUGUR_ASSIGN_OR_RETURN(auto write, sqlite::Transaction::BeginImmediate(impl_->db));
+  AUGUR_ASSIGN_OR_RETURN(auto s, impl_->db.Prepare("UPDATE model SET priority = ? WHERE name = ?", priority, name));
+  AUGUR_RETURN_IF_ERROR(s.Run());
   if (sqlite3_changes(impl_->db.handle()) == 0)
     return Status::NotFound("no model " + Quoted(name) + " in " + path());
-  return write->Commit();
+  return write.Commit();
 }
 
 Result<std::vector<v1::Rule>> Library::Rules() {
-  auto read = sqlite::Transaction::BeginRead(impl_->db);
-  if (!read.ok()) return read.status();
+  AUGUR_ASSIGN_OR_RETURN(auto read, sqlite::Transaction::BeginRead(impl_->db));
   return LoadRules(impl_->db);
 }
 
@@ -258,37 +235,32 @@ Status Library::AddRule(const v1::Rule& rule) {
 }
 
 Status Library::RemoveRule(const std::string& name) {
-  auto write = sqlite::Transaction::BeginImmediate(impl_->db);
-  if (!write.ok()) return write.status();
+  AUGUR_ASSIGN_OR_RETURN(auto write, sqlite::Transaction::BeginImmediate(impl_->db));
   AUGUR_RETURN_IF_ERROR(DeleteRule(impl_->db, name));
   if (sqlite3_changes(impl_->db.handle()) == 0)
     return Status::NotFound("no rule " + Quoted(name) + " in " + path());
-  return write->Commit();
+  return write.Commit();
 }
 
 Result<v1::LibraryFile> Library::Export(const std::vector<std::string>& names) {
   v1::LibraryFile file;
   file.set_format_version(kFormatVersion);
-  auto read = sqlite::Transaction::BeginRead(impl_->db);
-  if (!read.ok()) return read.status();
+  AUGUR_ASSIGN_OR_RETURN(auto read, sqlite::Transaction::BeginRead(impl_->db));
   if (names.empty()) {
-    auto ids = rows::ModelIds(impl_->db);
-    if (!ids.ok()) return ids.status();
-    for (const auto& stored : *ids) {
+    AUGUR_ASSIGN_OR_RETURN(auto ids, rows::ModelIds(impl_->db));
+    for (const auto& stored : ids) {
       auto model = rows::LoadModel(impl_->db, stored.id);
       if (!model.ok()) return model.status().WithContext("model " + Quoted(stored.name));
       *file.add_models() = Canonical(std::move(model).value());
     }
-    auto rules = LoadRules(impl_->db);
-    if (!rules.ok()) return rules.status();
-    for (auto& rule : *rules) *file.add_rules() = std::move(rule);
+    AUGUR_ASSIGN_OR_RETURN(auto rules, LoadRules(impl_->db));
+    for (auto& rule : rules) *file.add_rules() = std::move(rule);
     return file;
   }
   for (const auto& name : names) {
-    auto id = FindId(impl_->db, name);
-    if (!id.ok()) return id.status();
-    if (!*id) return Status::NotFound("no model " + Quoted(name) + " in " + path());
-    auto model = rows::LoadModel(impl_->db, **id);
+    AUGUR_ASSIGN_OR_RETURN(auto id, FindId(impl_->db, name));
+    if (!id) return Status::NotFound("no model " + Quoted(name) + " in " + path());
+    auto model = rows::LoadModel(impl_->db, *id);
     if (!model.ok()) return model.status().WithContext("model " + Quoted(name));
     *file.add_models() = Canonical(std::move(model).value());
   }
@@ -301,26 +273,23 @@ Status Library::Import(const v1::LibraryFile& file, ImportMode mode) {
                                       std::to_string(file.format_version()) +
                                       ", newer than this Augur reads (" +
                                       std::to_string(kFormatVersion) + ")");
-  auto write = sqlite::Transaction::BeginImmediate(impl_->db);
-  if (!write.ok()) return write.status();
-  auto existing = ModelNames(impl_->db);
-  if (!existing.ok()) return existing.status();
+  AUGUR_ASSIGN_OR_RETURN(auto write, sqlite::Transaction::BeginImmediate(impl_->db));
+  AUGUR_ASSIGN_OR_RETURN(auto existing, ModelNames(impl_->db));
 
   // Validate everything before the first change.
-  Names incoming, names = *existing;
+  Names incoming, names = existing;
   for (const auto& model : file.models()) {
     AUGUR_RETURN_IF_ERROR(ValidateModel(model));
     if (!incoming.insert(model.name()).second)
       return Status::InvalidArgument("model " + Quoted(model.name()) + " is in the file twice");
-    if (existing->count(model.name()) && mode == ImportMode::kAddOnly)
+    if (existing.count(model.name()) && mode == ImportMode::kAddOnly)
       return Status::InvalidArgument("model " + Quoted(model.name()) +
                                      " is already in the library (use --replace)");
     names.insert(model.name());
   }
-  auto stored_rules = LoadRules(impl_->db);
-  if (!stored_rules.ok()) return stored_rules.status();
+  AUGUR_ASSIGN_OR_RETURN(auto stored_rules, LoadRules(impl_->db));
   Names stored_rule_names, incoming_rules;
-  for (const auto& rule : *stored_rules) stored_rule_names.insert(rule.name());
+  for (const auto& rule : stored_rules) stored_rule_names.insert(rule.name());
   for (const auto& rule : file.rules()) {
     AUGUR_RETURN_IF_ERROR(ValidateRule(rule, names));
     if (!incoming_rules.insert(rule.name()).second)
@@ -332,9 +301,8 @@ Status Library::Import(const v1::LibraryFile& file, ImportMode mode) {
   }
 
   for (const auto& model : file.models()) {
-    auto id = FindId(impl_->db, model.name());
-    if (!id.ok()) return id.status();
-    if (*id) AUGUR_RETURN_IF_ERROR(DeleteModel(impl_->db, **id));
+    AUGUR_ASSIGN_OR_RETURN(auto id, FindId(impl_->db, model.name()));
+    if (id) AUGUR_RETURN_IF_ERROR(DeleteModel(impl_->db, *id));
     AUGUR_RETURN_IF_ERROR(rows::InsertModel(impl_->db, Canonical(model))
                               .WithContext("storing model " + Quoted(model.name())));
   }
@@ -342,36 +310,33 @@ Status Library::Import(const v1::LibraryFile& file, ImportMode mode) {
     AUGUR_RETURN_IF_ERROR(DeleteRule(impl_->db, rule.name()));
     AUGUR_RETURN_IF_ERROR(InsertRule(impl_->db, rule));
   }
-  return write->Commit();
+  return write.Commit();
 }
 
 Result<VerifyReport> Library::Verify() {
   VerifyReport report;
-  auto read = sqlite::Transaction::BeginRead(impl_->db);
-  if (!read.ok()) return read.status();
+  AUGUR_ASSIGN_OR_RETURN(auto read, sqlite::Transaction::BeginRead(impl_->db));
   for (const char* check : {"PRAGMA integrity_check", "PRAGMA foreign_key_check"}) {
-    auto s = impl_->db.Prepare(check);
-    if (!s.ok()) return s.status();
+    AUGUR_ASSIGN_OR_RETURN(auto s, impl_->db.Prepare(check));
     for (;;) {
-      auto row = s->Step();
+      auto row = s.Step();
       if (!row.ok()) {
         report.problems.push_back(std::string(check) + ": " + row.status().message());
         report.damaged = true;
         break;
       }
       if (!*row) break;
-      std::string first = s->Text(0);
+      std::string first = s.Text(0);
       if (first == "ok") continue;
       std::replace(first.begin(), first.end(), '\n', ' ');  // one problem a line
       report.problems.push_back(std::string(check) + ": " + first +
-                                (s->IsNull(1) ? "" : " row " + s->Text(1)));
+                                (s.IsNull(1) ? "" : " row " + s.Text(1)));
       report.damaged |= check == std::string_view("PRAGMA integrity_check");
     }
   }
-  auto ids = rows::ModelIds(impl_->db);
-  if (!ids.ok()) return ids.status();
+  AUGUR_ASSIGN_OR_RETURN(auto ids, rows::ModelIds(impl_->db));
   Names names;
-  for (const auto& stored : *ids) {
+  for (const auto& stored : ids) {
     names.insert(stored.name);
     ++report.models_checked;
     auto model = rows::LoadModel(impl_->db, stored.id);

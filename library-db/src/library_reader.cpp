@@ -82,13 +82,10 @@ LibraryReader::FileStamp LibraryReader::StampOf(const std::string& path) {
 Result<LibraryReader> LibraryReader::Open(const std::string& path) {
   // Before opening and reading: a replacement or a commit meanwhile is seen at the first poll.
   const FileStamp stamp = StampOf(path);
-  auto library = Library::Open(path, /*create=*/false);
-  if (!library.ok()) return library.status();
-  auto data_version = library->DataVersion();
-  if (!data_version.ok()) return data_version.status();
-  auto snapshot = Load(*library, 1);
-  if (!snapshot.ok()) return snapshot.status();
-  return LibraryReader(path, stamp, std::move(library).value(), *data_version, std::move(snapshot).value());
+  AUGUR_ASSIGN_OR_RETURN(auto library, Library::Open(path, /*create=*/false));
+  AUGUR_ASSIGN_OR_RETURN(auto data_version, library.DataVersion());
+  AUGUR_ASSIGN_OR_RETURN(auto snapshot, Load(library, 1));
+  return LibraryReader(path, stamp, std::move(library), data_version, std::move(snapshot));
 }
 
 Result<bool> LibraryReader::Poll() {
@@ -98,19 +95,17 @@ Result<bool> LibraryReader::Poll() {
         path_ + " was replaced by another file while in use: the open one stays in use until a restart (change a "
                 "library in use with augur-library: the old file's write-ahead log stays beside the new one)");
   }
-  auto data_version = library_.DataVersion();
-  if (!data_version.ok()) return data_version.status();
-  if (*data_version == data_version_) return false;
+  AUGUR_ASSIGN_OR_RETURN(auto data_version, library_.DataVersion());
+  if (data_version == data_version_) return false;
   const FileStamp stamp = StampOf(path_);  // before the read, as in Open
   if (stamp == stamp_) {  // a private index rebuilt (see the header), not a commit
-    data_version_ = *data_version;
+    data_version_ = data_version;
     return false;
   }
-  auto snapshot = Load(library_, snapshot_->version + 1);
-  if (!snapshot.ok()) return snapshot.status();
-  data_version_ = *data_version;
+  AUGUR_ASSIGN_OR_RETURN(auto snapshot, Load(library_, snapshot_->version + 1));
+  data_version_ = data_version;
   stamp_ = stamp;
-  snapshot_ = std::move(snapshot).value();
+  snapshot_ = std::move(snapshot);
   return true;
 }
 

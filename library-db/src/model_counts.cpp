@@ -115,8 +115,7 @@ Status CheckNormalLevels(const v1::Model& model, const reasoning::Mask& mask, co
 }  // namespace
 
 Status ValidateCounts(const v1::Model& model, const reasoning::SourceModel& source, const std::string& where) {
-  auto normal_rows = NormalFlightRows(model, where);
-  if (!normal_rows.ok()) return normal_rows.status();
+  AUGUR_ASSIGN_OR_RETURN(auto normal_rows, NormalFlightRows(model, where));
   std::optional<std::pair<std::uint64_t, std::string>> training;  // the flight's rows, and the mask that said so
   for (int i = 0; i < model.masks_size(); ++i) {
     const auto& entry = model.masks(i);
@@ -134,19 +133,17 @@ Status ValidateCounts(const v1::Model& model, const reasoning::SourceModel& sour
         return Invalid(at + "." + table.field, std::string("are missing: the behaviour table of the mask on the model's ") +
                                                    table.flight + " flight, which a consultation scores with (relearn the model)");
 
-    auto normal = CheckTable(source, mask, entry.normal_counts(), at, "normal_counts");
-    if (!normal.ok()) return normal.status();
-    const std::uint64_t windows = *normal_rows > depth ? *normal_rows - depth : 0;
-    if (*normal != windows)
+    AUGUR_ASSIGN_OR_RETURN(auto normal, CheckTable(source, mask, entry.normal_counts(), at, "normal_counts"));
+    const std::uint64_t windows = normal_rows > depth ? normal_rows - depth : 0;
+    if (normal != windows)
       return Invalid(at + ".normal_counts",
-                     "add up to " + std::to_string(*normal) + " windows, but a mask of " + std::to_string(depth + 1) +
+                     "add up to " + std::to_string(normal) + " windows, but a mask of " + std::to_string(depth + 1) +
                          " rows sees " + std::to_string(windows) + " of the normal flight's " +
-                         std::to_string(*normal_rows) + " rows (normal_level_counts)");
+                         std::to_string(normal_rows) + " rows (normal_level_counts)");
     AUGUR_RETURN_IF_ERROR(CheckNormalLevels(model, mask, entry.normal_counts(), at + ".normal_counts"));
 
-    auto trained = CheckTable(source, mask, entry.training_counts(), at, "training_counts");
-    if (!trained.ok()) return trained.status();
-    const std::uint64_t training_rows = *trained + depth;
+    AUGUR_ASSIGN_OR_RETURN(auto trained, CheckTable(source, mask, entry.training_counts(), at, "training_counts"));
+    const std::uint64_t training_rows = trained + depth;
     if (!training) {
       training = {training_rows, "masks[" + std::to_string(i) + "] '" + entry.output() + "'"};
     } else if (training_rows != training->first) {

@@ -42,14 +42,13 @@ Status ParseLevels(const std::string& text, v1::BehaviourCount& count) {
 
 Status InsertRankedMask(sqlite::Database& db, std::int64_t id, const std::string& output, int rank,
                         const v1::RankedMask& ranked) {
-  auto insert = db.Prepare(
+  AUGUR_ASSIGN_OR_RETURN(auto insert, db.Prepare(
       "INSERT INTO mask (model_id, output, rank, rows, columns, cells, entropy_hm, entropy_hr, "
       "quality) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)",
       id, output, rank, static_cast<std::int64_t>(ranked.mask().rows()),
       static_cast<std::int64_t>(ranked.mask().columns()), CellsToText(ranked.mask()),
-      ranked.entropy_hm(), ranked.entropy_hr(), ranked.quality());
-  if (!insert.ok()) return insert.status();
-  return insert->Run();
+      ranked.entropy_hm(), ranked.entropy_hr(), ranked.quality()));
+  return insert.Run();
 }
 
 // A behaviour table's counts into `table` (training_count or normal_count), in order.
@@ -57,12 +56,11 @@ Status InsertCounts(sqlite::Database& db, const std::string& table, std::int64_t
                     const google::protobuf::RepeatedPtrField<v1::BehaviourCount>& counts) {
   for (int k = 0; k < counts.size(); ++k) {
     const auto& count = counts.Get(k);
-    auto s = db.Prepare("INSERT INTO " + table +
+    AUGUR_ASSIGN_OR_RETURN(auto s, db.Prepare("INSERT INTO " + table +
                             " (model_id, output, position, input_levels, output_level, count) VALUES (?, ?, ?, ?, ?, ?)",
                         id, output, k, JoinLevels(count), static_cast<std::int64_t>(count.output_level()),
-                        static_cast<std::int64_t>(count.count()));
-    if (!s.ok()) return s.status();
-    AUGUR_RETURN_IF_ERROR(s->Run());
+                        static_cast<std::int64_t>(count.count())));
+    AUGUR_RETURN_IF_ERROR(s.Run());
   }
   return Status::Ok();
 }
@@ -104,56 +102,49 @@ Status CellsFromText(const std::string& text, v1::MaskMatrix& mask) {
 }
 
 Status InsertModel(sqlite::Database& db, const v1::Model& m) {
-  auto insert = db.Prepare(
+  AUGUR_ASSIGN_OR_RETURN(auto insert, db.Prepare(
       "INSERT INTO model (name, description, sampling_interval_s, enabled, priority, "
       "strategy_text, provenance) VALUES (?, ?, ?, ?, ?, ?, ?)",
       m.name(), m.description(), m.sampling_interval_s(), m.enabled() ? 1 : 0, m.priority(),
-      m.strategy().text());
-  if (!insert.ok()) return insert.status();
-  AUGUR_RETURN_IF_ERROR(insert->BindBlob(7, m.provenance().SerializeAsString()));
-  AUGUR_RETURN_IF_ERROR(insert->Run());
+      m.strategy().text()));
+  AUGUR_RETURN_IF_ERROR(insert.BindBlob(7, m.provenance().SerializeAsString()));
+  AUGUR_RETURN_IF_ERROR(insert.Run());
   const std::int64_t id = sqlite3_last_insert_rowid(db.handle());
 
   for (const auto& tag : m.tags()) {
-    auto s = db.Prepare("INSERT INTO model_tag (model_id, tag) VALUES (?, ?)", id, tag);
-    if (!s.ok()) return s.status();
-    AUGUR_RETURN_IF_ERROR(s->Run());
+    AUGUR_ASSIGN_OR_RETURN(auto s, db.Prepare("INSERT INTO model_tag (model_id, tag) VALUES (?, ?)", id, tag));
+    AUGUR_RETURN_IF_ERROR(s.Run());
   }
   for (const auto& [name, value] : m.strategy().parameters()) {
-    auto s = db.Prepare("INSERT INTO strategy_parameter (model_id, name, value) VALUES (?, ?, ?)",
-                        id, name, value);
-    if (!s.ok()) return s.status();
-    AUGUR_RETURN_IF_ERROR(s->Run());
+    AUGUR_ASSIGN_OR_RETURN(auto s, db.Prepare("INSERT INTO strategy_parameter (model_id, name, value) VALUES (?, ?, ?)",
+                        id, name, value));
+    AUGUR_RETURN_IF_ERROR(s.Run());
   }
   for (const auto& e : m.excitation()) {
-    auto s = db.Prepare("INSERT INTO excitation (model_id, telemetry_field, rms_deviation) VALUES (?, ?, ?)", id,
-                        e.telemetry_field(), e.rms_deviation());
-    if (!s.ok()) return s.status();
-    AUGUR_RETURN_IF_ERROR(s->Run());
+    AUGUR_ASSIGN_OR_RETURN(auto s, db.Prepare("INSERT INTO excitation (model_id, telemetry_field, rms_deviation) VALUES (?, ?, ?)", id,
+                        e.telemetry_field(), e.rms_deviation()));
+    AUGUR_RETURN_IF_ERROR(s.Run());
   }
   for (int position = 0; position < m.variables_size(); ++position) {
     const auto& v = m.variables(position);
-    auto s = db.Prepare(
+    AUGUR_ASSIGN_OR_RETURN(auto s, db.Prepare(
         "INSERT INTO variable (model_id, position, name, role, telemetry_field, preprocessing, "
         "levels, lower_limit, upper_limit) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)",
         id, position, v.name(), std::string_view(RoleName(v.role())), v.telemetry_field(),
         std::string_view(PreprocessingName(v.preprocessing())), static_cast<std::int64_t>(v.levels()),
-        v.lower_limit(), v.upper_limit());
-    if (!s.ok()) return s.status();
-    AUGUR_RETURN_IF_ERROR(s->Run());
+        v.lower_limit(), v.upper_limit()));
+    AUGUR_RETURN_IF_ERROR(s.Run());
     for (int k = 0; k < v.inner_landmarks_size(); ++k) {
-      auto l = db.Prepare("INSERT INTO landmark (model_id, variable_position, position, value) "
+      AUGUR_ASSIGN_OR_RETURN(auto l, db.Prepare("INSERT INTO landmark (model_id, variable_position, position, value) "
                           "VALUES (?, ?, ?, ?)",
-                          id, position, k, v.inner_landmarks(k));
-      if (!l.ok()) return l.status();
-      AUGUR_RETURN_IF_ERROR(l->Run());
+                          id, position, k, v.inner_landmarks(k)));
+      AUGUR_RETURN_IF_ERROR(l.Run());
     }
     for (int level = 0; level < v.normal_level_counts_size(); ++level) {
-      auto c = db.Prepare("INSERT INTO normal_level_count (model_id, variable_position, level, "
+      AUGUR_ASSIGN_OR_RETURN(auto c, db.Prepare("INSERT INTO normal_level_count (model_id, variable_position, level, "
                           "count) VALUES (?, ?, ?, ?)",
-                          id, position, level, static_cast<std::int64_t>(v.normal_level_counts(level)));
-      if (!c.ok()) return c.status();
-      AUGUR_RETURN_IF_ERROR(c->Run());
+                          id, position, level, static_cast<std::int64_t>(v.normal_level_counts(level))));
+      AUGUR_RETURN_IF_ERROR(c.Run());
     }
   }
   for (const auto& masks : m.masks()) {
@@ -167,14 +158,12 @@ Status InsertModel(sqlite::Database& db, const v1::Model& m) {
 }
 
 Result<std::vector<StoredModel>> ModelIds(sqlite::Database& db) {
-  auto s = db.Prepare("SELECT id, name FROM model ORDER BY name");
-  if (!s.ok()) return s.status();
+  AUGUR_ASSIGN_OR_RETURN(auto s, db.Prepare("SELECT id, name FROM model ORDER BY name"));
   std::vector<StoredModel> out;
   for (;;) {
-    auto row = s->Step();
-    if (!row.ok()) return row.status();
-    if (!*row) return out;
-    out.push_back({s->Int(0), s->Text(1)});
+    AUGUR_ASSIGN_OR_RETURN(auto row, s.Step());
+    if (!row) return out;
+    out.push_back({s.Int(0), s.Text(1)});
   }
 }
 
@@ -183,13 +172,11 @@ namespace {
 // Reads every row of `sql` (bound to the model id) through `each`.
 template <class Each>
 Status ForEachRow(sqlite::Database& db, const char* sql, std::int64_t id, Each each) {
-  auto s = db.Prepare(sql, id);
-  if (!s.ok()) return s.status();
+  AUGUR_ASSIGN_OR_RETURN(auto s, db.Prepare(sql, id));
   for (;;) {
-    auto row = s->Step();
-    if (!row.ok()) return row.status();
-    if (!*row) return Status::Ok();
-    AUGUR_RETURN_IF_ERROR(each(*s));
+    AUGUR_ASSIGN_OR_RETURN(auto row, s.Step());
+    if (!row) return Status::Ok();
+    AUGUR_RETURN_IF_ERROR(each(s));
   }
 }
 
@@ -270,9 +257,8 @@ Status LoadVariables(sqlite::Database& db, std::int64_t id, v1::Model& m) {
       "SELECT variable_position, value FROM landmark WHERE model_id = ? "
       "ORDER BY variable_position, position",
       id, [&](sqlite::Statement& s) {
-        auto v = variable_at(s.Int(0));
-        if (!v.ok()) return v.status();
-        (*v)->add_inner_landmarks(s.Real(1));
+        AUGUR_ASSIGN_OR_RETURN(auto v, variable_at(s.Int(0)));
+        v->add_inner_landmarks(s.Real(1));
         return Status::Ok();
       }));
   return ForEachRow(
@@ -280,9 +266,8 @@ Status LoadVariables(sqlite::Database& db, std::int64_t id, v1::Model& m) {
       "SELECT variable_position, count FROM normal_level_count WHERE model_id = ? "
       "ORDER BY variable_position, level",
       id, [&](sqlite::Statement& s) {
-        auto v = variable_at(s.Int(0));
-        if (!v.ok()) return v.status();
-        (*v)->add_normal_level_counts(static_cast<std::uint64_t>(s.Int(1)));
+        AUGUR_ASSIGN_OR_RETURN(auto v, variable_at(s.Int(0)));
+        v->add_normal_level_counts(static_cast<std::uint64_t>(s.Int(1)));
         return Status::Ok();
       });
 }

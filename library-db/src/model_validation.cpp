@@ -62,8 +62,7 @@ Status ValidateVariable(const v1::Variable& v, const std::string& where) {
     return Invalid(where, "lower_limit and upper_limit must be finite");
   if (v.role() != v1::ROLE_INPUT && v.role() != v1::ROLE_OUTPUT)
     return Invalid(where, "role must be ROLE_INPUT or ROLE_OUTPUT");
-  auto channel = ChannelOf(v.telemetry_field(), where);
-  if (!channel.ok()) return channel.status();
+  AUGUR_ASSIGN_OR_RETURN(auto channel, ChannelOf(v.telemetry_field(), where));
   if (v.levels() < 2 || v.levels() > static_cast<unsigned>(reasoning::kMaxLevels))
     return Invalid(where, "levels must be 2.." + std::to_string(reasoning::kMaxLevels) +
                               ", got " + std::to_string(v.levels()));
@@ -73,7 +72,7 @@ Status ValidateVariable(const v1::Variable& v, const std::string& where) {
         return Invalid(where, "inner_landmarks must be empty for PREPROCESSING_LEVELS");
       // The service refuses every sample whose level channels do not hold whole levels:
       // lift_lbf read as levels would refuse every aircraft's samples.
-      if (!(*channel)->levels())
+      if (!channel->levels())
         return Invalid(where, "PREPROCESSING_LEVELS reads '" + v.telemetry_field() +
                                   "', which carries no levels (only " + ChannelNames(/*levels_only=*/true) + " do)");
       return Status::Ok();
@@ -274,26 +273,23 @@ Status ValidateRule(const v1::Rule& rule, const std::set<std::string, std::less<
 
 Result<reasoning::GenerativeModel> ToGenerativeModel(const v1::Model& model) {
   AUGUR_RETURN_IF_ERROR(ValidateModel(model));
-  auto source = ToSourceModel(model);
-  if (!source.ok()) return source.status();
+  AUGUR_ASSIGN_OR_RETURN(auto source, ToSourceModel(model));
   std::vector<reasoning::VariableRecoding> recodings;
   for (const auto& v : model.variables()) {
     if (v.preprocessing() == v1::PREPROCESSING_LEVELS) continue;
-    auto recoding = reasoning::Recoding::Create(
+    AUGUR_ASSIGN_OR_RETURN(auto recoding, reasoning::Recoding::Create(
         static_cast<int>(v.levels()), {v.inner_landmarks().begin(), v.inner_landmarks().end()},
-        v.lower_limit(), v.upper_limit());
-    if (!recoding.ok()) return recoding.status();
-    recodings.push_back({v.name(), *recoding});
+        v.lower_limit(), v.upper_limit()));
+    recodings.push_back({v.name(), recoding});
   }
   std::vector<reasoning::Mask> masks;
-  for (int column : source->output_columns())
+  for (int column : source.output_columns())
     for (const auto& entry : model.masks())
-      if (entry.output() == source->variable(column).name) {
-        auto mask = ToMask(*source, entry.mask().mask());
-        if (!mask.ok()) return mask.status();
-        masks.push_back(*mask);
+      if (entry.output() == source.variable(column).name) {
+        AUGUR_ASSIGN_OR_RETURN(auto mask, ToMask(source, entry.mask().mask()));
+        masks.push_back(mask);
       }
-  return reasoning::GenerativeModel::Create(*source, model.sampling_interval_s(),
+  return reasoning::GenerativeModel::Create(source, model.sampling_interval_s(),
                                             std::move(recodings), std::move(masks));
 }
 

@@ -128,39 +128,34 @@ static_assert(std::size(kMigrations) == kCurrentVersion);
 }  // namespace
 
 Result<int> CheckVersion(sqlite::Database& db) {
-  auto version = db.QueryInt("PRAGMA user_version");
-  if (!version.ok()) return version.status();
-  if (*version > kCurrentVersion)
+  AUGUR_ASSIGN_OR_RETURN(auto version, db.QueryInt("PRAGMA user_version"));
+  if (version > kCurrentVersion)
     return Status::FailedPrecondition(
-        "'" + db.path() + "' is a library of schema version " + std::to_string(*version) +
+        "'" + db.path() + "' is a library of schema version " + std::to_string(version) +
         ", newer than this Augur understands (" + std::to_string(kCurrentVersion) +
         "); use a newer augur-library. The file was not changed.");
-  if (*version < 0)
+  if (version < 0)
     return Status::DataLoss("'" + db.path() + "' has an invalid schema version");
-  if (*version == 0) {
-    auto tables = db.QueryInt("SELECT count(*) FROM sqlite_schema");
-    if (!tables.ok()) return tables.status();
-    if (*tables > 0)
+  if (version == 0) {
+    AUGUR_ASSIGN_OR_RETURN(auto tables, db.QueryInt("SELECT count(*) FROM sqlite_schema"));
+    if (tables > 0)
       return Status::FailedPrecondition("'" + db.path() + "' is an SQLite database but not an "
                                         "Augur library; it was not changed");
   }
-  return static_cast<int>(*version);
+  return static_cast<int>(version);
 }
 
 Status MigrateTo(sqlite::Database& db, int target) {
-  auto current = CheckVersion(db);
-  if (!current.ok()) return current.status();
-  for (int version = *current; version < target; ++version) {
-    auto transaction = sqlite::Transaction::BeginImmediate(db);
-    if (!transaction.ok()) return transaction.status();
+  AUGUR_ASSIGN_OR_RETURN(auto current, CheckVersion(db));
+  for (int version = current; version < target; ++version) {
+    AUGUR_ASSIGN_OR_RETURN(auto transaction, sqlite::Transaction::BeginImmediate(db));
     // Re-read inside the write lock: another process may have migrated meanwhile.
-    auto now = CheckVersion(db);
-    if (!now.ok()) return now.status();
-    if (*now > version) continue;
+    AUGUR_ASSIGN_OR_RETURN(auto now, CheckVersion(db));
+    if (now > version) continue;
     AUGUR_RETURN_IF_ERROR(db.Exec(kMigrations[version]).WithContext(
         "migrating '" + db.path() + "' to schema version " + std::to_string(version + 1)));
     AUGUR_RETURN_IF_ERROR(db.Exec("PRAGMA user_version = " + std::to_string(version + 1)));
-    AUGUR_RETURN_IF_ERROR(transaction->Commit());
+    AUGUR_RETURN_IF_ERROR(transaction.Commit());
   }
   return Status::Ok();
 }

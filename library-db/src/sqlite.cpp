@@ -65,9 +65,8 @@ Result<bool> Statement::Step() {
 
 Status Statement::Run() {
   for (;;) {
-    auto row = Step();
-    if (!row.ok()) return row.status();
-    if (!*row) return Status::Ok();
+    AUGUR_ASSIGN_OR_RETURN(auto row, Step());
+    if (!row) return Status::Ok();
   }
 }
 
@@ -136,21 +135,17 @@ Result<Statement> Database::Prepare(std::string_view sql) {
 }
 
 Result<std::int64_t> Database::QueryInt(std::string_view sql) {
-  auto statement = Prepare(sql);
-  if (!statement.ok()) return statement.status();
-  auto row = statement->Step();
-  if (!row.ok()) return row.status();
-  if (!*row) return Status::Internal("'" + std::string(sql) + "' returned no row");
-  return statement->Int(0);
+  AUGUR_ASSIGN_OR_RETURN(auto statement, Prepare(sql));
+  AUGUR_ASSIGN_OR_RETURN(auto row, statement.Step());
+  if (!row) return Status::Internal("'" + std::string(sql) + "' returned no row");
+  return statement.Int(0);
 }
 
 Status Database::CheckSound() {
-  auto check = Prepare("PRAGMA quick_check(1)");
-  if (!check.ok()) return check.status();
-  auto row = check->Step();
-  if (!row.ok()) return row.status();
-  if (!*row || check->Text(0) == "ok") return Status::Ok();
-  std::string problem = check->Text(0);
+  AUGUR_ASSIGN_OR_RETURN(auto check, Prepare("PRAGMA quick_check(1)"));
+  AUGUR_ASSIGN_OR_RETURN(auto row, check.Step());
+  if (!row || check.Text(0) == "ok") return Status::Ok();
+  std::string problem = check.Text(0);
   std::replace(problem.begin(), problem.end(), '\n', ' ');  // "*** in database main ***\nOn tree page 16 ..."
   return Status::DataLoss("the library '" + path_ + "' is damaged (SQLite's quick_check: " + problem +
                           "): it takes no changes until it is repaired; augur-library verify says how");

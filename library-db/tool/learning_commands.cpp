@@ -35,12 +35,11 @@ Result<double> Number(const cli::Arguments& args, const char* option, double fal
 }
 
 Result<int> Integer(const cli::Arguments& args, const char* option, int fallback, int low, int high) {
-  auto value = Number(args, option, fallback);
-  if (!value.ok()) return value.status();
-  if (*value != std::floor(*value) || *value < low || *value > high)
+  AUGUR_ASSIGN_OR_RETURN(auto value, Number(args, option, fallback));
+  if (value != std::floor(value) || value < low || value > high)
     return Status::InvalidArgument(std::string("--") + option + " must be an integer in " +
                                    std::to_string(low) + ".." + std::to_string(high));
-  return static_cast<int>(*value);
+  return static_cast<int>(value);
 }
 
 // The analysis options shared by analyze and learn.

@@ -92,10 +92,9 @@ Result<Library> OpenLibrary(const cli::Arguments& args, bool create) {
 }
 
 Status WriteLibrary(const cli::Arguments& args, const std::function<Status(Library&)>& write) {
-  auto library = OpenLibrary(args, /*create=*/true);
-  if (!library.ok()) return library.status();
-  if (Status s = write(*library); !s.ok()) {
-    Library::Discard(std::move(library).value());
+  AUGUR_ASSIGN_OR_RETURN(auto library, OpenLibrary(args, /*create=*/true));
+  if (Status s = write(library); !s.ok()) {
+    Library::Discard(std::move(library));
     return s;
   }
   return Status::Ok();

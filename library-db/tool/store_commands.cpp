@@ -241,9 +241,8 @@ Result<v1::Rule> RuleFromArguments(const cli::Arguments& args) {
   v1::Rule rule;
   rule.set_name(args.positional()[1]);
   if (auto order = args.Value("order")) {
-    auto value = ParseInt(*order, "--order");
-    if (!value.ok()) return value.status();
-    rule.set_order(*value);
+    AUGUR_ASSIGN_OR_RETURN(auto value, ParseInt(*order, "--order"));
+    rule.set_order(value);
   }
   rule.set_reason(args.Value("reason").value_or(""));
   for (const auto& when : args.Values("when")) AUGUR_RETURN_IF_ERROR(ParseCondition(when, *rule.add_conditions()));
@@ -256,10 +255,9 @@ Result<v1::Rule> RuleFromArguments(const cli::Arguments& args) {
   if (effect == "exclude") rule.mutable_effect()->set_exclude(true);
   else if (effect == "first") rule.mutable_effect()->set_try_first(true);
   else if (effect.starts_with("raise:") || effect.starts_with("lower:")) {
-    auto amount = ParseInt(effect.substr(6), "--effect");
-    if (!amount.ok()) return amount.status();
-    if (effect[0] == 'r') rule.mutable_effect()->set_raise(*amount);
-    else rule.mutable_effect()->set_lower(*amount);
+    AUGUR_ASSIGN_OR_RETURN(auto amount, ParseInt(effect.substr(6), "--effect"));
+    if (effect[0] == 'r') rule.mutable_effect()->set_raise(amount);
+    else rule.mutable_effect()->set_lower(amount);
   } else {
     return Status::InvalidArgument("--effect must be raise:N, lower:N, exclude or first");
   }

@@ -85,9 +85,8 @@ Result<AircraftParameters> LoadAircraft(std::string_view name_or_path) {
   const bool is_path = name_or_path.find('/') != std::string_view::npos ||
                        name_or_path.ends_with(".params");
   if (!is_path) {
-    auto text = ShippedAircraftText(name_or_path);
-    if (!text.ok()) return text.status();
-    return ParseAircraft(*text, name_or_path);
+    AUGUR_ASSIGN_OR_RETURN(auto text, ShippedAircraftText(name_or_path));
+    return ParseAircraft(text, name_or_path);
   }
   const std::string path(name_or_path);
   std::error_code error;

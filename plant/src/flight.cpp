@@ -92,11 +92,10 @@ Result<Flight> Flight::Start(const Scenario& scenario) {
   const FlightSettings& s = scenario.settings;
   ControlReferences refs{s.elevator_trim_rad, s.thrust_trim_lbf, s.pitch_trim_rad,
                          s.speed_trim_ft_s};
-  auto trim = Trim(nominal, s, refs);
-  if (!trim.ok()) return trim.status();
+  AUGUR_ASSIGN_OR_RETURN(auto trim, Trim(nominal, s, refs));
 
   Flight flight(scenario, AircraftModel(nominal));
-  flight.trim_ = std::move(trim).value();
+  flight.trim_ = std::move(trim);
   flight.refs_ = refs;
   flight.state_ = InitialState(nominal);
   flight.RunInstant();
@@ -194,14 +193,13 @@ Status Flight::Advance() {
 }
 
 Result<std::vector<Record>> Simulate(const Scenario& scenario) {
-  auto flight = Flight::Start(scenario);
-  if (!flight.ok()) return flight.status();
+  AUGUR_ASSIGN_OR_RETURN(auto flight, Flight::Start(scenario));
   std::vector<Record> records;
-  records.reserve(static_cast<std::size_t>(flight->last_instant()) + 1);
-  records.push_back(flight->record());
-  while (!flight->finished()) {
-    AUGUR_RETURN_IF_ERROR(flight->Advance());
-    records.push_back(flight->record());
+  records.reserve(static_cast<std::size_t>(flight.last_instant()) + 1);
+  records.push_back(flight.record());
+  while (!flight.finished()) {
+    AUGUR_RETURN_IF_ERROR(flight.Advance());
+    records.push_back(flight.record());
   }
   return records;
 }

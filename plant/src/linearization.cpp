@@ -68,11 +68,10 @@ Result<OperatingPoint> SettleAfterAccident(const Scenario& scenario) {
   settle.settings.accident_time_s = 0.0;
   settle.settings.communication_interval_s = 1.0;
   settle.settings.duration_s = kSettleDuration_s;
-  auto flight = Flight::Start(settle);
-  if (!flight.ok()) return flight.status();
-  while (!flight->finished()) AUGUR_RETURN_IF_ERROR(flight->Advance());
+  AUGUR_ASSIGN_OR_RETURN(auto flight, Flight::Start(settle));
+  while (!flight.finished()) AUGUR_RETURN_IF_ERROR(flight.Advance());
 
-  OperatingPoint point{flight->model(), flight->references(), flight->state()};
+  OperatingPoint point{flight.model(), flight.references(), flight.state()};
   for (int i = 0; i < kNewtonIterations; ++i) {
     const Eigen::Vector4d f = RatesOf(point.model, point.references, point.state);
     if (f.cwiseAbs().maxCoeff() < kEquilibriumTolerance) return point;

@@ -124,31 +124,27 @@ Result<PublishSettings> PublishSettingsFromArguments(const cli::Arguments& args)
   PublishSettings settings;
   if (!args.Has("fleet")) {
     PublishedAircraft aircraft;
-    auto named = ScenarioFromArguments(args);
-    if (!named.ok()) return named.status();
-    aircraft.named = std::move(*named);
-    auto id = publishing::IntegerOption(args, "aircraft-id", aircraft.aircraft_id,
+    AUGUR_ASSIGN_OR_RETURN(auto named, ScenarioFromArguments(args));
+    aircraft.named = std::move(named);
+    AUGUR_ASSIGN_OR_RETURN(auto id, publishing::IntegerOption(args, "aircraft-id", aircraft.aircraft_id,
                                         std::numeric_limits<std::int32_t>::min(),
-                                        std::numeric_limits<std::int32_t>::max());
-    if (!id.ok()) return id.status();
-    aircraft.aircraft_id = static_cast<std::int32_t>(*id);
+                                        std::numeric_limits<std::int32_t>::max()));
+    aircraft.aircraft_id = static_cast<std::int32_t>(id);
     settings.fleet.push_back(std::move(aircraft));
   } else {
     if (args.Has("aircraft-id"))
       return Status::InvalidArgument("--aircraft-id and --fleet exclude each other: give each aircraft's id in its --fleet entry");
     std::set<std::int32_t> ids;
     for (const auto& text : args.Values("fleet")) {
-      auto aircraft = FleetEntry(args, text);
-      if (!aircraft.ok()) return aircraft.status();
-      if (!ids.insert(aircraft->aircraft_id).second)
-        return Status::InvalidArgument(aircraft->entry + ": aircraft " + std::to_string(aircraft->aircraft_id) +
+      AUGUR_ASSIGN_OR_RETURN(auto aircraft, FleetEntry(args, text));
+      if (!ids.insert(aircraft.aircraft_id).second)
+        return Status::InvalidArgument(aircraft.entry + ": aircraft " + std::to_string(aircraft.aircraft_id) +
                                        " is already in the fleet");
-      settings.fleet.push_back(std::move(*aircraft));
+      settings.fleet.push_back(std::move(aircraft));
     }
   }
-  auto feed = publishing::FeedSettingsFromArguments(args);
-  if (!feed.ok()) return feed.status();
-  settings.feed = std::move(*feed);
+  AUGUR_ASSIGN_OR_RETURN(auto feed, publishing::FeedSettingsFromArguments(args));
+  settings.feed = std::move(feed);
   // The flight's times are k·CINT up to TMX: the service must take them all.
   for (const auto& aircraft : settings.fleet) {
     const FlightSettings& flight = aircraft.named.scenario.settings;
@@ -170,8 +166,7 @@ Status Publish(const PublishSettings& settings, std::ostream& log) {
     if (!flight.ok()) return flight.status().WithContext(aircraft.Name());
     fleet.push_back({&aircraft, std::move(*flight)});
   }
-  auto feed = Feed::Open(settings.feed);
-  if (!feed.ok()) return feed.status();
+  AUGUR_ASSIGN_OR_RETURN(auto feed, Feed::Open(settings.feed));
 
   std::int64_t written = 0;
   std::optional<double> next_progress_s;
@@ -184,9 +179,8 @@ Status Publish(const PublishSettings& settings, std::ostream& log) {
       if (!f.landed && (next == nullptr || f.flight.record().t_s < next->flight.record().t_s)) next = &f;
     if (next == nullptr) break;
     const Record& record = next->flight.record();
-    auto sent = feed->Send(ToTelemetry(record, next->aircraft->aircraft_id));
-    if (!sent.ok()) return sent.status();
-    if (*sent == WaitOutcome::kStopped) break;
+    AUGUR_ASSIGN_OR_RETURN(auto sent, feed.Send(ToTelemetry(record, next->aircraft->aircraft_id)));
+    if (sent == WaitOutcome::kStopped) break;
     if (next->written++ == 0) next->first_s = record.t_s;
     next->last_s = record.t_s;
     ++written;
@@ -205,8 +199,8 @@ Status Publish(const PublishSettings& settings, std::ostream& log) {
 
   // The participant (and with it the writer) lives on until the readers have the last
   // samples, or the linger is over.
-  const Status linger_status = feed->Finish();
-  if (feed->stopped()) log << "augur-plant publish: stopped by " << feed->StoppedBy() << "\n";
+  const Status linger_status = feed.Finish();
+  if (feed.stopped()) log << "augur-plant publish: stopped by " << feed.StoppedBy() << "\n";
   for (const auto& f : fleet) {
     log << "augur-plant publish: aircraft " << f.aircraft->aircraft_id << ", " << f.written << " samples, ";
     if (f.written > 0) log << FormatNumber(f.first_s) << ".." << FormatNumber(f.last_s) << " s, ";

@@ -40,9 +40,8 @@ Result<Forecaster> Forecaster::Create(const SourceModel& model, std::vector<Mask
       return Status::FailedPrecondition("the past has " + std::to_string(past.rows()) +
                                         " rows; a mask of depth " +
                                         std::to_string(masks[k].depth()) + " needs more");
-    auto table = BehaviourTable::Build(masks[k], past);
-    if (!table.ok()) return table.status();
-    tables.push_back(std::move(*table));
+    AUGUR_ASSIGN_OR_RETURN(auto table, BehaviourTable::Build(masks[k], past));
+    tables.push_back(std::move(table));
   }
   return Forecaster(model, std::move(tables), std::move(past), seed);
 }
@@ -77,16 +76,15 @@ Result<std::vector<OutputForecast>> Forecaster::Forecast(std::span<const int> ro
   for (std::size_t k = 0; k < tables_.size(); ++k) {
     const auto& table = tables_[k];
     const int column = table.mask().output().column;
-    auto state = table.InputStateFor(past_, row);
-    if (!state.ok()) return state.status();
-    const std::uint32_t seen = table.InputCount(*state);
+    AUGUR_ASSIGN_OR_RETURN(auto state, table.InputStateFor(past_, row));
+    const std::uint32_t seen = table.InputCount(state);
     if (seen == 0) {
       const int n = output_levels_[k];
       const double u = static_cast<double>(NextRandom() >> 11) * 0x1.0p-53;
       out.push_back({column, 1 + std::min(n - 1, static_cast<int>(u * n)), 1.0 / n, true});
       continue;
     }
-    const auto counts = table.OutputCounts(*state);
+    const auto counts = table.OutputCounts(state);
     // max_element returns the first maximum: ties go to the lowest level.
     const auto best = std::max_element(counts.begin(), counts.end());
     out.push_back({column, static_cast<int>(best - counts.begin()),
@@ -103,9 +101,8 @@ Status Forecaster::AppendRow(std::span<const int> row) {
 
 Result<EnnustusStep> Forecaster::Ennustus(std::span<const int> measured_row) {
   AUGUR_RETURN_IF_ERROR(CheckRow(measured_row, /*outputs_too=*/true));
-  auto forecasts = Forecast(measured_row);
-  if (!forecasts.ok()) return forecasts.status();
-  EnnustusStep step{std::move(*forecasts), {}, {}};
+  AUGUR_ASSIGN_OR_RETURN(auto forecasts, Forecast(measured_row));
+  EnnustusStep step{std::move(forecasts), {}, {}};
   step.error.reserve(step.forecasts.size());
   step.saturation.reserve(step.forecasts.size());
   for (std::size_t k = 0; k < step.forecasts.size(); ++k) {
@@ -119,10 +116,9 @@ Result<EnnustusStep> Forecaster::Ennustus(std::span<const int> measured_row) {
 }
 
 Result<std::vector<OutputForecast>> Forecaster::Frc(std::span<const int> input_row) {
-  auto forecasts = Forecast(input_row);
-  if (!forecasts.ok()) return forecasts.status();
+  AUGUR_ASSIGN_OR_RETURN(auto forecasts, Forecast(input_row));
   std::copy(input_row.begin(), input_row.end(), scratch_row_.begin());
-  for (const auto& f : *forecasts) scratch_row_[f.column] = f.level;
+  for (const auto& f : forecasts) scratch_row_[f.column] = f.level;
   AUGUR_RETURN_IF_ERROR(AppendRow(scratch_row_));
   return forecasts;
 }
@@ -137,8 +133,7 @@ Result<ForecastRun> Run(Mode mode, const SourceModel& model, const QualitativeSe
   if (future.columns() != model.size())
     return Status::InvalidArgument("the future has " + std::to_string(future.columns()) +
                                    " columns, the source model " + std::to_string(model.size()));
-  auto forecaster = Forecaster::Create(model, std::move(masks), past, seed);
-  if (!forecaster.ok()) return forecaster.status();
+  AUGUR_ASSIGN_OR_RETURN(auto forecaster, Forecaster::Create(model, std::move(masks), past, seed));
   const auto outputs = model.output_columns();
   const int n = future.rows(), m = static_cast<int>(outputs.size());
   ForecastRun run{Eigen::MatrixXi::Zero(n, m), Eigen::MatrixXd::Zero(n, m),
@@ -149,7 +144,7 @@ Result<ForecastRun> Run(Mode mode, const SourceModel& model, const QualitativeSe
     for (int c = 0; c < model.size(); ++c) row[c] = future.at(i, c);
     std::vector<OutputForecast> forecasts;
     if (mode == Mode::kEnnustus) {
-      auto step = forecaster->Ennustus(row);
+      auto step = forecaster.Ennustus(row);
       if (!step.ok()) return step.status().WithContext("future row " + std::to_string(i));
       for (int k = 0; k < m; ++k) {
         run.error(i, k) = step->error[k];
@@ -157,7 +152,7 @@ Result<ForecastRun> Run(Mode mode, const SourceModel& model, const QualitativeSe
       }
       forecasts = std::move(step->forecasts);
     } else {
-      auto step = forecaster->Frc(row);
+      auto step = forecaster.Frc(row);
       if (!step.ok()) return step.status().WithContext("future row " + std::to_string(i));
       forecasts = std::move(*step);
     }

@@ -33,9 +33,8 @@ Result<GenerativeModel> GenerativeModel::Create(SourceModel model, double sampli
   std::vector<Mask> validated;
   for (const auto& mask : masks) {
     // Revalidated against this model: a mask made for another source model may differ.
-    auto again = Mask::Create(model, mask.matrix());
-    if (!again.ok()) return again.status();
-    validated.push_back(std::move(*again));
+    AUGUR_ASSIGN_OR_RETURN(auto again, Mask::Create(model, mask.matrix()));
+    validated.push_back(std::move(again));
   }
   std::sort(validated.begin(), validated.end(),
             [](const Mask& a, const Mask& b) { return a.output().column < b.output().column; });

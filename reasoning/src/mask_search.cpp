@@ -404,9 +404,8 @@ Result<std::vector<MaskCandidate>> OmhisCandidates(const SourceModel& model, int
     for (int c = 0; c < model.size(); ++c)
       if (model.is_output(c)) m(depth, c) = 0;
     m(depth, output) = 1;
-    auto candidate = MaskCandidate::Create(model, m);
-    if (!candidate.ok()) return candidate.status();
-    out.push_back(std::move(*candidate));
+    AUGUR_ASSIGN_OR_RETURN(auto candidate, MaskCandidate::Create(model, m));
+    out.push_back(std::move(candidate));
   }
   return out;
 }
@@ -424,9 +423,8 @@ std::int64_t MasksInSearch(const MaskCandidate& candidate, int max_complexity) {
 Result<MaskSearchResult> SearchOptimalMask(const SourceModel& model, const QualitativeSeries& series,
                                            const MaskCandidate& candidate,
                                            const SearchOptions& options) {
-  auto results = SearchOptimalMasks(model, series, std::span<const MaskCandidate>(&candidate, 1), options);
-  if (!results.ok()) return results.status();
-  return std::move(results->front());
+  AUGUR_ASSIGN_OR_RETURN(auto results, SearchOptimalMasks(model, series, std::span<const MaskCandidate>(&candidate, 1), options));
+  return std::move(results.front());
 }
 
 Result<std::vector<MaskSearchResult>> SearchOptimalMasks(const SourceModel& model,
@@ -494,20 +492,17 @@ Result<std::vector<MaskSearchResult>> SearchOptimalMasks(const SourceModel& mode
   for (std::size_t c = 0; c < candidates.size(); ++c) {
     Ranking total = rankings[0][c];
     for (int w = 1; w < workers; ++w) total.Merge(rankings[w][c]);
-    auto optimum = ToRanked(model, candidates[c], total.best);
-    if (!optimum.ok()) return optimum.status();
-    MaskSearchResult result{std::move(*optimum), std::nullopt, {}, total.masks,
+    AUGUR_ASSIGN_OR_RETURN(auto optimum, ToRanked(model, candidates[c], total.best));
+    MaskSearchResult result{std::move(optimum), std::nullopt, {}, total.masks,
                             total.masks * problems[c].windows, std::nullopt};
     if (total.second.valid()) {
-      auto second = ToRanked(model, candidates[c], total.second);
-      if (!second.ok()) return second.status();
-      result.runner_up = std::move(*second);
+      AUGUR_ASSIGN_OR_RETURN(auto second, ToRanked(model, candidates[c], total.second));
+      result.runner_up = std::move(second);
     }
     for (std::size_t k = 1; k < total.per_complexity.size(); ++k) {
       if (!total.per_complexity[k].valid()) continue;
-      auto best = ToRanked(model, candidates[c], total.per_complexity[k]);
-      if (!best.ok()) return best.status();
-      result.history.push_back(std::move(*best));
+      AUGUR_ASSIGN_OR_RETURN(auto best, ToRanked(model, candidates[c], total.per_complexity[k]));
+      result.history.push_back(std::move(best));
     }
     // Eq. 4.1 for the most complex masks: the output and the inputs with most levels.
     std::vector<int> levels{problems[c].output_levels};

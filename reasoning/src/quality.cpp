@@ -59,19 +59,18 @@ Result<MaskQuality> EvaluateMask(const Mask& mask, const QualitativeSeries& seri
   if (candidate_rows < mask.rows())
     return Status::InvalidArgument("the candidate has " + std::to_string(candidate_rows) +
                                    " rows, fewer than the mask's " + std::to_string(mask.rows()));
-  auto table = BehaviourTable::Build(mask, series);
-  if (!table.ok()) return table.status();
-  if (table->windows() == 0)
+  AUGUR_ASSIGN_OR_RETURN(auto table, BehaviourTable::Build(mask, series));
+  if (table.windows() == 0)
     return Status::InvalidArgument("the series of " + std::to_string(series.rows()) +
                                    " rows is too short for a mask of depth " +
                                    std::to_string(mask.depth()));
   double legal = 1.0;
   for (const auto& cell : mask.inputs()) legal *= series.levels(cell.column);
   std::vector<std::uint32_t> input_counts;
-  for (std::size_t s = 0; s < table->input_states(); ++s)
-    input_counts.push_back(table->InputCount(static_cast<BehaviourTable::InputState>(s)));
+  for (std::size_t s = 0; s < table.input_states(); ++s)
+    input_counts.push_back(table.InputCount(static_cast<BehaviourTable::InputState>(s)));
   const MaskShape shape{series.columns(), mask.complexity(), mask.active_rows(), candidate_rows};
-  return QualityOf(measure, shape, MaskEntropy(*table), series.levels(mask.output().column),
+  return QualityOf(measure, shape, MaskEntropy(table), series.levels(mask.output().column),
                    ObservationRatio(input_counts, legal));
 }
 

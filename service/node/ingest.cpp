@@ -34,13 +34,11 @@ Result<Ingest> Ingest::Create(dds_entity_t participant, const ServiceConfig& con
   for (const auto& name : config.partitions()) partitions.push_back(name.c_str());
   if (!partitions.empty())
     dds_qset_partition(subscriber_qos.qos, static_cast<std::uint32_t>(partitions.size()), partitions.data());
-  auto subscriber = DdsEntity(dds_create_subscriber(participant, subscriber_qos.qos, nullptr), "creating the subscriber");
-  if (!subscriber.ok()) return subscriber.status();
+  AUGUR_ASSIGN_OR_RETURN(auto subscriber, DdsEntity(dds_create_subscriber(participant, subscriber_qos.qos, nullptr), "creating the subscriber"));
   DdsQos topic_qos{augur_wire_telemetry_qos()};
-  auto telemetry = DdsEntity(dds_create_topic(participant, &augur_wire_Telemetry_desc, AUGUR_WIRE_TELEMETRY_TOPIC,
+  AUGUR_ASSIGN_OR_RETURN(auto telemetry, DdsEntity(dds_create_topic(participant, &augur_wire_Telemetry_desc, AUGUR_WIRE_TELEMETRY_TOPIC,
                                               topic_qos.qos, nullptr),
-                             std::string("creating topic ") + AUGUR_WIRE_TELEMETRY_TOPIC);
-  if (!telemetry.ok()) return telemetry.status();
+                             std::string("creating topic ") + AUGUR_WIRE_TELEMETRY_TOPIC));
   DdsQos reader_qos{augur_wire_telemetry_qos()};
   dds_qset_deadline(reader_qos.qos, static_cast<dds_duration_t>(config.stale_after_s() * 1e9));
   // KEEP_ALL with room for one writer history per aircraft: when the ingest thread falls
@@ -50,24 +48,22 @@ Result<Ingest> Ingest::Create(dds_entity_t participant, const ServiceConfig& con
   // is not a matched policy: publishers are unaffected.
   dds_qset_history(reader_qos.qos, DDS_HISTORY_KEEP_ALL, 0);
   dds_qset_resource_limits(reader_qos.qos, DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED, AUGUR_WIRE_TELEMETRY_DEPTH);
-  auto reader = DdsEntity(dds_create_reader(*subscriber, *telemetry, reader_qos.qos, nullptr),
-                          "creating the Telemetry reader");
-  if (!reader.ok()) return reader.status();
+  AUGUR_ASSIGN_OR_RETURN(auto reader, DdsEntity(dds_create_reader(subscriber, telemetry, reader_qos.qos, nullptr),
+                          "creating the Telemetry reader"));
 
-  auto waitset = DdsEntity(dds_create_waitset(participant), "creating the waitset");
-  if (!waitset.ok()) return waitset.status();
-  auto condition = DdsEntity(dds_create_readcondition(*reader, DDS_ANY_STATE), "creating the read condition");
+  AUGUR_ASSIGN_OR_RETURN(auto waitset, DdsEntity(dds_create_waitset(participant), "creating the waitset"));
+  auto condition = DdsEntity(dds_create_readcondition(reader, DDS_ANY_STATE), "creating the read condition");
   auto guard = DdsEntity(dds_create_guardcondition(participant), "creating the stop guard");
   if (!condition.ok()) return condition.status();
   if (!guard.ok()) return guard.status();
-  if (dds_return_t rc = dds_set_status_mask(*reader, DDS_REQUESTED_DEADLINE_MISSED_STATUS); rc < 0)
+  if (dds_return_t rc = dds_set_status_mask(reader, DDS_REQUESTED_DEADLINE_MISSED_STATUS); rc < 0)
     return DdsError("setting the reader's status mask", rc);
   // Each attached with itself as its value: Turn finds the reader among the triggered.
-  for (auto [entity, what] : {std::pair{*reader, "the reader's deadline status"},
+  for (auto [entity, what] : {std::pair{reader, "the reader's deadline status"},
                               std::pair{*condition, "the read condition"}, std::pair{*guard, "the stop guard"}})
-    if (dds_return_t rc = dds_waitset_attach(*waitset, entity, entity); rc < 0)
+    if (dds_return_t rc = dds_waitset_attach(waitset, entity, entity); rc < 0)
       return DdsError(std::string("attaching ") + what + " to the waitset", rc);
-  return Ingest(*reader, *guard, *waitset, errors);
+  return Ingest(reader, *guard, waitset, errors);
 }
 
 void Ingest::Stop() const { dds_set_guardcondition(stop_guard_, true); }

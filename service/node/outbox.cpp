@@ -14,16 +14,14 @@ namespace augur::service::node {
 
 Result<Outbox> Outbox::Create(dds_entity_t participant, std::int32_t service_id, DecisionMode mode,
                               ServiceErrors& errors) {
-  auto publisher = DdsEntity(dds_create_publisher(participant, nullptr, nullptr), "creating the publisher");
-  if (!publisher.ok()) return publisher.status();
+  AUGUR_ASSIGN_OR_RETURN(auto publisher, DdsEntity(dds_create_publisher(participant, nullptr, nullptr), "creating the publisher"));
   const auto writer = [&](const dds_topic_descriptor_t* type, const char* name,
                           dds_qos_t* (*qos_of)()) -> Result<dds_entity_t> {
     DdsQos topic_qos{qos_of()};
-    auto topic = DdsEntity(dds_create_topic(participant, type, name, topic_qos.qos, nullptr),
-                           std::string("creating topic ") + name);
-    if (!topic.ok()) return topic.status();
+    AUGUR_ASSIGN_OR_RETURN(auto topic, DdsEntity(dds_create_topic(participant, type, name, topic_qos.qos, nullptr),
+                           std::string("creating topic ") + name));
     DdsQos qos{qos_of()};
-    return DdsEntity(dds_create_writer(*publisher, *topic, qos.qos, nullptr), std::string("creating the writer of ") + name);
+    return DdsEntity(dds_create_writer(publisher, topic, qos.qos, nullptr), std::string("creating the writer of ") + name);
   };
   Writers writers{};
   for (auto [entity, type, name, qos_of] :
@@ -34,9 +32,8 @@ Result<Outbox> Outbox::Create(dds_entity_t participant, std::int32_t service_id,
                    &augur_wire_monitor_status_qos},
         std::tuple{&writers.health, &augur_wire_ServiceHealth_desc, AUGUR_WIRE_SERVICE_HEALTH_TOPIC,
                    &augur_wire_service_health_qos}}) {
-    auto w = writer(type, name, qos_of);
-    if (!w.ok()) return w.status();
-    *entity = *w;
+    AUGUR_ASSIGN_OR_RETURN(auto w, writer(type, name, qos_of));
+    *entity = w;
   }
   return Outbox(writers, service_id, mode, errors);
 }

@@ -167,11 +167,10 @@ Result<ServiceConfig> LoadServiceConfig(const ConfigSources& sources) {
   const auto* descriptor = ServiceConfig::descriptor();
   std::map<std::string, std::string> origin;  // field -> the source that set it last
   if (sources.file) {
-    auto file = ReadConfigFile(*sources.file);
-    if (!file.ok()) return file.status();
-    Overlay(config, *file);
+    AUGUR_ASSIGN_OR_RETURN(auto file, ReadConfigFile(*sources.file));
+    Overlay(config, file);
     std::vector<const FieldDescriptor*> set;
-    file->GetReflection()->ListFields(*file, &set);
+    file.GetReflection()->ListFields(file, &set);
     for (const FieldDescriptor* field : set) origin[field->name()] = *sources.file;
   }
   const auto layer = [&](auto values_of) -> Status {

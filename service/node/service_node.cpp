@@ -80,17 +80,14 @@ struct ServiceNode::Impl {
 };
 
 Status ServiceNode::Impl::CreateEntities() {
-  auto p = DdsEntity(dds_create_participant(static_cast<dds_domainid_t>(config.domain()), nullptr, nullptr),
+  AUGUR_ASSIGN_OR_RETURN(auto p, DdsEntity(dds_create_participant(static_cast<dds_domainid_t>(config.domain()), nullptr, nullptr),
                      "creating the DDS participant on domain " + std::to_string(config.domain()) +
-                         " (is CYCLONEDDS_URI a valid configuration?)");
-  if (!p.ok()) return p.status();
-  participant = *p;
-  auto in = Ingest::Create(participant, config, errors);
-  if (!in.ok()) return in.status();
-  ingest.emplace(std::move(in).value());
-  auto out = Outbox::Create(participant, config.service_id(), mode, errors);
-  if (!out.ok()) return out.status();
-  outbox.emplace(std::move(out).value());
+                         " (is CYCLONEDDS_URI a valid configuration?)"));
+  participant = p;
+  AUGUR_ASSIGN_OR_RETURN(auto in, Ingest::Create(participant, config, errors));
+  ingest.emplace(std::move(in));
+  AUGUR_ASSIGN_OR_RETURN(auto out, Outbox::Create(participant, config.service_id(), mode, errors));
+  outbox.emplace(std::move(out));
   return Status::Ok();
 }
 
@@ -137,23 +134,22 @@ void ServiceNode::Impl::PollLibrary() {
 }
 
 Result<std::unique_ptr<ServiceNode>> ServiceNode::Create(const ServiceConfig& config) {
-  auto monitor = MonitorConfigFrom(config);
-  if (!monitor.ok()) return monitor.status();
+  AUGUR_ASSIGN_OR_RETURN(auto monitor, MonitorConfigFrom(config));
   auto library = library::LibraryReader::Open(config.library());
   if (!library.ok()) return library.status().WithContext("opening the library " + config.library());
   const auto& snapshot = *library->snapshot();
   LogSkipped(snapshot);
-  if (const auto* refused = snapshot.FindSkipped(monitor->initial_model))
-    return Status::FailedPrecondition("initial_model " + monitor->initial_model + " is refused by the library " +
+  if (const auto* refused = snapshot.FindSkipped(monitor.initial_model))
+    return Status::FailedPrecondition("initial_model " + monitor.initial_model + " is refused by the library " +
                                       config.library() + ": " + refused->reason);
-  if (!snapshot.Find(monitor->initial_model)) {
+  if (!snapshot.Find(monitor.initial_model)) {
     std::string enabled;
     for (const auto& m : snapshot.models) enabled += (enabled.empty() ? "" : ", ") + m.stored.name();
-    return Status::NotFound("initial_model " + monitor->initial_model + " is not an enabled model of the library " +
+    return Status::NotFound("initial_model " + monitor.initial_model + " is not an enabled model of the library " +
                             config.library() + " (enabled: " + (enabled.empty() ? "none" : enabled) + ")");
   }
-  const DecisionMode mode = monitor->detector.mode;
-  FleetConfig fleet{std::move(monitor).value(), config.max_aircraft(), config.max_aircraft_rate_hz(),
+  const DecisionMode mode = monitor.detector.mode;
+  FleetConfig fleet{std::move(monitor), config.max_aircraft(), config.max_aircraft_rate_hz(),
                     config.stale_after_s(), config.forget_after_s(), config.max_new_aircraft_rate_hz(),
                     config.forget_unproven_after_s()};
   auto impl = std::make_unique<Impl>(config, mode, std::move(library).value(), std::move(fleet));
@@ -212,11 +208,10 @@ Status ServiceNode::Run() {
   auto next_status = now + kStatusSlice;
   auto next_poll = now + Seconds(s.config.library_poll_s());
   for (;;) {
-    auto turned = s.ingest->Turn(std::min({next_feed_check, next_status, next_poll}), s.fleet, *s.outbox);
-    if (!turned.ok()) return turned.status();
-    if (turned->stopped) break;
+    AUGUR_ASSIGN_OR_RETURN(auto turned, s.ingest->Turn(std::min({next_feed_check, next_status, next_poll}), s.fleet, *s.outbox));
+    if (turned.stopped) break;
     now = Clock::now();
-    if (turned->deadline_missed) next_feed_check = now;
+    if (turned.deadline_missed) next_feed_check = now;
     if (now >= next_feed_check) {
       s.outbox->Publish(s.fleet.CheckFeeds(now));
       next_feed_check = now + kFeedCheckPeriod;

@@ -117,22 +117,19 @@ Status AircraftMonitor::StartWatch(const std::string& model, std::span<const Tel
     return Status::NotFound("model '" + model + "' is not an enabled model of the library");
   DetectorConfig detector = config_.detector;
   if (adopted) detector.augur.warmup_rows = config_.adopted_warmup_rows;
-  auto watch = Detector::Create(*loaded, detector);
-  if (!watch.ok()) return watch.status();
-  auto resampler = GridResampler::Create(loaded->model.sampling_interval_s(),
-                                         std::max(config_.max_gap_s, loaded->model.sampling_interval_s()));
-  if (!resampler.ok()) return resampler.status();
-  watch_.emplace(std::move(watch).value());
+  AUGUR_ASSIGN_OR_RETURN(auto watch, Detector::Create(*loaded, detector));
+  AUGUR_ASSIGN_OR_RETURN(auto resampler, GridResampler::Create(loaded->model.sampling_interval_s(),
+                                         std::max(config_.max_gap_s, loaded->model.sampling_interval_s())));
+  watch_.emplace(std::move(watch));
   watch_library_ = library_;
-  resampler_.emplace(std::move(resampler).value());
+  resampler_.emplace(std::move(resampler));
   watch_model_ = model;
   state_ = MonitorState::kWarmingUp;
   operating_sum_ = {};
   operating_rows_ = 0;
   for (const auto& sample : history)
     for (const auto& row : resampler_->Push(sample)) {
-      auto step = watch_->Observe(row);
-      if (!step.ok()) return step.status();
+      AUGUR_ASSIGN_OR_RETURN(auto step, watch_->Observe(row));
     }
   if (!history.empty())
     Enter(watch_->warming_up() ? MonitorState::kWarmingUp : MonitorState::kNominal, history.back().time_s,
@@ -172,31 +169,30 @@ Status AircraftMonitor::Watch(const TelemetrySample& sample, std::vector<Monitor
 Status AircraftMonitor::Consult(double time_s, std::vector<MonitorEvent>& events) {
   const bool thesis = config_.detector.mode == DecisionMode::kThesis;
   last_consult_s_ = time_s;
-  auto result = thesis ? ConsultThesis(collected_, *library_, context_, config_.consultation)
-                       : ConsultAugur(collected_, *library_, context_, config_.consultation, config_.scoring, watched_);
-  if (!result.ok()) return result.status();
-  const bool final = result->recognised || result->complete;
+  AUGUR_ASSIGN_OR_RETURN(auto result, thesis ? ConsultThesis(collected_, *library_, context_, config_.consultation)
+                       : ConsultAugur(collected_, *library_, context_, config_.consultation, config_.scoring, watched_));
+  const bool final = result.recognised || result.complete;
   if (!final) {  // Augur: a provisional ranking; collecting goes on
-    const std::string best = result->ranked.empty() ? "none" : result->ranked.front().model;
-    events.push_back({MonitorEvent::Kind::kHypotheses, time_s, state_, {}, *result, {},
+    const std::string best = result.ranked.empty() ? "none" : result.ranked.front().model;
+    events.push_back({MonitorEvent::Kind::kHypotheses, time_s, state_, {}, result, {},
                       "provisional, " + std::to_string(collected_.size()) + " samples: " + best + " leads"});
     return Status::Ok();
   }
   Enter(MonitorState::kConsulting, time_s, "the library decides on " + std::to_string(collected_.size()) + " samples",
         events);
-  for (const auto& e : result->ranked)
+  for (const auto& e : result.ranked)
     if (e.verdict != Verdict::kNotTried) context_.outcomes[e.model] = ToLibraryVerdict(e.verdict);
-  MonitorEvent event{MonitorEvent::Kind::kHypotheses, time_s, state_, {}, *result, {},
-                     result->recognised ? "recognised " + *result->recognised : "no model accepted"};
+  MonitorEvent event{MonitorEvent::Kind::kHypotheses, time_s, state_, {}, result, {},
+                     result.recognised ? "recognised " + *result.recognised : "no model accepted"};
   events.push_back(std::move(event));
-  if (result->recognised) {
-    Enter(MonitorState::kRecognised, time_s, "adopting " + *result->recognised, events);
+  if (result.recognised) {
+    Enter(MonitorState::kRecognised, time_s, "adopting " + *result.recognised, events);
     const std::vector<TelemetrySample> history = std::move(collected_);
     collected_.clear();
     context_ = {};
-    if (Status started = StartWatch(*result->recognised, history, /*adopted=*/true, events); !started.ok()) {
+    if (Status started = StartWatch(*result.recognised, history, /*adopted=*/true, events); !started.ok()) {
       // Never left in a transient state: the aircraft is unrecognised, and collects again.
-      Enter(MonitorState::kUnrecognised, time_s, "cannot watch with " + *result->recognised + "; collecting again",
+      Enter(MonitorState::kUnrecognised, time_s, "cannot watch with " + *result.recognised + "; collecting again",
             events);
       return started;
     }

@@ -20,11 +20,10 @@ Result<std::optional<double>> ExcessSurprise(const library::LoadedModel& model, 
   double baseline = 0;
   int depth = 0;
   for (std::size_t i = 0; i < model.model.masks().size(); ++i) {
-    auto t = TransitionModel::Create(model, i, past, 0.0, floor);
-    if (!t.ok()) return t.status();
-    baseline += t->normal_surprise_bits();
-    depth = std::max(depth, t->depth());
-    masks.push_back(std::move(t).value());
+    AUGUR_ASSIGN_OR_RETURN(auto t, TransitionModel::Create(model, i, past, 0.0, floor));
+    baseline += t.normal_surprise_bits();
+    depth = std::max(depth, t.depth());
+    masks.push_back(std::move(t));
   }
   double bits = 0;
   int judged = 0;
@@ -33,9 +32,8 @@ Result<std::optional<double>> ExcessSurprise(const library::LoadedModel& model, 
     for (int c = 0; c < source.size(); ++c) row[static_cast<std::size_t>(c)] = series.at(r, c);
     if (past.rows() >= depth) {
       for (const auto& t : masks) {
-        auto state = t.StateFor(past, row);
-        if (!state.ok()) return state.status();
-        bits -= std::log2(t.PriorProbability(*state, row[static_cast<std::size_t>(t.output_column())]));
+        AUGUR_ASSIGN_OR_RETURN(auto state, t.StateFor(past, row));
+        bits -= std::log2(t.PriorProbability(state, row[static_cast<std::size_t>(t.output_column())]));
       }
       ++judged;
     }
@@ -106,10 +104,9 @@ Result<ModelEvidence> ScoreModel(const library::LoadedModel& model, std::span<co
                             const std::optional<OperatingPoint>& watched) {
   ModelEvidence evidence{model.stored.name(), 0, Verdict::kRejected, {}, 0, 0, {}, {}};
   std::vector<double> mean;
-  auto data = DataModel(model, collected, {scoring.min_rows, config.past_rows + config.future_rows}, config.max_gap_s,
-                        scoring.scale_excitation, evidence, &mean);
-  if (!data.ok()) return data.status();
-  if (!*data) return evidence;
+  AUGUR_ASSIGN_OR_RETURN(auto data, DataModel(model, collected, {scoring.min_rows, config.past_rows + config.future_rows}, config.max_gap_s,
+                        scoring.scale_excitation, evidence, &mean));
+  if (!data) return evidence;
   // A library learned before schema 3 lacks the figures the score is built on.
   const bool has_normal_counts = std::all_of(model.stored.masks().begin(), model.stored.masks().end(),
                                              [](const auto& m) { return m.normal_counts_size() > 0; });
@@ -118,15 +115,14 @@ Result<ModelEvidence> ScoreModel(const library::LoadedModel& model, std::span<co
   if (!has_normal_counts || !has_level_counts || model.stored.excitation().empty())
     evidence.reasons.push_back("learned without its normal flight's behaviour or level counts or its excitation: "
                                "the score is rougher; relearn the model (augur-library learn or bootstrap)");
-  auto excess = ExcessSurprise(model, **data, scoring.floor);
-  if (!excess.ok()) return excess.status();
-  if (!*excess) {
+  AUGUR_ASSIGN_OR_RETURN(auto excess, ExcessSurprise(model, *data, scoring.floor));
+  if (!excess) {
     evidence.verdict = Verdict::kNotTried;
     evidence.reasons.push_back("no row has the past its masks read");
     return evidence;
   }
-  evidence.excess_surprise_bits = **excess;
-  evidence.level_divergence_bits = LevelDivergence(model, **data, evidence);
+  evidence.excess_surprise_bits = *excess;
+  evidence.level_divergence_bits = LevelDivergence(model, *data, evidence);
   evidence.score_bits = evidence.excess_surprise_bits + scoring.level_weight * evidence.level_divergence_bits;
   char text[160];
   std::snprintf(text, sizeof text, "score %.2f bits/row over %d rows: surprise %+.2f over its normal flight, level divergence %.3f",

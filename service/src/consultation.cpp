@@ -26,32 +26,28 @@ Result<ModelEvidence> Try(const library::LoadedModel& model, std::span<const Tel
                           const ConsultationConfig& config) {
   ModelEvidence evidence{model.stored.name(), 0, Verdict::kRejected, {}, 0, 0, {}, {}};
   const int rows = config.past_rows + config.future_rows;
-  auto series = DataModel(model, collected, {rows, rows}, config.max_gap_s, /*scale_excitation=*/false, evidence);
-  if (!series.ok()) return series.status();
-  if (!*series) return evidence;
+  AUGUR_ASSIGN_OR_RETURN(auto series, DataModel(model, collected, {rows, rows}, config.max_gap_s, /*scale_excitation=*/false, evidence));
+  if (!series) return evidence;
   const auto& source = model.model.source_model();
-  auto past = (*series)->Slice(0, config.past_rows);
-  auto future = (*series)->Slice(config.past_rows, config.future_rows);
+  auto past = series->Slice(0, config.past_rows);
+  auto future = series->Slice(config.past_rows, config.future_rows);
   if (!past.ok()) return past.status();
   if (!future.ok()) return future.status();
   std::vector<reasoning::Mask> masks(model.model.masks().begin(), model.model.masks().end());
-  auto run = reasoning::Ennustus(source, *past, *future, std::move(masks), config.seed);
-  if (!run.ok()) return run.status();
-  auto alarms = reasoning::FilterAlarms(run->error, run->saturation);
-  if (!alarms.ok()) return alarms.status();
-  evidence.alarm_vector = reasoning::AlarmVector(*alarms);
+  AUGUR_ASSIGN_OR_RETURN(auto run, reasoning::Ennustus(source, *past, *future, std::move(masks), config.seed));
+  AUGUR_ASSIGN_OR_RETURN(auto alarms, reasoning::FilterAlarms(run.error, run.saturation));
+  evidence.alarm_vector = reasoning::AlarmVector(alarms);
   evidence.alarms = static_cast<int>(std::count(evidence.alarm_vector.begin(), evidence.alarm_vector.end(), 1));
-  evidence.error_sum = run->error.cwiseAbs().sum();
-  auto checks = reasoning::CheckOutputs(source, **series, run->guessed,
-                                        {config.max_saturated_share, config.max_central_share});
-  if (!checks.ok()) return checks.status();
+  evidence.error_sum = run.error.cwiseAbs().sum();
+  AUGUR_ASSIGN_OR_RETURN(auto checks, reasoning::CheckOutputs(source, *series, run.guessed,
+                                        {config.max_saturated_share, config.max_central_share}));
 
   bool rejected = false;
-  for (std::size_t i = 0; i < checks->size(); ++i) {
-    const auto& check = (*checks)[i];
+  for (std::size_t i = 0; i < checks.size(); ++i) {
+    const auto& check = checks[i];
     const std::string name = source.variable(check.column).name;
     evidence.outputs.push_back({name, check.saturated_share, check.central_share, check.guessed_forecasts,
-                                run->error.col(static_cast<Eigen::Index>(i)).cwiseAbs().sum()});
+                                run.error.col(static_cast<Eigen::Index>(i)).cwiseAbs().sum()});
     if (check.saturated) {
       rejected = true;
       evidence.reasons.push_back(name + " saturates in " + Percent(check.saturated_share) + " of the rows");

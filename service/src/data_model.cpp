@@ -13,11 +13,10 @@ namespace {
 // The first `count` consecutive rows (no gap among them) of the samples at `interval_s`.
 Result<std::vector<GridRow>> ConsecutiveRows(std::span<const TelemetrySample> samples, double interval_s,
                                              double max_gap_s, std::size_t count) {
-  auto resampler = GridResampler::Create(interval_s, std::max(max_gap_s, interval_s));
-  if (!resampler.ok()) return resampler.status();
+  AUGUR_ASSIGN_OR_RETURN(auto resampler, GridResampler::Create(interval_s, std::max(max_gap_s, interval_s)));
   std::vector<GridRow> rows;
   for (const auto& sample : samples) {
-    for (auto& row : resampler->Push(sample)) {
+    for (auto& row : resampler.Push(sample)) {
       if (row.after_gap) rows.clear();
       rows.push_back(std::move(row));
       if (rows.size() == count) return rows;
@@ -33,26 +32,24 @@ Result<std::optional<reasoning::QualitativeSeries>> DataModel(const library::Loa
                                                               RowRange range, double max_gap_s, bool scale_excitation,
                                                               ModelEvidence& evidence,
                                                               std::vector<double>* mean_out) {
-  auto reader = ModelReader::Create(model);
-  if (!reader.ok()) return reader.status();
+  AUGUR_ASSIGN_OR_RETURN(auto reader, ModelReader::Create(model));
   const double interval = model.model.sampling_interval_s();
-  auto rows = ConsecutiveRows(collected, interval, max_gap_s, static_cast<std::size_t>(range.max_rows));
-  if (!rows.ok()) return rows.status();
-  if (rows->size() < static_cast<std::size_t>(range.min_rows)) {
+  AUGUR_ASSIGN_OR_RETURN(auto rows, ConsecutiveRows(collected, interval, max_gap_s, static_cast<std::size_t>(range.max_rows)));
+  if (rows.size() < static_cast<std::size_t>(range.min_rows)) {
     evidence.verdict = Verdict::kNotTried;
     char text[96];
-    std::snprintf(text, sizeof text, "only %zu consecutive rows at %g s; it needs %d", rows->size(), interval,
+    std::snprintf(text, sizeof text, "only %zu consecutive rows at %g s; it needs %d", rows.size(), interval,
                   range.min_rows);
     evidence.reasons.push_back(text);
     return std::optional<reasoning::QualitativeSeries>();
   }
-  evidence.rows = static_cast<int>(rows->size());
+  evidence.rows = static_cast<int>(rows.size());
   std::vector<std::vector<double>> values;
-  for (const auto& row : *rows) values.push_back(reader->Values(row.sample));
-  const std::vector<double> mean = reader->MeanOf(values);
+  for (const auto& row : rows) values.push_back(reader.Values(row.sample));
+  const std::vector<double> mean = reader.MeanOf(values);
   if (scale_excitation) {
     std::vector<TelemetrySample> samples;
-    for (const auto& row : *rows) samples.push_back(row.sample);
+    for (const auto& row : rows) samples.push_back(row.sample);
     const ExcitationScale scale = MeasureExcitation(model.stored, samples);
     if (!scale.explanation.empty()) evidence.reasons.push_back(scale.explanation);
     evidence.excitation_factor = scale.factor;
@@ -63,9 +60,8 @@ Result<std::optional<reasoning::QualitativeSeries>> DataModel(const library::Loa
           row[c] = mean[c] + scale.factor * (row[c] - mean[c]);
   }
   if (mean_out) *mean_out = mean;
-  auto series = reader->RecodeRows(values, mean);
-  if (!series.ok()) return series.status();
-  return std::optional<reasoning::QualitativeSeries>(std::move(series).value());
+  AUGUR_ASSIGN_OR_RETURN(auto series, reader.RecodeRows(values, mean));
+  return std::optional<reasoning::QualitativeSeries>(std::move(series));
 }
 
 

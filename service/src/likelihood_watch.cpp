@@ -9,31 +9,27 @@ Result<LikelihoodWatch> LikelihoodWatch::Create(const library::LoadedModel& mode
   if (config.warmup_rows < 3) return Status::InvalidArgument("the warm-up needs at least 3 rows");
   if (!(config.floor > 0 && config.floor < 1)) return Status::InvalidArgument("floor must be in (0, 1)");
   if (!(config.prior_weight >= 0)) return Status::InvalidArgument("prior_weight must not be negative");
-  auto reader = ModelReader::Create(model);
-  if (!reader.ok()) return reader.status();
-  return LikelihoodWatch(std::move(reader).value(), config);
+  AUGUR_ASSIGN_OR_RETURN(auto reader, ModelReader::Create(model));
+  return LikelihoodWatch(std::move(reader), config);
 }
 
 Status LikelihoodWatch::Start() {
   mean_ = reader_.MeanOf(warmup_);
   const auto& model = reader_.model();
-  auto past = reader_.RecodeRows(warmup_, mean_);
-  if (!past.ok()) return past.status();
+  AUGUR_ASSIGN_OR_RETURN(auto past, reader_.RecodeRows(warmup_, mean_));
   warmup_.clear();
   expected_bits_ = 0;
   for (std::size_t i = 0; i < model.model.masks().size(); ++i) {
-    auto t = TransitionModel::Create(model, i, *past, config_.prior_weight, config_.floor);
-    if (!t.ok()) return t.status();
-    depth_ = std::max(depth_, t->depth());
-    expected_bits_ += t->normal_surprise_bits();
-    outputs_.push_back(std::move(t).value());
+    AUGUR_ASSIGN_OR_RETURN(auto t, TransitionModel::Create(model, i, past, config_.prior_weight, config_.floor));
+    depth_ = std::max(depth_, t.depth());
+    expected_bits_ += t.normal_surprise_bits();
+    outputs_.push_back(std::move(t));
   }
   // From here on the tables count each row as it comes, so the past need only hold the
   // rows the deepest mask reads (a nominal flight may last for days).
-  const int kept = std::min(depth_, past->rows());
-  auto recent = past->Slice(past->rows() - kept, kept);
-  if (!recent.ok()) return recent.status();
-  past_.emplace(std::move(recent).value());
+  const int kept = std::min(depth_, past.rows());
+  AUGUR_ASSIGN_OR_RETURN(auto recent, past.Slice(past.rows() - kept, kept));
+  past_.emplace(std::move(recent));
   values_.resize(static_cast<std::size_t>(reader_.variables()));
   states_.resize(outputs_.size());
   started_ = true;
@@ -56,11 +52,10 @@ Result<std::optional<LikelihoodStep>> LikelihoodWatch::Observe(const GridRow& ro
   double surprise = 0;
   for (std::size_t k = 0; k < outputs_.size(); ++k) {
     const TransitionModel& t = outputs_[k];
-    auto state = t.StateFor(*past_, levels);
-    if (!state.ok()) return state.status();
-    states_[k] = *state;
+    AUGUR_ASSIGN_OR_RETURN(auto state, t.StateFor(*past_, levels));
+    states_[k] = state;
     const int level = levels[static_cast<std::size_t>(t.output_column())];
-    const double bits = -std::log2(t.Probability(*state, level));
+    const double bits = -std::log2(t.Probability(state, level));
     step.surprise_bits.push_back(bits);
     step.saturation.push_back(level == 0 ? -1 : level == t.output_levels() + 1 ? 1 : 0);
     surprise += bits;

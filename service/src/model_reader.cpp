@@ -22,9 +22,8 @@ Result<ModelReader> ModelReader::Create(const library::LoadedModel& model) {
     channels.push_back(*channel);
     deviation.push_back(v.preprocessing() == v1::PREPROCESSING_DEVIATION);
     if (const auto& recoding = generative.recoding(column)) {
-      auto saturated = reasoning::WithSaturationLevels(*recoding, {});
-      if (!saturated.ok()) return saturated.status();
-      recodings.push_back(*saturated);
+      AUGUR_ASSIGN_OR_RETURN(auto saturated, reasoning::WithSaturationLevels(*recoding, {}));
+      recodings.push_back(saturated);
     } else {
       recodings.push_back(std::nullopt);
     }
@@ -54,9 +53,8 @@ Status ModelReader::Recode(std::span<const double> values, std::span<const doubl
   for (std::size_t c = 0; c < values.size(); ++c) {
     const double x = deviation_[c] ? values[c] - mean[c] : values[c];
     if (recodings_[c]) {
-      auto level = recodings_[c]->LevelOf(x);
-      if (!level.ok()) return level.status();
-      levels[c] = *level;
+      AUGUR_ASSIGN_OR_RETURN(auto level, recodings_[c]->LevelOf(x));
+      levels[c] = level;
       continue;
     }
     const int n = model_->model.source_model().variable(static_cast<int>(c)).levels;
@@ -72,9 +70,8 @@ Result<reasoning::QualitativeSeries> ModelReader::RecodeRows(const std::vector<s
                                                              const std::vector<double>& mean) const {
   auto series = reasoning::QualitativeSeries::Empty(model_->model.source_model());
   for (const auto& row : rows) {
-    auto levels = Recode(row, mean);
-    if (!levels.ok()) return levels.status();
-    AUGUR_RETURN_IF_ERROR(series.Append(*levels));
+    AUGUR_ASSIGN_OR_RETURN(auto levels, Recode(row, mean));
+    AUGUR_RETURN_IF_ERROR(series.Append(levels));
   }
   return series;
 }

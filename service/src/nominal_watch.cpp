@@ -12,21 +12,18 @@ NominalWatch::NominalWatch(ModelReader reader, WatchConfig config)
 
 Result<NominalWatch> NominalWatch::Create(const library::LoadedModel& model, const WatchConfig& config) {
   if (config.warmup_rows < 1) return Status::InvalidArgument("the warm-up needs at least one row");
-  auto reader = ModelReader::Create(model);
-  if (!reader.ok()) return reader.status();
-  return NominalWatch(std::move(reader).value(), config);
+  AUGUR_ASSIGN_OR_RETURN(auto reader, ModelReader::Create(model));
+  return NominalWatch(std::move(reader), config);
 }
 
 Status NominalWatch::FinishWarmup() {
   mean_ = reader_.MeanOf(warmup_);
   const auto& generative = reader_.model().model;
-  auto past = reader_.RecodeRows(warmup_, mean_);
-  if (!past.ok()) return past.status();
+  AUGUR_ASSIGN_OR_RETURN(auto past, reader_.RecodeRows(warmup_, mean_));
   std::vector<reasoning::Mask> masks(generative.masks().begin(), generative.masks().end());
-  auto forecaster = reasoning::Forecaster::Create(generative.source_model(), std::move(masks),
-                                                  std::move(past).value(), config_.seed);
-  if (!forecaster.ok()) return forecaster.status();
-  forecaster_.emplace(std::move(forecaster).value());
+  AUGUR_ASSIGN_OR_RETURN(auto forecaster, reasoning::Forecaster::Create(generative.source_model(), std::move(masks),
+                                                  std::move(past), config_.seed));
+  forecaster_.emplace(std::move(forecaster));
   warmup_.clear();
   return Status::Ok();
 }
@@ -38,19 +35,16 @@ Result<std::optional<WatchStep>> NominalWatch::Observe(const GridRow& row) {
     if (static_cast<int>(warmup_.size()) >= config_.warmup_rows) AUGUR_RETURN_IF_ERROR(FinishWarmup());
     return std::optional<WatchStep>();
   }
-  auto levels = reader_.Recode(values, mean_);
-  if (!levels.ok()) return levels.status();
+  AUGUR_ASSIGN_OR_RETURN(auto levels, reader_.Recode(values, mean_));
   if (row.after_gap) unjudged_rows_ = depth_;
-  auto forecast = forecaster_->Ennustus(*levels);
-  if (!forecast.ok()) return forecast.status();
+  AUGUR_ASSIGN_OR_RETURN(auto forecast, forecaster_->Ennustus(levels));
   if (unjudged_rows_ > 0) {
     --unjudged_rows_;
     return std::optional<WatchStep>();
   }
-  auto alarm = filter_.Push(forecast->error, forecast->saturation);
-  if (!alarm.ok()) return alarm.status();
-  return std::optional<WatchStep>(WatchStep{row.index, row.time_s, std::move(levels).value(),
-                                            std::move(forecast).value(), *alarm});
+  AUGUR_ASSIGN_OR_RETURN(auto alarm, filter_.Push(forecast.error, forecast.saturation));
+  return std::optional<WatchStep>(WatchStep{row.index, row.time_s, std::move(levels),
+                                            std::move(forecast), alarm});
 }
 
 }  // namespace augur::service

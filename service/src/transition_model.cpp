@@ -12,10 +12,9 @@ Result<TransitionModel> TransitionModel::Create(const library::LoadedModel& mode
   if (mask_index >= masks.size()) return Status::InvalidArgument("no mask " + std::to_string(mask_index));
   const reasoning::Mask& mask = masks[mask_index];
   const auto& source = model.model.source_model();
-  auto table = reasoning::BehaviourTable::Build(mask, data);
-  if (!table.ok()) return table.status();
+  AUGUR_ASSIGN_OR_RETURN(auto table, reasoning::BehaviourTable::Build(mask, data));
   const int column = mask.output().column;
-  TransitionModel t(std::move(table).value(), column, source.variable(column).levels, prior_weight, floor);
+  TransitionModel t(std::move(table), column, source.variable(column).levels, prior_weight, floor);
   std::vector<int> radix;
   for (const auto& cell : mask.inputs()) radix.push_back(source.variable(cell.column).levels + 2);
   const auto row_size = static_cast<std::size_t>(t.output_levels_) + 2;

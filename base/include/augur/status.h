@@ -98,3 +98,12 @@ class [[nodiscard]] Result {
   do {                                                 \
     if (::augur::Status name = (expr); !name.ok()) return name; \
   } while (false)
+
+// Declares `lhs` (e.g. `auto model`) as the value of `expr` (a Result<T>), or returns its
+// error from the enclosing function. The Result is named per use so that the macro nests.
+#define AUGUR_ASSIGN_OR_RETURN(lhs, ...) \
+  AUGUR_ASSIGN_OR_RETURN_IMPL(AUGUR_STATUS_CONCAT(augur_result_, __COUNTER__), lhs, __VA_ARGS__)
+#define AUGUR_ASSIGN_OR_RETURN_IMPL(result, lhs, ...) \
+  auto result = (__VA_ARGS__);                        \
+  if (!result.ok()) return result.status();           \
+  lhs = std::move(result).value()

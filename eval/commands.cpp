@@ -21,8 +21,8 @@ Progress ProgressLine(const std::string& what) {
   const bool terminal = ::isatty(2);
   return [what, terminal](int done, int total) {
     if (terminal) {
-      std::cerr << "\raugur-eval: " << what << " " << done << "/" << total << " flights"
-                << (done == total ? "\n" : "") << std::flush;
+      std::cerr << "\raugur-eval: " << what << " " << done << "/" << total << " flights" << (done == total ? "\n" : "")
+                << std::flush;
     } else if (done == total || done % std::max(1, total / 10) == 0) {
       std::cerr << "augur-eval: " << what << " " << done << "/" << total << " flights\n";
     }

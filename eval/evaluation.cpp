@@ -80,15 +80,16 @@ Result<std::vector<MonitorEvent>> TraceFlight(const EvalFlight& flight, const li
   return std::move(example.events);
 }
 
-Result<ExampleFlight> FlyExample(const EvalFlight& flight, const library::LibrarySnapshot& library,
-                                 std::uint64_t seed, const MonitorConfig& config) {
+Result<ExampleFlight> FlyExample(const EvalFlight& flight, const library::LibrarySnapshot& library, std::uint64_t seed,
+                                 const MonitorConfig& config) {
   const library::LoadedModel* cruise = library.Find(config.initial_model);
   if (!cruise) return Status::NotFound("the library has no enabled model '" + config.initial_model + "'");
   const double duration = flight.duration_s > 0 ? flight.duration_s
                                                 : flight.accident_s + config.stabilisation_s() +
                                                       RequiredSpan_s(library, config.consultation) + 120;
   AUGUR_ASSIGN_OR_RETURN(auto samples, Fly(flight, seed, duration));
-  AUGUR_ASSIGN_OR_RETURN(auto monitor, AircraftMonitor::Create(0, std::make_shared<const library::LibrarySnapshot>(library), config));
+  AUGUR_ASSIGN_OR_RETURN(auto monitor,
+                         AircraftMonitor::Create(0, std::make_shared<const library::LibrarySnapshot>(library), config));
   AUGUR_ASSIGN_OR_RETURN(auto detector, Detector::Create(*cruise, config.detector));
   const double interval = cruise->model.sampling_interval_s();
   AUGUR_ASSIGN_OR_RETURN(auto resampler, GridResampler::Create(interval, std::max(interval, config.max_gap_s)));
@@ -125,7 +126,8 @@ Result<DetectionReport> EvaluateDetection(const EvalFlight& flight, const librar
   AUGUR_RETURN_IF_ERROR(ForEachSeed(options, progress, [&](std::uint64_t seed, std::size_t slot) -> Status {
     AUGUR_ASSIGN_OR_RETURN(auto samples, Fly(flight, seed, duration));
     AUGUR_ASSIGN_OR_RETURN(auto detector, Detector::Create(*cruise, detector_config));
-    AUGUR_ASSIGN_OR_RETURN(auto resampler, GridResampler::Create(interval, std::max(interval, options.monitor.max_gap_s)));
+    AUGUR_ASSIGN_OR_RETURN(auto resampler,
+                           GridResampler::Create(interval, std::max(interval, options.monitor.max_gap_s)));
     bool in_alarm = false;
     for (const auto& sample : samples)
       for (const auto& row : resampler.Push(sample)) {
@@ -166,7 +168,8 @@ Result<RecognitionReport> EvaluateRecognition(const EvalFlight& flight, const li
   if (!cruise) return Status::NotFound("the library has no enabled model '" + options.monitor.initial_model + "'");
   const double interval = cruise->model.sampling_interval_s();
   const auto& detector = options.monitor.detector;
-  const int warmup_rows = detector.mode == DecisionMode::kThesis ? detector.thesis.warmup_rows : detector.augur.warmup_rows;
+  const int warmup_rows =
+      detector.mode == DecisionMode::kThesis ? detector.thesis.warmup_rows : detector.augur.warmup_rows;
   // The monitor starts so that its warm-up ends just before the accident; the flight
   // lasts for a detection within 40 minutes and one complete consultation.
   const double start = std::max(0.0, flight.accident_s - (warmup_rows + 1) * interval);

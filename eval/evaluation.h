@@ -30,14 +30,14 @@ struct EvalFlight {
   std::optional<plant::AircraftParameters> broken;  // the true condition; none: normal flight
   std::string truth;                                // its name ("normal" without accident)
   double accident_s = 6000;
-  double duration_s = 0;                            // 0: long enough for the evaluation
+  double duration_s = 0;  // 0: long enough for the evaluation
 };
 
 struct EvalOptions {
   std::uint64_t first_seed = 1;
   std::uint64_t last_seed = 20;
   int threads = 2;
-  MonitorConfig monitor;        // monitor.detector.mode: the decision rules measured
+  MonitorConfig monitor;  // monitor.detector.mode: the decision rules measured
 };
 
 struct DetectionReport {
@@ -49,16 +49,16 @@ struct DetectionReport {
 
 // What the monitor made of one accident flight.
 struct RecognitionOutcome {
-  std::optional<double> alarm_s;        // the first alarm after the accident
-  std::string top;                      // the recognised model, "unrecognised" or "undetected"
-  std::optional<double> decided_s;      // when the monitor decided
+  std::optional<double> alarm_s;    // the first alarm after the accident
+  std::string top;                  // the recognised model, "unrecognised" or "undetected"
+  std::optional<double> decided_s;  // when the monitor decided
   std::optional<ConsultationResult> decision;
   // Every consultation after the alarm: its time and the models best first.
   std::vector<std::pair<double, std::vector<std::string>>> rankings;
 };
 
 struct RecognitionReport {
-  std::map<std::string, int> top;              // top hypothesis ("unrecognised") -> flights
+  std::map<std::string, int> top;  // top hypothesis ("unrecognised") -> flights
   std::vector<RecognitionOutcome> per_seed;
   int flights = 0;
   double accident_s = 0;
@@ -84,8 +84,8 @@ struct ExampleFlight {
   std::vector<Judgement> rows;
   std::vector<MonitorEvent> events;
 };
-Result<ExampleFlight> FlyExample(const EvalFlight& flight, const library::LibrarySnapshot& library,
-                                 std::uint64_t seed, const MonitorConfig& config);
+Result<ExampleFlight> FlyExample(const EvalFlight& flight, const library::LibrarySnapshot& library, std::uint64_t seed,
+                                 const MonitorConfig& config);
 
 Result<DetectionReport> EvaluateDetection(const EvalFlight& flight, const library::LibrarySnapshot& library,
                                           const EvalOptions& options, const Progress& progress = {});

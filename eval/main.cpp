@@ -1,5 +1,7 @@
 // augur-eval: how good the monitor's decisions are, over many seeded flights of the
 // plant flown in-process.
+#include <unistd.h>
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -7,8 +9,6 @@
 #include <exception>
 #include <iostream>
 #include <sstream>
-
-#include <unistd.h>
 
 #include "augur/atomic_file.h"
 #include "augur/cli.h"
@@ -141,7 +141,11 @@ int RunDetect(const cli::Arguments& args, const EvalFlight& flight, const librar
   }
   if (args.Has("json")) {
     json::Writer w;
-    w.BeginObject().Key("true").String(flight.truth).Key("mode").String(DecisionModeName(options.monitor.detector.mode));
+    w.BeginObject()
+        .Key("true")
+        .String(flight.truth)
+        .Key("mode")
+        .String(DecisionModeName(options.monitor.detector.mode));
     if (flight.broken) {
       w.Key("detection_delay_s").BeginArray();
       for (const auto& d : report->delay_s) d ? w.Number(*d) : w.Null();
@@ -177,21 +181,21 @@ std::string Levels(const std::vector<int>& values) {
 int RunTrace(const EvalFlight& flight, const library::LibrarySnapshot& library, const EvalOptions& options) {
   auto events = TraceFlight(flight, library, options.first_seed, options.monitor);
   if (!events.ok()) return Fail(events.status(), cli::kExitFailure);
-  std::printf("B4 in normal flight (INPT=4, CINT=1 s, seed %llu)%s\n",
-              static_cast<unsigned long long>(options.first_seed),
-              flight.broken ? (", becoming " + flight.truth + " at " + FormatNumber(flight.accident_s) + " s").c_str()
-                            : "");
+  std::printf(
+      "B4 in normal flight (INPT=4, CINT=1 s, seed %llu)%s\n", static_cast<unsigned long long>(options.first_seed),
+      flight.broken ? (", becoming " + flight.truth + " at " + FormatNumber(flight.accident_s) + " s").c_str() : "");
   for (const auto& e : *events) {
     switch (e.kind) {
       case MonitorEvent::Kind::kStateChanged:
         std::printf("%8.0f s  %-12s %s\n", e.time_s, MonitorStateName(e.state), e.detail.c_str());
         break;
       case MonitorEvent::Kind::kAlarm:
-        std::printf("%8.0f s  ALARM        %s: saturation [%s], %s\n", e.time_s, e.detail.c_str(),
-                    Levels(e.alarm->saturation).c_str(),
-                    e.alarm->errors.empty()
-                        ? ("evidence " + FormatNumber(std::round(e.alarm->evidence * 10) / 10) + " bits").c_str()
-                        : ("errors [" + Levels(e.alarm->errors) + "], filter " + FormatNumber(e.alarm->evidence)).c_str());
+        std::printf(
+            "%8.0f s  ALARM        %s: saturation [%s], %s\n", e.time_s, e.detail.c_str(),
+            Levels(e.alarm->saturation).c_str(),
+            e.alarm->errors.empty()
+                ? ("evidence " + FormatNumber(std::round(e.alarm->evidence * 10) / 10) + " bits").c_str()
+                : ("errors [" + Levels(e.alarm->errors) + "], filter " + FormatNumber(e.alarm->evidence)).c_str());
         break;
       case MonitorEvent::Kind::kHypotheses: {
         const auto& h = *e.hypotheses;
@@ -228,7 +232,8 @@ int RunTrace(const EvalFlight& flight, const library::LibrarySnapshot& library, 
 }
 
 void PrintHelp() {
-  std::cout << kUsage << "\noptions:\n" << cli::FormatOptions(Options()) << "\nknobs of --tune (KNOB=VALUE):\n"
+  std::cout << kUsage << "\noptions:\n"
+            << cli::FormatOptions(Options()) << "\nknobs of --tune (KNOB=VALUE):\n"
             << MonitorKnobHelp();
 }
 
@@ -292,7 +297,8 @@ int Main(int argc, char** argv) {
   options.last_seed = seeds->second;
   options.monitor.detector.mode = mode == "augur" ? DecisionMode::kAugur : DecisionMode::kThesis;
   for (const auto& text : args->Values("tune"))
-    if (Status s = TuneMonitor(options.monitor, text); !s.ok()) return Fail(s.WithContext("--tune"), cli::kExitBadInput);
+    if (Status s = TuneMonitor(options.monitor, text); !s.ok())
+      return Fail(s.WithContext("--tune"), cli::kExitBadInput);
   if (auto threads = args->Value("threads")) {
     auto n = ParseNumber(*threads);
     if (!n.ok() || *n < 1 || *n > 256 || *n != std::floor(*n))
@@ -302,7 +308,7 @@ int Main(int argc, char** argv) {
   if (Status s = options.monitor.Validate(); !s.ok()) return Fail(s.WithContext("--tune"), cli::kExitBadInput);
   auto library = LoadLibrary(*args);
   if (!library.ok()) return Fail(library.status(), cli::kExitBadInput);
-  const int code = command == "detect"    ? RunDetect(*args, flight, *library, options)
+  const int code = command == "detect"  ? RunDetect(*args, flight, *library, options)
                    : command == "trace" ? RunTrace(flight, *library, options)
                                         : RunRecognize(*args, flights, *library, options);
   if (Status s = FlushStandardOutput(); !s.ok() && code == cli::kExitOk) return Fail(s, cli::kExitFailure);

@@ -84,9 +84,17 @@ void PrintJson(const std::vector<std::string>& columns, const std::vector<CaseRe
       if (o.decision)
         for (const auto& m : o.decision->ranked)
           if (m.verdict != Verdict::kNotTried)
-            w.Key(m.model).BeginObject().Key("score_bits").Number(m.score_bits).Key("surprise_bits")
-                .Number(m.excess_surprise_bits).Key("level_divergence_bits").Number(m.level_divergence_bits)
-                .Key("verdict").String(VerdictName(m.verdict)).EndObject();
+            w.Key(m.model)
+                .BeginObject()
+                .Key("score_bits")
+                .Number(m.score_bits)
+                .Key("surprise_bits")
+                .Number(m.excess_surprise_bits)
+                .Key("level_divergence_bits")
+                .Number(m.level_divergence_bits)
+                .Key("verdict")
+                .String(VerdictName(m.verdict))
+                .EndObject();
       w.EndObject().EndObject();
     }
     w.EndArray();
@@ -145,8 +153,8 @@ Status WriteRecognitionReport(const std::string& directory, const std::vector<st
                               const std::vector<EvalFlight>& flights, const library::LibrarySnapshot& library,
                               const EvalOptions& options) {
   ReportData report;
-  report.title = "augur-eval recognize, seeds " + std::to_string(options.first_seed) + "-" +
-                 std::to_string(options.last_seed);
+  report.title =
+      "augur-eval recognize, seeds " + std::to_string(options.first_seed) + "-" + std::to_string(options.last_seed);
   report.mode = DecisionModeName(options.monitor.detector.mode);
   report.columns = columns;
   for (const auto& c : cases) {

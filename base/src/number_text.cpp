@@ -29,8 +29,7 @@ Result<double> ParseNumber(std::string_view text) {
   const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
   if (text.empty() || error != std::errc() || end != text.data() + text.size())
     return Status::InvalidArgument("'" + std::string(text) + "' is not a number");
-  if (!std::isfinite(value))
-    return Status::InvalidArgument("'" + std::string(text) + "' is not a finite number");
+  if (!std::isfinite(value)) return Status::InvalidArgument("'" + std::string(text) + "' is not a finite number");
   return value;
 }
 

@@ -61,10 +61,10 @@ std::optional<char32_t> DecodeUtf8(std::string_view text, std::size_t& at) {
 
 bool NeedsEscape(char32_t c) {
   if (c < 0x20 || (c >= 0x7F && c <= 0x9F)) return true;  // C0, DEL, C1
-  if (c < 0x600) return false;                              // the common case, quickly
-  constexpr std::pair<char32_t, char32_t> kHiding[] = {
-      {0x061C, 0x061C}, {0x200B, 0x200B}, {0x200E, 0x200F}, {0x2028, 0x202E}, {0x2060, 0x2064},
-      {0x2066, 0x2069}, {0xFEFF, 0xFEFF}, {0xFFF9, 0xFFFB}, {0xE0000, 0xE007F}};
+  if (c < 0x600) return false;                            // the common case, quickly
+  constexpr std::pair<char32_t, char32_t> kHiding[] = {{0x061C, 0x061C}, {0x200B, 0x200B}, {0x200E, 0x200F},
+                                                       {0x2028, 0x202E}, {0x2060, 0x2064}, {0x2066, 0x2069},
+                                                       {0xFEFF, 0xFEFF}, {0xFFF9, 0xFFFB}, {0xE0000, 0xE007F}};
   return std::any_of(std::begin(kHiding), std::end(kHiding),
                      [c](const auto& range) { return c >= range.first && c <= range.second; });
 }
@@ -89,9 +89,12 @@ std::string Printable(std::string_view text, TextShape shape) {
       case '\r': out += "\\r"; break;
       case '\t': out += "\\t"; break;
       default:
-        if (*c < 0x80) AppendHex(out, "\\x", *c, 2);
-        else if (*c <= 0xFFFF) AppendHex(out, "\\u", *c, 4);
-        else AppendHex(out, "\\U", *c, 8);
+        if (*c < 0x80)
+          AppendHex(out, "\\x", *c, 2);
+        else if (*c <= 0xFFFF)
+          AppendHex(out, "\\u", *c, 4);
+        else
+          AppendHex(out, "\\U", *c, 8);
     }
   }
   return out;

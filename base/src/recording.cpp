@@ -13,14 +13,12 @@
 namespace augur {
 
 Result<RecordingTable> RecordingTable::Create(std::vector<std::string> names,
-                                             std::vector<std::vector<double>> columns) {
-  if (names.size() != columns.size())
-    return Status::InvalidArgument("a recording needs one name per column");
+                                              std::vector<std::vector<double>> columns) {
+  if (names.size() != columns.size()) return Status::InvalidArgument("a recording needs one name per column");
   std::set<std::string, std::less<>> seen;
   for (const auto& name : names) {
     if (name.empty()) return Status::InvalidArgument("a column has no name");
-    if (!seen.insert(name).second)
-      return Status::InvalidArgument("column '" + name + "' appears twice");
+    if (!seen.insert(name).second) return Status::InvalidArgument("column '" + name + "' appears twice");
   }
   for (const auto& column : columns)
     if (column.size() != columns.front().size())
@@ -33,8 +31,7 @@ Result<std::span<const double>> RecordingTable::Column(std::string_view name) co
     if (names_[i] == name) return std::span<const double>(columns_[i]);
   std::string known;
   for (const auto& n : names_) known += (known.empty() ? "" : ", ") + n;
-  return Status::NotFound("the recording has no column '" + std::string(name) + "' (it has " +
-                          known + ")");
+  return Status::NotFound("the recording has no column '" + std::string(name) + "' (it has " + known + ")");
 }
 
 Result<RecordingTable> RecordingTable::SampledEvery(double interval_s) const {
@@ -49,8 +46,8 @@ Result<RecordingTable> RecordingTable::SampledEvery(double interval_s) const {
     // not divide it would silently be read at a multiple of it.
     if (previous && std::abs(t[row] - *previous - interval_s) > 1e-6)
       return Status::InvalidArgument("the recording cannot be read every " + FormatNumber(interval_s) +
-                                     " s: after t = " + FormatNumber(*previous) + " s the next row on that grid is t = " +
-                                     FormatNumber(t[row]) + " s");
+                                     " s: after t = " + FormatNumber(*previous) +
+                                     " s the next row on that grid is t = " + FormatNumber(t[row]) + " s");
     previous = t[row];
     for (std::size_t c = 0; c < columns_.size(); ++c) columns[c].push_back(columns_[c][row]);
   }
@@ -109,8 +106,7 @@ Result<RecordingTable> ParseCsv(std::string_view text, std::string_view origin) 
                                      std::to_string(names.size()));
     for (std::size_t c = 0; c < fields.size(); ++c) {
       auto value = ParseNumber(fields[c]);
-      if (!value.ok())
-        return Status::InvalidArgument(at + ": column '" + names[c] + "': " + value.status().message());
+      if (!value.ok()) return Status::InvalidArgument(at + ": column '" + names[c] + "': " + value.status().message());
       columns[c].push_back(*value);
     }
   }

@@ -15,13 +15,12 @@
  * within 30 s, 2 bad arguments. */
 #define _POSIX_C_SOURCE 200809L /* getopt, sigaction, clock_gettime, nanosleep */
 
+#include <dds/dds.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <time.h>
 #include <unistd.h>
-
-#include <dds/dds.h>
 
 #include "augur.h"          /* augur_wire_Telemetry and its descriptor, augur_wire_Telemetry_desc */
 #include "augur/wire_qos.h" /* augur_wire_telemetry_qos(), AUGUR_WIRE_TELEMETRY_TOPIC */
@@ -83,8 +82,9 @@ static int parse_long(const char* text, long low, long high, long* value) {
 }
 
 static int usage(void) {
-  fprintf(stderr, "usage: augur-c-publisher [-d DOMAIN 0..232] [-p PARTITION] [-a AIRCRAFT_ID int32]"
-                  " [-n SAMPLES] [-r RATE_HZ 1..1000]\n");
+  fprintf(stderr,
+          "usage: augur-c-publisher [-d DOMAIN 0..232] [-p PARTITION] [-a AIRCRAFT_ID int32]"
+          " [-n SAMPLES] [-r RATE_HZ 1..1000]\n");
   return 2;
 }
 
@@ -108,14 +108,19 @@ int main(int argc, char** argv) {
   }
   for (int option; (option = getopt(argc, argv, "d:p:a:n:r:")) != -1;) {
     int ok = 1;
-    if (option == 'd') ok = parse_long(optarg, 0, 232, &domain);
-    else if (option == 'p') partition = optarg;
-    else if (option == 'a') ok = parse_long(optarg, -2147483647L - 1, 2147483647L, &aircraft);
-    else if (option == 'n') ok = parse_long(optarg, 1, 1000000000L, &samples);
+    if (option == 'd')
+      ok = parse_long(optarg, 0, 232, &domain);
+    else if (option == 'p')
+      partition = optarg;
+    else if (option == 'a')
+      ok = parse_long(optarg, -2147483647L - 1, 2147483647L, &aircraft);
+    else if (option == 'n')
+      ok = parse_long(optarg, 1, 1000000000L, &samples);
     else if (option == 'r') {
       ok = parse_long(optarg, 1, 1000, &value);
       rate_hz = (double)value;
-    } else ok = 0;
+    } else
+      ok = 0;
     if (!ok) return usage();
   }
   if (optind < argc) return usage(); /* no positional arguments */

@@ -50,9 +50,12 @@ struct ConsoleSubscriber::Impl {
   Result<dds_entity_t> Reader(dds_entity_t subscriber, const dds_topic_descriptor_t* type, const char* name,
                               dds_qos_t* (*qos_of)()) {
     DdsQos qos{qos_of()};
-    AUGUR_ASSIGN_OR_RETURN(auto topic, DdsEntity(dds_create_topic(participant, type, name, qos.qos, nullptr), std::string("creating topic ") + name));
-    AUGUR_ASSIGN_OR_RETURN(auto reader, DdsEntity(dds_create_reader(subscriber, topic, qos.qos, nullptr), std::string("creating the reader of ") + name));
-    AUGUR_ASSIGN_OR_RETURN(auto condition, DdsEntity(dds_create_readcondition(reader, DDS_ANY_STATE), std::string("creating the read condition of ") + name));
+    AUGUR_ASSIGN_OR_RETURN(auto topic, DdsEntity(dds_create_topic(participant, type, name, qos.qos, nullptr),
+                                                 std::string("creating topic ") + name));
+    AUGUR_ASSIGN_OR_RETURN(auto reader, DdsEntity(dds_create_reader(subscriber, topic, qos.qos, nullptr),
+                                                  std::string("creating the reader of ") + name));
+    AUGUR_ASSIGN_OR_RETURN(auto condition, DdsEntity(dds_create_readcondition(reader, DDS_ANY_STATE),
+                                                     std::string("creating the read condition of ") + name));
     if (dds_return_t rc = dds_waitset_attach(waitset, condition, reader); rc < 0)
       return DdsError(std::string("attaching the reader of ") + name + " to the waitset", rc);
     return reader;
@@ -84,16 +87,19 @@ ConsoleSubscriber::~ConsoleSubscriber() = default;
 
 Result<std::unique_ptr<ConsoleSubscriber>> ConsoleSubscriber::Create(const SubscriberOptions& options) {
   auto impl = std::make_unique<Impl>();
-  AUGUR_ASSIGN_OR_RETURN(auto participant, DdsEntity(dds_create_participant(options.domain, nullptr, nullptr),
-                               "creating the DDS participant on domain " + std::to_string(options.domain) +
-                                   " (is CYCLONEDDS_URI a valid configuration?)"));
+  AUGUR_ASSIGN_OR_RETURN(auto participant,
+                         DdsEntity(dds_create_participant(options.domain, nullptr, nullptr),
+                                   "creating the DDS participant on domain " + std::to_string(options.domain) +
+                                       " (is CYCLONEDDS_URI a valid configuration?)"));
   impl->participant = participant;
   AUGUR_ASSIGN_OR_RETURN(auto waitset, DdsEntity(dds_create_waitset(impl->participant), "creating the waitset"));
   impl->waitset = waitset;
-  AUGUR_ASSIGN_OR_RETURN(auto outputs, DdsEntity(dds_create_subscriber(impl->participant, nullptr, nullptr), "creating the subscriber"));
+  AUGUR_ASSIGN_OR_RETURN(
+      auto outputs, DdsEntity(dds_create_subscriber(impl->participant, nullptr, nullptr), "creating the subscriber"));
   for (auto [entity, type, name, qos_of] :
        {std::tuple{&impl->alarm, &augur_wire_Alarm_desc, AUGUR_WIRE_ALARM_TOPIC, &augur_wire_alarm_qos},
-        std::tuple{&impl->hypotheses, &augur_wire_Hypotheses_desc, AUGUR_WIRE_HYPOTHESES_TOPIC, &augur_wire_hypotheses_qos},
+        std::tuple{&impl->hypotheses, &augur_wire_Hypotheses_desc, AUGUR_WIRE_HYPOTHESES_TOPIC,
+                   &augur_wire_hypotheses_qos},
         std::tuple{&impl->status, &augur_wire_MonitorStatus_desc, AUGUR_WIRE_MONITOR_STATUS_TOPIC,
                    &augur_wire_monitor_status_qos},
         std::tuple{&impl->health, &augur_wire_ServiceHealth_desc, AUGUR_WIRE_SERVICE_HEALTH_TOPIC,
@@ -107,9 +113,11 @@ Result<std::unique_ptr<ConsoleSubscriber>> ConsoleSubscriber::Create(const Subsc
     for (const auto& p : options.telemetry_partitions) partitions.push_back(p.c_str());
     if (!partitions.empty())
       dds_qset_partition(subscriber_qos.qos, static_cast<std::uint32_t>(partitions.size()), partitions.data());
-    AUGUR_ASSIGN_OR_RETURN(auto subscriber, DdsEntity(dds_create_subscriber(impl->participant, subscriber_qos.qos, nullptr),
-                                "creating the Telemetry subscriber"));
-    AUGUR_ASSIGN_OR_RETURN(auto reader, impl->Reader(subscriber, &augur_wire_Telemetry_desc, AUGUR_WIRE_TELEMETRY_TOPIC, &SparklineTelemetryQos));
+    AUGUR_ASSIGN_OR_RETURN(auto subscriber,
+                           DdsEntity(dds_create_subscriber(impl->participant, subscriber_qos.qos, nullptr),
+                                     "creating the Telemetry subscriber"));
+    AUGUR_ASSIGN_OR_RETURN(auto reader, impl->Reader(subscriber, &augur_wire_Telemetry_desc, AUGUR_WIRE_TELEMETRY_TOPIC,
+                                                     &SparklineTelemetryQos));
     impl->telemetry = reader;
   }
   return std::unique_ptr<ConsoleSubscriber>(new ConsoleSubscriber(std::move(impl)));
@@ -128,7 +136,8 @@ Result<std::vector<Event>> ConsoleSubscriber::Poll(FleetView& fleet, std::chrono
     if (event) written.emplace_back(info.source_timestamp, std::move(*event));
   };
   AUGUR_RETURN_IF_ERROR(s.Take<augur_wire_MonitorStatus>(
-      s.status, "MonitorStatus", [&](const augur_wire_MonitorStatus& w, const dds_sample_info_t& info, const Arrival& at) {
+      s.status, "MonitorStatus",
+      [&](const augur_wire_MonitorStatus& w, const dds_sample_info_t& info, const Arrival& at) {
         if (info.valid_data) {
           auto record = Copy(w);
           if (!record.ok()) return fleet.CountUnreadable();
@@ -137,7 +146,8 @@ Result<std::vector<Event>> ConsoleSubscriber::Poll(FleetView& fleet, std::chrono
         if (WriterGone(info)) keep(fleet.StatusGone(w.aircraft_id, at), info);
       }));
   AUGUR_RETURN_IF_ERROR(s.Take<augur_wire_Hypotheses>(
-      s.hypotheses, "Hypotheses", [&](const augur_wire_Hypotheses& w, const dds_sample_info_t& info, const Arrival& at) {
+      s.hypotheses, "Hypotheses",
+      [&](const augur_wire_Hypotheses& w, const dds_sample_info_t& info, const Arrival& at) {
         if (info.valid_data) {
           auto record = Copy(w);
           if (!record.ok()) return fleet.CountUnreadable();
@@ -153,7 +163,8 @@ Result<std::vector<Event>> ConsoleSubscriber::Poll(FleetView& fleet, std::chrono
         keep(fleet.Observe(*record, at), info);
       }));
   AUGUR_RETURN_IF_ERROR(s.Take<augur_wire_ServiceHealth>(
-      s.health, "ServiceHealth", [&](const augur_wire_ServiceHealth& w, const dds_sample_info_t& info, const Arrival& at) {
+      s.health, "ServiceHealth",
+      [&](const augur_wire_ServiceHealth& w, const dds_sample_info_t& info, const Arrival& at) {
         if (info.valid_data)
           for (Event& event : fleet.Observe(Copy(w), at)) keep(std::move(event), info);
         if (WriterGone(info)) keep(fleet.ServiceGone(w.service_id, at), info);

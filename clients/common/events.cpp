@@ -72,10 +72,10 @@ std::string FollowLine(const Event& event) {
 }
 
 std::string AlarmWords(const AlarmRecord& a) {
-  const std::string evidence =
-      a.mode == DecisionMode::kAugur
-          ? "surprise " + Number(a.surprise_cusum_bits, 3) + " bits"
-          : (a.saturation_alarm ? std::string("saturation") : "filter " + Number(a.filter_average_levels, 3) + " levels");
+  const std::string evidence = a.mode == DecisionMode::kAugur
+                                   ? "surprise " + Number(a.surprise_cusum_bits, 3) + " bits"
+                                   : (a.saturation_alarm ? std::string("saturation")
+                                                         : "filter " + Number(a.filter_average_levels, 3) + " levels");
   const std::string raised = "raised at " + SampleSeconds(a.raised_s) + " under " + a.watching_model;
   switch (a.state) {
     case AlarmState::kClear: return "alarm clear since " + SampleSeconds(a.since_s);
@@ -134,8 +134,8 @@ Event HypothesesEvent(const HypothesesRecord& h, WallTime at) {
   f.Add("first", h.ranked.empty() ? "" : h.ranked.front().model);
   f.Add("score", h.ranked.empty() ? 0.0 : Score(h.ranked.front(), h.mode), 3);
   f.Int("models", h.models_consulted).Add("ranked", Ranked(h));
-  std::string summary = "HYPOTHESES #" + std::to_string(h.consultation) + (h.complete ? " (final) " : " ") +
-                        RankingWords(h, 4);
+  std::string summary =
+      "HYPOTHESES #" + std::to_string(h.consultation) + (h.complete ? " (final) " : " ") + RankingWords(h, 4);
   return {at, EventTopic::kHypotheses, h.aircraft, Severity::kNotice, std::move(f).str(), std::move(summary)};
 }
 
@@ -151,8 +151,7 @@ Event StatusEvent(const StatusRecord& s, const StatusRecord* before, bool back, 
   } else {
     const auto add = [&](const std::string& part) { summary += (summary.empty() ? "" : ", ") + part; };
     if (s.state != before->state) add("state " + std::string(Words(s.state)));
-    if (s.feed != before->feed)
-      add(s.feed == FeedState::kLive ? "feed live again" : "feed " + FeedWords(s.feed));
+    if (s.feed != before->feed) add(s.feed == FeedState::kLive ? "feed live again" : "feed " + FeedWords(s.feed));
     if (s.current_model != before->current_model) add("model " + s.current_model);
     if (summary.empty()) summary = std::string(Words(s.state));
   }
@@ -164,7 +163,11 @@ Event AircraftGoneEvent(const StatusRecord& last, WallTime at) {
   Fields f;
   f.Int("aircraft", last.aircraft).Word("gone").Int("service", last.service_id).Add("state", Name(last.state));
   f.Add("model", last.current_model);
-  return {at, EventTopic::kStatus, last.aircraft, Severity::kWarning, std::move(f).str(),
+  return {at,
+          EventTopic::kStatus,
+          last.aircraft,
+          Severity::kWarning,
+          std::move(f).str(),
           "GONE: service " + std::to_string(last.service_id) + " no longer publishes its status"};
 }
 
@@ -177,21 +180,33 @@ Event ServiceUpEvent(const HealthRecord& h, bool restarted, WallTime at) {
                         std::to_string(h.process_id) + ", " + h.software_version + ", library v" +
                         std::to_string(h.library_snapshot_version) + " (" + std::to_string(h.library_models_enabled) +
                         " models)";
-  return {at, EventTopic::kService, h.service_id, restarted ? Severity::kWarning : Severity::kInfo,
-          std::move(f).str(), std::move(summary)};
+  return {at,
+          EventTopic::kService,
+          h.service_id,
+          restarted ? Severity::kWarning : Severity::kInfo,
+          std::move(f).str(),
+          std::move(summary)};
 }
 
 Event ServiceErrorEvent(const HealthRecord& h, WallTime at) {
   Fields f;
   f.Int("id", h.service_id).Word("error").Int("errors", h.errors).Add("last_error", h.last_error);
-  return {at, EventTopic::kService, h.service_id, Severity::kWarning, std::move(f).str(),
+  return {at,
+          EventTopic::kService,
+          h.service_id,
+          Severity::kWarning,
+          std::move(f).str(),
           "service " + std::to_string(h.service_id) + " error #" + std::to_string(h.errors) + ": " + h.last_error};
 }
 
 Event ServiceGoneEvent(const HealthRecord& last, WallTime at) {
   Fields f;
   f.Int("id", last.service_id).Word("gone").Int("pid", last.process_id);
-  return {at, EventTopic::kService, last.service_id, Severity::kWarning, std::move(f).str(),
+  return {at,
+          EventTopic::kService,
+          last.service_id,
+          Severity::kWarning,
+          std::move(f).str(),
           "service " + std::to_string(last.service_id) + " GONE (pid " + std::to_string(last.process_id) + ")"};
 }
 
@@ -199,7 +214,11 @@ Event ServiceIngestEvent(const HealthRecord& h, bool stalled, WallTime at) {
   Fields f;
   f.Int("id", h.service_id).Word(stalled ? "stalled" : "resumed").Add("ingest_age_s", h.ingest_turn_age_s, 3);
   const std::string service = "service " + std::to_string(h.service_id);
-  return {at, EventTopic::kService, h.service_id, stalled ? Severity::kAlarm : Severity::kNotice, std::move(f).str(),
+  return {at,
+          EventTopic::kService,
+          h.service_id,
+          stalled ? Severity::kAlarm : Severity::kNotice,
+          std::move(f).str(),
           stalled ? service + " INGEST STALLED: no turn completed for " + Age(h.ingest_turn_age_s) +
                         "; its aircraft are not monitored"
                   : service + " ingest turning again"};
@@ -209,14 +228,22 @@ Event ServiceRefusedEvent(const HealthRecord& h, WallTime at) {
   Fields f;
   f.Int("id", h.service_id).Word("refused").Int("new_aircraft_refused", h.new_aircraft_refused);
   f.Int("last_aircraft", h.last_refused_aircraft_id);
-  return {at, EventTopic::kService, h.service_id, Severity::kWarning, std::move(f).str(),
+  return {at,
+          EventTopic::kService,
+          h.service_id,
+          Severity::kWarning,
+          std::move(f).str(),
           "service " + std::to_string(h.service_id) + " " + RefusedWords(h)};
 }
 
 Event ServiceStaleEvent(const HealthRecord& last, double health_age_s, WallTime at) {
   Fields f;
   f.Int("id", last.service_id).Word("stale").Add("health_age_s", health_age_s, 3).Int("pid", last.process_id);
-  return {at, EventTopic::kService, last.service_id, Severity::kWarning, std::move(f).str(),
+  return {at,
+          EventTopic::kService,
+          last.service_id,
+          Severity::kWarning,
+          std::move(f).str(),
           "service " + std::to_string(last.service_id) + " STALE: no health for " + Age(health_age_s) +
               " (it reports every " + Age(last.health_period_s) + ")"};
 }
@@ -224,7 +251,11 @@ Event ServiceStaleEvent(const HealthRecord& last, double health_age_s, WallTime 
 Event ServiceFreshEvent(const HealthRecord& h, double silent_s, WallTime at) {
   Fields f;
   f.Int("id", h.service_id).Word("fresh").Add("silent_s", silent_s, 3);
-  return {at, EventTopic::kService, h.service_id, Severity::kNotice, std::move(f).str(),
+  return {at,
+          EventTopic::kService,
+          h.service_id,
+          Severity::kNotice,
+          std::move(f).str(),
           "service " + std::to_string(h.service_id) + " reporting again after " + Age(silent_s) + " of silence"};
 }
 

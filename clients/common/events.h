@@ -41,12 +41,12 @@ std::string_view Name(EventTopic topic);  // "alarm", "hypotheses", "status", "s
 enum class Severity { kInfo, kNotice, kWarning, kAlarm };
 
 struct Event {
-  WallTime at;               // when the console received what changed
+  WallTime at;  // when the console received what changed
   EventTopic topic;
   std::int32_t subject = 0;  // the aircraft id; the service id for kService
   Severity severity = Severity::kInfo;
-  std::string fields;        // the --follow line after the topic
-  std::string summary;       // in words, e.g. "ALARM raised at 6012 s under B4 (surprise 23.1 bits)"
+  std::string fields;   // the --follow line after the topic
+  std::string summary;  // in words, e.g. "ALARM raised at 6012 s under B4 (surprise 23.1 bits)"
 };
 
 // "<IsoTime(at)> <topic> <fields>", without a newline.

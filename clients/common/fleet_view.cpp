@@ -115,8 +115,7 @@ void FleetView::Observe(const TelemetryRecord& telemetry) {
   }
   trace.last_time_s = telemetry.time_s;
   // A point per spacing_s at most (a relative tolerance for rounding of the sample times).
-  if (!trace.times_s.empty() &&
-      telemetry.time_s - trace.times_s.Newest() < settings_.trace_spacing_s * (1 - 1e-9))
+  if (!trace.times_s.empty() && telemetry.time_s - trace.times_s.Newest() < settings_.trace_spacing_s * (1 - 1e-9))
     return;
   trace.times_s.Push(telemetry.time_s);
   for (std::size_t k = 0; k < kChannelCount; ++k) trace.channels[k].Push(telemetry.values[k]);

@@ -67,10 +67,10 @@ struct AircraftView {
   AircraftId id = 0;
   std::optional<StatusRecord> status;
   MonotonicTime status_received{};
-  bool status_gone = false;                // the status instance lost its writer
+  bool status_gone = false;  // the status instance lost its writer
   std::optional<AlarmRecord> alarm;
   std::optional<HypothesesRecord> hypotheses;
-  bool any_consultation_next = false;      // the next consultation is taken whatever its number
+  bool any_consultation_next = false;  // the next consultation is taken whatever its number
 };
 
 struct ServiceView {
@@ -107,9 +107,9 @@ class FleetView {
     std::size_t alarm_capacity = 200;
     std::size_t log_capacity = 500;
     std::size_t trace_points = 60;
-    double trace_spacing_s = 6;          // B4's sampling interval: 60 points are 6 minutes of flight
+    double trace_spacing_s = 6;  // B4's sampling interval: 60 points are 6 minutes of flight
     std::size_t traced_aircraft = 64;
-    std::set<AircraftId> only;           // empty: every aircraft
+    std::set<AircraftId> only;  // empty: every aircraft
   };
 
   FleetView() : FleetView(Settings{}) {}

@@ -82,8 +82,10 @@ void WriteAircraft(json::Writer& w, const AircraftView& a, MonotonicTime now) {
   w.Key("id").Int(a.id);
   const StatusRecord* s = a.status ? &*a.status : nullptr;
   const auto null_or = [&](auto write) {
-    if (s) write();
-    else w.Null();
+    if (s)
+      write();
+    else
+      w.Null();
   };
   w.Key("service_id");
   null_or([&] { w.Int(s->service_id); });
@@ -114,11 +116,15 @@ void WriteAircraft(json::Writer& w, const AircraftView& a, MonotonicTime now) {
   w.Key("last_sample_time_s");
   null_or([&] { w.Number(s->last_sample_time_s); });
   w.Key("alarm");
-  if (a.alarm) WriteAlarm(w, *a.alarm);
-  else w.Null();
+  if (a.alarm)
+    WriteAlarm(w, *a.alarm);
+  else
+    w.Null();
   w.Key("hypotheses");
-  if (a.hypotheses) WriteHypotheses(w, *a.hypotheses);
-  else w.Null();
+  if (a.hypotheses)
+    WriteHypotheses(w, *a.hypotheses);
+  else
+    w.Null();
   w.EndObject();
 }
 

@@ -49,78 +49,78 @@ using wire_names::Name;
 
 // One output's share of the evidence behind an alarm (wire AlarmOutput).
 struct AlarmOutputRecord {
-  std::string output;              // a Telemetry field name, e.g. lift_lbf
-  int measured_level = 0;          // 1..n; 0 / n+1 the saturation levels
-  int saturation = 0;              // -1 below, 0 within, +1 above the learned range
-  int forecast_error_levels = 0;   // MODE_THESIS
-  bool guessed_forecast = false;   // MODE_THESIS
-  double surprise_bits = 0;        // MODE_AUGUR
+  std::string output;             // a Telemetry field name, e.g. lift_lbf
+  int measured_level = 0;         // 1..n; 0 / n+1 the saturation levels
+  int saturation = 0;             // -1 below, 0 within, +1 above the learned range
+  int forecast_error_levels = 0;  // MODE_THESIS
+  bool guessed_forecast = false;  // MODE_THESIS
+  double surprise_bits = 0;       // MODE_AUGUR
 };
 
 struct AlarmRecord {
   AircraftId aircraft = 0;
   AlarmState state = AlarmState::kClear;
-  double since_s = 0;              // sample time
-  double raised_s = 0;             // sample time; 0 while clear
+  double since_s = 0;   // sample time
+  double raised_s = 0;  // sample time; 0 while clear
   DecisionMode mode = DecisionMode::kAugur;
   std::string watching_model;
-  bool saturation_alarm = false;        // MODE_THESIS
-  double filter_average_levels = 0;     // MODE_THESIS
-  double surprise_cusum_bits = 0;       // MODE_AUGUR
+  bool saturation_alarm = false;     // MODE_THESIS
+  double filter_average_levels = 0;  // MODE_THESIS
+  double surprise_cusum_bits = 0;    // MODE_AUGUR
   std::vector<AlarmOutputRecord> outputs;
   std::string recognised_model;
-  double recognition_confidence = 0;    // 0..1
+  double recognition_confidence = 0;  // 0..1
 };
 
 struct HypothesisRecord {
   std::string model;
-  int priority_position = 0;            // 1-based
+  int priority_position = 0;  // 1-based
   Verdict verdict = Verdict::kNotTried;
   std::vector<std::string> reasons;
   bool ruled_out = false;
   int rows = 0;
-  double score_bits = 0;                // MODE_AUGUR, bits per row
-  double excess_surprise_bits = 0;      // MODE_AUGUR
-  double level_divergence_bits = 0;     // MODE_AUGUR
-  double excitation_factor = 0;         // MODE_AUGUR, dimensionless
-  int alarms = 0;                       // MODE_THESIS
-  int error_sum_levels = 0;             // MODE_THESIS
-  std::string strategy;                 // empty when the library has none
+  double score_bits = 0;             // MODE_AUGUR, bits per row
+  double excess_surprise_bits = 0;   // MODE_AUGUR
+  double level_divergence_bits = 0;  // MODE_AUGUR
+  double excitation_factor = 0;      // MODE_AUGUR, dimensionless
+  int alarms = 0;                    // MODE_THESIS
+  int error_sum_levels = 0;          // MODE_THESIS
+  std::string strategy;              // empty when the library has none
 };
 
 struct HypothesesRecord {
   AircraftId aircraft = 0;
-  int consultation = 0;                 // 1, 2, ... per aircraft since its service started monitoring it
-  double time_s = 0;                    // sample time
+  int consultation = 0;  // 1, 2, ... per aircraft since its service started monitoring it
+  double time_s = 0;     // sample time
   DecisionMode mode = DecisionMode::kAugur;
   bool complete = false;
   bool recognised = false;
   std::string recognised_model;
-  double confidence = 0;                // 0..1
+  double confidence = 0;  // 0..1
   int models_consulted = 0;
-  std::vector<HypothesisRecord> ranked; // best first
+  std::vector<HypothesisRecord> ranked;  // best first
 };
 
 struct StatusRecord {
   AircraftId aircraft = 0;
   ServiceId service_id = 0;
   MonitorState state = MonitorState::kWarmingUp;
-  double state_since_s = 0;             // sample time
+  double state_since_s = 0;  // sample time
   DecisionMode mode = DecisionMode::kAugur;
   std::string current_model;
   std::int64_t samples_seen = 0;
   std::vector<std::pair<RejectCause, std::int64_t>> rejected;  // causes never seen are left out
   std::int64_t gaps = 0;
-  double last_sample_time_s = 0;        // sample time
+  double last_sample_time_s = 0;  // sample time
   FeedState feed = FeedState::kLive;
-  double data_age_s = 0;                // the service's monotonic clock, when it published
+  double data_age_s = 0;  // the service's monotonic clock, when it published
 };
 
 struct HealthRecord {
   ServiceId service_id = 0;
   std::int32_t process_id = 0;
-  double up_since_utc_s = 0;            // wall time
-  double reported_utc_s = 0;            // wall time
+  double up_since_utc_s = 0;  // wall time
+  double reported_utc_s = 0;  // wall time
   std::string software_version;
   std::int64_t library_snapshot_version = 0;
   std::int32_t library_models_enabled = 0;
@@ -130,12 +130,12 @@ struct HealthRecord {
   std::int64_t samples_rejected = 0;
   std::int64_t errors = 0;
   std::string last_error;
-  double last_error_utc_s = 0;          // wall time; 0 when none
+  double last_error_utc_s = 0;            // wall time; 0 when none
   std::int64_t new_aircraft_refused = 0;  // samples of aircraft the service did not admit
   std::int32_t last_refused_aircraft_id = 0;
-  double last_refused_utc_s = 0;        // wall time; 0 when none
-  double ingest_turn_age_s = 0;         // the service's monotonic clock since its ingest last completed a turn
-  double health_period_s = 0;           // how often the service reports
+  double last_refused_utc_s = 0;  // wall time; 0 when none
+  double ingest_turn_age_s = 0;   // the service's monotonic clock since its ingest last completed a turn
+  double health_period_s = 0;     // how often the service reports
 };
 
 // The Telemetry channels, in the wire's field order (time_s apart), each named as its
@@ -157,8 +157,8 @@ std::optional<Channel> ChannelNamed(std::string_view field);
 
 struct TelemetryRecord {
   AircraftId aircraft = 0;
-  double time_s = 0;                              // sample time
-  std::array<double, kChannelCount> values{};     // indexed by Channel
+  double time_s = 0;                           // sample time
+  std::array<double, kChannelCount> values{};  // indexed by Channel
 };
 
 }  // namespace augur::console

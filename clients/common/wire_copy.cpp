@@ -34,11 +34,11 @@ Result<Enum> EnumOf(const Wire& value, Enum last, const char* field) {
 }
 
 // Each enum field of a sample, checked; the first unknown one refuses the sample.
-#define AUGUR_COPY_ENUM(to, wire_value, last, field)              \
-  do {                                                            \
-    auto checked = EnumOf(wire_value, last, field);               \
-    if (!checked.ok()) return checked.status();                   \
-    to = *checked;                                                \
+#define AUGUR_COPY_ENUM(to, wire_value, last, field) \
+  do { \
+    auto checked = EnumOf(wire_value, last, field); \
+    if (!checked.ok()) return checked.status(); \
+    to = *checked; \
   } while (false)
 
 }  // namespace
@@ -77,8 +77,8 @@ Result<AlarmRecord> Copy(const augur_wire_Alarm& w) {
   a.surprise_cusum_bits = w.surprise_cusum_bits;
   for (std::uint32_t i = 0; i < w.outputs._length; ++i) {
     const augur_wire_AlarmOutput& o = w.outputs._buffer[i];
-    a.outputs.push_back({Text(o.output), o.measured_level, o.saturation, o.forecast_error_levels, o.guessed_forecast,
-                         o.surprise_bits});
+    a.outputs.push_back(
+        {Text(o.output), o.measured_level, o.saturation, o.forecast_error_levels, o.guessed_forecast, o.surprise_bits});
   }
   a.recognised_model = Text(w.recognised_model);
   a.recognition_confidence = w.recognition_confidence;

@@ -91,8 +91,8 @@ int RunOnce(const ModeOptions& options, const sigset_t& stop) {
   if (options.json) {
     std::cout << JsonReport(fleet, now) << "\n";
   } else {
-    const RenderContext context{now, std::chrono::system_clock::now(), "domain " + std::to_string(options.subscriber.domain),
-                                false, false};
+    const RenderContext context{now, std::chrono::system_clock::now(),
+                                "domain " + std::to_string(options.subscriber.domain), false, false};
     // Tall enough for the title, the service lines (3 at most), the headings, every aircraft.
     MemoryScreen screen(120, static_cast<int>(fleet.aircraft().size()) + 6, false);
     Render(fleet, UiState{}, context, screen);

@@ -13,7 +13,8 @@ void Paint(Screen& screen, int row, const Line& line, std::optional<Attribute> f
     screen.Put(row, col, span.text, attribute);
     col += static_cast<int>(CellCount(span.text, screen.unicode()));
   }
-  if (fill && col < screen.width()) screen.Put(row, col, std::string(static_cast<std::size_t>(screen.width() - col), ' '), *fill);
+  if (fill && col < screen.width())
+    screen.Put(row, col, std::string(static_cast<std::size_t>(screen.width() - col), ' '), *fill);
 }
 
 }  // namespace augur::console

@@ -21,7 +21,9 @@ struct Line {
   std::vector<Span> spans;
 
   Line() = default;
-  Line(std::string text, Attribute attribute = Attribute::kNormal) { spans.push_back({std::move(text), attribute}); }  // NOLINT: a line of one span
+  Line(std::string text, Attribute attribute = Attribute::kNormal) {
+    spans.push_back({std::move(text), attribute});
+  }  // NOLINT: a line of one span
   Line& Add(std::string text, Attribute attribute = Attribute::kNormal) {
     spans.push_back({std::move(text), attribute});
     return *this;

@@ -140,9 +140,8 @@ std::vector<Line> ServiceLines(const FleetView& fleet, const RenderContext& cont
       continue;
     }
     if (freshness == ServiceFreshness::kStale) {
-      lines.emplace_back("service " + std::to_string(id) + " STALE: no health for " +
-                             Age(HealthAge_s(s, context.now)) + " (it reports every " + Age(h.health_period_s) + ")" +
-                             last_known,
+      lines.emplace_back("service " + std::to_string(id) + " STALE: no health for " + Age(HealthAge_s(s, context.now)) +
+                             " (it reports every " + Age(h.health_period_s) + ")" + last_known,
                          Attribute::kWarning);
       continue;
     }
@@ -167,9 +166,9 @@ std::vector<Line> ServiceLines(const FleetView& fleet, const RenderContext& cont
   }
   if (shown < services.size()) {
     std::string trouble;
-    for (auto [freshness, word] : {std::pair{ServiceFreshness::kGone, "gone"},
-                                   std::pair{ServiceFreshness::kStalled, "stalled"},
-                                   std::pair{ServiceFreshness::kStale, "stale"}})
+    for (auto [freshness, word] :
+         {std::pair{ServiceFreshness::kGone, "gone"}, std::pair{ServiceFreshness::kStalled, "stalled"},
+          std::pair{ServiceFreshness::kStale, "stale"}})
       if (not_shown[freshness] > 0 || freshness == ServiceFreshness::kGone)
         trouble += (trouble.empty() ? "" : ", ") + std::to_string(not_shown[freshness]) + " " + word;
     lines.emplace_back("+" + std::to_string(services.size() - shown) + " more services (" + trouble + ")",
@@ -251,7 +250,8 @@ void RenderFleet(const FleetView& fleet, const UiState& state, const RenderConte
 
 void RenderAlarms(const FleetView& fleet, const UiState& state, const RenderContext& context, Screen& screen) {
   PaintTitle(fleet, context, screen, "alarms");
-  Paint(screen, 1, Line(Fit("TIME", 9, false) + "  " + FitRight("AIRCRAFT", kIdWidth, false) + "  ALARM", Attribute::kHeading));
+  Paint(screen, 1,
+        Line(Fit("TIME", 9, false) + "  " + FitRight("AIRCRAFT", kIdWidth, false) + "  ALARM", Attribute::kHeading));
   const auto& alarms = fleet.alarms();
   const std::size_t rows = static_cast<std::size_t>(std::max(0, screen.height() - 3));
   const std::size_t selected = SelectedAlarmIndex(state, fleet);
@@ -288,8 +288,9 @@ void RenderLog(const FleetView& fleet, const UiState& state, const RenderContext
     Paint(screen, 2 + static_cast<int>(shown), row);
   }
   if (log.empty()) Paint(screen, 2, Line("nothing happened yet", Attribute::kDim));
-  PaintKeys(screen, context,
-            "j/k scroll | Esc back | f fleet | a alarms | ? help | q quit | " + Range(first, shown, log.size(), "events"));
+  PaintKeys(
+      screen, context,
+      "j/k scroll | Esc back | f fleet | a alarms | ? help | q quit | " + Range(first, shown, log.size(), "events"));
 }
 
 void RenderDetail(const FleetView& fleet, const UiState& state, const RenderContext& context, Screen& screen) {
@@ -298,7 +299,8 @@ void RenderDetail(const FleetView& fleet, const UiState& state, const RenderCont
   const std::size_t rows = static_cast<std::size_t>(std::max(0, screen.height() - 2));
   const std::size_t last_start = lines.size() > rows ? lines.size() - rows : 0;
   const std::size_t first = std::min(state.detail_offset, last_start);
-  for (std::size_t k = 0; k < rows && first + k < lines.size(); ++k) Paint(screen, 1 + static_cast<int>(k), lines[first + k]);
+  for (std::size_t k = 0; k < rows && first + k < lines.size(); ++k)
+    Paint(screen, 1 + static_cast<int>(k), lines[first + k]);
   PaintKeys(screen, context,
             "j/k scroll | Esc back | f fleet | a alarms | l log | ? help | q quit | " +
                 Range(first, std::min(rows, lines.size() - first), lines.size(), "lines"));
@@ -332,7 +334,8 @@ void RenderHelp(const FleetView& fleet, const RenderContext& context, Screen& sc
       Line("  SVC     the service instance that monitors the aircraft"),
   };
   const int rows = screen.height() - 2;
-  for (int k = 0; k < rows && k < static_cast<int>(lines.size()); ++k) Paint(screen, 1 + k, lines[static_cast<std::size_t>(k)]);
+  for (int k = 0; k < rows && k < static_cast<int>(lines.size()); ++k)
+    Paint(screen, 1 + k, lines[static_cast<std::size_t>(k)]);
   PaintKeys(screen, context, "Esc back | f fleet | a alarms | l log | q quit");
 }
 
@@ -377,10 +380,11 @@ std::vector<Line> StatusLines(const FleetView& fleet, const AircraftView& a, con
   lines.push_back(std::move(head));
   if (auto warning = ServiceWarning(fleet, s.service_id, context)) lines.push_back(std::move(*warning));
   std::string rejected;
-  for (const auto& [cause, n] : s.rejected) rejected += (rejected.empty() ? "" : ", ") + std::string(Name(cause)) + " " + std::to_string(n);
+  for (const auto& [cause, n] : s.rejected)
+    rejected += (rejected.empty() ? "" : ", ") + std::string(Name(cause)) + " " + std::to_string(n);
   lines.emplace_back("samples " + std::to_string(s.samples_seen) + " | last sample at " +
-                     SampleSeconds(s.last_sample_time_s) + " | gaps " + std::to_string(s.gaps) + " | rejected: " +
-                     (rejected.empty() ? "none" : rejected));
+                     SampleSeconds(s.last_sample_time_s) + " | gaps " + std::to_string(s.gaps) +
+                     " | rejected: " + (rejected.empty() ? "none" : rejected));
   return lines;
 }
 
@@ -394,29 +398,36 @@ std::vector<Line> AlarmLines(const AircraftView& a, bool unicode) {
   const std::string evidence =
       alarm.mode == DecisionMode::kAugur
           ? "surprise " + Number(alarm.surprise_cusum_bits, 3) + " bits"
-          : (alarm.saturation_alarm ? std::string("saturation") : "filter " + Number(alarm.filter_average_levels, 3) + " levels");
+          : (alarm.saturation_alarm ? std::string("saturation")
+                                    : "filter " + Number(alarm.filter_average_levels, 3) + " levels");
   const std::string raised = "raised at " + SampleSeconds(alarm.raised_s) + " under " + alarm.watching_model;
   std::string head;
   switch (alarm.state) {
-    case AlarmState::kRaised: head = "ALARM RAISED at " + SampleSeconds(alarm.raised_s) + " under " + alarm.watching_model; break;
-    case AlarmState::kRecognised:
-      head = "ALARM RECOGNISED as " + alarm.recognised_model + " (confidence " + Number(alarm.recognition_confidence, 2) +
-             ") since " + SampleSeconds(alarm.since_s) + " | " + raised;
+    case AlarmState::kRaised:
+      head = "ALARM RAISED at " + SampleSeconds(alarm.raised_s) + " under " + alarm.watching_model;
       break;
-    case AlarmState::kUnrecognised: head = "ALARM UNRECOGNISED since " + SampleSeconds(alarm.since_s) + " | " + raised; break;
+    case AlarmState::kRecognised:
+      head = "ALARM RECOGNISED as " + alarm.recognised_model + " (confidence " +
+             Number(alarm.recognition_confidence, 2) + ") since " + SampleSeconds(alarm.since_s) + " | " + raised;
+      break;
+    case AlarmState::kUnrecognised:
+      head = "ALARM UNRECOGNISED since " + SampleSeconds(alarm.since_s) + " | " + raised;
+      break;
     case AlarmState::kClear: break;
   }
   lines.emplace_back(head + " | " + evidence, AlarmAttribute(alarm.state));
   if (alarm.outputs.empty()) return lines;
   const bool augur = alarm.mode == DecisionMode::kAugur;
-  lines.emplace_back("  " + Fit("OUTPUT", 16, false) + " " + FitRight("LEVEL", 5, false) + "  " + Fit("SATURATION", 10, false) +
+  lines.emplace_back("  " + Fit("OUTPUT", 16, false) + " " + FitRight("LEVEL", 5, false) + "  " +
+                         Fit("SATURATION", 10, false) +
                          (augur ? FitRight("SURPRISE", 12, false) : FitRight("ERROR", 6, false) + "  GUESSED"),
                      Attribute::kHeading);
   for (const AlarmOutputRecord& o : alarm.outputs) {
     std::string row = "  " + Fit(o.output, 16, unicode) + " " + FitRight(std::to_string(o.measured_level), 5, false) +
                       "  " + Fit(SaturationWords(o.saturation), 10, false);
     row += augur ? FitRight(Number(o.surprise_bits, 3) + " bits", 12, false)
-                 : FitRight(std::to_string(o.forecast_error_levels), 6, false) + "  " + (o.guessed_forecast ? "yes" : "no");
+                 : FitRight(std::to_string(o.forecast_error_levels), 6, false) + "  " +
+                       (o.guessed_forecast ? "yes" : "no");
     lines.emplace_back(row, o.saturation != 0 ? Attribute::kWarning : Attribute::kNormal);
   }
   return lines;
@@ -427,7 +438,8 @@ std::vector<Line> AlarmLines(const AircraftView& a, bool unicode) {
 std::string RankingRow(bool augur, const std::string& rank, const std::string& model, const std::string& verdict,
                        const std::vector<std::string>& figures, bool unicode) {
   std::string row = "  " + FitRight(rank, 2, false) + "  " + Fit(model, 10, unicode) + "  " + Fit(verdict, 10, false);
-  const std::vector<std::size_t> widths = augur ? std::vector<std::size_t>{6, 6, 6, 5, 4} : std::vector<std::size_t>{6, 6, 4};
+  const std::vector<std::size_t> widths =
+      augur ? std::vector<std::size_t>{6, 6, 6, 5, 4} : std::vector<std::size_t>{6, 6, 4};
   for (std::size_t k = 0; k < widths.size() && k < figures.size(); ++k)
     row += (k == 0 ? "" : "  ") + FitRight(figures[k], widths[k], false);
   return row;
@@ -443,8 +455,9 @@ std::vector<Line> HypothesesLines(const AircraftView& a, int width, bool unicode
   const bool augur = h.mode == DecisionMode::kAugur;
   lines.emplace_back("HYPOTHESES #" + std::to_string(h.consultation) + " at " + SampleSeconds(h.time_s) + " | " +
                          (h.complete ? "final" : "provisional") + " | " +
-                         (h.recognised ? "recognised " + h.recognised_model + " (confidence " + Number(h.confidence, 2) + ")"
-                                       : std::string("none recognised")) +
+                         (h.recognised
+                              ? "recognised " + h.recognised_model + " (confidence " + Number(h.confidence, 2) + ")"
+                              : std::string("none recognised")) +
                          " | " + std::to_string(h.models_consulted) + " models consulted",
                      Attribute::kNotice);
   lines.emplace_back(RankingRow(augur, "#", "MODEL", "VERDICT",
@@ -459,7 +472,8 @@ std::vector<Line> HypothesesLines(const AircraftView& a, int width, bool unicode
         augur ? std::vector<std::string>{Number(m.score_bits, 3), Number(m.excess_surprise_bits, 3),
                                          Number(m.level_divergence_bits, 3), Number(m.excitation_factor, 3),
                                          std::to_string(m.rows)}
-              : std::vector<std::string>{std::to_string(m.alarms), std::to_string(m.error_sum_levels), std::to_string(m.rows)};
+              : std::vector<std::string>{std::to_string(m.alarms), std::to_string(m.error_sum_levels),
+                                         std::to_string(m.rows)};
     Line row(RankingRow(augur, std::to_string(k + 1), m.model, std::string(Words(m.verdict)), figures, unicode),
              m.verdict == Verdict::kAccepted ? Attribute::kGood : Attribute::kNormal);
     if (m.ruled_out) row.Add("  RULED OUT", Attribute::kWarning);
@@ -495,8 +509,8 @@ std::vector<Line> HypothesesLines(const AircraftView& a, int width, bool unicode
   return lines;
 }
 
-std::vector<Line> TelemetryLines(const FleetView& fleet, const AircraftView& a, const RenderContext& context,
-                                 int width, bool unicode) {
+std::vector<Line> TelemetryLines(const FleetView& fleet, const AircraftView& a, const RenderContext& context, int width,
+                                 bool unicode) {
   std::vector<Line> lines;
   const Trace* trace = fleet.TraceOf(a.id);
   if (!trace || trace->times_s.empty()) {
@@ -550,11 +564,13 @@ std::vector<Line> DetailLines(const FleetView& fleet, AircraftId aircraft, const
   std::vector<Line> lines;
   const AircraftView* a = fleet.Find(aircraft);
   if (!a) {
-    lines.emplace_back("aircraft " + std::to_string(aircraft) + ": the console knows nothing of it", Attribute::kWarning);
+    lines.emplace_back("aircraft " + std::to_string(aircraft) + ": the console knows nothing of it",
+                       Attribute::kWarning);
     return lines;
   }
-  for (std::vector<Line> section : {StatusLines(fleet, *a, context), AlarmLines(*a, unicode),
-                                    HypothesesLines(*a, width, unicode), TelemetryLines(fleet, *a, context, width, unicode)}) {
+  for (std::vector<Line> section :
+       {StatusLines(fleet, *a, context), AlarmLines(*a, unicode), HypothesesLines(*a, width, unicode),
+        TelemetryLines(fleet, *a, context, width, unicode)}) {
     if (!lines.empty()) lines.emplace_back("");
     lines.insert(lines.end(), std::make_move_iterator(section.begin()), std::make_move_iterator(section.end()));
   }

@@ -28,11 +28,11 @@
 namespace augur::console {
 
 struct RenderContext {
-  MonotonicTime now{};        // for data ages
-  WallTime wall{};            // the clock in the title
-  std::string where;          // what the console listens to, e.g. "domain 0"
-  bool keys = true;           // draw the key bar (false: a plain table for --once)
-  bool telemetry = true;      // the console reads Telemetry (the detail view's sparklines)
+  MonotonicTime now{};    // for data ages
+  WallTime wall{};        // the clock in the title
+  std::string where;      // what the console listens to, e.g. "domain 0"
+  bool keys = true;       // draw the key bar (false: a plain table for --once)
+  bool telemetry = true;  // the console reads Telemetry (the detail view's sparklines)
 };
 
 void Render(const FleetView& fleet, const UiState& state, const RenderContext& context, Screen& screen);

@@ -40,8 +40,8 @@ UiState OpenDetail(UiState state, AircraftId aircraft, const FleetView& fleet) {
 std::size_t SelectedIndex(const UiState& state, const FleetView& fleet) {
   if (!state.selected) return 0;
   const auto sorted = fleet.Sorted();
-  const auto it = std::find_if(sorted.begin(), sorted.end(),
-                               [&](const AircraftView* a) { return a->id == *state.selected; });
+  const auto it =
+      std::find_if(sorted.begin(), sorted.end(), [&](const AircraftView* a) { return a->id == *state.selected; });
   return it == sorted.end() ? 0 : static_cast<std::size_t>(it - sorted.begin());
 }
 
@@ -66,7 +66,9 @@ UiState Press(UiState state, Key key, const FleetView& fleet, const Page& page) 
     case Key::kBack:
       switch (state.view) {
         case View::kHelp: state.view = state.help_return; break;
-        case View::kDetail: state.view = state.detail_return == View::kDetail ? View::kFleet : state.detail_return; break;
+        case View::kDetail:
+          state.view = state.detail_return == View::kDetail ? View::kFleet : state.detail_return;
+          break;
         case View::kAlarms:
         case View::kLog: state.view = View::kFleet; break;
         case View::kFleet: break;
@@ -89,7 +91,8 @@ UiState Press(UiState state, Key key, const FleetView& fleet, const Page& page) 
       const auto& alarms = fleet.alarms();
       if (alarms.empty()) return state;
       if (Moves(key)) {
-        state.selected_alarm = alarms.Newest(Moved(SelectedAlarmIndex(state, fleet), alarms.size(), key, page.rows)).sequence;
+        state.selected_alarm =
+            alarms.Newest(Moved(SelectedAlarmIndex(state, fleet), alarms.size(), key, page.rows)).sequence;
       } else if (key == Key::kEnter) {
         state = OpenDetail(state, alarms.Newest(SelectedAlarmIndex(state, fleet)).alarm.aircraft, fleet);
       }

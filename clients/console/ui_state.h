@@ -25,17 +25,32 @@ enum class View { kFleet, kAlarms, kLog, kDetail, kHelp };
 
 struct UiState {
   View view = View::kFleet;
-  View detail_return = View::kFleet;   // where Esc goes from the detail view
-  View help_return = View::kFleet;     // where Esc goes from the help view
-  std::optional<AircraftId> selected;  // the fleet view's selection; none: the first row
+  View detail_return = View::kFleet;            // where Esc goes from the detail view
+  View help_return = View::kFleet;              // where Esc goes from the help view
+  std::optional<AircraftId> selected;           // the fleet view's selection; none: the first row
   std::optional<std::uint64_t> selected_alarm;  // an AlarmEntry::sequence; none: the newest
-  std::size_t log_offset = 0;          // events scrolled past, from the newest
-  std::size_t detail_offset = 0;       // lines scrolled past
-  AircraftId detail = 0;               // the aircraft the detail view shows
+  std::size_t log_offset = 0;                   // events scrolled past, from the newest
+  std::size_t detail_offset = 0;                // lines scrolled past
+  AircraftId detail = 0;                        // the aircraft the detail view shows
   bool quit = false;
 };
 
-enum class Key { kUp, kDown, kPageUp, kPageDown, kHome, kEnd, kEnter, kBack, kAlarms, kLog, kFleet, kHelp, kQuit, kOther };
+enum class Key {
+  kUp,
+  kDown,
+  kPageUp,
+  kPageDown,
+  kHome,
+  kEnd,
+  kEnter,
+  kBack,
+  kAlarms,
+  kLog,
+  kFleet,
+  kHelp,
+  kQuit,
+  kOther
+};
 
 // What Press needs to know of the screen: the rows a page of the current list shows,
 // and how many lines the detail view has at the current width.

@@ -94,7 +94,8 @@ std::vector<cli::Option> FeedOptions() {
   return {
       {"domain", "N", "DDS domain id, 0..232 (default 0)"},
       {"partition", "NAME", "the publisher's DDS partition (default: the default partition)"},
-      {"speed", "X|max", "sample seconds per wall second, 100 = 100x real time (default max: as fast as the readers acknowledge)"},
+      {"speed", "X|max",
+       "sample seconds per wall second, 100 = 100x real time (default max: as fast as the readers acknowledge)"},
       {"wait-for-service", "SECONDS", "wait for a Telemetry reader before the first sample, 0 = do not (default 10)"},
       {"linger", "SECONDS", "after the last sample, wait for every reader to acknowledge (default 5)"},
       {"max-time-jump-s", "SECONDS",
@@ -108,11 +109,10 @@ Status CheckSampleTime(std::optional<double> previous_s, double time_s, const Fe
                                    FormatSignificant(AUGUR_WIRE_MAX_TIME_S, 10) +
                                    " s, the sample times augur-service takes");
   if (previous_s && time_s - *previous_s > settings.max_time_jump_s)
-    return Status::InvalidArgument("t = " + FormatSignificant(time_s, 10) + " s is " +
-                                   FormatSignificant(time_s - *previous_s, 10) +
-                                   " s after the previous sample, more than --max-time-jump-s " +
-                                   FormatSignificant(settings.max_time_jump_s, 10) +
-                                   " (augur-service refuses such a jump)");
+    return Status::InvalidArgument(
+        "t = " + FormatSignificant(time_s, 10) + " s is " + FormatSignificant(time_s - *previous_s, 10) +
+        " s after the previous sample, more than --max-time-jump-s " + FormatSignificant(settings.max_time_jump_s, 10) +
+        " (augur-service refuses such a jump)");
   return Status::Ok();
 }
 
@@ -140,7 +140,8 @@ Result<FeedSettings> FeedSettingsFromArguments(const cli::Arguments& args) {
   settings.partition = args.Value("partition").value_or("");
   if (auto text = args.Value("speed"); text && *text != "max") {
     auto speed = ParseFinite(*text);
-    if (!speed.ok() || *speed <= 0) return Status::InvalidArgument("--speed must be a number > 0 or 'max', not " + *text);
+    if (!speed.ok() || *speed <= 0)
+      return Status::InvalidArgument("--speed must be a number > 0 or 'max', not " + *text);
     settings.speed = *speed;
   }
   AUGUR_ASSIGN_OR_RETURN(auto wait, SecondsOf(args, "wait-for-service", settings.wait_for_service_s));

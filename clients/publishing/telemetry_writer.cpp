@@ -22,8 +22,7 @@ dds_duration_t Slice(Clock::time_point deadline) {
 Result<TelemetryWriter> TelemetryWriter::Open(dds_domainid_t domain, const std::string& partition,
                                               const std::atomic<bool>& stop) {
   const dds_entity_t participant = dds_create_participant(domain, nullptr, nullptr);
-  if (participant < 0)
-    return DdsError("dds_create_participant (domain " + std::to_string(domain) + ")", participant);
+  if (participant < 0) return DdsError("dds_create_participant (domain " + std::to_string(domain) + ")", participant);
   TelemetryWriter writer(participant, stop);  // from here on, deletes the participant on error
 
   dds_qos_t* qos = augur_wire_telemetry_qos();
@@ -90,7 +89,8 @@ Result<std::uint32_t> TelemetryWriter::ReliableReaders() const {
   if (n < 0) return DdsError("dds_get_matched_subscriptions", n);
   std::uint32_t reliable = 0;
   for (dds_return_t i = 0; i < std::min<dds_return_t>(n, static_cast<dds_return_t>(handles.size())); ++i) {
-    dds_builtintopic_endpoint_t* reader = dds_get_matched_subscription_data(writer_, handles[static_cast<std::size_t>(i)]);
+    dds_builtintopic_endpoint_t* reader =
+        dds_get_matched_subscription_data(writer_, handles[static_cast<std::size_t>(i)]);
     if (!reader) continue;  // gone meanwhile
     dds_reliability_kind_t kind{};
     dds_duration_t blocking = 0;

@@ -7,10 +7,9 @@
 #include <fstream>
 #include <iostream>
 #include <limits>
+#include <span>
 #include <string>
 #include <vector>
-
-#include <span>
 
 #include "augur/cli.h"
 #include "augur/number_text.h"
@@ -85,9 +84,11 @@ std::size_t LineOfRow(const std::string& path, std::size_t row) {
 }
 
 Result<Replay> Load(const std::string& path, const cli::Arguments& args, const publishing::FeedSettings& feed) {
-  if (!args.Has("aircraft-id")) return Status::InvalidArgument("--aircraft-id is required: the aircraft's Telemetry key");
-  AUGUR_ASSIGN_OR_RETURN(auto id, publishing::IntegerOption(args, "aircraft-id", 0, std::numeric_limits<std::int32_t>::min(),
-                                      std::numeric_limits<std::int32_t>::max()));
+  if (!args.Has("aircraft-id"))
+    return Status::InvalidArgument("--aircraft-id is required: the aircraft's Telemetry key");
+  AUGUR_ASSIGN_OR_RETURN(auto id,
+                         publishing::IntegerOption(args, "aircraft-id", 0, std::numeric_limits<std::int32_t>::min(),
+                                                   std::numeric_limits<std::int32_t>::max()));
   auto table = ReadCsvFile(path);  // names the line and column of a bad field
   if (!table.ok()) return table.status();
   Replay replay{static_cast<std::int32_t>(id), {}, {}};
@@ -126,7 +127,9 @@ Result<Replay> Load(const std::string& path, const cli::Arguments& args, const p
 
   if (replay.time_s.empty()) return Status::InvalidArgument(path + ": no rows after the header");
   for (std::size_t row = 0; row < replay.time_s.size(); ++row) {
-    const auto where = [&] { return path + ":" + std::to_string(LineOfRow(path, row)) + ": column '" + time_column + "'"; };
+    const auto where = [&] {
+      return path + ":" + std::to_string(LineOfRow(path, row)) + ": column '" + time_column + "'";
+    };
     const std::optional<double> previous = row == 0 ? std::nullopt : std::optional(replay.time_s[row - 1]);
     if (previous && !(replay.time_s[row] > *previous))
       return Status::InvalidArgument(where() + ": " + FormatNumber(replay.time_s[row]) +
@@ -175,8 +178,7 @@ int Main(int argc, char** argv) {
   if (feed->stopped()) std::cerr << "augur-replay: stopped by " << feed->StoppedBy() << "\n";
   std::cerr << "augur-replay: aircraft " << replay->aircraft_id << ", " << written << " samples, ";
   if (written > 0)
-    std::cerr << FormatNumber(replay->time_s[0]) << ".." << FormatNumber(replay->time_s[written - 1])
-              << " s, ";
+    std::cerr << FormatNumber(replay->time_s[0]) << ".." << FormatNumber(replay->time_s[written - 1]) << " s, ";
   std::cerr << "domain " << settings->domain << "\n";
   return lingered.ok() ? cli::kExitOk : Fail(lingered, cli::kExitFailure);
 }

@@ -24,14 +24,14 @@ FileFormat FormatForPath(std::string_view path) {
   return FileFormat::kBinary;
 }
 
-Result<v1::LibraryFile> ParseLibraryFile(std::string_view bytes, FileFormat format,
-                                         std::string_view origin) {
+Result<v1::LibraryFile> ParseLibraryFile(std::string_view bytes, FileFormat format, std::string_view origin) {
   if (bytes.size() > kMaxExchangeFileBytes)
     return Status::InvalidArgument(std::string(origin) + ": larger than " +
                                    std::to_string(kMaxExchangeFileBytes >> 20) + " MiB");
   v1::LibraryFile file;
   if (format == FileFormat::kText) {
-    AUGUR_ASSIGN_OR_RETURN(auto parsed, ParseTextProto<v1::LibraryFile>(bytes, origin, "library text file", kMaxNesting));
+    AUGUR_ASSIGN_OR_RETURN(auto parsed,
+                           ParseTextProto<v1::LibraryFile>(bytes, origin, "library text file", kMaxNesting));
     file = std::move(parsed);
   } else {
     google::protobuf::io::CodedInputStream input(reinterpret_cast<const std::uint8_t*>(bytes.data()),
@@ -45,8 +45,7 @@ Result<v1::LibraryFile> ParseLibraryFile(std::string_view bytes, FileFormat form
                                      ": not a binary library file (or one with a text that is not UTF-8; for the "
                                      "text format use a .txtpb name or --format text)");
   }
-  if (file.format_version() == 0)
-    return Status::InvalidArgument(std::string(origin) + ": format_version is missing");
+  if (file.format_version() == 0) return Status::InvalidArgument(std::string(origin) + ": format_version is missing");
   return file;
 }
 
@@ -68,8 +67,7 @@ std::string SerializeLibraryFile(const v1::LibraryFile& file, FileFormat format)
 
 Result<v1::LibraryFile> ReadLibraryFile(const std::string& path, std::optional<FileFormat> format) {
   std::error_code error;
-  if (!std::filesystem::is_regular_file(path, error))
-    return Status::NotFound("'" + path + "' is not a readable file");
+  if (!std::filesystem::is_regular_file(path, error)) return Status::NotFound("'" + path + "' is not a readable file");
   const auto size = std::filesystem::file_size(path, error);
   if (error || size > kMaxExchangeFileBytes)
     return Status::InvalidArgument(path + ": larger than " + std::to_string(kMaxExchangeFileBytes >> 20) + " MiB");
@@ -81,8 +79,7 @@ Result<v1::LibraryFile> ReadLibraryFile(const std::string& path, std::optional<F
   return ParseLibraryFile(bytes, format.value_or(FormatForPath(path)), path);
 }
 
-Status WriteLibraryFile(const std::string& path, const v1::LibraryFile& file,
-                        std::optional<FileFormat> format) {
+Status WriteLibraryFile(const std::string& path, const v1::LibraryFile& file, std::optional<FileFormat> format) {
   const std::string bytes = SerializeLibraryFile(file, format.value_or(FormatForPath(path)));
   return WriteFileAtomically(path, bytes);
 }

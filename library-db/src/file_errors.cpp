@@ -45,8 +45,8 @@ bool OnReadOnlyMount(const std::string& path) {
 
 std::optional<Status> WhyNotWritable(const std::string& path) {
   if (OnReadOnlyMount(path))
-    return Status::FailedPrecondition("the library '" + path +
-                                      "' is on a read-only file system (mounted read-only): it can be read, not changed");
+    return Status::FailedPrecondition(
+        "the library '" + path + "' is on a read-only file system (mounted read-only): it can be read, not changed");
   const bool exists = FileExists(path);
   if (exists && !May(path, R_OK))
     return Status::FailedPrecondition("permission denied: this user may not read the library '" + path + "'" +
@@ -70,8 +70,8 @@ std::optional<Status> WhyNotWritable(const std::string& path) {
 Status FileError(sqlite3* db, int rc, const std::string& path, std::string_view doing) {
   const int primary = rc & 0xff;
   const int error = db ? sqlite3_system_errno(db) : 0;
-  const std::string says = std::string("SQLite, ") + std::string(doing) + ": " +
-                           (db ? sqlite3_errmsg(db) : sqlite3_errstr(rc));
+  const std::string says =
+      std::string("SQLite, ") + std::string(doing) + ": " + (db ? sqlite3_errmsg(db) : sqlite3_errstr(rc));
   if (primary == SQLITE_FULL || error == ENOSPC || error == EDQUOT)
     return Status::Internal("the disk holding the library '" + path + "' is full");
   if (primary == SQLITE_READONLY || primary == SQLITE_CANTOPEN || primary == SQLITE_PERM || error == EROFS ||
@@ -83,8 +83,10 @@ Status FileError(sqlite3* db, int rc, const std::string& path, std::string_view 
     return Status::Internal("the library '" + path + "' is locked by another process (waited " +
                             std::to_string(kBusyTimeoutMs / 1000) + " s); try again when it is done");
   if (primary == SQLITE_NOTADB)
-    return Status::DataLoss("'" + path + "' is not an Augur library: SQLite finds no database in it (another kind "
-                            "of file, or a library damaged in its header; " + says + ")");
+    return Status::DataLoss("'" + path +
+                            "' is not an Augur library: SQLite finds no database in it (another kind "
+                            "of file, or a library damaged in its header; " +
+                            says + ")");
   if (primary == SQLITE_CORRUPT)
     return Status::DataLoss("the library '" + path + "' is damaged (" + says +
                             "); augur-library verify says how to save what is readable");

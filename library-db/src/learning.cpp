@@ -28,9 +28,8 @@ std::string VariableName(const std::string& field) {
 }
 
 bool AreLevels(std::span<const double> values, int levels) {
-  return std::all_of(values.begin(), values.end(), [levels](double x) {
-    return x == std::floor(x) && x >= 1 && x <= levels;
-  });
+  return std::all_of(values.begin(), values.end(),
+                     [levels](double x) { return x == std::floor(x) && x >= 1 && x <= levels; });
 }
 
 std::string NowUtc() {
@@ -98,14 +97,13 @@ Result<Analysis> Analyze(const RecordingTable& recording, const AnalysisRequest&
         v.recoding = *recoding;
         columns.push_back(std::move(levels).value());
       }
-      variables.push_back({field, fields == &request.inputs ? Role::kInput : Role::kOutput,
-                           request.levels});
+      variables.push_back({field, fields == &request.inputs ? Role::kInput : Role::kOutput, request.levels});
       analysed.push_back(std::move(v));
     }
   }
   AUGUR_ASSIGN_OR_RETURN(auto source, reasoning::SourceModel::Create(variables));
   AUGUR_ASSIGN_OR_RETURN(auto series, reasoning::QualitativeSeries::FromColumns(
-      std::vector<int>(variables.size(), request.levels), std::move(columns)));
+                                          std::vector<int>(variables.size(), request.levels), std::move(columns)));
   AUGUR_ASSIGN_OR_RETURN(auto candidates, reasoning::OmhisCandidates(source, request.depth));
   reasoning::SearchOptions options;
   options.max_complexity = request.max_complexity;
@@ -207,8 +205,7 @@ v1::Model DescribedModel(const LearnRequest& request) {
 // Adds the model's variable for an analysed column: its recoding from the shaken
 // flight, its level counts in the normal flight. Returns the normal flight's levels of
 // it, recoded as the model recodes.
-Result<std::vector<reasoning::Level>> AddVariable(const AnalysedVariable& analysed,
-                                                  const reasoning::Variable& variable,
+Result<std::vector<reasoning::Level>> AddVariable(const AnalysedVariable& analysed, const reasoning::Variable& variable,
                                                   const RecordingTable& normal, v1::Model& model) {
   auto* v = model.add_variables();
   v->set_name(VariableName(analysed.field));
@@ -235,8 +232,8 @@ Result<std::vector<reasoning::Level>> AddVariable(const AnalysedVariable& analys
     const auto [lo, hi] = std::minmax_element(deviations->begin(), deviations->end());
     v->set_lower_limit(std::min(*lo, analysed.recoding->lower_limit()));
     v->set_upper_limit(std::max(*hi, analysed.recoding->upper_limit()));
-    auto recoding = reasoning::Recoding::Create(variable.levels, {inner.begin(), inner.end()},
-                                                v->lower_limit(), v->upper_limit());
+    auto recoding =
+        reasoning::Recoding::Create(variable.levels, {inner.begin(), inner.end()}, v->lower_limit(), v->upper_limit());
     if (!recoding.ok()) return recoding.status().WithContext(analysed.field);
     auto levels = recoding->Recode(*deviations);
     if (!levels.ok()) return levels.status().WithContext("normal flight " + analysed.field);
@@ -279,7 +276,7 @@ Status AddMasks(const Analysis& analysis, const reasoning::QualitativeSeries& no
     if (output.search.runner_up) *masks->add_runner_ups() = ToRanked(*output.search.runner_up);
     for (const bool training : {true, false}) {
       AUGUR_ASSIGN_OR_RETURN(auto table, reasoning::BehaviourTable::Build(output.search.optimum.mask,
-                                                    training ? analysis.series : normal_series));
+                                                                          training ? analysis.series : normal_series));
       for (const auto& transition : table.Transitions()) {
         auto* count = training ? masks->add_training_counts() : masks->add_normal_counts();
         for (int level : transition.input_levels) count->add_input_levels(static_cast<unsigned>(level));
@@ -293,8 +290,7 @@ Status AddMasks(const Analysis& analysis, const reasoning::QualitativeSeries& no
 
 }  // namespace
 
-Result<v1::Model> LearnFromRecordings(const RecordingTable& shaken,
-                                      const RecordingTable& normal,
+Result<v1::Model> LearnFromRecordings(const RecordingTable& shaken, const RecordingTable& normal,
                                       const LearnRequest& request, const Progress& progress) {
   AnalysisRequest analysis_request = request.analysis;
   analysis_request.deviation = true;
@@ -306,8 +302,7 @@ Result<v1::Model> LearnFromRecordings(const RecordingTable& shaken,
   std::vector<std::vector<reasoning::Level>> normal_columns;
   for (int column = 0; column < analysis.source.size(); ++column) {
     const auto& variable = analysis.source.variable(column);
-    auto normal_levels =
-        AddVariable(analysis.variables[static_cast<std::size_t>(column)], variable, normal, model);
+    auto normal_levels = AddVariable(analysis.variables[static_cast<std::size_t>(column)], variable, normal, model);
     if (!normal_levels.ok()) return normal_levels.status();
     level_counts.push_back(variable.levels);
     normal_columns.push_back(std::move(normal_levels).value());
@@ -378,8 +373,7 @@ Result<v1::Model> LearnFromScenario(const ScenarioLearnRequest& request, const P
   learn.sampling_interval_s = interval;
   learn.provenance.set_method("scenario");
   learn.provenance.add_seeds(request.seed);
-  return LearnFromRecordings(shaken_table.Rows(first, kRows), normal_table.Rows(first, kRows), learn,
-                             progress);
+  return LearnFromRecordings(shaken_table.Rows(first, kRows), normal_table.Rows(first, kRows), learn, progress);
 }
 
 namespace {

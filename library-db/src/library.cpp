@@ -40,15 +40,14 @@ Result<std::vector<v1::Rule>> LoadRules(sqlite::Database& db) {
     AUGUR_ASSIGN_OR_RETURN(auto row, s.Step());
     if (!row) return rules;
     v1::Rule rule;
-    if (!rule.ParseFromString(s.Blob(1)))
-      return Status::DataLoss("rule " + Quoted(s.Text(0)) + " is not readable");
+    if (!rule.ParseFromString(s.Blob(1))) return Status::DataLoss("rule " + Quoted(s.Text(0)) + " is not readable");
     rules.push_back(std::move(rule));
   }
 }
 
 Status InsertRule(sqlite::Database& db, const v1::Rule& rule) {
   AUGUR_ASSIGN_OR_RETURN(auto s, db.Prepare("INSERT INTO rule (name, rule_order, definition) VALUES (?, ?, ?)",
-                      rule.name(), rule.order()));
+                                            rule.name(), rule.order()));
   AUGUR_RETURN_IF_ERROR(s.BindBlob(3, rule.SerializeAsString()));
   return s.Run();
 }
@@ -89,8 +88,7 @@ v1::Model Canonical(v1::Model model) {
     return oa < ob;
   });
   std::sort(model.mutable_tags()->begin(), model.mutable_tags()->end());
-  if (model.has_strategy() && model.strategy().text().empty() &&
-      model.strategy().parameters().empty())
+  if (model.has_strategy() && model.strategy().text().empty() && model.strategy().parameters().empty())
     model.clear_strategy();
   if (model.has_provenance() && model.provenance().ByteSizeLong() == 0) model.clear_provenance();
   return model;
@@ -110,18 +108,21 @@ void RemoveLibraryFiles(const std::string& path) {
 
 // Opens, refuses what is not a library (an empty file unless `create`) and migrates.
 Result<sqlite::Database> OpenAndMigrate(const std::string& path, bool create) {
-  AUGUR_ASSIGN_OR_RETURN(auto db, sqlite::Database::Open(path, create ? sqlite::OpenMode::kReadWriteCreate : sqlite::OpenMode::kReadWrite));
+  AUGUR_ASSIGN_OR_RETURN(auto db, sqlite::Database::Open(path, create ? sqlite::OpenMode::kReadWriteCreate
+                                                                      : sqlite::OpenMode::kReadWrite));
   // Refuse a file we must not touch before the first write to it.
   AUGUR_ASSIGN_OR_RETURN(auto version, schema::CheckVersion(db));
   if (version == 0 && !create)
-    return Status::FailedPrecondition("'" + path + "' is empty, not an Augur library (create one with augur-library "
+    return Status::FailedPrecondition("'" + path +
+                                      "' is empty, not an Augur library (create one with augur-library "
                                       "init); it was not changed");
   if (create) AUGUR_RETURN_IF_ERROR(db.UseWal());
-  if (version == 0) AUGUR_RETURN_IF_ERROR(schema::Migrate(db));  // a new library
+  if (version == 0)
+    AUGUR_RETURN_IF_ERROR(schema::Migrate(db));  // a new library
   else if (version < schema::kCurrentVersion)
-    AUGUR_RETURN_IF_ERROR(schema::Migrate(db).WithContext(
-        "'" + path + "' is at schema version " + std::to_string(version) + " and must be migrated to " +
-        std::to_string(schema::kCurrentVersion) + " before use"));
+    AUGUR_RETURN_IF_ERROR(schema::Migrate(db).WithContext("'" + path + "' is at schema version " +
+                                                          std::to_string(version) + " and must be migrated to " +
+                                                          std::to_string(schema::kCurrentVersion) + " before use"));
   return db;
 }
 
@@ -155,8 +156,13 @@ Result<std::vector<ModelSummary>> Library::List() {
   AUGUR_ASSIGN_OR_RETURN(auto all, GetAll());
   std::vector<ModelSummary> out;
   for (const auto& m : all) {
-    ModelSummary s{m.name(), m.description(), m.enabled(), m.priority(), m.sampling_interval_s(),
-                   {m.tags().begin(), m.tags().end()}, {}};
+    ModelSummary s{m.name(),
+                   m.description(),
+                   m.enabled(),
+                   m.priority(),
+                   m.sampling_interval_s(),
+                   {m.tags().begin(), m.tags().end()},
+                   {}};
     for (const auto& v : m.variables())
       if (v.role() == v1::ROLE_OUTPUT) s.outputs.push_back(v.name());
     out.push_back(std::move(s));
@@ -197,18 +203,18 @@ Status Library::Remove(const std::string& name) {
   if (!id) return Status::NotFound("no model " + Quoted(name) + " in " + path());
   AUGUR_ASSIGN_OR_RETURN(auto rules, LoadRules(impl_->db));
   if (auto naming = RulesNaming(rules, name); !naming.empty())
-    return Status::FailedPrecondition("model " + Quoted(name) + " is named by rule " +
-                                      Quoted(naming.front()) + "; remove the rule first");
+    return Status::FailedPrecondition("model " + Quoted(name) + " is named by rule " + Quoted(naming.front()) +
+                                      "; remove the rule first");
   AUGUR_RETURN_IF_ERROR(DeleteModel(impl_->db, *id));
   return write.Commit();
 }
 
 Status Library::SetEnabled(const std::string& name, bool enabled) {
   AUGUR_ASSIGN_OR_RETURN(auto write, sqlite::Transaction::BeginImmediate(impl_->db));
-  AUGUR_ASSIGN_OR_RETURN(auto s, impl_->db.Prepare("UPDATE model SET enabled = ? WHERE name = ?", enabled ? 1 : 0, name));
+  AUGUR_ASSIGN_OR_RETURN(auto s,
+                         impl_->db.Prepare("UPDATE model SET enabled = ? WHERE name = ?", enabled ? 1 : 0, name));
   AUGUR_RETURN_IF_ERROR(s.Run());
-  if (sqlite3_changes(impl_->db.handle()) == 0)
-    return Status::NotFound("no model " + Quoted(name) + " in " + path());
+  if (sqlite3_changes(impl_->db.handle()) == 0) return Status::NotFound("no model " + Quoted(name) + " in " + path());
   return write.Commit();
 }
 
@@ -218,8 +224,7 @@ Status Library::SetPriority(const std::string& name, int priority) {
   AUGUR_ASSIGN_OR_RETURN(auto write, sqlite::Transaction::BeginImmediate(impl_->db));
   AUGUR_ASSIGN_OR_RETURN(auto s, impl_->db.Prepare("UPDATE model SET priority = ? WHERE name = ?", priority, name));
   AUGUR_RETURN_IF_ERROR(s.Run());
-  if (sqlite3_changes(impl_->db.handle()) == 0)
-    return Status::NotFound("no model " + Quoted(name) + " in " + path());
+  if (sqlite3_changes(impl_->db.handle()) == 0) return Status::NotFound("no model " + Quoted(name) + " in " + path());
   return write.Commit();
 }
 
@@ -237,8 +242,7 @@ Status Library::AddRule(const v1::Rule& rule) {
 Status Library::RemoveRule(const std::string& name) {
   AUGUR_ASSIGN_OR_RETURN(auto write, sqlite::Transaction::BeginImmediate(impl_->db));
   AUGUR_RETURN_IF_ERROR(DeleteRule(impl_->db, name));
-  if (sqlite3_changes(impl_->db.handle()) == 0)
-    return Status::NotFound("no rule " + Quoted(name) + " in " + path());
+  if (sqlite3_changes(impl_->db.handle()) == 0) return Status::NotFound("no rule " + Quoted(name) + " in " + path());
   return write.Commit();
 }
 
@@ -269,10 +273,8 @@ Result<v1::LibraryFile> Library::Export(const std::vector<std::string>& names) {
 
 Status Library::Import(const v1::LibraryFile& file, ImportMode mode) {
   if (file.format_version() > kFormatVersion)
-    return Status::FailedPrecondition("the file has format version " +
-                                      std::to_string(file.format_version()) +
-                                      ", newer than this Augur reads (" +
-                                      std::to_string(kFormatVersion) + ")");
+    return Status::FailedPrecondition("the file has format version " + std::to_string(file.format_version()) +
+                                      ", newer than this Augur reads (" + std::to_string(kFormatVersion) + ")");
   AUGUR_ASSIGN_OR_RETURN(auto write, sqlite::Transaction::BeginImmediate(impl_->db));
   AUGUR_ASSIGN_OR_RETURN(auto existing, ModelNames(impl_->db));
 
@@ -283,8 +285,7 @@ Status Library::Import(const v1::LibraryFile& file, ImportMode mode) {
     if (!incoming.insert(model.name()).second)
       return Status::InvalidArgument("model " + Quoted(model.name()) + " is in the file twice");
     if (existing.count(model.name()) && mode == ImportMode::kAddOnly)
-      return Status::InvalidArgument("model " + Quoted(model.name()) +
-                                     " is already in the library (use --replace)");
+      return Status::InvalidArgument("model " + Quoted(model.name()) + " is already in the library (use --replace)");
     names.insert(model.name());
   }
   AUGUR_ASSIGN_OR_RETURN(auto stored_rules, LoadRules(impl_->db));
@@ -303,8 +304,8 @@ Status Library::Import(const v1::LibraryFile& file, ImportMode mode) {
   for (const auto& model : file.models()) {
     AUGUR_ASSIGN_OR_RETURN(auto id, FindId(impl_->db, model.name()));
     if (id) AUGUR_RETURN_IF_ERROR(DeleteModel(impl_->db, *id));
-    AUGUR_RETURN_IF_ERROR(rows::InsertModel(impl_->db, Canonical(model))
-                              .WithContext("storing model " + Quoted(model.name())));
+    AUGUR_RETURN_IF_ERROR(
+        rows::InsertModel(impl_->db, Canonical(model)).WithContext("storing model " + Quoted(model.name())));
   }
   for (const auto& rule : file.rules()) {
     AUGUR_RETURN_IF_ERROR(DeleteRule(impl_->db, rule.name()));
@@ -329,8 +330,7 @@ Result<VerifyReport> Library::Verify() {
       std::string first = s.Text(0);
       if (first == "ok") continue;
       std::replace(first.begin(), first.end(), '\n', ' ');  // one problem a line
-      report.problems.push_back(std::string(check) + ": " + first +
-                                (s.IsNull(1) ? "" : " row " + s.Text(1)));
+      report.problems.push_back(std::string(check) + ": " + first + (s.IsNull(1) ? "" : " row " + s.Text(1)));
       report.damaged |= check == std::string_view("PRAGMA integrity_check");
     }
   }

@@ -92,13 +92,14 @@ Result<bool> LibraryReader::Poll() {
   if (const auto now = IdOf(path_); now && now != file_) {
     file_ = now;  // reported once
     return Status::FailedPrecondition(
-        path_ + " was replaced by another file while in use: the open one stays in use until a restart (change a "
-                "library in use with augur-library: the old file's write-ahead log stays beside the new one)");
+        path_ +
+        " was replaced by another file while in use: the open one stays in use until a restart (change a "
+        "library in use with augur-library: the old file's write-ahead log stays beside the new one)");
   }
   AUGUR_ASSIGN_OR_RETURN(auto data_version, library_.DataVersion());
   if (data_version == data_version_) return false;
   const FileStamp stamp = StampOf(path_);  // before the read, as in Open
-  if (stamp == stamp_) {  // a private index rebuilt (see the header), not a commit
+  if (stamp == stamp_) {                   // a private index rebuilt (see the header), not a commit
     data_version_ = data_version;
     return false;
   }

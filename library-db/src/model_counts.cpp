@@ -39,8 +39,9 @@ Result<std::uint64_t> NormalFlightRows(const v1::Model& model, const std::string
     const auto& v = model.variables(i);
     const std::string at = where + ": variables[" + std::to_string(i) + "] '" + v.name() + "'";
     if (v.normal_level_counts().empty())
-      return Invalid(at, "normal_level_counts are missing: how often each level 0..n+1 occurred on the model's "
-                         "normal flight, which a consultation compares data with (relearn the model)");
+      return Invalid(at,
+                     "normal_level_counts are missing: how often each level 0..n+1 occurred on the model's "
+                     "normal flight, which a consultation compares data with (relearn the model)");
     if (v.normal_level_counts_size() != static_cast<int>(v.levels()) + 2)
       return Invalid(at, "normal_level_counts must hold levels+2 = " + std::to_string(v.levels() + 2) +
                              " counts (levels 0..n+1), got " + std::to_string(v.normal_level_counts_size()));
@@ -130,16 +131,17 @@ Status ValidateCounts(const v1::Model& model, const reasoning::SourceModel& sour
                   {"normal_counts", entry.normal_counts(), "normal"}};
     for (const auto& table : tables)
       if (table.counts.empty())
-        return Invalid(at + "." + table.field, std::string("are missing: the behaviour table of the mask on the model's ") +
-                                                   table.flight + " flight, which a consultation scores with (relearn the model)");
+        return Invalid(at + "." + table.field,
+                       std::string("are missing: the behaviour table of the mask on the model's ") + table.flight +
+                           " flight, which a consultation scores with (relearn the model)");
 
     AUGUR_ASSIGN_OR_RETURN(auto normal, CheckTable(source, mask, entry.normal_counts(), at, "normal_counts"));
     const std::uint64_t windows = normal_rows > depth ? normal_rows - depth : 0;
     if (normal != windows)
-      return Invalid(at + ".normal_counts",
-                     "add up to " + std::to_string(normal) + " windows, but a mask of " + std::to_string(depth + 1) +
-                         " rows sees " + std::to_string(windows) + " of the normal flight's " +
-                         std::to_string(normal_rows) + " rows (normal_level_counts)");
+      return Invalid(at + ".normal_counts", "add up to " + std::to_string(normal) + " windows, but a mask of " +
+                                                std::to_string(depth + 1) + " rows sees " + std::to_string(windows) +
+                                                " of the normal flight's " + std::to_string(normal_rows) +
+                                                " rows (normal_level_counts)");
     AUGUR_RETURN_IF_ERROR(CheckNormalLevels(model, mask, entry.normal_counts(), at + ".normal_counts"));
 
     AUGUR_ASSIGN_OR_RETURN(auto trained, CheckTable(source, mask, entry.training_counts(), at, "training_counts"));
@@ -147,10 +149,10 @@ Status ValidateCounts(const v1::Model& model, const reasoning::SourceModel& sour
     if (!training) {
       training = {training_rows, "masks[" + std::to_string(i) + "] '" + entry.output() + "'"};
     } else if (training_rows != training->first) {
-      return Invalid(at + ".training_counts",
-                     "add up to a training flight of " + std::to_string(training_rows) + " rows, those of " +
-                         training->second + " to " + std::to_string(training->first) +
-                         ": the masks of a model learn from one flight");
+      return Invalid(at + ".training_counts", "add up to a training flight of " + std::to_string(training_rows) +
+                                                  " rows, those of " + training->second + " to " +
+                                                  std::to_string(training->first) +
+                                                  ": the masks of a model learn from one flight");
     }
   }
   return Status::Ok();

@@ -42,12 +42,12 @@ Status ParseLevels(const std::string& text, v1::BehaviourCount& count) {
 
 Status InsertRankedMask(sqlite::Database& db, std::int64_t id, const std::string& output, int rank,
                         const v1::RankedMask& ranked) {
-  AUGUR_ASSIGN_OR_RETURN(auto insert, db.Prepare(
-      "INSERT INTO mask (model_id, output, rank, rows, columns, cells, entropy_hm, entropy_hr, "
-      "quality) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)",
-      id, output, rank, static_cast<std::int64_t>(ranked.mask().rows()),
-      static_cast<std::int64_t>(ranked.mask().columns()), CellsToText(ranked.mask()),
-      ranked.entropy_hm(), ranked.entropy_hr(), ranked.quality()));
+  AUGUR_ASSIGN_OR_RETURN(
+      auto insert, db.Prepare("INSERT INTO mask (model_id, output, rank, rows, columns, cells, entropy_hm, entropy_hr, "
+                              "quality) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)",
+                              id, output, rank, static_cast<std::int64_t>(ranked.mask().rows()),
+                              static_cast<std::int64_t>(ranked.mask().columns()), CellsToText(ranked.mask()),
+                              ranked.entropy_hm(), ranked.entropy_hr(), ranked.quality()));
   return insert.Run();
 }
 
@@ -56,10 +56,12 @@ Status InsertCounts(sqlite::Database& db, const std::string& table, std::int64_t
                     const google::protobuf::RepeatedPtrField<v1::BehaviourCount>& counts) {
   for (int k = 0; k < counts.size(); ++k) {
     const auto& count = counts.Get(k);
-    AUGUR_ASSIGN_OR_RETURN(auto s, db.Prepare("INSERT INTO " + table +
-                            " (model_id, output, position, input_levels, output_level, count) VALUES (?, ?, ?, ?, ?, ?)",
-                        id, output, k, JoinLevels(count), static_cast<std::int64_t>(count.output_level()),
-                        static_cast<std::int64_t>(count.count())));
+    AUGUR_ASSIGN_OR_RETURN(
+        auto s,
+        db.Prepare("INSERT INTO " + table +
+                       " (model_id, output, position, input_levels, output_level, count) VALUES (?, ?, ?, ?, ?, ?)",
+                   id, output, k, JoinLevels(count), static_cast<std::int64_t>(count.output_level()),
+                   static_cast<std::int64_t>(count.count())));
     AUGUR_RETURN_IF_ERROR(s.Run());
   }
   return Status::Ok();
@@ -91,9 +93,8 @@ Status CellsFromText(const std::string& text, v1::MaskMatrix& mask) {
       mask.add_cells(value);
     }
     if (in_row != mask.columns())
-      return Status::DataLoss("mask row " + std::to_string(row_count + 1) + " has " +
-                              std::to_string(in_row) + " cells, the mask " +
-                              std::to_string(mask.columns()) + " columns");
+      return Status::DataLoss("mask row " + std::to_string(row_count + 1) + " has " + std::to_string(in_row) +
+                              " cells, the mask " + std::to_string(mask.columns()) + " columns");
   }
   if (row_count != mask.rows())
     return Status::DataLoss("mask has " + std::to_string(row_count) + " rows, its header says " +
@@ -102,11 +103,11 @@ Status CellsFromText(const std::string& text, v1::MaskMatrix& mask) {
 }
 
 Status InsertModel(sqlite::Database& db, const v1::Model& m) {
-  AUGUR_ASSIGN_OR_RETURN(auto insert, db.Prepare(
-      "INSERT INTO model (name, description, sampling_interval_s, enabled, priority, "
-      "strategy_text, provenance) VALUES (?, ?, ?, ?, ?, ?, ?)",
-      m.name(), m.description(), m.sampling_interval_s(), m.enabled() ? 1 : 0, m.priority(),
-      m.strategy().text()));
+  AUGUR_ASSIGN_OR_RETURN(auto insert,
+                         db.Prepare("INSERT INTO model (name, description, sampling_interval_s, enabled, priority, "
+                                    "strategy_text, provenance) VALUES (?, ?, ?, ?, ?, ?, ?)",
+                                    m.name(), m.description(), m.sampling_interval_s(), m.enabled() ? 1 : 0,
+                                    m.priority(), m.strategy().text()));
   AUGUR_RETURN_IF_ERROR(insert.BindBlob(7, m.provenance().SerializeAsString()));
   AUGUR_RETURN_IF_ERROR(insert.Run());
   const std::int64_t id = sqlite3_last_insert_rowid(db.handle());
@@ -116,34 +117,36 @@ Status InsertModel(sqlite::Database& db, const v1::Model& m) {
     AUGUR_RETURN_IF_ERROR(s.Run());
   }
   for (const auto& [name, value] : m.strategy().parameters()) {
-    AUGUR_ASSIGN_OR_RETURN(auto s, db.Prepare("INSERT INTO strategy_parameter (model_id, name, value) VALUES (?, ?, ?)",
-                        id, name, value));
+    AUGUR_ASSIGN_OR_RETURN(
+        auto s, db.Prepare("INSERT INTO strategy_parameter (model_id, name, value) VALUES (?, ?, ?)", id, name, value));
     AUGUR_RETURN_IF_ERROR(s.Run());
   }
   for (const auto& e : m.excitation()) {
-    AUGUR_ASSIGN_OR_RETURN(auto s, db.Prepare("INSERT INTO excitation (model_id, telemetry_field, rms_deviation) VALUES (?, ?, ?)", id,
-                        e.telemetry_field(), e.rms_deviation()));
+    AUGUR_ASSIGN_OR_RETURN(
+        auto s, db.Prepare("INSERT INTO excitation (model_id, telemetry_field, rms_deviation) VALUES (?, ?, ?)", id,
+                           e.telemetry_field(), e.rms_deviation()));
     AUGUR_RETURN_IF_ERROR(s.Run());
   }
   for (int position = 0; position < m.variables_size(); ++position) {
     const auto& v = m.variables(position);
-    AUGUR_ASSIGN_OR_RETURN(auto s, db.Prepare(
-        "INSERT INTO variable (model_id, position, name, role, telemetry_field, preprocessing, "
-        "levels, lower_limit, upper_limit) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)",
-        id, position, v.name(), std::string_view(RoleName(v.role())), v.telemetry_field(),
-        std::string_view(PreprocessingName(v.preprocessing())), static_cast<std::int64_t>(v.levels()),
-        v.lower_limit(), v.upper_limit()));
+    AUGUR_ASSIGN_OR_RETURN(
+        auto s, db.Prepare("INSERT INTO variable (model_id, position, name, role, telemetry_field, preprocessing, "
+                           "levels, lower_limit, upper_limit) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)",
+                           id, position, v.name(), std::string_view(RoleName(v.role())), v.telemetry_field(),
+                           std::string_view(PreprocessingName(v.preprocessing())),
+                           static_cast<std::int64_t>(v.levels()), v.lower_limit(), v.upper_limit()));
     AUGUR_RETURN_IF_ERROR(s.Run());
     for (int k = 0; k < v.inner_landmarks_size(); ++k) {
       AUGUR_ASSIGN_OR_RETURN(auto l, db.Prepare("INSERT INTO landmark (model_id, variable_position, position, value) "
-                          "VALUES (?, ?, ?, ?)",
-                          id, position, k, v.inner_landmarks(k)));
+                                                "VALUES (?, ?, ?, ?)",
+                                                id, position, k, v.inner_landmarks(k)));
       AUGUR_RETURN_IF_ERROR(l.Run());
     }
     for (int level = 0; level < v.normal_level_counts_size(); ++level) {
-      AUGUR_ASSIGN_OR_RETURN(auto c, db.Prepare("INSERT INTO normal_level_count (model_id, variable_position, level, "
-                          "count) VALUES (?, ?, ?, ?)",
-                          id, position, level, static_cast<std::int64_t>(v.normal_level_counts(level))));
+      AUGUR_ASSIGN_OR_RETURN(auto c,
+                             db.Prepare("INSERT INTO normal_level_count (model_id, variable_position, level, "
+                                        "count) VALUES (?, ?, ?, ?)",
+                                        id, position, level, static_cast<std::int64_t>(v.normal_level_counts(level))));
       AUGUR_RETURN_IF_ERROR(c.Run());
     }
   }
@@ -183,42 +186,40 @@ Status ForEachRow(sqlite::Database& db, const char* sql, std::int64_t id, Each e
 // The model's own row and what describes it: tags, strategy parameters, excitation.
 Status LoadDescription(sqlite::Database& db, std::int64_t id, v1::Model& m) {
   bool found = false;
-  AUGUR_RETURN_IF_ERROR(ForEachRow(
-      db,
-      "SELECT name, description, sampling_interval_s, enabled, priority, strategy_text, "
-      "provenance FROM model WHERE id = ?",
-      id, [&](sqlite::Statement& s) {
-        found = true;
-        m.set_name(s.Text(0));
-        m.set_description(s.Text(1));
-        m.set_sampling_interval_s(s.Real(2));
-        m.set_enabled(s.Int(3) != 0);
-        m.set_priority(static_cast<std::int32_t>(s.Int(4)));
-        if (!s.Text(5).empty()) m.mutable_strategy()->set_text(s.Text(5));
-        if (!m.mutable_provenance()->ParseFromString(s.Blob(6)))
-          return Status::DataLoss("its provenance is not readable");
-        return Status::Ok();
-      }));
-  if (!found) return Status::NotFound("no model with id " + std::to_string(id));
-  AUGUR_RETURN_IF_ERROR(ForEachRow(db, "SELECT tag FROM model_tag WHERE model_id = ? ORDER BY tag",
+  AUGUR_RETURN_IF_ERROR(ForEachRow(db,
+                                   "SELECT name, description, sampling_interval_s, enabled, priority, strategy_text, "
+                                   "provenance FROM model WHERE id = ?",
                                    id, [&](sqlite::Statement& s) {
-                                     m.add_tags(s.Text(0));
+                                     found = true;
+                                     m.set_name(s.Text(0));
+                                     m.set_description(s.Text(1));
+                                     m.set_sampling_interval_s(s.Real(2));
+                                     m.set_enabled(s.Int(3) != 0);
+                                     m.set_priority(static_cast<std::int32_t>(s.Int(4)));
+                                     if (!s.Text(5).empty()) m.mutable_strategy()->set_text(s.Text(5));
+                                     if (!m.mutable_provenance()->ParseFromString(s.Blob(6)))
+                                       return Status::DataLoss("its provenance is not readable");
                                      return Status::Ok();
                                    }));
-  AUGUR_RETURN_IF_ERROR(ForEachRow(
-      db, "SELECT name, value FROM strategy_parameter WHERE model_id = ?", id,
-      [&](sqlite::Statement& s) {
+  if (!found) return Status::NotFound("no model with id " + std::to_string(id));
+  AUGUR_RETURN_IF_ERROR(
+      ForEachRow(db, "SELECT tag FROM model_tag WHERE model_id = ? ORDER BY tag", id, [&](sqlite::Statement& s) {
+        m.add_tags(s.Text(0));
+        return Status::Ok();
+      }));
+  AUGUR_RETURN_IF_ERROR(
+      ForEachRow(db, "SELECT name, value FROM strategy_parameter WHERE model_id = ?", id, [&](sqlite::Statement& s) {
         (*m.mutable_strategy()->mutable_parameters())[s.Text(0)] = s.Real(1);
         return Status::Ok();
       }));
-  return ForEachRow(
-      db, "SELECT telemetry_field, rms_deviation FROM excitation WHERE model_id = ? ORDER BY telemetry_field", id,
-      [&](sqlite::Statement& s) {
-        auto* e = m.add_excitation();
-        e->set_telemetry_field(s.Text(0));
-        e->set_rms_deviation(s.Real(1));
-        return Status::Ok();
-      });
+  return ForEachRow(db,
+                    "SELECT telemetry_field, rms_deviation FROM excitation WHERE model_id = ? ORDER BY telemetry_field",
+                    id, [&](sqlite::Statement& s) {
+                      auto* e = m.add_excitation();
+                      e->set_telemetry_field(s.Text(0));
+                      e->set_rms_deviation(s.Real(1));
+                      return Status::Ok();
+                    });
 }
 
 // The variables in their order, each with its landmarks and normal flight's level counts.
@@ -226,25 +227,25 @@ Status LoadVariables(sqlite::Database& db, std::int64_t id, v1::Model& m) {
   // Child rows name their variable by its stored position; a hand edit can leave gaps,
   // so positions are looked up, never used as indices.
   std::map<std::int64_t, int> index_of_position;
-  AUGUR_RETURN_IF_ERROR(ForEachRow(
-      db,
-      "SELECT position, name, role, telemetry_field, preprocessing, levels, lower_limit, upper_limit "
-      "FROM variable WHERE model_id = ? ORDER BY position",
-      id, [&](sqlite::Statement& s) {
-        if (s.Int(0) != m.variables_size())
-          return Status::DataLoss("variable positions are not 0.." + std::to_string(m.variables_size()) +
-                                  " (found " + std::to_string(s.Int(0)) + ")");
-        index_of_position[s.Int(0)] = m.variables_size();
-        auto* v = m.add_variables();
-        v->set_name(s.Text(1));
-        v->set_role(RoleFrom(s.Text(2)));
-        v->set_telemetry_field(s.Text(3));
-        v->set_preprocessing(PreprocessingFrom(s.Text(4)));
-        v->set_levels(static_cast<std::uint32_t>(s.Int(5)));
-        v->set_lower_limit(s.Real(6));
-        v->set_upper_limit(s.Real(7));
-        return Status::Ok();
-      }));
+  AUGUR_RETURN_IF_ERROR(
+      ForEachRow(db,
+                 "SELECT position, name, role, telemetry_field, preprocessing, levels, lower_limit, upper_limit "
+                 "FROM variable WHERE model_id = ? ORDER BY position",
+                 id, [&](sqlite::Statement& s) {
+                   if (s.Int(0) != m.variables_size())
+                     return Status::DataLoss("variable positions are not 0.." + std::to_string(m.variables_size()) +
+                                             " (found " + std::to_string(s.Int(0)) + ")");
+                   index_of_position[s.Int(0)] = m.variables_size();
+                   auto* v = m.add_variables();
+                   v->set_name(s.Text(1));
+                   v->set_role(RoleFrom(s.Text(2)));
+                   v->set_telemetry_field(s.Text(3));
+                   v->set_preprocessing(PreprocessingFrom(s.Text(4)));
+                   v->set_levels(static_cast<std::uint32_t>(s.Int(5)));
+                   v->set_lower_limit(s.Real(6));
+                   v->set_upper_limit(s.Real(7));
+                   return Status::Ok();
+                 }));
   const auto variable_at = [&](std::int64_t position) -> Result<v1::Variable*> {
     const auto it = index_of_position.find(position);
     if (it == index_of_position.end())
@@ -252,24 +253,22 @@ Status LoadVariables(sqlite::Database& db, std::int64_t id, v1::Model& m) {
                               ", which the model does not have");
     return m.mutable_variables(it->second);
   };
-  AUGUR_RETURN_IF_ERROR(ForEachRow(
-      db,
-      "SELECT variable_position, value FROM landmark WHERE model_id = ? "
-      "ORDER BY variable_position, position",
-      id, [&](sqlite::Statement& s) {
-        AUGUR_ASSIGN_OR_RETURN(auto v, variable_at(s.Int(0)));
-        v->add_inner_landmarks(s.Real(1));
-        return Status::Ok();
-      }));
-  return ForEachRow(
-      db,
-      "SELECT variable_position, count FROM normal_level_count WHERE model_id = ? "
-      "ORDER BY variable_position, level",
-      id, [&](sqlite::Statement& s) {
-        AUGUR_ASSIGN_OR_RETURN(auto v, variable_at(s.Int(0)));
-        v->add_normal_level_counts(static_cast<std::uint64_t>(s.Int(1)));
-        return Status::Ok();
-      });
+  AUGUR_RETURN_IF_ERROR(ForEachRow(db,
+                                   "SELECT variable_position, value FROM landmark WHERE model_id = ? "
+                                   "ORDER BY variable_position, position",
+                                   id, [&](sqlite::Statement& s) {
+                                     AUGUR_ASSIGN_OR_RETURN(auto v, variable_at(s.Int(0)));
+                                     v->add_inner_landmarks(s.Real(1));
+                                     return Status::Ok();
+                                   }));
+  return ForEachRow(db,
+                    "SELECT variable_position, count FROM normal_level_count WHERE model_id = ? "
+                    "ORDER BY variable_position, level",
+                    id, [&](sqlite::Statement& s) {
+                      AUGUR_ASSIGN_OR_RETURN(auto v, variable_at(s.Int(0)));
+                      v->add_normal_level_counts(static_cast<std::uint64_t>(s.Int(1)));
+                      return Status::Ok();
+                    });
 }
 
 // The masks of each output, in the order of the outputs and rank 0 first, with the
@@ -289,15 +288,12 @@ Status LoadMasks(sqlite::Database& db, std::int64_t id, v1::Model& m) {
       "WHERE model_id = ? ORDER BY output, rank",
       id, [&](sqlite::Statement& s) {
         auto it = by_output.find(s.Text(0));
-        if (it == by_output.end())
-          return Status::DataLoss("a mask belongs to '" + s.Text(0) + "', not an output");
-        v1::RankedMask* ranked =
-            s.Int(1) == 0 ? it->second->mutable_mask() : it->second->add_runner_ups();
+        if (it == by_output.end()) return Status::DataLoss("a mask belongs to '" + s.Text(0) + "', not an output");
+        v1::RankedMask* ranked = s.Int(1) == 0 ? it->second->mutable_mask() : it->second->add_runner_ups();
         ranked->mutable_mask()->set_rows(static_cast<std::uint32_t>(s.Int(2)));
         ranked->mutable_mask()->set_columns(static_cast<std::uint32_t>(s.Int(3)));
         AUGUR_RETURN_IF_ERROR(CellsFromText(s.Text(4), *ranked->mutable_mask())
-                                  .WithContext("mask of '" + s.Text(0) + "' rank " +
-                                               std::to_string(s.Int(1))));
+                                  .WithContext("mask of '" + s.Text(0) + "' rank " + std::to_string(s.Int(1))));
         ranked->set_entropy_hm(s.Real(5));
         ranked->set_entropy_hr(s.Real(6));
         ranked->set_quality(s.Real(7));
@@ -305,20 +301,21 @@ Status LoadMasks(sqlite::Database& db, std::int64_t id, v1::Model& m) {
       }));
   for (const bool training : {true, false}) {
     const std::string table = training ? "training_count" : "normal_count";
-    AUGUR_RETURN_IF_ERROR(ForEachRow(
-        db,
-        ("SELECT output, input_levels, output_level, count FROM " + table +
-         " WHERE model_id = ? ORDER BY output, position").c_str(),
-        id, [&](sqlite::Statement& s) {
-          auto it = by_output.find(s.Text(0));
-          if (it == by_output.end())
-            return Status::DataLoss(table + " rows belong to '" + s.Text(0) + "', not an output");
-          auto* count = training ? it->second->add_training_counts() : it->second->add_normal_counts();
-          AUGUR_RETURN_IF_ERROR(ParseLevels(s.Text(1), *count));
-          count->set_output_level(static_cast<std::uint32_t>(s.Int(2)));
-          count->set_count(static_cast<std::uint64_t>(s.Int(3)));
-          return Status::Ok();
-        }));
+    AUGUR_RETURN_IF_ERROR(
+        ForEachRow(db,
+                   ("SELECT output, input_levels, output_level, count FROM " + table +
+                    " WHERE model_id = ? ORDER BY output, position")
+                       .c_str(),
+                   id, [&](sqlite::Statement& s) {
+                     auto it = by_output.find(s.Text(0));
+                     if (it == by_output.end())
+                       return Status::DataLoss(table + " rows belong to '" + s.Text(0) + "', not an output");
+                     auto* count = training ? it->second->add_training_counts() : it->second->add_normal_counts();
+                     AUGUR_RETURN_IF_ERROR(ParseLevels(s.Text(1), *count));
+                     count->set_output_level(static_cast<std::uint32_t>(s.Int(2)));
+                     count->set_count(static_cast<std::uint64_t>(s.Int(3)));
+                     return Status::Ok();
+                   }));
   }
   return Status::Ok();
 }

@@ -25,8 +25,7 @@ Status CheckPriority(const std::string& where, const char* field, std::int64_t v
 bool ValidName(const std::string& name) {
   if (name.empty() || name.size() > 64) return false;
   for (char c : name)
-    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.'))
-      return false;
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.')) return false;
   return true;
 }
 
@@ -64,8 +63,8 @@ Status ValidateVariable(const v1::Variable& v, const std::string& where) {
     return Invalid(where, "role must be ROLE_INPUT or ROLE_OUTPUT");
   AUGUR_ASSIGN_OR_RETURN(auto channel, ChannelOf(v.telemetry_field(), where));
   if (v.levels() < 2 || v.levels() > static_cast<unsigned>(reasoning::kMaxLevels))
-    return Invalid(where, "levels must be 2.." + std::to_string(reasoning::kMaxLevels) +
-                              ", got " + std::to_string(v.levels()));
+    return Invalid(
+        where, "levels must be 2.." + std::to_string(reasoning::kMaxLevels) + ", got " + std::to_string(v.levels()));
   switch (v.preprocessing()) {
     case v1::PREPROCESSING_LEVELS:
       if (v.inner_landmarks_size() != 0)
@@ -77,32 +76,30 @@ Status ValidateVariable(const v1::Variable& v, const std::string& where) {
                                   "', which carries no levels (only " + ChannelNames(/*levels_only=*/true) + " do)");
       return Status::Ok();
     case v1::PREPROCESSING_DEVIATION:
-    case v1::PREPROCESSING_RAW:
-      break;
-    default:
-      return Invalid(where, "preprocessing must be LEVELS, DEVIATION or RAW");
+    case v1::PREPROCESSING_RAW: break;
+    default: return Invalid(where, "preprocessing must be LEVELS, DEVIATION or RAW");
   }
   if (v.inner_landmarks_size() != static_cast<int>(v.levels()) - 1)
-    return Invalid(where, "inner_landmarks must hold levels-1 = " + std::to_string(v.levels() - 1) +
-                              " values, got " + std::to_string(v.inner_landmarks_size()));
-  auto recoding = reasoning::Recoding::Create(
-      static_cast<int>(v.levels()), {v.inner_landmarks().begin(), v.inner_landmarks().end()},
-      v.lower_limit(), v.upper_limit());
+    return Invalid(where, "inner_landmarks must hold levels-1 = " + std::to_string(v.levels() - 1) + " values, got " +
+                              std::to_string(v.inner_landmarks_size()));
+  auto recoding = reasoning::Recoding::Create(static_cast<int>(v.levels()),
+                                              {v.inner_landmarks().begin(), v.inner_landmarks().end()}, v.lower_limit(),
+                                              v.upper_limit());
   if (!recoding.ok()) return Invalid(where, recoding.status().message());
   return Status::Ok();
 }
 
-Status ValidateRankedMask(const reasoning::SourceModel& source, const v1::RankedMask& ranked,
-                          const std::string& output, const std::string& where) {
+Status ValidateRankedMask(const reasoning::SourceModel& source, const v1::RankedMask& ranked, const std::string& output,
+                          const std::string& where) {
   if (!ranked.has_mask()) return Invalid(where, "mask is missing");
   auto mask = ToMask(source, ranked.mask());
   if (!mask.ok()) return Invalid(where + ".mask", mask.status().message());
   const auto& out = source.variable(mask->output().column);
   if (out.name != output)
     return Invalid(where + ".mask", "its output is " + Quoted(out.name) + ", not " + Quoted(output));
-  for (const auto& [field, value] : {std::pair{"entropy_hm", ranked.entropy_hm()},
-                                     std::pair{"entropy_hr", ranked.entropy_hr()},
-                                     std::pair{"quality", ranked.quality()}})
+  for (const auto& [field, value] :
+       {std::pair{"entropy_hm", ranked.entropy_hm()}, std::pair{"entropy_hr", ranked.entropy_hr()},
+        std::pair{"quality", ranked.quality()}})
     if (!std::isfinite(value)) return Invalid(where, std::string(field) + " must be finite");
   return Status::Ok();
 }
@@ -117,8 +114,8 @@ Status ValidateName(const std::string& name, const std::string& what) {
 Result<reasoning::SourceModel> ToSourceModel(const v1::Model& model) {
   std::vector<reasoning::Variable> variables;
   for (const auto& v : model.variables())
-    variables.push_back({v.name(), v.role() == v1::ROLE_OUTPUT ? Role::kOutput : Role::kInput,
-                         static_cast<int>(v.levels())});
+    variables.push_back(
+        {v.name(), v.role() == v1::ROLE_OUTPUT ? Role::kOutput : Role::kInput, static_cast<int>(v.levels())});
   return reasoning::SourceModel::Create(std::move(variables));
 }
 
@@ -126,12 +123,11 @@ Result<reasoning::Mask> ToMask(const reasoning::SourceModel& source, const v1::M
   if (m.rows() < 1 || m.rows() > 64)
     return Status::InvalidArgument("rows must be 1..64, got " + std::to_string(m.rows()));
   if (m.columns() != static_cast<unsigned>(source.size()))
-    return Status::InvalidArgument("columns must be the " + std::to_string(source.size()) +
-                                   " variables, got " + std::to_string(m.columns()));
+    return Status::InvalidArgument("columns must be the " + std::to_string(source.size()) + " variables, got " +
+                                   std::to_string(m.columns()));
   if (m.cells_size() != static_cast<int>(m.rows() * m.columns()))
-    return Status::InvalidArgument("cells must hold rows x columns = " +
-                                   std::to_string(m.rows() * m.columns()) + " values, got " +
-                                   std::to_string(m.cells_size()));
+    return Status::InvalidArgument("cells must hold rows x columns = " + std::to_string(m.rows() * m.columns()) +
+                                   " values, got " + std::to_string(m.cells_size()));
   reasoning::MaskMatrix matrix(m.rows(), m.columns());
   for (int i = 0; i < m.cells_size(); ++i)
     matrix(i / static_cast<int>(m.columns()), i % static_cast<int>(m.columns())) = m.cells(i);
@@ -150,8 +146,7 @@ v1::MaskMatrix FromMask(const reasoning::Mask& mask) {
 
 Status ValidateModel(const v1::Model& model) {
   const std::string where = "model " + Quoted(model.name());
-  if (!ValidName(model.name()))
-    return Invalid(where, "name must be 1..64 characters of A-Z a-z 0-9 _ . -");
+  if (!ValidName(model.name())) return Invalid(where, "name must be 1..64 characters of A-Z a-z 0-9 _ . -");
   if (!(model.sampling_interval_s() >= kMinSamplingInterval_s && model.sampling_interval_s() <= kMaxSamplingInterval_s))
     return Invalid(where, "sampling_interval_s must be " + FormatNumber(kMinSamplingInterval_s) + ".." +
                               FormatNumber(kMaxSamplingInterval_s) + " s, the intervals the monitor runs; got " +
@@ -164,8 +159,7 @@ Status ValidateModel(const v1::Model& model) {
     const std::string at = where + ": variables[" + std::to_string(i) + "] " + Quoted(v.name());
     AUGUR_RETURN_IF_ERROR(ValidateVariable(v, at));
     if (v.role() == v1::ROLE_OUTPUT) seen_output = true;
-    if (v.role() == v1::ROLE_INPUT && seen_output)
-      return Invalid(at, "inputs must come before the outputs");
+    if (v.role() == v1::ROLE_INPUT && seen_output) return Invalid(at, "inputs must come before the outputs");
   }
   auto source = ToSourceModel(model);
   if (!source.ok()) return Invalid(where + ": variables", source.status().message());
@@ -175,8 +169,7 @@ Status ValidateModel(const v1::Model& model) {
     const auto& masks = model.masks(i);
     const std::string at = where + ": masks[" + std::to_string(i) + "] " + Quoted(masks.output());
     auto column = source->column(masks.output());
-    if (!column.ok() || !source->is_output(*column))
-      return Invalid(at, "output must name an output variable");
+    if (!column.ok() || !source->is_output(*column)) return Invalid(at, "output must name an output variable");
     if (!covered.insert(masks.output()).second) return Invalid(at, "output has a second entry");
     AUGUR_RETURN_IF_ERROR(ValidateRankedMask(*source, masks.mask(), masks.output(), at));
     for (int k = 0; k < masks.runner_ups_size(); ++k)
@@ -185,8 +178,7 @@ Status ValidateModel(const v1::Model& model) {
   }
   for (int column : source->output_columns())
     if (!covered.count(source->variable(column).name))
-      return Invalid(where + ": masks", "output " + Quoted(source->variable(column).name) +
-                                            " has no mask");
+      return Invalid(where + ": masks", "output " + Quoted(source->variable(column).name) + " has no mask");
   AUGUR_RETURN_IF_ERROR(ValidateCounts(model, *source, where));
 
   for (int i = 0; i < model.excitation_size(); ++i) {
@@ -205,8 +197,7 @@ Status ValidateModel(const v1::Model& model) {
   }
   for (const auto& [name, value] : model.strategy().parameters()) {
     if (name.empty()) return Invalid(where + ": strategy.parameters", "a name is empty");
-    if (!std::isfinite(value))
-      return Invalid(where + ": strategy.parameters", Quoted(name) + " must be finite");
+    if (!std::isfinite(value)) return Invalid(where + ": strategy.parameters", Quoted(name) + " must be finite");
   }
   return Status::Ok();
 }
@@ -221,8 +212,7 @@ Status ValidateRule(const v1::Rule& rule, const std::set<std::string, std::less<
       case v1::Clause::kFeature:
         if (Status known = CheckRuleFeature(clause.feature().feature()); !known.ok())
           return Invalid(at, known.message());
-        if (clause.feature().comparison() == v1::COMPARISON_UNSPECIFIED)
-          return Invalid(at, "comparison is missing");
+        if (clause.feature().comparison() == v1::COMPARISON_UNSPECIFIED) return Invalid(at, "comparison is missing");
         if (!std::isfinite(clause.feature().value())) return Invalid(at, "value must be finite");
         break;
       case v1::Clause::kAircraftTag:
@@ -230,44 +220,37 @@ Status ValidateRule(const v1::Rule& rule, const std::set<std::string, std::less<
         break;
       case v1::Clause::kOutcome:
         if (!models.count(clause.outcome().model()))
-          return Invalid(at, "outcome names the model " + Quoted(clause.outcome().model()) +
-                                 ", which is not in the library");
-        if (clause.outcome().verdict() == v1::VERDICT_UNSPECIFIED)
-          return Invalid(at, "verdict is missing");
+          return Invalid(
+              at, "outcome names the model " + Quoted(clause.outcome().model()) + ", which is not in the library");
+        if (clause.outcome().verdict() == v1::VERDICT_UNSPECIFIED) return Invalid(at, "verdict is missing");
         break;
-      default:
-        return Invalid(at, "the test is missing");
+      default: return Invalid(at, "the test is missing");
     }
   }
   switch (rule.target().select_case()) {
     case v1::Selector::kModel:
       if (!models.count(rule.target().model()))
-        return Invalid(where + ": target", "names the model " + Quoted(rule.target().model()) +
-                                               ", which is not in the library");
+        return Invalid(where + ": target",
+                       "names the model " + Quoted(rule.target().model()) + ", which is not in the library");
       break;
     case v1::Selector::kTag:
       if (rule.target().tag().empty()) return Invalid(where + ": target", "tag is empty");
       break;
-    case v1::Selector::kAll:
-      break;
-    default:
-      return Invalid(where, "target is missing");
+    case v1::Selector::kAll: break;
+    default: return Invalid(where, "target is missing");
   }
   if (rule.target().select_case() == v1::Selector::kAll && !rule.target().all())
     return Invalid(where + ": target", "all: false selects nothing; name a model or tag");
   switch (rule.effect().change_case()) {
-    case v1::Effect::kRaise:
-      return CheckPriority(where, "effect.raise", rule.effect().raise());
-    case v1::Effect::kLower:
-      return CheckPriority(where, "effect.lower", rule.effect().lower());
+    case v1::Effect::kRaise: return CheckPriority(where, "effect.raise", rule.effect().raise());
+    case v1::Effect::kLower: return CheckPriority(where, "effect.lower", rule.effect().lower());
     case v1::Effect::kExclude:
       if (!rule.effect().exclude()) return Invalid(where, "effect exclude: false does nothing");
       return Status::Ok();
     case v1::Effect::kTryFirst:
       if (!rule.effect().try_first()) return Invalid(where, "effect try_first: false does nothing");
       return Status::Ok();
-    default:
-      return Invalid(where, "effect is missing");
+    default: return Invalid(where, "effect is missing");
   }
 }
 
@@ -277,9 +260,10 @@ Result<reasoning::GenerativeModel> ToGenerativeModel(const v1::Model& model) {
   std::vector<reasoning::VariableRecoding> recodings;
   for (const auto& v : model.variables()) {
     if (v.preprocessing() == v1::PREPROCESSING_LEVELS) continue;
-    AUGUR_ASSIGN_OR_RETURN(auto recoding, reasoning::Recoding::Create(
-        static_cast<int>(v.levels()), {v.inner_landmarks().begin(), v.inner_landmarks().end()},
-        v.lower_limit(), v.upper_limit()));
+    AUGUR_ASSIGN_OR_RETURN(auto recoding,
+                           reasoning::Recoding::Create(static_cast<int>(v.levels()),
+                                                       {v.inner_landmarks().begin(), v.inner_landmarks().end()},
+                                                       v.lower_limit(), v.upper_limit()));
     recodings.push_back({v.name(), recoding});
   }
   std::vector<reasoning::Mask> masks;
@@ -289,8 +273,8 @@ Result<reasoning::GenerativeModel> ToGenerativeModel(const v1::Model& model) {
         AUGUR_ASSIGN_OR_RETURN(auto mask, ToMask(source, entry.mask().mask()));
         masks.push_back(mask);
       }
-  return reasoning::GenerativeModel::Create(source, model.sampling_interval_s(),
-                                            std::move(recodings), std::move(masks));
+  return reasoning::GenerativeModel::Create(source, model.sampling_interval_s(), std::move(recodings),
+                                            std::move(masks));
 }
 
 }  // namespace augur::library

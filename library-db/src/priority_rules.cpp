@@ -47,8 +47,8 @@ bool Holds(const v1::Clause& clause, const ConsultationContext& context, std::st
         case v1::COMPARISON_GREATER_EQUAL: holds = x >= v; break;
         default: holds = false;
       }
-      because = test.feature() + " " + FormatNumber(x) + " " + ComparisonText(test.comparison()) + " " +
-                FormatNumber(v);
+      because =
+          test.feature() + " " + FormatNumber(x) + " " + ComparisonText(test.comparison()) + " " + FormatNumber(v);
       return holds;
     }
     case v1::Clause::kAircraftTag:
@@ -59,8 +59,7 @@ bool Holds(const v1::Clause& clause, const ConsultationContext& context, std::st
       because = clause.outcome().model() + " was " + VerdictText(clause.outcome().verdict());
       return it != context.outcomes.end() && it->second == clause.outcome().verdict();
     }
-    default:
-      return false;
+    default: return false;
   }
 }
 
@@ -86,8 +85,7 @@ PriorityList Prioritise(std::span<const v1::Model> models, std::span<const v1::R
   std::vector<Entry> entries;
   PriorityList list;
   for (const auto& model : models) {
-    RankedModel ranked{model.name(), model.priority(), false,
-                       {"library priority " + std::to_string(model.priority())}};
+    RankedModel ranked{model.name(), model.priority(), false, {"library priority " + std::to_string(model.priority())}};
     if (!model.enabled()) {
       ranked.reasons.push_back("disabled");
       list.excluded.push_back(std::move(ranked));
@@ -114,8 +112,7 @@ PriorityList Prioritise(std::span<const v1::Model> models, std::span<const v1::R
       because += (because.empty() ? "" : " and ") + why;
     }
     if (!holds) continue;
-    const std::string cause = "rule '" + rule->name() + "'" +
-                              (because.empty() ? "" : " (" + because + ")") +
+    const std::string cause = "rule '" + rule->name() + "'" + (because.empty() ? "" : " (" + because + ")") +
                               (rule->reason().empty() ? "" : ": " + rule->reason());
     for (auto& entry : entries) {
       if (entry.excluded || !Selects(rule->target(), *entry.model)) continue;
@@ -137,14 +134,12 @@ PriorityList Prioritise(std::span<const v1::Model> models, std::span<const v1::R
           r.tried_first = true;
           r.reasons.push_back(cause + " tries it first");
           break;
-        default:
-          break;
+        default: break;
       }
     }
   }
 
-  for (auto& entry : entries)
-    (entry.excluded ? list.excluded : list.order).push_back(std::move(entry.ranked));
+  for (auto& entry : entries) (entry.excluded ? list.excluded : list.order).push_back(std::move(entry.ranked));
   std::sort(list.order.begin(), list.order.end(), [](const RankedModel& a, const RankedModel& b) {
     if (a.tried_first != b.tried_first) return a.tried_first;
     if (a.priority != b.priority) return a.priority > b.priority;
@@ -154,8 +149,8 @@ PriorityList Prioritise(std::span<const v1::Model> models, std::span<const v1::R
     const RankedModel& before = list.order[i - 1];
     RankedModel& here = list.order[i];
     if (before.priority == here.priority && before.tried_first == here.tried_first)
-      here.reasons.push_back("tied with " + before.name + " at priority " +
-                             std::to_string(here.priority) + ": after it by name");
+      here.reasons.push_back("tied with " + before.name + " at priority " + std::to_string(here.priority) +
+                             ": after it by name");
   }
   return list;
 }
@@ -187,9 +182,12 @@ Status ParseContext(const std::string& text, ConsultationContext& context) {
       context.aircraft_tags.insert(value);
     } else if (name.starts_with("outcome:")) {
       const std::string model = name.substr(8);
-      if (value == "accepted") context.outcomes[model] = v1::VERDICT_ACCEPTED;
-      else if (value == "put_aside") context.outcomes[model] = v1::VERDICT_PUT_ASIDE;
-      else if (value == "rejected") context.outcomes[model] = v1::VERDICT_REJECTED;
+      if (value == "accepted")
+        context.outcomes[model] = v1::VERDICT_ACCEPTED;
+      else if (value == "put_aside")
+        context.outcomes[model] = v1::VERDICT_PUT_ASIDE;
+      else if (value == "rejected")
+        context.outcomes[model] = v1::VERDICT_REJECTED;
       else
         return Status::InvalidArgument("context item '" + item +
                                        "': the verdict must be accepted, put_aside or rejected");
@@ -199,8 +197,7 @@ Status ParseContext(const std::string& text, ConsultationContext& context) {
       double number = 0;
       const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), number);
       if (error != std::errc() || end != value.data() + value.size() || !std::isfinite(number))
-        return Status::InvalidArgument("context item '" + item + "': '" + value +
-                                       "' is not a finite number");
+        return Status::InvalidArgument("context item '" + item + "': '" + value + "' is not a finite number");
       context.features[name] = number;
     }
   }

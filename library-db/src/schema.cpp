@@ -130,16 +130,15 @@ static_assert(std::size(kMigrations) == kCurrentVersion);
 Result<int> CheckVersion(sqlite::Database& db) {
   AUGUR_ASSIGN_OR_RETURN(auto version, db.QueryInt("PRAGMA user_version"));
   if (version > kCurrentVersion)
-    return Status::FailedPrecondition(
-        "'" + db.path() + "' is a library of schema version " + std::to_string(version) +
-        ", newer than this Augur understands (" + std::to_string(kCurrentVersion) +
-        "); use a newer augur-library. The file was not changed.");
-  if (version < 0)
-    return Status::DataLoss("'" + db.path() + "' has an invalid schema version");
+    return Status::FailedPrecondition("'" + db.path() + "' is a library of schema version " + std::to_string(version) +
+                                      ", newer than this Augur understands (" + std::to_string(kCurrentVersion) +
+                                      "); use a newer augur-library. The file was not changed.");
+  if (version < 0) return Status::DataLoss("'" + db.path() + "' has an invalid schema version");
   if (version == 0) {
     AUGUR_ASSIGN_OR_RETURN(auto tables, db.QueryInt("SELECT count(*) FROM sqlite_schema"));
     if (tables > 0)
-      return Status::FailedPrecondition("'" + db.path() + "' is an SQLite database but not an "
+      return Status::FailedPrecondition("'" + db.path() +
+                                        "' is an SQLite database but not an "
                                         "Augur library; it was not changed");
   }
   return static_cast<int>(version);
@@ -152,8 +151,9 @@ Status MigrateTo(sqlite::Database& db, int target) {
     // Re-read inside the write lock: another process may have migrated meanwhile.
     AUGUR_ASSIGN_OR_RETURN(auto now, CheckVersion(db));
     if (now > version) continue;
-    AUGUR_RETURN_IF_ERROR(db.Exec(kMigrations[version]).WithContext(
-        "migrating '" + db.path() + "' to schema version " + std::to_string(version + 1)));
+    AUGUR_RETURN_IF_ERROR(
+        db.Exec(kMigrations[version])
+            .WithContext("migrating '" + db.path() + "' to schema version " + std::to_string(version + 1)));
     AUGUR_RETURN_IF_ERROR(db.Exec("PRAGMA user_version = " + std::to_string(version + 1)));
     AUGUR_RETURN_IF_ERROR(transaction.Commit());
   }

@@ -13,7 +13,7 @@ namespace augur::library::tool {
 
 struct Command {
   std::string_view name;
-  std::string_view usage;    // after "augur-library NAME"
+  std::string_view usage;  // after "augur-library NAME"
   std::string_view summary;
   std::vector<cli::Option> options;
   int (*run)(const cli::Arguments&);

@@ -37,8 +37,8 @@ Result<double> Number(const cli::Arguments& args, const char* option, double fal
 Result<int> Integer(const cli::Arguments& args, const char* option, int fallback, int low, int high) {
   AUGUR_ASSIGN_OR_RETURN(auto value, Number(args, option, fallback));
   if (value != std::floor(value) || value < low || value > high)
-    return Status::InvalidArgument(std::string("--") + option + " must be an integer in " +
-                                   std::to_string(low) + ".." + std::to_string(high));
+    return Status::InvalidArgument(std::string("--") + option + " must be an integer in " + std::to_string(low) + ".." +
+                                   std::to_string(high));
   return static_cast<int>(value);
 }
 
@@ -59,10 +59,14 @@ Result<AnalysisRequest> AnalysisFromArguments(const cli::Arguments& args) {
   request.depth = *depth;
   request.workers = *workers;
   const std::string quality = args.Value("quality").value_or("tables");
-  if (quality == "tables") request.quality = reasoning::QualityMeasure::kTableComplexity;
-  else if (quality == "eq34") request.quality = reasoning::QualityMeasure::kFormula34;
-  else if (quality == "ratio") request.quality = reasoning::QualityMeasure::kObservationRatio;
-  else return Status::InvalidArgument("--quality must be tables, eq34 or ratio");
+  if (quality == "tables")
+    request.quality = reasoning::QualityMeasure::kTableComplexity;
+  else if (quality == "eq34")
+    request.quality = reasoning::QualityMeasure::kFormula34;
+  else if (quality == "ratio")
+    request.quality = reasoning::QualityMeasure::kObservationRatio;
+  else
+    return Status::InvalidArgument("--quality must be tables, eq34 or ratio");
   return request;
 }
 
@@ -108,8 +112,7 @@ int RunAnalyze(const cli::Arguments& args) {
   return cli::kExitOk;
 }
 
-Result<std::optional<plant::AircraftParameters>> OptionalAircraft(const cli::Arguments& args,
-                                                                  const char* option) {
+Result<std::optional<plant::AircraftParameters>> OptionalAircraft(const cli::Arguments& args, const char* option) {
   const auto name = args.Value(option);
   if (!name) return std::optional<plant::AircraftParameters>();
   auto set = plant::LoadAircraft(*name);
@@ -117,8 +120,7 @@ Result<std::optional<plant::AircraftParameters>> OptionalAircraft(const cli::Arg
   return std::optional<plant::AircraftParameters>(*set);
 }
 
-std::string ScenarioText(const std::string& aircraft, const std::string& broken, double interval,
-                         std::uint64_t seed) {
+std::string ScenarioText(const std::string& aircraft, const std::string& broken, double interval, std::uint64_t seed) {
   std::string text = "--aircraft " + aircraft;
   if (!broken.empty()) text += " --broken " + broken;
   return text + " --sampling-interval " + FormatNumber(interval) + " --seed " + std::to_string(seed);
@@ -197,9 +199,9 @@ int RunLearn(const cli::Arguments& args) {
     request.broken = *broken;
     request.seed = static_cast<std::uint64_t>(*seed);
     const std::string broken_name = args.Value("broken").value_or("");
-    learn.description = args.Value("description").value_or(
-        broken_name.empty() ? "the aircraft " + args.Value("aircraft").value_or("B4")
-                            : "after the accident " + broken_name);
+    learn.description = args.Value("description")
+                            .value_or(broken_name.empty() ? "the aircraft " + args.Value("aircraft").value_or("B4")
+                                                          : "after the accident " + broken_name);
     request.learn = learn;
     if (request.learn.sampling_interval_s <= 0) {
       auto suggested = SuggestedSamplingInterval(request.aircraft, request.broken);
@@ -251,16 +253,15 @@ std::vector<Command> LearningCommands() {
        RunAnalyze},
       {"learn", "NAME (--aircraft A [--broken B] | --shaken F --normal F --sampling-interval S)",
        "learn a model from a plant scenario or a recording pair, and store it",
-       With(AnalysisOptions(),
-            {{"aircraft", "NAME|FILE", "aircraft before the accident (default B4)"},
-             {"broken", "NAME|FILE", "the condition to learn (after the accident at 10 intervals)"},
-             {"shaken", "FILE", "recording of a shaken flight: masks and inner landmarks"},
-             {"normal", "FILE", "recording of a normal flight: outer limits, level distribution"},
-             {"sampling-interval", "SECONDS", "the model's interval (default: the linearization's)"},
-             {"seed", "N", "plant seed (default 555)"},
-             {"description", "TEXT", "what the model is"},
-             {"tag", "TAG", "a tag (flight phase, aircraft type)", true},
-             {"replace", "", "replace a model of the same name"}}),
+       With(AnalysisOptions(), {{"aircraft", "NAME|FILE", "aircraft before the accident (default B4)"},
+                                {"broken", "NAME|FILE", "the condition to learn (after the accident at 10 intervals)"},
+                                {"shaken", "FILE", "recording of a shaken flight: masks and inner landmarks"},
+                                {"normal", "FILE", "recording of a normal flight: outer limits, level distribution"},
+                                {"sampling-interval", "SECONDS", "the model's interval (default: the linearization's)"},
+                                {"seed", "N", "plant seed (default 555)"},
+                                {"description", "TEXT", "what the model is"},
+                                {"tag", "TAG", "a tag (flight phase, aircraft type)", true},
+                                {"replace", "", "replace a model of the same name"}}),
        RunLearn},
       {"bootstrap", "", "learn the thesis's library (B4, B747, B5, B13, B14) from the plant",
        With(AnalysisOptions(), {{"derive-intervals", "", "use the linearization's intervals, not 6/11/19/16/12 s"},

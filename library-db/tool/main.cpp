@@ -73,8 +73,7 @@ int Main(int argc, char** argv) {
 std::string LibraryPath(const cli::Arguments& args) {
   if (auto db = args.Value("db")) return *db;
   if (const char* env = std::getenv("AUGUR_LIBRARY"); env && *env) return env;
-  if (const char* xdg = std::getenv("XDG_DATA_HOME"); xdg && *xdg)
-    return std::string(xdg) + "/augur/library.db";
+  if (const char* xdg = std::getenv("XDG_DATA_HOME"); xdg && *xdg) return std::string(xdg) + "/augur/library.db";
   const char* home = std::getenv("HOME");
   return std::string(home && *home ? home : ".") + "/.local/share/augur/library.db";
 }
@@ -107,10 +106,8 @@ int Fail(const Status& status) {
     case ErrorCode::kInvalidArgument:
     case ErrorCode::kNotFound:
     case ErrorCode::kFailedPrecondition:
-    case ErrorCode::kDataLoss:
-      return cli::kExitBadInput;
-    default:
-      return cli::kExitFailure;
+    case ErrorCode::kDataLoss: return cli::kExitBadInput;
+    default: return cli::kExitFailure;
   }
 }
 

@@ -25,8 +25,7 @@ Result<int> ParseInt(const std::string& text, const std::string& what) {
 
 // The one positional argument a command needs.
 Result<std::string> OneName(const cli::Arguments& args, const char* what) {
-  if (args.positional().size() != 1)
-    return Status::InvalidArgument(std::string("give one ") + what);
+  if (args.positional().size() != 1) return Status::InvalidArgument(std::string("give one ") + what);
   return args.positional().front();
 }
 
@@ -88,8 +87,8 @@ std::string Hanging(const std::string& label, const std::string& text) {
 // them, and a library file written behind the tool's back even in its names.
 void PrintModel(const v1::Model& m) {
   std::cout << Hanging("model " + Printable(m.name()) + ": ", m.description()) << "\n"
-            << "  " << (m.enabled() ? "enabled" : "disabled") << ", priority " << m.priority()
-            << ", sampling interval " << FormatSignificant(m.sampling_interval_s()) << " s";
+            << "  " << (m.enabled() ? "enabled" : "disabled") << ", priority " << m.priority() << ", sampling interval "
+            << FormatSignificant(m.sampling_interval_s()) << " s";
   if (!m.tags().empty()) {
     std::cout << ", tags";
     for (const auto& t : m.tags()) std::cout << " " << Printable(t);
@@ -137,8 +136,7 @@ void PrintModel(const v1::Model& m) {
     const auto& r = masks.mask();
     std::cout << "    " << Printable(masks.output()) << ": Q " << FormatFixed(r.quality(), 4) << ", H_m "
               << FormatFixed(r.entropy_hm(), 4) << ", H_r " << FormatFixed(r.entropy_hr(), 4) << ", "
-              << masks.runner_ups_size() << " runner-up(s), " << masks.training_counts_size()
-              << " training states\n"
+              << masks.runner_ups_size() << " runner-up(s), " << masks.training_counts_size() << " training states\n"
               << MaskRows(r.mask(), "      ");
   }
   if (m.has_strategy()) {
@@ -215,9 +213,10 @@ Status ParseCondition(const std::string& text, v1::Clause& clause) {
     clause.mutable_outcome()->set_verdict(context.outcomes.begin()->second);
     return Status::Ok();
   }
-  const std::pair<const char*, v1::Comparison> comparisons[] = {
-      {"<=", v1::COMPARISON_LESS_EQUAL}, {">=", v1::COMPARISON_GREATER_EQUAL},
-      {"<", v1::COMPARISON_LESS}, {">", v1::COMPARISON_GREATER}};
+  const std::pair<const char*, v1::Comparison> comparisons[] = {{"<=", v1::COMPARISON_LESS_EQUAL},
+                                                                {">=", v1::COMPARISON_GREATER_EQUAL},
+                                                                {"<", v1::COMPARISON_LESS},
+                                                                {">", v1::COMPARISON_GREATER}};
   for (const auto& [symbol, comparison] : comparisons) {
     const auto at = text.find(symbol);
     if (at == std::string::npos || at == 0) continue;
@@ -232,8 +231,7 @@ Status ParseCondition(const std::string& text, v1::Clause& clause) {
     feature->set_value(number);
     return Status::Ok();
   }
-  return Status::InvalidArgument("--when " + text +
-                                 ": not FEATURE<N (or <=, >, >=), tag=TAG or outcome:MODEL=VERDICT");
+  return Status::InvalidArgument("--when " + text + ": not FEATURE<N (or <=, >, >=), tag=TAG or outcome:MODEL=VERDICT");
 }
 
 Result<v1::Rule> RuleFromArguments(const cli::Arguments& args) {
@@ -247,17 +245,25 @@ Result<v1::Rule> RuleFromArguments(const cli::Arguments& args) {
   rule.set_reason(args.Value("reason").value_or(""));
   for (const auto& when : args.Values("when")) AUGUR_RETURN_IF_ERROR(ParseCondition(when, *rule.add_conditions()));
   const std::string target = args.Value("target").value_or("");
-  if (target == "all") rule.mutable_target()->set_all(true);
-  else if (target.starts_with("model:")) rule.mutable_target()->set_model(target.substr(6));
-  else if (target.starts_with("tag:")) rule.mutable_target()->set_tag(target.substr(4));
-  else return Status::InvalidArgument("--target must be model:NAME, tag:TAG or all");
+  if (target == "all")
+    rule.mutable_target()->set_all(true);
+  else if (target.starts_with("model:"))
+    rule.mutable_target()->set_model(target.substr(6));
+  else if (target.starts_with("tag:"))
+    rule.mutable_target()->set_tag(target.substr(4));
+  else
+    return Status::InvalidArgument("--target must be model:NAME, tag:TAG or all");
   const std::string effect = args.Value("effect").value_or("");
-  if (effect == "exclude") rule.mutable_effect()->set_exclude(true);
-  else if (effect == "first") rule.mutable_effect()->set_try_first(true);
+  if (effect == "exclude")
+    rule.mutable_effect()->set_exclude(true);
+  else if (effect == "first")
+    rule.mutable_effect()->set_try_first(true);
   else if (effect.starts_with("raise:") || effect.starts_with("lower:")) {
     AUGUR_ASSIGN_OR_RETURN(auto amount, ParseInt(effect.substr(6), "--effect"));
-    if (effect[0] == 'r') rule.mutable_effect()->set_raise(amount);
-    else rule.mutable_effect()->set_lower(amount);
+    if (effect[0] == 'r')
+      rule.mutable_effect()->set_raise(amount);
+    else
+      rule.mutable_effect()->set_lower(amount);
   } else {
     return Status::InvalidArgument("--effect must be raise:N, lower:N, exclude or first");
   }
@@ -273,10 +279,10 @@ std::string DescribeRule(const v1::Rule& rule) {
     text += i ? " and " : " ";
     if (c.has_feature())
       text += c.feature().feature() + " " +
-              (c.feature().comparison() == v1::COMPARISON_LESS            ? "<"
-               : c.feature().comparison() == v1::COMPARISON_LESS_EQUAL    ? "<="
-               : c.feature().comparison() == v1::COMPARISON_GREATER       ? ">"
-                                                                          : ">=") +
+              (c.feature().comparison() == v1::COMPARISON_LESS         ? "<"
+               : c.feature().comparison() == v1::COMPARISON_LESS_EQUAL ? "<="
+               : c.feature().comparison() == v1::COMPARISON_GREATER    ? ">"
+                                                                       : ">=") +
               " " + FormatSignificant(c.feature().value());
     else if (c.test_case() == v1::Clause::kAircraftTag)
       text += "the aircraft is tagged " + c.aircraft_tag();
@@ -288,8 +294,8 @@ std::string DescribeRule(const v1::Rule& rule) {
                   : t.select_case() == v1::Selector::kTag ? "models tagged " + t.tag()
                                                           : std::string("every model"));
   const auto& e = rule.effect();
-  text += e.change_case() == v1::Effect::kRaise   ? ": raise by " + std::to_string(e.raise())
-          : e.change_case() == v1::Effect::kLower ? ": lower by " + std::to_string(e.lower())
+  text += e.change_case() == v1::Effect::kRaise     ? ": raise by " + std::to_string(e.raise())
+          : e.change_case() == v1::Effect::kLower   ? ": lower by " + std::to_string(e.lower())
           : e.change_case() == v1::Effect::kExclude ? ": exclude"
                                                     : ": try first";
   if (!rule.reason().empty()) text += " — " + rule.reason();
@@ -366,9 +372,8 @@ int RunImport(const cli::Arguments& args) {
   auto file = ReadLibraryFile(args.positional().front(), *format);
   if (!file.ok()) return Fail(file.status());
   const auto mode = args.Has("replace") ? ImportMode::kReplace : ImportMode::kAddOnly;
-  if (Status s = WriteLibrary(args, [&](Library& library) {
-        return library.Import(*file, mode).WithContext(args.positional().front());
-      });
+  if (Status s = WriteLibrary(
+          args, [&](Library& library) { return library.Import(*file, mode).WithContext(args.positional().front()); });
       !s.ok())
     return Fail(s);
   std::cout << "imported " << file->models_size() << " model(s) and " << file->rules_size() << " rule(s)\n";
@@ -382,8 +387,7 @@ int RunVerify(const cli::Arguments& args) {
   if (!report.ok()) return Fail(report.status());
   for (const auto& problem : report->problems) std::cout << "problem: " << Printable(problem) << "\n";
   std::cout << report->models_checked << " model(s), " << report->rules_checked << " rule(s) checked: "
-            << (report->problems.empty() ? "sound" : std::to_string(report->problems.size()) + " problem(s)")
-            << "\n";
+            << (report->problems.empty() ? "sound" : std::to_string(report->problems.size()) + " problem(s)") << "\n";
   if (report->damaged)
     std::cout << "the file is damaged and takes no changes. Repair it by saving what is readable into a fresh "
                  "library, then putting that in its place while the service is stopped:\n"
@@ -404,7 +408,8 @@ std::vector<Command> StoreCommands() {
       {"enable", "NAME", "let consultations try a model", {}, RunEnable},
       {"disable", "NAME", "keep consultations from trying a model", {}, RunDisable},
       {"priority", "NAME N", "set a model's priority (higher is tried earlier)", {}, RunPriority},
-      {"rules", "add NAME ... | list | remove NAME | explain [--context ...]",
+      {"rules",
+       "add NAME ... | list | remove NAME | explain [--context ...]",
        "manage the priority rules and explain the list they give",
        {{"when", "CONDITION", "FEATURE<N (<=, >, >=), tag=TAG or outcome:MODEL=accepted|put_aside|rejected", true},
         {"target", "SELECTOR", "model:NAME, tag:TAG or all"},
@@ -413,16 +418,23 @@ std::vector<Command> StoreCommands() {
         {"reason", "TEXT", "why, shown by explain"},
         {"context", "ITEMS", "explain for FEATURE=N,tag=TAG,outcome:MODEL=VERDICT", true}},
        RunRules},
-      {"export", "[NAME ...] [--output FILE]", "write models (all, with the rules) to a file",
+      {"export",
+       "[NAME ...] [--output FILE]",
+       "write models (all, with the rules) to a file",
        {{"output", "FILE", "the file (default stdout, text); .txtpb is text, others binary"},
         {"format", "binary|text", "override the format the name implies"}},
        RunExport},
-      {"import", "FILE", "add the models and rules of a file, all or nothing",
+      {"import",
+       "FILE",
+       "add the models and rules of a file, all or nothing",
        {{"replace", "", "replace models and rules of the same name"},
         {"format", "binary|text", "override the format the name implies"}},
        RunImport},
-      {"verify", "", "integrity and foreign-key checks, every model and rule re-validated; how to repair a damaged file",
-       {}, RunVerify},
+      {"verify",
+       "",
+       "integrity and foreign-key checks, every model and rule re-validated; how to repair a damaged file",
+       {},
+       RunVerify},
   };
 }
 

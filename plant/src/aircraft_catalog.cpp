@@ -45,8 +45,8 @@ std::vector<std::string_view> ShippedAircraftNames() {
 Result<std::string_view> ShippedAircraftText(std::string_view name) {
   for (const auto& set : detail::ShippedAircraftTable())
     if (SameName(set.name, name)) return set.text;
-  return Status::NotFound("unknown aircraft '" + std::string(name) +
-                          "' (shipped: " + KnownNames() + "; or give a .params file)");
+  return Status::NotFound("unknown aircraft '" + std::string(name) + "' (shipped: " + KnownNames() +
+                          "; or give a .params file)");
 }
 
 Result<AircraftParameters> ParseAircraft(std::string_view text, std::string_view origin) {
@@ -70,11 +70,11 @@ Result<AircraftParameters> ParseAircraft(std::string_view text, std::string_view
                                      " is a flight setting, not an aircraft parameter "
                                      "(give it with --set)");
     if (resolved->kind == ParameterKind::kBrokenAircraft)
-      return Status::InvalidArgument(where + ": " + name + " is the listing's broken-set name; "
+      return Status::InvalidArgument(where + ": " + name +
+                                     " is the listing's broken-set name; "
                                      "a file describes one set, write " +
                                      std::string(resolved->name));
-    if (!seen.insert(name).second)
-      return Status::InvalidArgument(where + ": " + name + " is given twice");
+    if (!seen.insert(name).second) return Status::InvalidArgument(where + ": " + name + " is given twice");
     AUGUR_RETURN_IF_ERROR(SetAircraftParameter(set, name, assignment->value).WithContext(where));
   }
   AUGUR_RETURN_IF_ERROR(set.Validate().WithContext(origin));
@@ -82,8 +82,7 @@ Result<AircraftParameters> ParseAircraft(std::string_view text, std::string_view
 }
 
 Result<AircraftParameters> LoadAircraft(std::string_view name_or_path) {
-  const bool is_path = name_or_path.find('/') != std::string_view::npos ||
-                       name_or_path.ends_with(".params");
+  const bool is_path = name_or_path.find('/') != std::string_view::npos || name_or_path.ends_with(".params");
   if (!is_path) {
     AUGUR_ASSIGN_OR_RETURN(auto text, ShippedAircraftText(name_or_path));
     return ParseAircraft(text, name_or_path);
@@ -108,19 +107,15 @@ std::string FormatAircraft(const AircraftParameters& set, std::string_view title
   std::string out = "# " + std::string(title) + "\n";
   std::size_t width = 0;
   for (const auto& spec : AircraftSpecs()) width = std::max(width, spec.name.size());
-  const auto line = [&](std::string_view name, double value, std::string_view unit,
-                        std::string_view meaning) {
-    std::string left = std::string(name) + std::string(width - name.size(), ' ') + " = " +
-                       FormatNumber(value);
+  const auto line = [&](std::string_view name, double value, std::string_view unit, std::string_view meaning) {
+    std::string left = std::string(name) + std::string(width - name.size(), ' ') + " = " + FormatNumber(value);
     left.resize(std::max<std::size_t>(left.size(), 28), ' ');
     out += left + "  # " + std::string(meaning);
     if (!unit.empty()) out += ", " + std::string(unit);
     out += "\n";
   };
-  for (const auto& spec : AircraftSpecs())
-    line(spec.name, set.*(spec.member), spec.unit, spec.meaning);
-  if (set.mass_override_slug)
-    line("MASS", *set.mass_override_slug, "slug", "mass, pinned (otherwise WT/G)");
+  for (const auto& spec : AircraftSpecs()) line(spec.name, set.*(spec.member), spec.unit, spec.meaning);
+  if (set.mass_override_slug) line("MASS", *set.mass_override_slug, "slug", "mass, pinned (otherwise WT/G)");
   return out;
 }
 

@@ -14,14 +14,14 @@ constexpr auto kColumns = TelemetryMembers<Record, &Record::t_s>();
 constexpr double kRelativeTimeTolerance = 1e-9;
 
 State InitialState(const AircraftParameters& p) {
-  return State{p.initial_pitch_rate_rad_s, p.initial_pitch_rad,     p.initial_airspeed_ft_s,
-               p.initial_flight_path_rad,  p.initial_altitude_ft,   p.initial_range_ft};
+  return State{p.initial_pitch_rate_rad_s, p.initial_pitch_rad,   p.initial_airspeed_ft_s,
+               p.initial_flight_path_rad,  p.initial_altitude_ft, p.initial_range_ft};
 }
 
 bool Healthy(const State& x) {
-  return std::isfinite(x.pitch_rate_rad_s) && std::isfinite(x.pitch_rad) &&
-         std::isfinite(x.flight_path_rad) && std::isfinite(x.altitude_ft) &&
-         std::isfinite(x.range_ft) && std::isfinite(x.airspeed_ft_s) && x.airspeed_ft_s > 0.0;
+  return std::isfinite(x.pitch_rate_rad_s) && std::isfinite(x.pitch_rad) && std::isfinite(x.flight_path_rad) &&
+         std::isfinite(x.altitude_ft) && std::isfinite(x.range_ft) && std::isfinite(x.airspeed_ft_s) &&
+         x.airspeed_ft_s > 0.0;
 }
 
 // The listing's trim phase: re-initialise from trial initial conditions until the
@@ -32,10 +32,8 @@ Result<TrimReport> Trim(AircraftParameters& p, const FlightSettings& s, ControlR
   TrimReport report;
   for (int pass = 0; pass < Flight::kMaxTrimPasses; ++pass) {
     const Evaluation e = AircraftModel(p).Evaluate(refs, InitialState(p));
-    const double vd = e.rate.airspeed_ft_s, qd = e.rate.pitch_rate_rad_s,
-                 gad = e.rate.flight_path_rad;
-    const double error = std::pow(s.trim_weight_airspeed * vd, 2) +
-                         std::pow(s.trim_weight_pitch_rate * qd, 2) +
+    const double vd = e.rate.airspeed_ft_s, qd = e.rate.pitch_rate_rad_s, gad = e.rate.flight_path_rad;
+    const double error = std::pow(s.trim_weight_airspeed * vd, 2) + std::pow(s.trim_weight_pitch_rate * qd, 2) +
                          std::pow(s.trim_weight_flight_path * gad, 2);
     const bool accepted = error <= s.trim_error_max;
     if (!accepted) {
@@ -45,9 +43,8 @@ Result<TrimReport> Trim(AircraftParameters& p, const FlightSettings& s, ControlR
       refs.pitch_trim_rad = p.initial_pitch_rad;
       refs.speed_trim_ft_s = e.speed_x_ft_s;
     }
-    report.passes.push_back(TrimPass{vd, qd, gad, error, accepted, p.initial_flight_path_rad,
-                                     p.initial_pitch_rad, p.elevator_reference_rad,
-                                     p.thrust_reference_lbf});
+    report.passes.push_back(TrimPass{vd, qd, gad, error, accepted, p.initial_flight_path_rad, p.initial_pitch_rad,
+                                     p.elevator_reference_rad, p.thrust_reference_lbf});
     if (accepted) return report;
     if (!std::isfinite(error)) break;
   }
@@ -80,8 +77,7 @@ Flight::Flight(const Scenario& scenario, AircraftModel nominal)
   if (scenario.broken) broken_.emplace(*scenario.broken);
   const double cint = settings_.communication_interval_s;
   time_tolerance_s_ = kRelativeTimeTolerance * cint;
-  last_instant_ = static_cast<std::int64_t>(
-      std::ceil(settings_.duration_s / cint - kRelativeTimeTolerance));
+  last_instant_ = static_cast<std::int64_t>(std::ceil(settings_.duration_s / cint - kRelativeTimeTolerance));
   substeps_ = static_cast<int>(std::ceil(cint / scenario.h_max_s - kRelativeTimeTolerance));
   next_pulse_s_ = settings_.first_pulse_time_s;
 }
@@ -90,8 +86,7 @@ Result<Flight> Flight::Start(const Scenario& scenario) {
   AUGUR_RETURN_IF_ERROR(scenario.Validate());
   AircraftParameters nominal = scenario.aircraft;
   const FlightSettings& s = scenario.settings;
-  ControlReferences refs{s.elevator_trim_rad, s.thrust_trim_lbf, s.pitch_trim_rad,
-                         s.speed_trim_ft_s};
+  ControlReferences refs{s.elevator_trim_rad, s.thrust_trim_lbf, s.pitch_trim_rad, s.speed_trim_ft_s};
   AUGUR_ASSIGN_OR_RETURN(auto trim, Trim(nominal, s, refs));
 
   Flight flight(scenario, AircraftModel(nominal));
@@ -131,18 +126,14 @@ void Flight::RunDynamic(double t) {
                               s.thrust_step2_lbf * step(s.thrust_step2_time_s) +
                               s.thrust_step3_lbf * step(s.thrust_step3_time_s);
       break;
-    case DrivingFunction::kShaken:
-      pulse(p.pulse_interval_s);
-      break;
+    case DrivingFunction::kShaken: pulse(p.pulse_interval_s); break;
     case DrivingFunction::kHarmonic:
       pde_ = std::sin(s.elevator_frequency_rad_s * t);
       refs_.elevator_trim_rad = dez + pde_ * p.elevator_pulse_rad;
       ptr_ = std::sin(s.thrust_frequency_rad_s * t);
       refs_.thrust_trim_lbf = trz + ptr_ * p.thrust_pulse_lbf;
       break;
-    case DrivingFunction::kNormalSteps:
-      pulse(s.normal_pulse_interval_s);
-      break;
+    case DrivingFunction::kNormalSteps: pulse(s.normal_pulse_interval_s); break;
   }
 
   // B1: from TBREAK on the broken set is in force. (The listing reaches B1 in INPT 2
@@ -183,8 +174,8 @@ Status Flight::Advance() {
   const double t_next = static_cast<double>(instant_ + 1) * settings_.communication_interval_s;
   if (!Healthy(x)) {
     last_instant_ = instant_;  // nothing more to fly
-    return Status::Internal("the flight diverged before t=" + FormatNumber(t_next) +
-                            " s (airspeed " + FormatNumber(x.airspeed_ft_s) + " ft/s)");
+    return Status::Internal("the flight diverged before t=" + FormatNumber(t_next) + " s (airspeed " +
+                            FormatNumber(x.airspeed_ft_s) + " ft/s)");
   }
   state_ = x;
   ++instant_;

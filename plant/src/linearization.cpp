@@ -11,20 +11,17 @@ namespace augur::plant {
 namespace {
 
 // The linearized states, in the order of the thesis's A matrix.
-constexpr std::array<double State::*, 4> kStates = {
-    &State::flight_path_rad, &State::pitch_rate_rad_s, &State::pitch_rad,
-    &State::airspeed_ft_s};
+constexpr std::array<double State::*, 4> kStates = {&State::flight_path_rad, &State::pitch_rate_rad_s,
+                                                    &State::pitch_rad, &State::airspeed_ft_s};
 
-Eigen::Vector4d RatesOf(const AircraftModel& model, const ControlReferences& refs,
-                        const State& x) {
+Eigen::Vector4d RatesOf(const AircraftModel& model, const ControlReferences& refs, const State& x) {
   const State r = model.Rates(refs, x);
   Eigen::Vector4d v;
   for (int i = 0; i < 4; ++i) v[i] = r.*kStates[i];
   return v;
 }
 
-Eigen::Matrix4d Jacobian(const AircraftModel& model, const ControlReferences& refs,
-                         const State& x) {
+Eigen::Matrix4d Jacobian(const AircraftModel& model, const ControlReferences& refs, const State& x) {
   Eigen::Matrix4d a;
   for (int j = 0; j < 4; ++j) {
     const double delta = 1e-6 * std::max(1.0, std::abs(x.*kStates[j]));
@@ -43,26 +40,23 @@ constexpr double kEquilibriumTolerance = 1e-12;
 
 }  // namespace
 
-Linearization Linearize(const AircraftModel& model, const ControlReferences& refs,
-                        const State& x) {
+Linearization Linearize(const AircraftModel& model, const ControlReferences& refs, const State& x) {
   Linearization lin;
   lin.a = Jacobian(model, refs, x);
   const Eigen::EigenSolver<Eigen::Matrix4d> solver(lin.a, /*computeEigenvectors=*/false);
   for (int i = 0; i < 4; ++i) lin.eigenvalues.push_back(solver.eigenvalues()[i]);
-  std::sort(lin.eigenvalues.begin(), lin.eigenvalues.end(), [](auto l, auto r) {
-    return l.real() != r.real() ? l.real() > r.real() : l.imag() > r.imag();
-  });
+  std::sort(lin.eigenvalues.begin(), lin.eigenvalues.end(),
+            [](auto l, auto r) { return l.real() != r.real() ? l.real() > r.real() : l.imag() > r.imag(); });
   for (const auto& lambda : lin.eigenvalues)
     if (lambda.imag() >= 0.0) lin.time_constants_s.push_back(-1.0 / lambda.real());
-  const bool stable = std::all_of(lin.eigenvalues.begin(), lin.eigenvalues.end(),
-                                  [](auto l) { return l.real() < 0.0; });
+  const bool stable =
+      std::all_of(lin.eigenvalues.begin(), lin.eigenvalues.end(), [](auto l) { return l.real() < 0.0; });
   if (stable) lin.sampling_interval_s = std::round(lin.time_constants_s.front() / 2.0);
   return lin;
 }
 
 Result<OperatingPoint> SettleAfterAccident(const Scenario& scenario) {
-  if (!scenario.broken)
-    return Status::InvalidArgument("settling after an accident needs a broken model");
+  if (!scenario.broken) return Status::InvalidArgument("settling after an accident needs a broken model");
   Scenario settle = scenario;
   settle.settings.driving_function = static_cast<double>(DrivingFunction::kUndriven);
   settle.settings.accident_time_s = 0.0;
@@ -75,15 +69,13 @@ Result<OperatingPoint> SettleAfterAccident(const Scenario& scenario) {
   for (int i = 0; i < kNewtonIterations; ++i) {
     const Eigen::Vector4d f = RatesOf(point.model, point.references, point.state);
     if (f.cwiseAbs().maxCoeff() < kEquilibriumTolerance) return point;
-    const Eigen::Vector4d dx =
-        Jacobian(point.model, point.references, point.state).partialPivLu().solve(f);
+    const Eigen::Vector4d dx = Jacobian(point.model, point.references, point.state).partialPivLu().solve(f);
     for (int j = 0; j < 4; ++j) point.state.*kStates[j] -= dx[j];
   }
   const double residual = RatesOf(point.model, point.references, point.state).cwiseAbs().maxCoeff();
   if (residual < 1e-9) return point;
-  return Status::Internal("the broken model does not settle to an equilibrium (largest rate " +
-                          FormatNumber(residual) + " after " +
-                          FormatNumber(kSettleDuration_s) + " s)");
+  return Status::Internal("the broken model does not settle to an equilibrium (largest rate " + FormatNumber(residual) +
+                          " after " + FormatNumber(kSettleDuration_s) + " s)");
 }
 
 }  // namespace augur::plant

@@ -27,27 +27,21 @@ constexpr ParameterSpec<A> kAircraftSpecs[] = {
     {"CMDE", &A::cm_elevator_per_rad, "1/rad", "moment derivative in elevator", "CMDENW"},
     {"CLDE", &A::cl_elevator_per_rad, "1/rad", "lift derivative in elevator", "CLDENW"},
     {"CDDE", &A::cd_elevator_per_rad, "1/rad", "drag derivative in elevator", "CDDENW"},
-    {"CMAD", &A::cm_alpha_rate_per_rad_s, "1/(rad/s)", "moment derivative in alpha rate",
-     "CMADNW"},
-    {"CLAD", &A::cl_alpha_rate_per_rad_s, "1/(rad/s)", "lift derivative in alpha rate",
-     "CLADNW"},
-    {"CMQ", &A::cm_pitch_rate_per_rad_s, "1/(rad/s)", "moment derivative in pitch rate",
-     "CMQNEW"},
-    {"CLQ", &A::cl_pitch_rate_per_rad_s, "1/(rad/s)", "lift derivative in pitch rate",
-     "CLQNEW"},
+    {"CMAD", &A::cm_alpha_rate_per_rad_s, "1/(rad/s)", "moment derivative in alpha rate", "CMADNW"},
+    {"CLAD", &A::cl_alpha_rate_per_rad_s, "1/(rad/s)", "lift derivative in alpha rate", "CLADNW"},
+    {"CMQ", &A::cm_pitch_rate_per_rad_s, "1/(rad/s)", "moment derivative in pitch rate", "CMQNEW"},
+    {"CLQ", &A::cl_pitch_rate_per_rad_s, "1/(rad/s)", "lift derivative in pitch rate", "CLQNEW"},
     {"VZ", &A::initial_airspeed_ft_s, "ft/s", "initial airspeed", "VZNEW"},
     {"HZ", &A::initial_altitude_ft, "ft", "initial altitude"},
     {"XZ", &A::initial_range_ft, "ft", "initial range"},
     {"QZ", &A::initial_pitch_rate_rad_s, "rad/s", "initial pitch rate"},
     {"THZ", &A::initial_pitch_rad, "rad", "initial pitch angle", "THZNEW"},
     {"GAZ", &A::initial_flight_path_rad, "rad", "initial flight-path angle", "GAZNEW"},
-    {"ALZ", &A::initial_alpha_rad, "rad", "initial angle of attack (not read by the model)",
-     "ALZNEW"},
+    {"ALZ", &A::initial_alpha_rad, "rad", "initial angle of attack (not read by the model)", "ALZNEW"},
     {"DEZ", &A::elevator_reference_rad, "rad", "elevator reference", "DEZNEW"},
     {"TRZ", &A::thrust_reference_lbf, "lb", "thrust reference", "TRZNEW"},
     {"KTH", &A::pitch_gain, "rad/rad", "pitch feedback gain into the elevator", "KTHNEW"},
-    {"KU", &A::speed_gain_lbf_per_ft_s, "lb/(ft/s)", "speed feedback gain into thrust",
-     "KUNEW"},
+    {"KU", &A::speed_gain_lbf_per_ft_s, "lb/(ft/s)", "speed feedback gain into thrust", "KUNEW"},
     {"DDE", &A::elevator_pulse_rad, "rad", "elevator pulse size (INPT 2, 4)", "DDENEW"},
     {"DTR", &A::thrust_pulse_lbf, "lb", "thrust pulse size (INPT 2, 4)", "DTRNEW"},
     {"SINT", &A::pulse_interval_s, "s", "mean pulse interval of the shaken flight", "SINTNW"},
@@ -91,8 +85,7 @@ constexpr ParameterSpec<F> kFlightSpecs[] = {
 };
 
 template <class Set>
-const ParameterSpec<Set>* Find(std::span<const ParameterSpec<Set>> specs,
-                               std::string_view name) {
+const ParameterSpec<Set>* Find(std::span<const ParameterSpec<Set>> specs, std::string_view name) {
   for (const auto& spec : specs)
     if (spec.name == name) return &spec;
   return nullptr;
@@ -109,8 +102,7 @@ std::span<const ParameterSpec<A>> AircraftSpecs() { return kAircraftSpecs; }
 std::span<const ParameterSpec<F>> FlightSpecs() { return kFlightSpecs; }
 
 Result<ResolvedName> ResolveParameterName(std::string_view name) {
-  if (name == "MASS" || Find(AircraftSpecs(), name))
-    return ResolvedName{ParameterKind::kAircraft, name};
+  if (name == "MASS" || Find(AircraftSpecs(), name)) return ResolvedName{ParameterKind::kAircraft, name};
   if (Find(FlightSpecs(), name)) return ResolvedName{ParameterKind::kFlight, name};
   for (const auto& spec : AircraftSpecs())
     if (!spec.broken_name.empty() && spec.broken_name == name)
@@ -125,8 +117,7 @@ Status SetAircraftParameter(A& set, std::string_view name, double value) {
     return Status::Ok();
   }
   const auto* spec = Find(AircraftSpecs(), name);
-  if (!spec)
-    return Status::NotFound("unknown aircraft parameter '" + std::string(name) + "'");
+  if (!spec) return Status::NotFound("unknown aircraft parameter '" + std::string(name) + "'");
   set.*(spec->member) = value;
   return Status::Ok();
 }
@@ -147,32 +138,27 @@ Status SetFlightSetting(F& settings, std::string_view name, double value) {
 }
 
 Status A::Validate() const {
-  for (const auto& spec : AircraftSpecs())
-    AUGUR_RETURN_IF_ERROR(CheckFinite(spec.name, this->*(spec.member)));
+  for (const auto& spec : AircraftSpecs()) AUGUR_RETURN_IF_ERROR(CheckFinite(spec.name, this->*(spec.member)));
   const std::pair<std::string_view, double> positive[] = {
       {"IY", pitch_inertia_slug_ft2}, {"CBAR", mean_chord_ft}, {"WT", weight_lbf},
       {"G", gravity_ft_s2},           {"S", wing_area_ft2},    {"RO", air_density_slug_ft3},
-      {"VZ", initial_airspeed_ft_s},  {"MASS", mass_slug()},    {"SINT", pulse_interval_s}};
+      {"VZ", initial_airspeed_ft_s},  {"MASS", mass_slug()},   {"SINT", pulse_interval_s}};
   for (const auto& [name, value] : positive)
     if (!(value > 0.0))
-      return Status::InvalidArgument(std::string(name) + " must be positive, got " +
-                                     FormatNumber(value));
+      return Status::InvalidArgument(std::string(name) + " must be positive, got " + FormatNumber(value));
   return Status::Ok();
 }
 
 Status F::Validate() const {
-  for (const auto& spec : FlightSpecs())
-    AUGUR_RETURN_IF_ERROR(CheckFinite(spec.name, this->*(spec.member)));
+  for (const auto& spec : FlightSpecs()) AUGUR_RETURN_IF_ERROR(CheckFinite(spec.name, this->*(spec.member)));
   if (!(communication_interval_s > 0.0))
     return Status::InvalidArgument("CINT must be positive, got " + FormatNumber(communication_interval_s));
-  if (duration_s < 0.0)
-    return Status::InvalidArgument("TMX must not be negative, got " + FormatNumber(duration_s));
+  if (duration_s < 0.0) return Status::InvalidArgument("TMX must not be negative, got " + FormatNumber(duration_s));
   // A recording has one row per instant: refuse flights no machine holds in memory.
   if (duration_s / communication_interval_s > kMaxInstants)
     return Status::InvalidArgument("TMX/CINT = " + FormatNumber(duration_s / communication_interval_s) +
                                    " instants, more than the " + FormatNumber(kMaxInstants) + " a flight may have");
-  if (driving_function != std::floor(driving_function) || driving_function < 0.0 ||
-      driving_function > 4.0)
+  if (driving_function != std::floor(driving_function) || driving_function < 0.0 || driving_function > 4.0)
     return Status::InvalidArgument("INPT must be one of 0, 1, 2, 3, 4, got " + FormatNumber(driving_function));
   if (seed != std::floor(seed) || seed < 0.0 || seed >= 18446744073709551616.0)
     return Status::InvalidArgument("SEED must be a non-negative integer, got " + FormatNumber(seed));
@@ -187,8 +173,7 @@ Status F::Validate() const {
 
 Result<Assignment> ParseAssignment(std::string_view text) {
   const auto eq = text.find('=');
-  if (eq == std::string_view::npos)
-    return Status::InvalidArgument("'" + std::string(text) + "' is not NAME=VALUE");
+  if (eq == std::string_view::npos) return Status::InvalidArgument("'" + std::string(text) + "' is not NAME=VALUE");
   std::string_view name = text.substr(0, eq);
   while (!name.empty() && name.back() == ' ') name.remove_suffix(1);
   while (!name.empty() && name.front() == ' ') name.remove_prefix(1);

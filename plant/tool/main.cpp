@@ -53,10 +53,9 @@ int BadInput(const Status& status) { return Fail(status, cli::kExitBadInput); }
 void NoteLateAccident(const NamedScenario& named, const std::string& who = "") {
   const auto& s = named.scenario.settings;
   if (named.scenario.broken && s.accident_time_s > s.duration_s)
-    std::cerr << "augur-plant: note: " << who << (who.empty() ? "" : ": ") << "the accident at TBREAK="
-              << FormatNumber(s.accident_time_s)
-              << " s comes after the end of the flight (TMX=" << FormatNumber(s.duration_s)
-              << " s); give --tbreak\n";
+    std::cerr << "augur-plant: note: " << who << (who.empty() ? "" : ": ")
+              << "the accident at TBREAK=" << FormatNumber(s.accident_time_s)
+              << " s comes after the end of the flight (TMX=" << FormatNumber(s.duration_s) << " s); give --tbreak\n";
 }
 
 int RunSimulate(const cli::Arguments& args) {
@@ -165,13 +164,12 @@ int RunTrim(const cli::Arguments& args) {
   int pass = 0;
   for (const auto& p : flight->trim().passes) {
     std::cout << "pass " << ++pass << ": VD " << FormatNumber(p.airspeed_rate_ft_s2) << " QD "
-              << FormatNumber(p.pitch_accel_rad_s2) << " GAD "
-              << FormatNumber(p.flight_path_rate_rad_s) << "  weighted error "
-              << FormatNumber(p.weighted_error) << (p.accepted ? " <= " : " > ") << "ERMX "
+              << FormatNumber(p.pitch_accel_rad_s2) << " GAD " << FormatNumber(p.flight_path_rate_rad_s)
+              << "  weighted error " << FormatNumber(p.weighted_error) << (p.accepted ? " <= " : " > ") << "ERMX "
               << FormatNumber(ermx) << "\n";
-    std::cout << (p.accepted ? "  trimmed:" : "  corrected:") << " GAZ "
-              << FormatNumber(p.flight_path_rad) << " THZ " << FormatNumber(p.pitch_rad) << " DEZ "
-              << FormatNumber(p.elevator_rad) << " TRZ " << FormatNumber(p.thrust_lbf) << "\n";
+    std::cout << (p.accepted ? "  trimmed:" : "  corrected:") << " GAZ " << FormatNumber(p.flight_path_rad) << " THZ "
+              << FormatNumber(p.pitch_rad) << " DEZ " << FormatNumber(p.elevator_rad) << " TRZ "
+              << FormatNumber(p.thrust_lbf) << "\n";
   }
   const auto& refs = flight->references();
   std::cout << "references: THTRIM " << FormatNumber(refs.pitch_trim_rad) << " UTRIM "
@@ -182,9 +180,8 @@ int RunTrim(const cli::Arguments& args) {
 int RunParams(const cli::Arguments& args) {
   auto named = ScenarioFromArguments(args);
   if (!named.ok()) return BadInput(named.status());
-  std::cout << FormatAircraft(named->scenario.aircraft,
-                              "aircraft parameters: " + named->aircraft_name +
-                                  (args.Has("set") ? " with --set changes" : ""));
+  std::cout << FormatAircraft(named->scenario.aircraft, "aircraft parameters: " + named->aircraft_name +
+                                                            (args.Has("set") ? " with --set changes" : ""));
   return cli::kExitOk;
 }
 
@@ -193,8 +190,7 @@ int RunAircraft(const cli::Arguments&) {
     std::string_view text = *ShippedAircraftText(name);
     std::string_view title = text.substr(0, text.find('\n'));
     if (title.starts_with("# ")) title.remove_prefix(2);
-    std::cout << name << std::string(14 - std::min<std::size_t>(name.size(), 13), ' ') << title
-              << "\n";
+    std::cout << name << std::string(14 - std::min<std::size_t>(name.size(), 13), ' ') << title << "\n";
   }
   return cli::kExitOk;
 }
@@ -210,8 +206,7 @@ std::vector<Command> Commands() {
   std::erase_if(without_broken, [](const cli::Option& o) { return o.name == "broken"; });
   return {
       {"simulate", "fly a scenario and write its recording",
-       with(ScenarioOptions(), {{"output", "FILE", "write the CSV here (default: stdout)"}}),
-       RunSimulate},
+       with(ScenarioOptions(), {{"output", "FILE", "write the CSV here (default: stdout)"}}), RunSimulate},
       {"publish",
        "fly a scenario, or a fleet on one writer (--fleet, repeated), and publish each record as a DDS Telemetry\n"
        "sample, the aircraft interleaved in sample-time order (SIGINT or SIGTERM ends it early)\n\n"
@@ -224,9 +219,8 @@ std::vector<Command> Commands() {
        "broken model. Errors name the entry.",
        with(ScenarioOptions(), PublishOptions()), RunPublish},
       {"linearize", "linearize at t = 0 or after an accident",
-       with(without_broken,
-            {{"after-accident", "NAME|FILE", "linearize this broken model at its settled equilibrium"},
-             {"json", "", "print JSON: a_matrix, eigenvalues, time_constants_s, sampling_interval_s"}}),
+       with(without_broken, {{"after-accident", "NAME|FILE", "linearize this broken model at its settled equilibrium"},
+                             {"json", "", "print JSON: a_matrix, eigenvalues, time_constants_s, sampling_interval_s"}}),
        RunLinearize},
       {"trim", "print the trim iteration", with(ScenarioOptions(), {}), RunTrim},
       {"params", "print a complete aircraft parameter set",
@@ -259,15 +253,13 @@ int Main(int argc, char** argv) {
       return cli::kExitOk;
     }
     if (!args->positional().empty())
-      return BadInput(Status::InvalidArgument(std::string(command.name) +
-                                              ": unexpected argument '" +
+      return BadInput(Status::InvalidArgument(std::string(command.name) + ": unexpected argument '" +
                                               args->positional().front() + "'"));
     const int code = command.run(*args);
     if (Status s = FlushStandardOutput(); !s.ok() && code == cli::kExitOk) return Fail(s, cli::kExitFailure);
     return code;
   }
-  return BadInput(Status::InvalidArgument("unknown command '" + std::string(first) +
-                                          "' (see augur-plant --help)"));
+  return BadInput(Status::InvalidArgument("unknown command '" + std::string(first) + "' (see augur-plant --help)"));
 }
 
 }  // namespace

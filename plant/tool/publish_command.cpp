@@ -43,7 +43,9 @@ std::vector<std::string_view> Split(std::string_view text, char separator) {
 Result<PublishedAircraft> FleetEntry(const cli::Arguments& args, const std::string& text) {
   PublishedAircraft aircraft;
   aircraft.entry = "--fleet " + text;
-  const auto fail = [&](const std::string& message) { return Status::InvalidArgument(aircraft.entry + ": " + message); };
+  const auto fail = [&](const std::string& message) {
+    return Status::InvalidArgument(aircraft.entry + ": " + message);
+  };
   const std::size_t colon = text.find(':');
   const std::string_view id_text = std::string_view(text).substr(0, colon);
   auto id = publishing::ParseInt32(id_text);
@@ -54,12 +56,14 @@ Result<PublishedAircraft> FleetEntry(const cli::Arguments& args, const std::stri
   std::map<std::string, std::vector<std::string>, std::less<>> values;
   for (const auto& option : options) values[std::string(option.name)] = args.Values(option.name);
   std::set<std::string, std::less<>> own;  // the options the entry sets
-  const std::string_view items = colon == std::string::npos ? std::string_view() : std::string_view(text).substr(colon + 1);
+  const std::string_view items =
+      colon == std::string::npos ? std::string_view() : std::string_view(text).substr(colon + 1);
   for (std::string_view item : Split(items, ',')) {
     const std::size_t eq = item.find('=');
     if (eq == std::string_view::npos || eq == 0) return fail("'" + std::string(item) + "' is not NAME=VALUE");
     const std::string_view name = item.substr(0, eq);
-    const auto option = std::find_if(options.begin(), options.end(), [&](const cli::Option& o) { return o.name == name; });
+    const auto option =
+        std::find_if(options.begin(), options.end(), [&](const cli::Option& o) { return o.name == name; });
     if (option == options.end()) {
       std::string known;
       for (const auto& o : options) known += (known.empty() ? "" : ", ") + std::string(o.name);
@@ -127,13 +131,14 @@ Result<PublishSettings> PublishSettingsFromArguments(const cli::Arguments& args)
     AUGUR_ASSIGN_OR_RETURN(auto named, ScenarioFromArguments(args));
     aircraft.named = std::move(named);
     AUGUR_ASSIGN_OR_RETURN(auto id, publishing::IntegerOption(args, "aircraft-id", aircraft.aircraft_id,
-                                        std::numeric_limits<std::int32_t>::min(),
-                                        std::numeric_limits<std::int32_t>::max()));
+                                                              std::numeric_limits<std::int32_t>::min(),
+                                                              std::numeric_limits<std::int32_t>::max()));
     aircraft.aircraft_id = static_cast<std::int32_t>(id);
     settings.fleet.push_back(std::move(aircraft));
   } else {
     if (args.Has("aircraft-id"))
-      return Status::InvalidArgument("--aircraft-id and --fleet exclude each other: give each aircraft's id in its --fleet entry");
+      return Status::InvalidArgument(
+          "--aircraft-id and --fleet exclude each other: give each aircraft's id in its --fleet entry");
     std::set<std::int32_t> ids;
     for (const auto& text : args.Values("fleet")) {
       AUGUR_ASSIGN_OR_RETURN(auto aircraft, FleetEntry(args, text));

@@ -11,8 +11,8 @@ struct FlagSetting {
   std::string_view flag;
   std::string_view setting;
 };
-constexpr FlagSetting kFlagSettings[] = {{"inpt", "INPT"}, {"tmx", "TMX"},      {"cint", "CINT"},
-                                         {"seed", "SEED"}, {"tbreak", "TBREAK"}};
+constexpr FlagSetting kFlagSettings[] = {
+    {"inpt", "INPT"}, {"tmx", "TMX"}, {"cint", "CINT"}, {"seed", "SEED"}, {"tbreak", "TBREAK"}};
 
 Status ApplySet(NamedScenario& named, const std::string& text, std::string_view option) {
   auto assignment = ParseAssignment(text);
@@ -21,8 +21,7 @@ Status ApplySet(NamedScenario& named, const std::string& text, std::string_view 
   if (!resolved.ok()) return resolved.status().WithContext("--" + std::string(option));
   const std::string where = "--" + std::string(option) + " " + text;
   Scenario& s = named.scenario;
-  const bool to_broken =
-      option == "set-broken" || resolved->kind == ParameterKind::kBrokenAircraft;
+  const bool to_broken = option == "set-broken" || resolved->kind == ParameterKind::kBrokenAircraft;
   if (resolved->kind == ParameterKind::kFlight) {
     if (option == "set-broken")
       return Status::InvalidArgument(where + ": " + assignment->name +
@@ -30,11 +29,11 @@ Status ApplySet(NamedScenario& named, const std::string& text, std::string_view 
     return SetFlightSetting(s.settings, resolved->name, assignment->value).WithContext(where);
   }
   if (option == "step")
-    return Status::InvalidArgument(where + ": " + assignment->name +
-                                   " is an aircraft parameter; give it with --set");
+    return Status::InvalidArgument(where + ": " + assignment->name + " is an aircraft parameter; give it with --set");
   if (to_broken) {
     if (!s.broken)
-      return Status::InvalidArgument(where + ": there is no broken model to change; name one "
+      return Status::InvalidArgument(where +
+                                     ": there is no broken model to change; name one "
                                      "with --broken");
     return SetAircraftParameter(*s.broken, resolved->name, assignment->value).WithContext(where);
   }
@@ -59,8 +58,7 @@ std::vector<cli::Option> ScenarioOptions() {
   };
 }
 
-Result<NamedScenario> ScenarioFromArguments(const cli::Arguments& args,
-                                            std::string_view broken_option) {
+Result<NamedScenario> ScenarioFromArguments(const cli::Arguments& args, std::string_view broken_option) {
   NamedScenario named;
   named.aircraft_name = args.Value("aircraft").value_or("B4");
   auto aircraft = LoadAircraft(named.aircraft_name);
@@ -73,8 +71,7 @@ Result<NamedScenario> ScenarioFromArguments(const cli::Arguments& args,
     named.broken_name = *broken;
   }
   for (std::string_view option : {"set", "set-broken", "step"})
-    for (const auto& text : args.Values(option))
-      AUGUR_RETURN_IF_ERROR(ApplySet(named, text, option));
+    for (const auto& text : args.Values(option)) AUGUR_RETURN_IF_ERROR(ApplySet(named, text, option));
   for (const auto& [flag, setting] : kFlagSettings) {
     if (auto text = args.Value(flag)) {
       auto value = ParseNumber(*text);
@@ -90,8 +87,7 @@ Result<NamedScenario> ScenarioFromArguments(const cli::Arguments& args,
   }
   if (!named.scenario.broken && (args.Has("tbreak") || !args.Values("set-broken").empty()))
     return Status::InvalidArgument("--tbreak " + args.Value("tbreak").value_or("") +
-                                   " is given but no broken model; name one with --" +
-                                   std::string(broken_option));
+                                   " is given but no broken model; name one with --" + std::string(broken_option));
   AUGUR_RETURN_IF_ERROR(named.scenario.Validate());
   return named;
 }

@@ -19,7 +19,6 @@ struct NamedScenario {
   std::string aircraft_name;
   std::string broken_name;  // empty without an accident
 };
-Result<NamedScenario> ScenarioFromArguments(const cli::Arguments& args,
-                                            std::string_view broken_option = "broken");
+Result<NamedScenario> ScenarioFromArguments(const cli::Arguments& args, std::string_view broken_option = "broken");
 
 }  // namespace augur::plant::tool

@@ -14,17 +14,15 @@ bool ForecastAlarm(double average) { return std::round(1.49 * average / 4.0) >= 
 
 }  // namespace
 
-Result<std::vector<AlarmSample>> FilterAlarms(const Eigen::MatrixXi& error,
-                                              const Eigen::MatrixXi& saturation) {
+Result<std::vector<AlarmSample>> FilterAlarms(const Eigen::MatrixXi& error, const Eigen::MatrixXi& saturation) {
   const bool has_saturation = saturation.size() != 0;
   if (has_saturation && (saturation.rows() != error.rows() || saturation.cols() != error.cols()))
-    return Status::InvalidArgument("the saturation matrix is " + std::to_string(saturation.rows()) +
-                                   "x" + std::to_string(saturation.cols()) + ", the error matrix " +
+    return Status::InvalidArgument("the saturation matrix is " + std::to_string(saturation.rows()) + "x" +
+                                   std::to_string(saturation.cols()) + ", the error matrix " +
                                    std::to_string(error.rows()) + "x" + std::to_string(error.cols()));
   const int n = static_cast<int>(error.rows());
   if (n < AlarmFilter::kWindow)
-    return Status::InvalidArgument("the alarm filter needs at least 3 instants, got " +
-                                   std::to_string(n));
+    return Status::InvalidArgument("the alarm filter needs at least 3 instants, got " + std::to_string(n));
   std::vector<double> sums(n);
   for (int i = 0; i < n; ++i) sums[i] = error.row(i).cwiseAbs().sum();
   std::vector<AlarmSample> out(n);
@@ -54,8 +52,7 @@ Result<AlarmSample> AlarmFilter::Push(std::span<const int> errors, std::span<con
   for (std::size_t k = 0; k < errors.size(); ++k) {
     sum += std::abs(errors[k]);
     if (saturation[k] < -1 || saturation[k] > 1)
-      return Status::InvalidArgument("saturation flag " + std::to_string(saturation[k]) +
-                                     " is not -1, 0 or +1");
+      return Status::InvalidArgument("saturation flag " + std::to_string(saturation[k]) + " is not -1, 0 or +1");
     saturated = saturated || saturation[k] != 0;
   }
   sums_[next_] = sum;

@@ -12,8 +12,7 @@ constexpr std::uint64_t kMaxTableEntries = std::uint64_t{1} << 26;
 Status CheckMaskFits(const Mask& mask, const QualitativeSeries& series) {
   if (mask.columns() != series.columns())
     return Status::InvalidArgument("mask has the wrong shape: " + std::to_string(mask.columns()) +
-                                   " columns for a series of " + std::to_string(series.columns()) +
-                                   " variables");
+                                   " columns for a series of " + std::to_string(series.columns()) + " variables");
   return Status::Ok();
 }
 
@@ -31,8 +30,7 @@ Result<Eigen::MatrixXi> BehaviourModel(const Mask& mask, const QualitativeSeries
   return out;
 }
 
-BehaviourTable::BehaviourTable(Mask mask, std::vector<int> input_radix, int output_radix,
-                               int series_columns)
+BehaviourTable::BehaviourTable(Mask mask, std::vector<int> input_radix, int output_radix, int series_columns)
     : mask_(std::move(mask)),
       input_radix_(std::move(input_radix)),
       output_radix_(output_radix),
@@ -46,8 +44,7 @@ Result<BehaviourTable> BehaviourTable::Build(const Mask& mask, const Qualitative
     radix.push_back(series.levels(cell.column) + 2);
     states *= static_cast<std::uint64_t>(radix.back());
     if (states > kMaxTableEntries)
-      return Status::InvalidArgument("behaviour table of mask with " +
-                                     std::to_string(mask.inputs().size()) +
+      return Status::InvalidArgument("behaviour table of mask with " + std::to_string(mask.inputs().size()) +
                                      " inputs is too large (too many levels or inputs)");
   }
   const int output_radix = series.levels(mask.output().column) + 2;
@@ -60,14 +57,12 @@ Result<BehaviourTable> BehaviourTable::Build(const Mask& mask, const Qualitative
   return table;
 }
 
-BehaviourTable::InputState BehaviourTable::StateEndingAt(const QualitativeSeries& series,
-                                                         int last_row) const {
+BehaviourTable::InputState BehaviourTable::StateEndingAt(const QualitativeSeries& series, int last_row) const {
   const int first = last_row - mask_.depth();
   InputState state = 0;
   for (std::size_t k = 0; k < input_radix_.size(); ++k) {
     const auto& cell = mask_.inputs()[k];
-    state = state * static_cast<InputState>(input_radix_[k]) +
-            series.at(first + cell.row, cell.column);
+    state = state * static_cast<InputState>(input_radix_[k]) + series.at(first + cell.row, cell.column);
   }
   return state;
 }
@@ -108,11 +103,11 @@ void BehaviourTable::Add(InputState state, std::size_t output) {
 Result<BehaviourTable::InputState> BehaviourTable::InputStateFor(const QualitativeSeries& past,
                                                                  std::span<const int> present) const {
   if (past.columns() != series_columns_ || static_cast<int>(present.size()) != series_columns_)
-    return Status::InvalidArgument("a forecast row has " + std::to_string(present.size()) +
-                                   " values, expected " + std::to_string(series_columns_));
+    return Status::InvalidArgument("a forecast row has " + std::to_string(present.size()) + " values, expected " +
+                                   std::to_string(series_columns_));
   if (past.rows() < mask_.depth())
-    return Status::FailedPrecondition("the past has " + std::to_string(past.rows()) +
-                                      " rows; the mask needs " + std::to_string(mask_.depth()));
+    return Status::FailedPrecondition("the past has " + std::to_string(past.rows()) + " rows; the mask needs " +
+                                      std::to_string(mask_.depth()));
   const int first = past.rows() - mask_.depth();  // row index of the mask's top row
   InputState state = 0;
   for (std::size_t k = 0; k < input_radix_.size(); ++k) {
@@ -121,9 +116,8 @@ Result<BehaviourTable::InputState> BehaviourTable::InputStateFor(const Qualitati
     if (cell.row == mask_.depth()) {
       level = present[cell.column];
       if (level < 0 || level >= input_radix_[k])
-        return Status::InvalidArgument("level " + std::to_string(level) + " of column " +
-                                       std::to_string(cell.column) + " is outside 0.." +
-                                       std::to_string(input_radix_[k] - 1));
+        return Status::InvalidArgument("level " + std::to_string(level) + " of column " + std::to_string(cell.column) +
+                                       " is outside 0.." + std::to_string(input_radix_[k] - 1));
     } else {
       level = past.at(first + cell.row, cell.column);
     }
@@ -150,8 +144,8 @@ std::vector<StateTransition> BehaviourTable::Transitions() const {
     const std::uint32_t seen = InputCount(state);
     for (int o = 0; o < output_radix_; ++o) {
       if (counts[o] == 0) continue;
-      out.push_back({DecodeInput(state), o, counts[o], seen,
-                     static_cast<double>(counts[o]) / static_cast<double>(seen)});
+      out.push_back(
+          {DecodeInput(state), o, counts[o], seen, static_cast<double>(counts[o]) / static_cast<double>(seen)});
     }
   }
   return out;

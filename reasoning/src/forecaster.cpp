@@ -5,20 +5,19 @@
 
 namespace augur::reasoning {
 
-Forecaster::Forecaster(const SourceModel& model, std::vector<BehaviourTable> tables,
-                       QualitativeSeries past, std::uint64_t seed)
+Forecaster::Forecaster(const SourceModel& model, std::vector<BehaviourTable> tables, QualitativeSeries past,
+                       std::uint64_t seed)
     : tables_(std::move(tables)), past_(std::move(past)), random_state_(seed) {
   for (int c = 0; c < model.size(); ++c) is_output_.push_back(model.is_output(c));
-  for (const auto& table : tables_)
-    output_levels_.push_back(model.variable(table.mask().output().column).levels);
+  for (const auto& table : tables_) output_levels_.push_back(model.variable(table.mask().output().column).levels);
   scratch_row_.resize(static_cast<std::size_t>(model.size()));
 }
 
-Result<Forecaster> Forecaster::Create(const SourceModel& model, std::vector<Mask> masks,
-                                      QualitativeSeries past, std::uint64_t seed) {
+Result<Forecaster> Forecaster::Create(const SourceModel& model, std::vector<Mask> masks, QualitativeSeries past,
+                                      std::uint64_t seed) {
   if (past.columns() != model.size())
-    return Status::InvalidArgument("the past has " + std::to_string(past.columns()) +
-                                   " columns, the source model " + std::to_string(model.size()));
+    return Status::InvalidArgument("the past has " + std::to_string(past.columns()) + " columns, the source model " +
+                                   std::to_string(model.size()));
   for (int c = 0; c < model.size(); ++c)
     if (past.levels(c) != model.variable(c).levels)
       return Status::InvalidArgument("column '" + model.variable(c).name +
@@ -37,8 +36,7 @@ Result<Forecaster> Forecaster::Create(const SourceModel& model, std::vector<Mask
     if (masks[k].columns() != model.size())
       return Status::InvalidArgument("mask has the wrong shape for the source model");
     if (past.rows() < masks[k].depth())
-      return Status::FailedPrecondition("the past has " + std::to_string(past.rows()) +
-                                        " rows; a mask of depth " +
+      return Status::FailedPrecondition("the past has " + std::to_string(past.rows()) + " rows; a mask of depth " +
                                         std::to_string(masks[k].depth()) + " needs more");
     AUGUR_ASSIGN_OR_RETURN(auto table, BehaviourTable::Build(masks[k], past));
     tables.push_back(std::move(table));
@@ -62,9 +60,8 @@ Status Forecaster::CheckRow(std::span<const int> row, bool outputs_too) const {
   for (int c = 0; c < past_.columns(); ++c) {
     if (is_output_[c] && !outputs_too) continue;
     if (row[c] < 0 || row[c] > past_.levels(c) + 1)
-      return Status::InvalidArgument("level " + std::to_string(row[c]) + " in column " +
-                                     std::to_string(c) + " is outside 0.." +
-                                     std::to_string(past_.levels(c) + 1));
+      return Status::InvalidArgument("level " + std::to_string(row[c]) + " in column " + std::to_string(c) +
+                                     " is outside 0.." + std::to_string(past_.levels(c) + 1));
   }
   return Status::Ok();
 }
@@ -128,8 +125,7 @@ namespace {
 enum class Mode { kEnnustus, kFrc };
 
 Result<ForecastRun> Run(Mode mode, const SourceModel& model, const QualitativeSeries& past,
-                        const QualitativeSeries& future, std::vector<Mask> masks,
-                        std::uint64_t seed) {
+                        const QualitativeSeries& future, std::vector<Mask> masks, std::uint64_t seed) {
   if (future.columns() != model.size())
     return Status::InvalidArgument("the future has " + std::to_string(future.columns()) +
                                    " columns, the source model " + std::to_string(model.size()));
@@ -167,15 +163,13 @@ Result<ForecastRun> Run(Mode mode, const SourceModel& model, const QualitativeSe
 
 }  // namespace
 
-Result<ForecastRun> Ennustus(const SourceModel& model, const QualitativeSeries& past,
-                             const QualitativeSeries& future, std::vector<Mask> masks,
-                             std::uint64_t seed) {
+Result<ForecastRun> Ennustus(const SourceModel& model, const QualitativeSeries& past, const QualitativeSeries& future,
+                             std::vector<Mask> masks, std::uint64_t seed) {
   return Run(Mode::kEnnustus, model, past, future, std::move(masks), seed);
 }
 
-Result<ForecastRun> Frc(const SourceModel& model, const QualitativeSeries& past,
-                        const QualitativeSeries& future, std::vector<Mask> masks,
-                        std::uint64_t seed) {
+Result<ForecastRun> Frc(const SourceModel& model, const QualitativeSeries& past, const QualitativeSeries& future,
+                        std::vector<Mask> masks, std::uint64_t seed) {
   return Run(Mode::kFrc, model, past, future, std::move(masks), seed);
 }
 

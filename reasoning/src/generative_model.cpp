@@ -6,8 +6,7 @@
 namespace augur::reasoning {
 
 Result<GenerativeModel> GenerativeModel::Create(SourceModel model, double sampling_interval_s,
-                                                std::vector<VariableRecoding> recodings,
-                                                std::vector<Mask> masks) {
+                                                std::vector<VariableRecoding> recodings, std::vector<Mask> masks) {
   if (!std::isfinite(sampling_interval_s) || sampling_interval_s <= 0)
     return Status::InvalidArgument("the sampling interval must be a positive number of seconds");
 
@@ -17,9 +16,8 @@ Result<GenerativeModel> GenerativeModel::Create(SourceModel model, double sampli
     if (!column.ok()) return column.status().WithContext("recoding");
     if (by_column[*column]) return Status::InvalidArgument("variable '" + r.variable + "' has two recodings");
     if (r.recoding.levels() != model.variable(*column).levels)
-      return Status::InvalidArgument("the recoding of '" + r.variable + "' has " +
-                                     std::to_string(r.recoding.levels()) + " levels, the variable " +
-                                     std::to_string(model.variable(*column).levels));
+      return Status::InvalidArgument("the recoding of '" + r.variable + "' has " + std::to_string(r.recoding.levels()) +
+                                     " levels, the variable " + std::to_string(model.variable(*column).levels));
     by_column[*column] = std::move(r.recoding);
   }
   const auto outputs = model.output_columns();
@@ -42,8 +40,7 @@ Result<GenerativeModel> GenerativeModel::Create(SourceModel model, double sampli
     if (validated[k].output().column != outputs[k])
       return Status::InvalidArgument("output '" + model.variable(outputs[k]).name +
                                      "' has no mask (or another output has two)");
-  return GenerativeModel(std::move(model), sampling_interval_s, std::move(by_column),
-                         std::move(validated));
+  return GenerativeModel(std::move(model), sampling_interval_s, std::move(by_column), std::move(validated));
 }
 
 }  // namespace augur::reasoning

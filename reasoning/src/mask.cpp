@@ -13,9 +13,8 @@ std::string Cell(int row, int column) {
 // output variable, and no input on another output's present cell.
 Status CheckLayout(const SourceModel& model, const MaskMatrix& m, std::string_view what) {
   if (m.rows() < 1 || m.cols() != model.size())
-    return Status::InvalidArgument(std::string(what) + " has the wrong shape: " +
-                                   std::to_string(m.rows()) + "x" + std::to_string(m.cols()) +
-                                   ", expected (depth+1) x " + std::to_string(model.size()));
+    return Status::InvalidArgument(std::string(what) + " has the wrong shape: " + std::to_string(m.rows()) + "x" +
+                                   std::to_string(m.cols()) + ", expected (depth+1) x " + std::to_string(model.size()));
   int outputs = 0;
   for (int r = 0; r < m.rows(); ++r) {
     for (int c = 0; c < m.cols(); ++c) {
@@ -28,8 +27,8 @@ Status CheckLayout(const SourceModel& model, const MaskMatrix& m, std::string_vi
         return Status::InvalidArgument(std::string(what) + ": the output at " + Cell(r, c) +
                                        " is not in the bottom row (the present)");
       if (!model.is_output(c))
-        return Status::InvalidArgument(std::string(what) + ": the output at " + Cell(r, c) +
-                                       " is on '" + model.variable(c).name + "', an input variable");
+        return Status::InvalidArgument(std::string(what) + ": the output at " + Cell(r, c) + " is on '" +
+                                       model.variable(c).name + "', an input variable");
     }
   }
   if (outputs != 1)
@@ -61,18 +60,15 @@ Result<Mask> Mask::Create(const SourceModel& model, const MaskMatrix& matrix) {
       if (matrix(r, c) >= 0) continue;
       const int expected = -static_cast<int>(inputs.size()) - 1;
       if (matrix(r, c) != expected)
-        return Status::InvalidArgument("mask: input at " + Cell(r, c) + " is numbered " +
-                                       std::to_string(matrix(r, c)) + ", expected " +
-                                       std::to_string(expected) + " (row-major numbering)");
+        return Status::InvalidArgument("mask: input at " + Cell(r, c) + " is numbered " + std::to_string(matrix(r, c)) +
+                                       ", expected " + std::to_string(expected) + " (row-major numbering)");
       inputs.push_back({r, c});
     }
   }
-  return Mask(static_cast<int>(matrix.rows()), static_cast<int>(matrix.cols()), std::move(inputs),
-              OutputOf(matrix));
+  return Mask(static_cast<int>(matrix.rows()), static_cast<int>(matrix.cols()), std::move(inputs), OutputOf(matrix));
 }
 
-Result<Mask> Mask::FromCells(const SourceModel& model, int rows, std::vector<MaskCell> inputs,
-                             MaskCell output) {
+Result<Mask> Mask::FromCells(const SourceModel& model, int rows, std::vector<MaskCell> inputs, MaskCell output) {
   if (rows < 1) return Status::InvalidArgument("mask has the wrong shape: no rows");
   MaskMatrix m = MaskMatrix::Zero(rows, model.size());
   auto inside = [&](MaskCell cell) {
@@ -80,16 +76,14 @@ Result<Mask> Mask::FromCells(const SourceModel& model, int rows, std::vector<Mas
   };
   if (!inside(output)) return Status::InvalidArgument("mask: the output cell is outside the mask");
   m(output.row, output.column) = 1;
-  std::sort(inputs.begin(), inputs.end(), [](MaskCell a, MaskCell b) {
-    return a.row != b.row ? a.row < b.row : a.column < b.column;
-  });
+  std::sort(inputs.begin(), inputs.end(),
+            [](MaskCell a, MaskCell b) { return a.row != b.row ? a.row < b.row : a.column < b.column; });
   for (std::size_t k = 0; k < inputs.size(); ++k) {
     if (!inside(inputs[k]))
       return Status::InvalidArgument("mask: input cell " + Cell(inputs[k].row, inputs[k].column) +
                                      " is outside the mask");
     if (m(inputs[k].row, inputs[k].column) != 0)
-      return Status::InvalidArgument("mask: cell " + Cell(inputs[k].row, inputs[k].column) +
-                                     " is used twice");
+      return Status::InvalidArgument("mask: cell " + Cell(inputs[k].row, inputs[k].column) + " is used twice");
     m(inputs[k].row, inputs[k].column) = -static_cast<int>(k) - 1;
   }
   return Create(model, m);
@@ -103,8 +97,7 @@ int Mask::active_rows() const {
 
 MaskMatrix Mask::matrix() const {
   MaskMatrix m = MaskMatrix::Zero(rows_, columns_);
-  for (std::size_t k = 0; k < inputs_.size(); ++k)
-    m(inputs_[k].row, inputs_[k].column) = -static_cast<int>(k) - 1;
+  for (std::size_t k = 0; k < inputs_.size(); ++k) m(inputs_[k].row, inputs_[k].column) = -static_cast<int>(k) - 1;
   m(output_.row, output_.column) = 1;
   return m;
 }
@@ -130,13 +123,13 @@ Result<MaskCandidate> MaskCandidate::Create(const SourceModel& model, const Mask
     for (int c = 0; c < matrix.cols(); ++c) {
       if (matrix(r, c) >= 0) continue;
       if (matrix(r, c) != -1)
-        return Status::InvalidArgument("mask candidate: entry " + std::to_string(matrix(r, c)) +
-                                       " at " + Cell(r, c) + "; candidates use -1, 0 and +1");
+        return Status::InvalidArgument("mask candidate: entry " + std::to_string(matrix(r, c)) + " at " + Cell(r, c) +
+                                       "; candidates use -1, 0 and +1");
       allowed.push_back({r, c});
     }
   }
-  return MaskCandidate(static_cast<int>(matrix.rows()), static_cast<int>(matrix.cols()),
-                       std::move(allowed), OutputOf(matrix));
+  return MaskCandidate(static_cast<int>(matrix.rows()), static_cast<int>(matrix.cols()), std::move(allowed),
+                       OutputOf(matrix));
 }
 
 MaskMatrix MaskCandidate::matrix() const {

@@ -26,9 +26,7 @@ struct Scored {
   bool valid() const { return inputs > 0; }
 };
 
-bool SameQ(double a, double b) {
-  return std::abs(a - b) <= 1e-12 * std::max({1.0, std::abs(a), std::abs(b)});
-}
+bool SameQ(double a, double b) { return std::abs(a - b) <= 1e-12 * std::max({1.0, std::abs(a), std::abs(b)}); }
 
 // The total order of DESIGN §4: higher Q, then lower complexity, then row-major first.
 bool Better(const Scored& a, const Scored& b) {
@@ -82,11 +80,11 @@ struct Problem {
   int n_var = 0;
   int candidate_rows = 0;
   QualityMeasure measure = QualityMeasure::kTableComplexity;
-  std::vector<const std::uint8_t*> digits;  // per allowed cell
-  std::vector<std::uint32_t> radix;         // per allowed cell
-  std::vector<double> legal;                // per allowed cell: regular levels
-  std::vector<int> cell_row;                // per allowed cell
-  std::vector<std::uint32_t> output_digits; // per window
+  std::vector<const std::uint8_t*> digits;   // per allowed cell
+  std::vector<std::uint32_t> radix;          // per allowed cell
+  std::vector<double> legal;                 // per allowed cell: regular levels
+  std::vector<int> cell_row;                 // per allowed cell
+  std::vector<std::uint32_t> output_digits;  // per window
   const std::vector<double>* nlogn = nullptr;
 };
 
@@ -213,9 +211,7 @@ class Walker {
     hist_.resize(slot_ * kBatch);
   }
 
-  void Run(int first) {
-    Visit(0, base_.data(), static_cast<std::uint32_t>(p_.output_radix), first, 1.0);
-  }
+  void Run(int first) { Visit(0, base_.data(), static_cast<std::uint32_t>(p_.output_radix), first, 1.0); }
 
  private:
   int cells() const { return static_cast<int>(p_.digits.size()); }
@@ -239,8 +235,7 @@ class Walker {
     if (depth + 2 == p_.max_inputs) {
       VisitLeaves(depth + 1, child, bins, cell + 1, child_legal);
     } else {
-      for (int next = cell + 1; next < cells(); ++next)
-        Visit(depth + 1, child, bins, next, child_legal);
+      for (int next = cell + 1; next < cells(); ++next) Visit(depth + 1, child, bins, next, child_legal);
     }
     current_.inputs = depth + 1;
   }
@@ -275,8 +270,7 @@ class Walker {
     int top_row = p_.candidate_rows - 1;
     for (int k = 0; k < inputs; ++k) top_row = std::min(top_row, p_.cell_row[current_.cells[k]]);
     const MaskShape shape{p_.n_var, inputs + 1, p_.candidate_rows - top_row, p_.candidate_rows};
-    current_.quality = QualityOf(p_.measure, shape, h_m, p_.output_levels,
-                                 sums.observed / (5.0 * legal_states));
+    current_.quality = QualityOf(p_.measure, shape, h_m, p_.output_levels, sums.observed / (5.0 * legal_states));
     current_.q = current_.quality.q;
     ranking_.Add(current_);
   }
@@ -294,10 +288,16 @@ class Walker {
 class SubtreeRunner {
  public:
   SubtreeRunner(const Problem& p, Ranking& ranking) {
-    if (MaxBins(p) <= 65536) narrow_.emplace(p, ranking); else wide_.emplace(p, ranking);
+    if (MaxBins(p) <= 65536)
+      narrow_.emplace(p, ranking);
+    else
+      wide_.emplace(p, ranking);
   }
   void Run(int first) {
-    if (narrow_) narrow_->Run(first); else wide_->Run(first);
+    if (narrow_)
+      narrow_->Run(first);
+    else
+      wide_->Run(first);
   }
 
  private:
@@ -317,8 +317,7 @@ Prepared PrepareColumns(const QualitativeSeries& series) {
     const auto column = series.column(c);
     const auto [lo, hi] = std::minmax_element(column.begin(), column.end());
     std::vector<std::uint8_t> digits(column.size());
-    for (std::size_t i = 0; i < column.size(); ++i)
-      digits[i] = static_cast<std::uint8_t>(column[i] - *lo);
+    for (std::size_t i = 0; i < column.size(); ++i) digits[i] = static_cast<std::uint8_t>(column[i] - *lo);
     out.digit_columns.push_back(std::move(digits));
     out.lowest.push_back(*lo);
     out.radix.push_back(static_cast<std::uint32_t>(*hi - *lo + 1));
@@ -326,33 +325,28 @@ Prepared PrepareColumns(const QualitativeSeries& series) {
   return out;
 }
 
-Status CheckSearch(const SourceModel& model, const QualitativeSeries& series,
-                   const MaskCandidate& candidate, const SearchOptions& options) {
+Status CheckSearch(const SourceModel& model, const QualitativeSeries& series, const MaskCandidate& candidate,
+                   const SearchOptions& options) {
   if (series.columns() != model.size())
     return Status::InvalidArgument("the series has " + std::to_string(series.columns()) +
                                    " columns, the source model " + std::to_string(model.size()));
   for (int c = 0; c < model.size(); ++c)
     if (series.levels(c) != model.variable(c).levels)
-      return Status::InvalidArgument("column '" + model.variable(c).name + "' has " +
-                                     std::to_string(series.levels(c)) +
-                                     " levels in the series, " +
-                                     std::to_string(model.variable(c).levels) + " in the model");
+      return Status::InvalidArgument("column '" + model.variable(c).name + "' has " + std::to_string(series.levels(c)) +
+                                     " levels in the series, " + std::to_string(model.variable(c).levels) +
+                                     " in the model");
   if (candidate.columns() != series.columns())
-    return Status::InvalidArgument("mask candidate has the wrong shape: " +
-                                   std::to_string(candidate.columns()) + " columns for " +
-                                   std::to_string(series.columns()) + " variables");
+    return Status::InvalidArgument("mask candidate has the wrong shape: " + std::to_string(candidate.columns()) +
+                                   " columns for " + std::to_string(series.columns()) + " variables");
   if (series.rows() == 0) return Status::InvalidArgument("mask search on an empty series");
   if (series.rows() <= candidate.depth())
     return Status::InvalidArgument("the series of " + std::to_string(series.rows()) +
-                                   " rows is too short for a candidate of depth " +
-                                   std::to_string(candidate.depth()));
+                                   " rows is too short for a candidate of depth " + std::to_string(candidate.depth()));
   if (options.max_complexity < 2)
-    return Status::InvalidArgument("max_complexity must be at least 2, got " +
-                                   std::to_string(options.max_complexity));
+    return Status::InvalidArgument("max_complexity must be at least 2, got " + std::to_string(options.max_complexity));
   if (options.max_complexity - 1 > kMaxInputs)
     return Status::InvalidArgument("max_complexity above " + std::to_string(kMaxInputs + 1));
-  if (candidate.allowed_inputs().empty())
-    return Status::InvalidArgument("the mask candidate allows no inputs");
+  if (candidate.allowed_inputs().empty()) return Status::InvalidArgument("the mask candidate allows no inputs");
   if (candidate.allowed_inputs().size() > 255)
     return Status::InvalidArgument("the mask candidate allows more than 255 inputs");
   if (options.workers < 1 || options.workers > 256)
@@ -360,13 +354,11 @@ Status CheckSearch(const SourceModel& model, const QualitativeSeries& series,
   return Status::Ok();
 }
 
-Problem MakeProblem(const SourceModel& model, const QualitativeSeries& series,
-                    const MaskCandidate& candidate, const SearchOptions& options,
-                    const Prepared& prepared, const std::vector<double>& nlogn) {
+Problem MakeProblem(const SourceModel& model, const QualitativeSeries& series, const MaskCandidate& candidate,
+                    const SearchOptions& options, const Prepared& prepared, const std::vector<double>& nlogn) {
   Problem p;
   p.windows = series.rows() - candidate.depth();
-  p.max_inputs = std::min<int>(options.max_complexity - 1,
-                               static_cast<int>(candidate.allowed_inputs().size()));
+  p.max_inputs = std::min<int>(options.max_complexity - 1, static_cast<int>(candidate.allowed_inputs().size()));
   const int out_col = candidate.output().column;
   p.output_radix = static_cast<int>(prepared.radix[out_col]);
   p.output_levels = model.variable(out_col).levels;
@@ -385,8 +377,7 @@ Problem MakeProblem(const SourceModel& model, const QualitativeSeries& series,
   return p;
 }
 
-Result<RankedMask> ToRanked(const SourceModel& model, const MaskCandidate& candidate,
-                            const Scored& s) {
+Result<RankedMask> ToRanked(const SourceModel& model, const MaskCandidate& candidate, const Scored& s) {
   std::vector<MaskCell> cells;
   for (int k = 0; k < s.inputs; ++k) cells.push_back(candidate.allowed_inputs()[s.cells[k]]);
   auto mask = Mask::FromCells(model, candidate.rows(), std::move(cells), candidate.output());
@@ -421,24 +412,21 @@ std::int64_t MasksInSearch(const MaskCandidate& candidate, int max_complexity) {
 }
 
 Result<MaskSearchResult> SearchOptimalMask(const SourceModel& model, const QualitativeSeries& series,
-                                           const MaskCandidate& candidate,
-                                           const SearchOptions& options) {
-  AUGUR_ASSIGN_OR_RETURN(auto results, SearchOptimalMasks(model, series, std::span<const MaskCandidate>(&candidate, 1), options));
+                                           const MaskCandidate& candidate, const SearchOptions& options) {
+  AUGUR_ASSIGN_OR_RETURN(auto results,
+                         SearchOptimalMasks(model, series, std::span<const MaskCandidate>(&candidate, 1), options));
   return std::move(results.front());
 }
 
-Result<std::vector<MaskSearchResult>> SearchOptimalMasks(const SourceModel& model,
-                                                         const QualitativeSeries& series,
+Result<std::vector<MaskSearchResult>> SearchOptimalMasks(const SourceModel& model, const QualitativeSeries& series,
                                                          std::span<const MaskCandidate> candidates,
                                                          const SearchOptions& options) {
   if (candidates.empty()) return Status::InvalidArgument("mask search without candidates");
-  for (const auto& candidate : candidates)
-    AUGUR_RETURN_IF_ERROR(CheckSearch(model, series, candidate, options));
+  for (const auto& candidate : candidates) AUGUR_RETURN_IF_ERROR(CheckSearch(model, series, candidate, options));
 
   const Prepared prepared = PrepareColumns(series);
   std::vector<double> nlogn(static_cast<std::size_t>(series.rows()) + 1, 0.0);
-  for (std::size_t n = 1; n < nlogn.size(); ++n)
-    nlogn[n] = static_cast<double>(n) * std::log2(static_cast<double>(n));
+  for (std::size_t n = 1; n < nlogn.size(); ++n) nlogn[n] = static_cast<double>(n) * std::log2(static_cast<double>(n));
 
   std::vector<Problem> problems;
   for (const auto& candidate : candidates) {
@@ -449,8 +437,9 @@ Result<std::vector<MaskSearchResult>> SearchOptimalMasks(const SourceModel& mode
     for (int k = 0; k < problems.back().max_inputs; ++k) {
       bins *= sorted[k];
       if (bins > kMaxBins)
-        return Status::InvalidArgument("mask search: the behaviour table of the most complex masks "
-                                       "would exceed 2^26 states (too many levels or inputs)");
+        return Status::InvalidArgument(
+            "mask search: the behaviour table of the most complex masks "
+            "would exceed 2^26 states (too many levels or inputs)");
     }
   }
 
@@ -493,8 +482,8 @@ Result<std::vector<MaskSearchResult>> SearchOptimalMasks(const SourceModel& mode
     Ranking total = rankings[0][c];
     for (int w = 1; w < workers; ++w) total.Merge(rankings[w][c]);
     AUGUR_ASSIGN_OR_RETURN(auto optimum, ToRanked(model, candidates[c], total.best));
-    MaskSearchResult result{std::move(optimum), std::nullopt, {}, total.masks,
-                            total.masks * problems[c].windows, std::nullopt};
+    MaskSearchResult result{std::move(optimum), std::nullopt, {}, total.masks, total.masks * problems[c].windows,
+                            std::nullopt};
     if (total.second.valid()) {
       AUGUR_ASSIGN_OR_RETURN(auto second, ToRanked(model, candidates[c], total.second));
       result.runner_up = std::move(second);

@@ -19,8 +19,8 @@ double NormalizedEntropyReduction(double h_m, int output_levels) {
   return 1.0 - h_m / std::log2(static_cast<double>(output_levels));
 }
 
-MaskQuality QualityOf(QualityMeasure measure, const MaskShape& shape, double h_m,
-                      int output_levels, double observation_ratio) {
+MaskQuality QualityOf(QualityMeasure measure, const MaskShape& shape, double h_m, int output_levels,
+                      double observation_ratio) {
   MaskQuality out{};
   out.h_m = h_m;
   out.h_r = NormalizedEntropyReduction(h_m, output_levels);
@@ -41,8 +41,7 @@ double MaskEntropy(const BehaviourTable& table) {
     const auto n_i = table.InputCount(static_cast<BehaviourTable::InputState>(s));
     if (n_i == 0) continue;
     sum += NLog2N(n_i);
-    for (auto n_io : table.OutputCounts(static_cast<BehaviourTable::InputState>(s)))
-      sum -= NLog2N(n_io);
+    for (auto n_io : table.OutputCounts(static_cast<BehaviourTable::InputState>(s))) sum -= NLog2N(n_io);
   }
   return sum / static_cast<double>(table.windows());
 }
@@ -54,16 +53,15 @@ double ObservationRatio(std::span<const std::uint32_t> input_state_counts, doubl
   return weighted / (5.0 * legal_states);
 }
 
-Result<MaskQuality> EvaluateMask(const Mask& mask, const QualitativeSeries& series,
-                                 int candidate_rows, QualityMeasure measure) {
+Result<MaskQuality> EvaluateMask(const Mask& mask, const QualitativeSeries& series, int candidate_rows,
+                                 QualityMeasure measure) {
   if (candidate_rows < mask.rows())
     return Status::InvalidArgument("the candidate has " + std::to_string(candidate_rows) +
                                    " rows, fewer than the mask's " + std::to_string(mask.rows()));
   AUGUR_ASSIGN_OR_RETURN(auto table, BehaviourTable::Build(mask, series));
   if (table.windows() == 0)
     return Status::InvalidArgument("the series of " + std::to_string(series.rows()) +
-                                   " rows is too short for a mask of depth " +
-                                   std::to_string(mask.depth()));
+                                   " rows is too short for a mask of depth " + std::to_string(mask.depth()));
   double legal = 1.0;
   for (const auto& cell : mask.inputs()) legal *= series.levels(cell.column);
   std::vector<std::uint32_t> input_counts;

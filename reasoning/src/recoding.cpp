@@ -8,35 +8,30 @@
 
 namespace augur::reasoning {
 
-Result<Recoding> Recoding::Create(int levels, std::vector<double> inner_landmarks,
-                                  double lower_limit, double upper_limit) {
+Result<Recoding> Recoding::Create(int levels, std::vector<double> inner_landmarks, double lower_limit,
+                                  double upper_limit) {
   if (levels < 2 || levels > kMaxLevels)
-    return Status::InvalidArgument("a recoding needs 2.." + std::to_string(kMaxLevels) +
-                                   " levels, got " + std::to_string(levels));
+    return Status::InvalidArgument("a recoding needs 2.." + std::to_string(kMaxLevels) + " levels, got " +
+                                   std::to_string(levels));
   if (static_cast<int>(inner_landmarks.size()) != levels - 1)
-    return Status::InvalidArgument(std::to_string(levels) + " levels need " +
-                                   std::to_string(levels - 1) + " inner landmarks, got " +
-                                   std::to_string(inner_landmarks.size()));
+    return Status::InvalidArgument(std::to_string(levels) + " levels need " + std::to_string(levels - 1) +
+                                   " inner landmarks, got " + std::to_string(inner_landmarks.size()));
   if (!std::isfinite(lower_limit) || !std::isfinite(upper_limit))
     return Status::InvalidArgument("the outer limits of a recoding must be finite");
   for (std::size_t k = 0; k < inner_landmarks.size(); ++k) {
     if (!std::isfinite(inner_landmarks[k]))
       return Status::InvalidArgument("inner landmark " + std::to_string(k + 1) + " is not finite");
     if (k > 0 && !(inner_landmarks[k] > inner_landmarks[k - 1]))
-      return Status::InvalidArgument("landmarks not increasing: inner landmark " +
-                                     std::to_string(k + 1) + " (" +
-                                     FormatSignificant(inner_landmarks[k], 17) + ") <= landmark " +
-                                     std::to_string(k) + " (" +
-                                     FormatSignificant(inner_landmarks[k - 1], 17) + ")");
+      return Status::InvalidArgument("landmarks not increasing: inner landmark " + std::to_string(k + 1) + " (" +
+                                     FormatSignificant(inner_landmarks[k], 17) + ") <= landmark " + std::to_string(k) +
+                                     " (" + FormatSignificant(inner_landmarks[k - 1], 17) + ")");
   }
   if (lower_limit > inner_landmarks.front())
-    return Status::InvalidArgument("landmarks not increasing: the lower limit " +
-                                   FormatSignificant(lower_limit, 17) +
+    return Status::InvalidArgument("landmarks not increasing: the lower limit " + FormatSignificant(lower_limit, 17) +
                                    " is above the first inner landmark " +
                                    FormatSignificant(inner_landmarks.front(), 17));
   if (upper_limit < inner_landmarks.back())
-    return Status::InvalidArgument("landmarks not increasing: the upper limit " +
-                                   FormatSignificant(upper_limit, 17) +
+    return Status::InvalidArgument("landmarks not increasing: the upper limit " + FormatSignificant(upper_limit, 17) +
                                    " is below the last inner landmark " +
                                    FormatSignificant(inner_landmarks.back(), 17));
   return Recoding(levels, std::move(inner_landmarks), lower_limit, upper_limit);
@@ -46,10 +41,8 @@ Result<int> Recoding::LevelOf(double value) const {
   if (std::isnan(value)) return Status::InvalidArgument("cannot recode NaN");
   if (value < lower_ || value > upper_) {
     if (!saturation_)
-      return Status::InvalidArgument("value " + FormatSignificant(value, 17) +
-                                     " is outside the recoding range [" +
-                                     FormatSignificant(lower_, 17) + ", " +
-                                     FormatSignificant(upper_, 17) +
+      return Status::InvalidArgument("value " + FormatSignificant(value, 17) + " is outside the recoding range [" +
+                                     FormatSignificant(lower_, 17) + ", " + FormatSignificant(upper_, 17) +
                                      "] and there are no saturation levels");
     return value < lower_ ? 0 : levels_ + 1;
   }
@@ -85,13 +78,12 @@ std::vector<LevelRange> Recoding::from_matrix() const {
 
 Result<Recoding> Rekode(std::span<const double> values, int levels) {
   if (levels < 2 || levels > kMaxLevels)
-    return Status::InvalidArgument("rekode needs 2.." + std::to_string(kMaxLevels) +
-                                   " levels, got " + std::to_string(levels));
+    return Status::InvalidArgument("rekode needs 2.." + std::to_string(kMaxLevels) + " levels, got " +
+                                   std::to_string(levels));
   if (values.empty()) return Status::InvalidArgument("rekode of an empty series");
   if (static_cast<int>(values.size()) < levels)
     return Status::InvalidArgument("rekode into " + std::to_string(levels) + " levels needs at least " +
-                                   std::to_string(levels) + " values, got " +
-                                   std::to_string(values.size()));
+                                   std::to_string(levels) + " values, got " + std::to_string(values.size()));
   for (std::size_t i = 0; i < values.size(); ++i)
     if (!std::isfinite(values[i]))
       return Status::InvalidArgument("rekode: value at row " + std::to_string(i) + " is not finite");
@@ -127,13 +119,13 @@ Result<Deviations> DeviationsFromMean(std::span<const double> values, std::optio
   if (values.empty()) return Status::InvalidArgument("deviations from the mean of an empty series");
   const std::size_t m = mean_rows ? static_cast<std::size_t>(std::max(0, *mean_rows)) : values.size();
   if (m == 0 || m > values.size())
-    return Status::InvalidArgument("the mean over the first " + std::to_string(*mean_rows) +
-                                   " rows of a series of " + std::to_string(values.size()));
+    return Status::InvalidArgument("the mean over the first " + std::to_string(*mean_rows) + " rows of a series of " +
+                                   std::to_string(values.size()));
   for (std::size_t i = 0; i < values.size(); ++i)
     if (!std::isfinite(values[i]))
       return Status::InvalidArgument("deviations: value at row " + std::to_string(i) + " is not finite");
-  const double mean = std::accumulate(values.begin(), values.begin() + static_cast<long>(m), 0.0) /
-                      static_cast<double>(m);
+  const double mean =
+      std::accumulate(values.begin(), values.begin() + static_cast<long>(m), 0.0) / static_cast<double>(m);
   Deviations out{mean, {}};
   out.values.reserve(values.size());
   for (double v : values) out.values.push_back(v - mean);
@@ -160,12 +152,11 @@ std::int64_t SuggestedRecordings(std::span<const int> sampling_variable_levels) 
   return n;
 }
 
-std::optional<std::string> DataSizeWarning(std::int64_t rows,
-                                           std::span<const int> sampling_variable_levels) {
+std::optional<std::string> DataSizeWarning(std::int64_t rows, std::span<const int> sampling_variable_levels) {
   const std::int64_t suggested = SuggestedRecordings(sampling_variable_levels);
   if (rows >= suggested) return std::nullopt;
-  return "eq. 4.1: " + std::to_string(rows) + " recordings are fewer than the suggested " +
-         std::to_string(suggested) + " (5 times the states of the sampling variables)";
+  return "eq. 4.1: " + std::to_string(rows) + " recordings are fewer than the suggested " + std::to_string(suggested) +
+         " (5 times the states of the sampling variables)";
 }
 
 }  // namespace augur::reasoning

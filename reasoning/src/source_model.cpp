@@ -11,18 +11,16 @@ Status CheckLevels(std::span<const int> levels) {
   if (levels.empty()) return Status::InvalidArgument("a qualitative series needs at least one column");
   for (std::size_t j = 0; j < levels.size(); ++j) {
     if (levels[j] < 2 || levels[j] > kMaxLevels)
-      return Status::InvalidArgument("column " + std::to_string(j) + " has " +
-                                     std::to_string(levels[j]) + " levels; allowed 2.." +
-                                     std::to_string(kMaxLevels));
+      return Status::InvalidArgument("column " + std::to_string(j) + " has " + std::to_string(levels[j]) +
+                                     " levels; allowed 2.." + std::to_string(kMaxLevels));
   }
   return Status::Ok();
 }
 
 Status CheckLevel(int value, int levels, int row, int column) {
   if (value < 0 || value > levels + 1)
-    return Status::InvalidArgument("level " + std::to_string(value) + " at row " +
-                                   std::to_string(row) + ", column " + std::to_string(column) +
-                                   " is outside 0.." + std::to_string(levels + 1));
+    return Status::InvalidArgument("level " + std::to_string(value) + " at row " + std::to_string(row) + ", column " +
+                                   std::to_string(column) + " is outside 0.." + std::to_string(levels + 1));
   return Status::Ok();
 }
 
@@ -64,13 +62,12 @@ Result<RawSeries> RawSeries::FromColumns(std::vector<std::vector<double>> column
   if (rows == 0) return Status::InvalidArgument("the raw series is empty");
   for (std::size_t j = 0; j < columns.size(); ++j) {
     if (columns[j].size() != rows)
-      return Status::InvalidArgument("column " + std::to_string(j) + " has " +
-                                     std::to_string(columns[j].size()) + " rows, column 0 has " +
-                                     std::to_string(rows));
+      return Status::InvalidArgument("column " + std::to_string(j) + " has " + std::to_string(columns[j].size()) +
+                                     " rows, column 0 has " + std::to_string(rows));
     for (std::size_t i = 0; i < rows; ++i)
       if (!std::isfinite(columns[j][i]))
-        return Status::InvalidArgument("value at row " + std::to_string(i) + ", column " +
-                                       std::to_string(j) + " is not finite");
+        return Status::InvalidArgument("value at row " + std::to_string(i) + ", column " + std::to_string(j) +
+                                       " is not finite");
   }
   return RawSeries(std::move(columns));
 }
@@ -83,9 +80,8 @@ Result<QualitativeSeries> QualitativeSeries::FromRows(std::vector<int> levels,
   QualitativeSeries series(std::move(levels), std::move(columns));
   for (std::size_t i = 0; i < rows.size(); ++i) {
     if (rows[i].size() != series.levels_.size())
-      return Status::InvalidArgument("row " + std::to_string(i) + " has " +
-                                     std::to_string(rows[i].size()) + " values, expected " +
-                                     std::to_string(series.levels_.size()));
+      return Status::InvalidArgument("row " + std::to_string(i) + " has " + std::to_string(rows[i].size()) +
+                                     " values, expected " + std::to_string(series.levels_.size()));
     AUGUR_RETURN_IF_ERROR(series.Append(rows[i]));
   }
   return series;
@@ -99,12 +95,10 @@ Result<QualitativeSeries> QualitativeSeries::FromColumns(std::vector<int> levels
                                    std::to_string(levels.size()) + " level counts");
   for (std::size_t j = 0; j < columns.size(); ++j) {
     if (columns[j].size() != columns.front().size())
-      return Status::InvalidArgument("column " + std::to_string(j) + " has " +
-                                     std::to_string(columns[j].size()) + " rows, column 0 has " +
-                                     std::to_string(columns.front().size()));
+      return Status::InvalidArgument("column " + std::to_string(j) + " has " + std::to_string(columns[j].size()) +
+                                     " rows, column 0 has " + std::to_string(columns.front().size()));
     for (std::size_t i = 0; i < columns[j].size(); ++i)
-      AUGUR_RETURN_IF_ERROR(CheckLevel(columns[j][i], levels[j], static_cast<int>(i),
-                                       static_cast<int>(j)));
+      AUGUR_RETURN_IF_ERROR(CheckLevel(columns[j][i], levels[j], static_cast<int>(i), static_cast<int>(j)));
   }
   return QualitativeSeries(std::move(levels), std::move(columns));
 }
@@ -117,8 +111,8 @@ QualitativeSeries QualitativeSeries::Empty(const SourceModel& model) {
 
 Status QualitativeSeries::Append(std::span<const int> row) {
   if (row.size() != levels_.size())
-    return Status::InvalidArgument("a row has " + std::to_string(row.size()) +
-                                   " values, expected " + std::to_string(levels_.size()));
+    return Status::InvalidArgument("a row has " + std::to_string(row.size()) + " values, expected " +
+                                   std::to_string(levels_.size()));
   for (std::size_t j = 0; j < row.size(); ++j)
     AUGUR_RETURN_IF_ERROR(CheckLevel(row[j], levels_[j], rows(), static_cast<int>(j)));
   for (std::size_t j = 0; j < row.size(); ++j) columns_[j].push_back(static_cast<Level>(row[j]));
@@ -127,8 +121,8 @@ Status QualitativeSeries::Append(std::span<const int> row) {
 
 Status QualitativeSeries::Roll(std::span<const int> row) {
   if (row.size() != levels_.size())
-    return Status::InvalidArgument("a row has " + std::to_string(row.size()) +
-                                   " values, expected " + std::to_string(levels_.size()));
+    return Status::InvalidArgument("a row has " + std::to_string(row.size()) + " values, expected " +
+                                   std::to_string(levels_.size()));
   for (std::size_t j = 0; j < row.size(); ++j)
     AUGUR_RETURN_IF_ERROR(CheckLevel(row[j], levels_[j], rows(), static_cast<int>(j)));
   if (rows() == 0) return Status::Ok();
@@ -142,9 +136,8 @@ Status QualitativeSeries::Roll(std::span<const int> row) {
 
 Result<QualitativeSeries> QualitativeSeries::Slice(int first, int count) const {
   if (first < 0 || count < 0 || first + count > rows())
-    return Status::InvalidArgument("rows [" + std::to_string(first) + ", " +
-                                   std::to_string(first + count) + ") are outside the series of " +
-                                   std::to_string(rows()) + " rows");
+    return Status::InvalidArgument("rows [" + std::to_string(first) + ", " + std::to_string(first + count) +
+                                   ") are outside the series of " + std::to_string(rows()) + " rows");
   std::vector<std::vector<Level>> columns;
   for (const auto& c : columns_) columns.emplace_back(c.begin() + first, c.begin() + first + count);
   return QualitativeSeries(levels_, std::move(columns));

@@ -34,11 +34,12 @@ Result<Ingest> Ingest::Create(dds_entity_t participant, const ServiceConfig& con
   for (const auto& name : config.partitions()) partitions.push_back(name.c_str());
   if (!partitions.empty())
     dds_qset_partition(subscriber_qos.qos, static_cast<std::uint32_t>(partitions.size()), partitions.data());
-  AUGUR_ASSIGN_OR_RETURN(auto subscriber, DdsEntity(dds_create_subscriber(participant, subscriber_qos.qos, nullptr), "creating the subscriber"));
+  AUGUR_ASSIGN_OR_RETURN(auto subscriber, DdsEntity(dds_create_subscriber(participant, subscriber_qos.qos, nullptr),
+                                                    "creating the subscriber"));
   DdsQos topic_qos{augur_wire_telemetry_qos()};
-  AUGUR_ASSIGN_OR_RETURN(auto telemetry, DdsEntity(dds_create_topic(participant, &augur_wire_Telemetry_desc, AUGUR_WIRE_TELEMETRY_TOPIC,
-                                              topic_qos.qos, nullptr),
-                             std::string("creating topic ") + AUGUR_WIRE_TELEMETRY_TOPIC));
+  AUGUR_ASSIGN_OR_RETURN(auto telemetry, DdsEntity(dds_create_topic(participant, &augur_wire_Telemetry_desc,
+                                                                    AUGUR_WIRE_TELEMETRY_TOPIC, topic_qos.qos, nullptr),
+                                                   std::string("creating topic ") + AUGUR_WIRE_TELEMETRY_TOPIC));
   DdsQos reader_qos{augur_wire_telemetry_qos()};
   dds_qset_deadline(reader_qos.qos, static_cast<dds_duration_t>(config.stale_after_s() * 1e9));
   // KEEP_ALL with room for one writer history per aircraft: when the ingest thread falls
@@ -49,7 +50,7 @@ Result<Ingest> Ingest::Create(dds_entity_t participant, const ServiceConfig& con
   dds_qset_history(reader_qos.qos, DDS_HISTORY_KEEP_ALL, 0);
   dds_qset_resource_limits(reader_qos.qos, DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED, AUGUR_WIRE_TELEMETRY_DEPTH);
   AUGUR_ASSIGN_OR_RETURN(auto reader, DdsEntity(dds_create_reader(subscriber, telemetry, reader_qos.qos, nullptr),
-                          "creating the Telemetry reader"));
+                                                "creating the Telemetry reader"));
 
   AUGUR_ASSIGN_OR_RETURN(auto waitset, DdsEntity(dds_create_waitset(participant), "creating the waitset"));
   auto condition = DdsEntity(dds_create_readcondition(reader, DDS_ANY_STATE), "creating the read condition");

@@ -54,7 +54,7 @@ class Ingest {
   dds_entity_t stop_guard_;
   dds_entity_t waitset_;
   ServiceErrors* errors_;
-  bool took_ = false;         // the last take found samples
+  bool took_ = false;          // the last take found samples
   MonotonicTime last_take_{};  // when it began
   std::int64_t samples_taken_ = 0;
 };

@@ -19,9 +19,9 @@
 namespace augur::service::node {
 
 struct IngestReport {
-  HealthFigures figures;          // reported_utc_s, ingest_samples_per_s, ingest_turn_age_s: the health thread's
+  HealthFigures figures;  // reported_utc_s, ingest_samples_per_s, ingest_turn_age_s: the health thread's
   std::int64_t samples_taken = 0;
-  MonotonicTime turned_at{};      // the end of the ingest thread's last completed turn
+  MonotonicTime turned_at{};  // the end of the ingest thread's last completed turn
 };
 
 class IngestBoard {

@@ -16,7 +16,8 @@
 namespace augur::service::node {
 namespace {
 
-constexpr std::string_view kUsage = R"(augur-service: watch aircraft telemetry over DDS, publish alarms and ranked hypotheses
+constexpr std::string_view kUsage =
+    R"(augur-service: watch aircraft telemetry over DDS, publish alarms and ranked hypotheses
 
 usage: augur-service [--config FILE] [settings]
        augur-service --check-config [--config FILE] [settings]
@@ -64,7 +65,8 @@ int Main(int argc, char** argv) {
   auto args = cli::Arguments::Parse(options, argc, argv, 1);
   if (!args.ok()) return BadInput(args.status());
   if (args->Has("help")) {
-    std::cout << kUsage << "\noptions:\n" << cli::FormatOptions(options) << "\nknobs of tune (KNOB=VALUE):\n"
+    std::cout << kUsage << "\noptions:\n"
+              << cli::FormatOptions(options) << "\nknobs of tune (KNOB=VALUE):\n"
               << MonitorKnobHelp();
     return cli::kExitOk;
   }

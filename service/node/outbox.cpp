@@ -14,14 +14,16 @@ namespace augur::service::node {
 
 Result<Outbox> Outbox::Create(dds_entity_t participant, std::int32_t service_id, DecisionMode mode,
                               ServiceErrors& errors) {
-  AUGUR_ASSIGN_OR_RETURN(auto publisher, DdsEntity(dds_create_publisher(participant, nullptr, nullptr), "creating the publisher"));
+  AUGUR_ASSIGN_OR_RETURN(auto publisher,
+                         DdsEntity(dds_create_publisher(participant, nullptr, nullptr), "creating the publisher"));
   const auto writer = [&](const dds_topic_descriptor_t* type, const char* name,
                           dds_qos_t* (*qos_of)()) -> Result<dds_entity_t> {
     DdsQos topic_qos{qos_of()};
     AUGUR_ASSIGN_OR_RETURN(auto topic, DdsEntity(dds_create_topic(participant, type, name, topic_qos.qos, nullptr),
-                           std::string("creating topic ") + name));
+                                                 std::string("creating topic ") + name));
     DdsQos qos{qos_of()};
-    return DdsEntity(dds_create_writer(publisher, topic, qos.qos, nullptr), std::string("creating the writer of ") + name);
+    return DdsEntity(dds_create_writer(publisher, topic, qos.qos, nullptr),
+                     std::string("creating the writer of ") + name);
   };
   Writers writers{};
   for (auto [entity, type, name, qos_of] :
@@ -99,8 +101,11 @@ Status Outbox::WriteHealth(const HealthFigures& figures) {
 
 void Outbox::Linger(MonotonicTime deadline) {
   for (dds_entity_t writer : {writers_.alarm, writers_.hypotheses, writers_.status, writers_.health})
-    (void)dds_wait_for_acks(writer, std::max<dds_duration_t>(0, std::chrono::duration_cast<std::chrono::nanoseconds>(
-                                                                    deadline - std::chrono::steady_clock::now()).count()));
+    (void)dds_wait_for_acks(
+        writer,
+        std::max<dds_duration_t>(
+            0,
+            std::chrono::duration_cast<std::chrono::nanoseconds>(deadline - std::chrono::steady_clock::now()).count()));
 }
 
 }  // namespace augur::service::node

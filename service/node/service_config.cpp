@@ -70,8 +70,7 @@ Status SetFromText(ServiceConfig& config, const FieldDescriptor* field, std::str
       reflection->SetDouble(&config, field, value);
       return Status::Ok();
     }
-    default:
-      return Status::Internal(source + ": the field's type has no text reading");
+    default: return Status::Internal(source + ": the field's type has no text reading");
   }
 }
 
@@ -134,8 +133,8 @@ const std::vector<cli::Option>& ConfigOptions() {
       const std::string& name = texts.emplace_back(FlagName(field));
       const std::string& value_name = texts.emplace_back(type == FieldDescriptor::CPPTYPE_INT32    ? "N"
                                                          : type == FieldDescriptor::CPPTYPE_DOUBLE ? "X"
-                                                         : field->is_repeated()                   ? "A,B"
-                                                                                                  : "TEXT");
+                                                         : field->is_repeated()                    ? "A,B"
+                                                                                                   : "TEXT");
       const std::string& help =
           texts.emplace_back(SettingHelp(field->name()) + " [" + EnvironmentName(field->name()) + "]");
       list.push_back({name, value_name, help, field->is_repeated()});
@@ -227,8 +226,9 @@ std::vector<std::string> UnknownEnvironment(const std::map<std::string, std::str
 
 Status ValidateServiceConfig(const ServiceConfig& config) {
   if (config.library().empty())
-    return Status::InvalidArgument("library is required: the mask library's file (--library, AUGUR_LIBRARY or "
-                                   "`library:` in the configuration file)");
+    return Status::InvalidArgument(
+        "library is required: the mask library's file (--library, AUGUR_LIBRARY or "
+        "`library:` in the configuration file)");
   const auto* descriptor = ServiceConfig::descriptor();
   for (int i = 0; i < descriptor->field_count(); ++i) {
     const FieldDescriptor* field = descriptor->field(i);

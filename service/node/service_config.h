@@ -32,9 +32,9 @@ const std::vector<cli::Option>& ConfigOptions();
 std::string EnvironmentName(const std::string& field);
 
 struct ConfigSources {
-  std::optional<std::string> file;                   // --config
-  std::map<std::string, std::string> environment;    // AUGUR_* variables present
-  const cli::Arguments* flags = nullptr;             // parsed with ConfigOptions()
+  std::optional<std::string> file;                 // --config
+  std::map<std::string, std::string> environment;  // AUGUR_* variables present
+  const cli::Arguments* flags = nullptr;           // parsed with ConfigOptions()
 };
 
 // The defaults, overridden by the file, the environment and the flags; validated.

@@ -29,7 +29,9 @@ double RefusedUtc(const std::optional<Fleet::Refusal>& refusal, Clock::time_poin
   return refusal ? WallSeconds() - std::chrono::duration<double>(now - refusal->when).count() : 0;
 }
 
-Clock::duration Seconds(double s) { return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s)); }
+Clock::duration Seconds(double s) {
+  return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
+}
 
 // The models and rules of a library that failed validation and are not used, each
 // with what is wrong.
@@ -53,7 +55,7 @@ struct ServiceNode::Impl {
 
   const std::int32_t process_id = static_cast<std::int32_t>(::getpid());
   double up_since_utc_s = WallSeconds();
-  double status_budget = 0;       // statuses due but not yet republished
+  double status_budget = 0;  // statuses due but not yet republished
 
   IngestBoard board{IngestReport{}};
   // The health thread's own: the previous health, its failures to publish one.
@@ -80,9 +82,10 @@ struct ServiceNode::Impl {
 };
 
 Status ServiceNode::Impl::CreateEntities() {
-  AUGUR_ASSIGN_OR_RETURN(auto p, DdsEntity(dds_create_participant(static_cast<dds_domainid_t>(config.domain()), nullptr, nullptr),
-                     "creating the DDS participant on domain " + std::to_string(config.domain()) +
-                         " (is CYCLONEDDS_URI a valid configuration?)"));
+  AUGUR_ASSIGN_OR_RETURN(
+      auto p, DdsEntity(dds_create_participant(static_cast<dds_domainid_t>(config.domain()), nullptr, nullptr),
+                        "creating the DDS participant on domain " + std::to_string(config.domain()) +
+                            " (is CYCLONEDDS_URI a valid configuration?)"));
   participant = p;
   AUGUR_ASSIGN_OR_RETURN(auto in, Ingest::Create(participant, config, errors));
   ingest.emplace(std::move(in));
@@ -105,17 +108,30 @@ void ServiceNode::Impl::RepublishStatusSlice(Clock::time_point now) {
 HealthFigures ServiceNode::Impl::Figures() const {
   const auto in_use = fleet.library();  // the snapshot the monitors use
   const auto& snapshot = *in_use;
-  return {config.service_id(), process_id, up_since_utc_s, 0, snapshot.version,
-          static_cast<std::int32_t>(snapshot.models.size()), static_cast<std::int32_t>(snapshot.skipped.size()),
-          static_cast<std::int32_t>(fleet.aircraft().size()), 0, fleet.samples_rejected(), errors.count(),
-          errors.last(), errors.last_utc_s(), fleet.new_aircraft_refused(),
+  return {config.service_id(),
+          process_id,
+          up_since_utc_s,
+          0,
+          snapshot.version,
+          static_cast<std::int32_t>(snapshot.models.size()),
+          static_cast<std::int32_t>(snapshot.skipped.size()),
+          static_cast<std::int32_t>(fleet.aircraft().size()),
+          0,
+          fleet.samples_rejected(),
+          errors.count(),
+          errors.last(),
+          errors.last_utc_s(),
+          fleet.new_aircraft_refused(),
           fleet.last_refused() ? fleet.last_refused()->aircraft : 0,
-          RefusedUtc(fleet.last_refused(), Clock::now()), 0, config.health_period_s()};
+          RefusedUtc(fleet.last_refused(), Clock::now()),
+          0,
+          config.health_period_s()};
 }
 
 void ServiceNode::Impl::PollLibrary() {
   auto changed = library.Poll();
-  if (!changed.ok()) return errors.Count(changed.status().WithContext("reloading the library (the previous one stays)"));
+  if (!changed.ok())
+    return errors.Count(changed.status().WithContext("reloading the library (the previous one stays)"));
   if (!*changed) return;
   const auto snapshot = library.snapshot();
   const std::string& initial = fleet.config().monitor.initial_model;
@@ -149,8 +165,12 @@ Result<std::unique_ptr<ServiceNode>> ServiceNode::Create(const ServiceConfig& co
                             config.library() + " (enabled: " + (enabled.empty() ? "none" : enabled) + ")");
   }
   const DecisionMode mode = monitor.detector.mode;
-  FleetConfig fleet{std::move(monitor), config.max_aircraft(), config.max_aircraft_rate_hz(),
-                    config.stale_after_s(), config.forget_after_s(), config.max_new_aircraft_rate_hz(),
+  FleetConfig fleet{std::move(monitor),
+                    config.max_aircraft(),
+                    config.max_aircraft_rate_hz(),
+                    config.stale_after_s(),
+                    config.forget_after_s(),
+                    config.max_new_aircraft_rate_hz(),
                     config.forget_unproven_after_s()};
   auto impl = std::make_unique<Impl>(config, mode, std::move(library).value(), std::move(fleet));
   AUGUR_RETURN_IF_ERROR(impl->CreateEntities());
@@ -208,7 +228,8 @@ Status ServiceNode::Run() {
   auto next_status = now + kStatusSlice;
   auto next_poll = now + Seconds(s.config.library_poll_s());
   for (;;) {
-    AUGUR_ASSIGN_OR_RETURN(auto turned, s.ingest->Turn(std::min({next_feed_check, next_status, next_poll}), s.fleet, *s.outbox));
+    AUGUR_ASSIGN_OR_RETURN(auto turned,
+                           s.ingest->Turn(std::min({next_feed_check, next_status, next_poll}), s.fleet, *s.outbox));
     if (turned.stopped) break;
     now = Clock::now();
     if (turned.deadline_missed) next_feed_check = now;

@@ -35,8 +35,8 @@ const std::vector<Setting<ServiceSettings>>& NumericSettings();
 // A field that is not a number: a path, a name, a list.
 struct TextSetting {
   std::string_view name;
-  std::string_view help;             // one line
-  std::string (*default_value)();    // nullptr: none (the library is required; a list is empty)
+  std::string_view help;           // one line
+  std::string (*default_value)();  // nullptr: none (the library is required; a list is empty)
 };
 
 // The other fields, in the proto's order.

@@ -82,8 +82,7 @@ int Supervise(ServiceNode& node, const ServiceConfig& config, const sigset_t& st
     std::snprintf(age, sizeof age, "%.1f",
                   std::chrono::duration<double>(Clock::now() - node.LastReport().turned_at).count());
     LogLine("ingest did not stop within " + std::to_string(kIngestStopBound.count()) +
-            " s of the signal (its last turn ended " + age +
-            " s ago): exiting without it, no final status published");
+            " s of the signal (its last turn ended " + age + " s ago): exiting without it, no final status published");
     // The ingest thread still uses the node: nothing may be destroyed under it. The
     // kernel closes the sockets; readers see the service gone when its lease expires.
     std::fflush(nullptr);

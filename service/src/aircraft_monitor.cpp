@@ -4,8 +4,8 @@
 #include <cmath>
 #include <limits>
 
-#include "augur/service/monitor_settings.h"
 #include "augur/number_text.h"
+#include "augur/service/monitor_settings.h"
 
 namespace augur::service {
 namespace {
@@ -101,8 +101,7 @@ std::vector<AircraftMonitor::LevelField> AircraftMonitor::LevelFields(const libr
   return fields;
 }
 
-void AircraftMonitor::Enter(MonitorState state, double time_s, std::string detail,
-                            std::vector<MonitorEvent>& events) {
+void AircraftMonitor::Enter(MonitorState state, double time_s, std::string detail, std::vector<MonitorEvent>& events) {
   state_ = state;
   MonitorEvent event{MonitorEvent::Kind::kStateChanged, time_s, state, {}, {}, {}, std::move(detail)};
   events.push_back(std::move(event));
@@ -110,16 +109,16 @@ void AircraftMonitor::Enter(MonitorState state, double time_s, std::string detai
 
 // Watches with `model`; `history` (the data collected after an accident) fills the
 // warm-up so an adopted model watches on at once.
-Status AircraftMonitor::StartWatch(const std::string& model, std::span<const TelemetrySample> history,
-                                   bool adopted, std::vector<MonitorEvent>& events) {
+Status AircraftMonitor::StartWatch(const std::string& model, std::span<const TelemetrySample> history, bool adopted,
+                                   std::vector<MonitorEvent>& events) {
   const library::LoadedModel* loaded = library_->Find(model);
-  if (!loaded)
-    return Status::NotFound("model '" + model + "' is not an enabled model of the library");
+  if (!loaded) return Status::NotFound("model '" + model + "' is not an enabled model of the library");
   DetectorConfig detector = config_.detector;
   if (adopted) detector.augur.warmup_rows = config_.adopted_warmup_rows;
   AUGUR_ASSIGN_OR_RETURN(auto watch, Detector::Create(*loaded, detector));
-  AUGUR_ASSIGN_OR_RETURN(auto resampler, GridResampler::Create(loaded->model.sampling_interval_s(),
-                                         std::max(config_.max_gap_s, loaded->model.sampling_interval_s())));
+  AUGUR_ASSIGN_OR_RETURN(auto resampler,
+                         GridResampler::Create(loaded->model.sampling_interval_s(),
+                                               std::max(config_.max_gap_s, loaded->model.sampling_interval_s())));
   watch_.emplace(std::move(watch));
   watch_library_ = library_;
   resampler_.emplace(std::move(resampler));
@@ -153,14 +152,18 @@ Status AircraftMonitor::Watch(const TelemetrySample& sample, std::vector<Monitor
     for (const auto& channel : TelemetryChannels())
       watched_->mean.*channel.member /= static_cast<double>(operating_rows_);
     const bool saturated = std::any_of(j.saturation.begin(), j.saturation.end(), [](int s) { return s != 0; });
-    MonitorEvent event{MonitorEvent::Kind::kAlarm, j.time_s, MonitorState::kAlarm, j, {}, {},
-                       std::string(saturated ? "saturated outputs" : "outputs the model cannot forecast") +
-                           " under " +
+    MonitorEvent event{MonitorEvent::Kind::kAlarm,
+                       j.time_s,
+                       MonitorState::kAlarm,
+                       j,
+                       {},
+                       {},
+                       std::string(saturated ? "saturated outputs" : "outputs the model cannot forecast") + " under " +
                            watch_model_ + " (" + DecisionModeName(config_.detector.mode) + " mode)"};
     state_ = MonitorState::kAlarm;
     events.push_back(std::move(event));
-    Enter(MonitorState::kStabilising, j.time_s, "waiting " + FormatSeconds(config_.stabilisation_s(), 0) +
-                                                    " for the transients", events);
+    Enter(MonitorState::kStabilising, j.time_s,
+          "waiting " + FormatSeconds(config_.stabilisation_s(), 0) + " for the transients", events);
     return Status::Ok();
   }
   return Status::Ok();
@@ -170,11 +173,17 @@ Status AircraftMonitor::Consult(double time_s, std::vector<MonitorEvent>& events
   const bool thesis = config_.detector.mode == DecisionMode::kThesis;
   last_consult_s_ = time_s;
   AUGUR_ASSIGN_OR_RETURN(auto result, thesis ? ConsultThesis(collected_, *library_, context_, config_.consultation)
-                       : ConsultAugur(collected_, *library_, context_, config_.consultation, config_.scoring, watched_));
+                                             : ConsultAugur(collected_, *library_, context_, config_.consultation,
+                                                            config_.scoring, watched_));
   const bool final = result.recognised || result.complete;
   if (!final) {  // Augur: a provisional ranking; collecting goes on
     const std::string best = result.ranked.empty() ? "none" : result.ranked.front().model;
-    events.push_back({MonitorEvent::Kind::kHypotheses, time_s, state_, {}, result, {},
+    events.push_back({MonitorEvent::Kind::kHypotheses,
+                      time_s,
+                      state_,
+                      {},
+                      result,
+                      {},
                       "provisional, " + std::to_string(collected_.size()) + " samples: " + best + " leads"});
     return Status::Ok();
   }
@@ -182,7 +191,12 @@ Status AircraftMonitor::Consult(double time_s, std::vector<MonitorEvent>& events
         events);
   for (const auto& e : result.ranked)
     if (e.verdict != Verdict::kNotTried) context_.outcomes[e.model] = ToLibraryVerdict(e.verdict);
-  MonitorEvent event{MonitorEvent::Kind::kHypotheses, time_s, state_, {}, result, {},
+  MonitorEvent event{MonitorEvent::Kind::kHypotheses,
+                     time_s,
+                     state_,
+                     {},
+                     result,
+                     {},
                      result.recognised ? "recognised " + *result.recognised : "no model accepted"};
   events.push_back(std::move(event));
   if (result.recognised) {
@@ -213,7 +227,8 @@ Status AircraftMonitor::Collect(const TelemetrySample& sample, std::vector<Monit
     collected_.clear();
     last_consult_s_.reset();
   }
-  if (collected_.empty() || sample.time_s - collected_.back().time_s >= collect_spacing_s_) collected_.push_back(sample);
+  if (collected_.empty() || sample.time_s - collected_.back().time_s >= collect_spacing_s_)
+    collected_.push_back(sample);
   const double span = sample.time_s - collected_.front().time_s;
   if (config_.detector.mode == DecisionMode::kThesis) {
     if (span >= RequiredSpan_s(*library_, config_.consultation)) return Consult(sample.time_s, events);
@@ -244,10 +259,15 @@ void AircraftMonitor::RestartTimeBase(const TelemetrySample& sample, std::vector
   collected_.clear();
   last_consult_s_.reset();
   if (state_ == MonitorState::kStabilising) alarm_time_s_ = sample.time_s;
-  events.push_back({MonitorEvent::Kind::kTimeBaseRestarted, sample.time_s, state_, {}, {}, {},
-                    std::to_string(kRestartSamples) + " samples in a row agree on t = " +
-                        FormatSignificant(sample.time_s) + " s, after " + FormatSignificant(*last_time_s_) +
-                        " s: the feed's time base restarted"});
+  events.push_back({MonitorEvent::Kind::kTimeBaseRestarted,
+                    sample.time_s,
+                    state_,
+                    {},
+                    {},
+                    {},
+                    std::to_string(kRestartSamples) +
+                        " samples in a row agree on t = " + FormatSignificant(sample.time_s) + " s, after " +
+                        FormatSignificant(*last_time_s_) + " s: the feed's time base restarted"});
 }
 
 Result<std::vector<MonitorEvent>> AircraftMonitor::Observe(const TelemetrySample& sample) {
@@ -266,8 +286,8 @@ Result<std::vector<MonitorEvent>> AircraftMonitor::Observe(const TelemetrySample
                   "t = " + FormatSignificant(sample.time_s) + " s is beyond ±" + FormatSignificant(kMaxTime_s) + " s");
   for (const auto& [channel, top] : level_fields_)
     if (const double x = sample.*(channel->member); x != std::floor(x) || x < 0 || x > top)
-      return reject(RejectCause::kNotALevel,
-                    std::string(channel->name) + " = " + FormatSignificant(x) + " is not a level 0.." + std::to_string(top));
+      return reject(RejectCause::kNotALevel, std::string(channel->name) + " = " + FormatSignificant(x) +
+                                                 " is not a level 0.." + std::to_string(top));
   if (last_time_s_) {
     const double step_s = sample.time_s - *last_time_s_;
     const bool back = !(step_s > 0), jump = step_s > config_.max_time_jump_s;
@@ -276,8 +296,8 @@ Result<std::vector<MonitorEvent>> AircraftMonitor::Observe(const TelemetrySample
     } else if (CompletesNewTimeBase(sample.time_s)) {
       RestartTimeBase(sample, events);
     } else if (back) {
-      return reject(RejectCause::kNotIncreasing, "t = " + std::to_string(sample.time_s) + " s after " +
-                                                     std::to_string(*last_time_s_) + " s");
+      return reject(RejectCause::kNotIncreasing,
+                    "t = " + std::to_string(sample.time_s) + " s after " + std::to_string(*last_time_s_) + " s");
     } else {
       return reject(RejectCause::kTimeJump, "t = " + FormatSignificant(sample.time_s) + " s is " +
                                                 FormatSignificant(step_s) + " s after " +
@@ -290,9 +310,7 @@ Result<std::vector<MonitorEvent>> AircraftMonitor::Observe(const TelemetrySample
 
   switch (state_) {
     case MonitorState::kWarmingUp:
-    case MonitorState::kNominal:
-      AUGUR_RETURN_IF_ERROR(Watch(sample, events));
-      break;
+    case MonitorState::kNominal: AUGUR_RETURN_IF_ERROR(Watch(sample, events)); break;
     case MonitorState::kStabilising:
       if (sample.time_s >= alarm_time_s_ + config_.stabilisation_s()) {
         Enter(MonitorState::kCollecting, sample.time_s,
@@ -303,13 +321,10 @@ Result<std::vector<MonitorEvent>> AircraftMonitor::Observe(const TelemetrySample
       }
       break;
     case MonitorState::kCollecting:
-    case MonitorState::kUnrecognised:
-      AUGUR_RETURN_IF_ERROR(Collect(sample, events));
-      break;
+    case MonitorState::kUnrecognised: AUGUR_RETURN_IF_ERROR(Collect(sample, events)); break;
     case MonitorState::kAlarm:
     case MonitorState::kConsulting:
-    case MonitorState::kRecognised:
-      break;  // transient states: left within the same sample
+    case MonitorState::kRecognised: break;  // transient states: left within the same sample
   }
   return events;
 }

@@ -12,8 +12,8 @@ namespace {
 
 // The mean surprise per row of the data under the masks' training behaviour, minus
 // the same on the model's normal flight; none when no row has the depth every mask reads.
-Result<std::optional<double>> ExcessSurprise(const library::LoadedModel& model, const reasoning::QualitativeSeries& series,
-                              double floor) {
+Result<std::optional<double>> ExcessSurprise(const library::LoadedModel& model,
+                                             const reasoning::QualitativeSeries& series, double floor) {
   const auto& source = model.model.source_model();
   auto past = reasoning::QualitativeSeries::Empty(source);
   std::vector<TransitionModel> masks;
@@ -58,15 +58,15 @@ double LevelDivergence(const library::LoadedModel& model, const reasoning::Quali
       normal[static_cast<std::size_t>(level)] += static_cast<double>(v.normal_level_counts(level));
     double seen_total = 0, normal_total = 0;
     int kinds = 0;
-    for (std::size_t l = 0; l < seen.size(); ++l) seen_total += seen[l], normal_total += normal[l], kinds += seen[l] > 0;
+    for (std::size_t l = 0; l < seen.size(); ++l)
+      seen_total += seen[l], normal_total += normal[l], kinds += seen[l] > 0;
     double kl = 0;
     for (std::size_t l = 0; l < seen.size(); ++l)
       if (seen[l] > 0) kl += seen[l] / seen_total * std::log2((seen[l] / seen_total) / (normal[l] / normal_total));
     divergence += std::max(0.0, kl - (kinds - 1) / (2.0 * seen_total * std::log(2.0)));
-    evidence.outputs.push_back({source.variable(column).name, (seen[0] + seen.back()) / seen_total,
-                                n % 2 ? std::optional<double>(seen[static_cast<std::size_t>((n + 1) / 2)] / seen_total)
-                                      : std::nullopt,
-                                0, 0});
+    evidence.outputs.push_back(
+        {source.variable(column).name, (seen[0] + seen.back()) / seen_total,
+         n % 2 ? std::optional<double>(seen[static_cast<std::size_t>((n + 1) / 2)] / seen_total) : std::nullopt, 0, 0});
   }
   return divergence;
 }
@@ -100,12 +100,13 @@ std::vector<std::string> OperatingShifts(const library::LoadedModel& model, cons
 
 // Augur's score of one model on the collected data.
 Result<ModelEvidence> ScoreModel(const library::LoadedModel& model, std::span<const TelemetrySample> collected,
-                            const ConsultationConfig& config, const AugurScoringConfig& scoring,
-                            const std::optional<OperatingPoint>& watched) {
+                                 const ConsultationConfig& config, const AugurScoringConfig& scoring,
+                                 const std::optional<OperatingPoint>& watched) {
   ModelEvidence evidence{model.stored.name(), 0, Verdict::kRejected, {}, 0, 0, {}, {}};
   std::vector<double> mean;
-  AUGUR_ASSIGN_OR_RETURN(auto data, DataModel(model, collected, {scoring.min_rows, config.past_rows + config.future_rows}, config.max_gap_s,
-                        scoring.scale_excitation, evidence, &mean));
+  AUGUR_ASSIGN_OR_RETURN(auto data,
+                         DataModel(model, collected, {scoring.min_rows, config.past_rows + config.future_rows},
+                                   config.max_gap_s, scoring.scale_excitation, evidence, &mean));
   if (!data) return evidence;
   // A library learned before schema 3 lacks the figures the score is built on.
   const bool has_normal_counts = std::all_of(model.stored.masks().begin(), model.stored.masks().end(),
@@ -113,8 +114,9 @@ Result<ModelEvidence> ScoreModel(const library::LoadedModel& model, std::span<co
   const bool has_level_counts = std::all_of(model.stored.variables().begin(), model.stored.variables().end(),
                                             [](const auto& v) { return v.normal_level_counts_size() > 0; });
   if (!has_normal_counts || !has_level_counts || model.stored.excitation().empty())
-    evidence.reasons.push_back("learned without its normal flight's behaviour or level counts or its excitation: "
-                               "the score is rougher; relearn the model (augur-library learn or bootstrap)");
+    evidence.reasons.push_back(
+        "learned without its normal flight's behaviour or level counts or its excitation: "
+        "the score is rougher; relearn the model (augur-library learn or bootstrap)");
   AUGUR_ASSIGN_OR_RETURN(auto excess, ExcessSurprise(model, *data, scoring.floor));
   if (!excess) {
     evidence.verdict = Verdict::kNotTried;
@@ -125,14 +127,16 @@ Result<ModelEvidence> ScoreModel(const library::LoadedModel& model, std::span<co
   evidence.level_divergence_bits = LevelDivergence(model, *data, evidence);
   evidence.score_bits = evidence.excess_surprise_bits + scoring.level_weight * evidence.level_divergence_bits;
   char text[160];
-  std::snprintf(text, sizeof text, "score %.2f bits/row over %d rows: surprise %+.2f over its normal flight, level divergence %.3f",
+  std::snprintf(text, sizeof text,
+                "score %.2f bits/row over %d rows: surprise %+.2f over its normal flight, level divergence %.3f",
                 evidence.score_bits, evidence.rows, evidence.excess_surprise_bits, evidence.level_divergence_bits);
   evidence.reasons.push_back(text);
   std::vector<std::string> moved;
   if (watched && watched->model == model.stored.name())
     moved = OperatingShifts(model, watched->mean, mean, evidence.excitation_factor, scoring.max_operating_shift);
   evidence.ruled_out = !moved.empty();
-  evidence.verdict = evidence.score_bits <= scoring.accept_bits && !evidence.ruled_out ? Verdict::kAccepted : Verdict::kRejected;
+  evidence.verdict =
+      evidence.score_bits <= scoring.accept_bits && !evidence.ruled_out ? Verdict::kAccepted : Verdict::kRejected;
   if (evidence.score_bits > scoring.accept_bits) {
     std::snprintf(text, sizeof text, "above the acceptance of %.2f bits/row", scoring.accept_bits);
     evidence.reasons.push_back(text);

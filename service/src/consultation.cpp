@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <cstdio>
+#include <limits>
 
 #include "augur/reasoning/alarm_filter.h"
 #include "augur/reasoning/forecaster.h"
@@ -26,7 +26,8 @@ Result<ModelEvidence> Try(const library::LoadedModel& model, std::span<const Tel
                           const ConsultationConfig& config) {
   ModelEvidence evidence{model.stored.name(), 0, Verdict::kRejected, {}, 0, 0, {}, {}};
   const int rows = config.past_rows + config.future_rows;
-  AUGUR_ASSIGN_OR_RETURN(auto series, DataModel(model, collected, {rows, rows}, config.max_gap_s, /*scale_excitation=*/false, evidence));
+  AUGUR_ASSIGN_OR_RETURN(
+      auto series, DataModel(model, collected, {rows, rows}, config.max_gap_s, /*scale_excitation=*/false, evidence));
   if (!series) return evidence;
   const auto& source = model.model.source_model();
   auto past = series->Slice(0, config.past_rows);
@@ -40,7 +41,7 @@ Result<ModelEvidence> Try(const library::LoadedModel& model, std::span<const Tel
   evidence.alarms = static_cast<int>(std::count(evidence.alarm_vector.begin(), evidence.alarm_vector.end(), 1));
   evidence.error_sum = run.error.cwiseAbs().sum();
   AUGUR_ASSIGN_OR_RETURN(auto checks, reasoning::CheckOutputs(source, *series, run.guessed,
-                                        {config.max_saturated_share, config.max_central_share}));
+                                                              {config.max_saturated_share, config.max_central_share}));
 
   bool rejected = false;
   for (std::size_t i = 0; i < checks.size(); ++i) {
@@ -94,8 +95,8 @@ namespace {
 
 // Judges every model of the priority list with `judge`, then ranks them with `before`.
 template <class Judge, class Before>
-Result<ConsultationResult> Consult(const library::LibrarySnapshot& library,
-                                   const library::ConsultationContext& context, Judge judge, Before before) {
+Result<ConsultationResult> Consult(const library::LibrarySnapshot& library, const library::ConsultationContext& context,
+                                   Judge judge, Before before) {
   const library::PriorityList priority = library::Prioritise(library.all, library.rules, context);
   ConsultationResult result;
   int position = 0;
@@ -161,14 +162,15 @@ double SpanForRows(const library::LibrarySnapshot& library, int rows) {
 
 Result<ConsultationResult> ConsultAugur(std::span<const TelemetrySample> collected,
                                         const library::LibrarySnapshot& library,
-                                        const library::ConsultationContext& context,
-                                        const ConsultationConfig& config, const AugurScoringConfig& scoring,
+                                        const library::ConsultationContext& context, const ConsultationConfig& config,
+                                        const AugurScoringConfig& scoring,
                                         const std::optional<OperatingPoint>& watched) {
   AUGUR_RETURN_IF_ERROR(scoring.Validate());
   if (scoring.min_rows > config.past_rows + config.future_rows)
     return Status::InvalidArgument("scoring.min_rows must not exceed the consultation's past + future rows");
   auto result = Consult(
-      library, context, [&](const library::LoadedModel& m) { return ScoreModel(m, collected, config, scoring, watched); },
+      library, context,
+      [&](const library::LoadedModel& m) { return ScoreModel(m, collected, config, scoring, watched); },
       [](const ModelEvidence& a, const ModelEvidence& b) {
         const bool ta = a.verdict != Verdict::kNotTried, tb = b.verdict != Verdict::kNotTried;
         if (ta != tb) return ta;

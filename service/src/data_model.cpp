@@ -30,11 +30,11 @@ Result<std::vector<GridRow>> ConsecutiveRows(std::span<const TelemetrySample> sa
 Result<std::optional<reasoning::QualitativeSeries>> DataModel(const library::LoadedModel& model,
                                                               std::span<const TelemetrySample> collected,
                                                               RowRange range, double max_gap_s, bool scale_excitation,
-                                                              ModelEvidence& evidence,
-                                                              std::vector<double>* mean_out) {
+                                                              ModelEvidence& evidence, std::vector<double>* mean_out) {
   AUGUR_ASSIGN_OR_RETURN(auto reader, ModelReader::Create(model));
   const double interval = model.model.sampling_interval_s();
-  AUGUR_ASSIGN_OR_RETURN(auto rows, ConsecutiveRows(collected, interval, max_gap_s, static_cast<std::size_t>(range.max_rows)));
+  AUGUR_ASSIGN_OR_RETURN(auto rows,
+                         ConsecutiveRows(collected, interval, max_gap_s, static_cast<std::size_t>(range.max_rows)));
   if (rows.size() < static_cast<std::size_t>(range.min_rows)) {
     evidence.verdict = Verdict::kNotTried;
     char text[96];
@@ -63,6 +63,5 @@ Result<std::optional<reasoning::QualitativeSeries>> DataModel(const library::Loa
   AUGUR_ASSIGN_OR_RETURN(auto series, reader.RecodeRows(values, mean));
   return std::optional<reasoning::QualitativeSeries>(std::move(series));
 }
-
 
 }  // namespace augur::service

@@ -21,8 +21,14 @@ Result<std::optional<Judgement>> Detector::Observe(const GridRow& row) {
     AUGUR_ASSIGN_OR_RETURN(auto step, thesis_->Observe(row));
     if (!step) return std::optional<Judgement>();
     WatchStep& s = *step;  // ours to take apart: the judgement moves its evidence
-    Judgement j{s.time_s,           s.alarm.alarm(), std::move(s.levels), std::move(s.forecast.saturation),
-                std::move(s.forecast.error), {}, {}, s.alarm.moving_average,
+    Judgement j{s.time_s,
+                s.alarm.alarm(),
+                std::move(s.levels),
+                std::move(s.forecast.saturation),
+                std::move(s.forecast.error),
+                {},
+                {},
+                s.alarm.moving_average,
                 s.alarm.saturation_alarm && !s.alarm.forecast_alarm};
     j.guessed.reserve(s.forecast.forecasts.size());
     for (const auto& f : s.forecast.forecasts) j.guessed.push_back(f.guessed);
@@ -31,8 +37,15 @@ Result<std::optional<Judgement>> Detector::Observe(const GridRow& row) {
   AUGUR_ASSIGN_OR_RETURN(auto step, augur_->Observe(row));
   if (!step) return std::optional<Judgement>();
   LikelihoodStep& s = *step;  // ours to take apart: the judgement moves its evidence
-  return std::optional<Judgement>(Judgement{s.time_s, s.alarm, std::move(s.levels), std::move(s.saturation), {}, {},
-                                            std::move(s.surprise_bits), s.evidence_bits, false});
+  return std::optional<Judgement>(Judgement{s.time_s,
+                                            s.alarm,
+                                            std::move(s.levels),
+                                            std::move(s.saturation),
+                                            {},
+                                            {},
+                                            std::move(s.surprise_bits),
+                                            s.evidence_bits,
+                                            false});
 }
 
 }  // namespace augur::service

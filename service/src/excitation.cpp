@@ -35,8 +35,8 @@ ExcitationScale MeasureExcitation(const library::v1::Model& model, std::span<con
   const double measured = std::exp(log_sum / channels);
   scale.factor = std::clamp(measured, kMinExcitationFactor, kMaxExcitationFactor);
   char text[128];
-  std::snprintf(text, sizeof text, "inputs at %.2fx the training excitation: outputs scaled by %.2f%s",
-                1.0 / measured, scale.factor, scale.factor != measured ? " (clamped)" : "");
+  std::snprintf(text, sizeof text, "inputs at %.2fx the training excitation: outputs scaled by %.2f%s", 1.0 / measured,
+                scale.factor, scale.factor != measured ? " (clamped)" : "");
   scale.explanation = text;
   return scale;
 }

@@ -49,8 +49,8 @@ HypothesesRecord HypothesesOf(int consultation, double time_s, ConsultationResul
 
 StatusRecord StatusOf(const AircraftRecord& record) {
   const AircraftMonitor& m = record.monitor;
-  return {m.state(),   record.state_since_s, m.current_model(),      m.samples_seen(), m.rejected(),
-          record.refused_rate, record.gaps,    m.last_sample_time_s(), record.feed,      record.last_arrival};
+  return {m.state(),           record.state_since_s, m.current_model(),      m.samples_seen(), m.rejected(),
+          record.refused_rate, record.gaps,          m.last_sample_time_s(), record.feed,      record.last_arrival};
 }
 
 Publication Fleet::PublicationOf(Publication::Topic topic, const AircraftRecord& record) const {
@@ -73,7 +73,8 @@ FleetOutcome Fleet::Done(FleetOutcome outcome) {
 
 std::vector<Publication> Fleet::StatusRound(std::size_t count) {
   std::vector<Publication> due;
-  for (const AircraftId id : NextToRepublish(count)) due.push_back(PublicationOf(Publication::Topic::kStatus, *Find(id)));
+  for (const AircraftId id : NextToRepublish(count))
+    due.push_back(PublicationOf(Publication::Topic::kStatus, *Find(id)));
   return due;
 }
 
@@ -121,9 +122,9 @@ AircraftRecord* Fleet::Start(const TelemetrySample& sample, MonotonicTime arrive
   if (static_cast<int>(aircraft_.size()) >= config_.max_aircraft) {
     RefuseNew(id, arrived);
     if (PowerOfTen(++refused_fleet_full_))
-      outcome.log.push_back(Prefix(id) + "refused: already monitoring max_aircraft = " +
-                            std::to_string(config_.max_aircraft) + " aircraft (" + Ordinal(refused_fleet_full_) +
-                            " sample refused so)");
+      outcome.log.push_back(Prefix(id) +
+                            "refused: already monitoring max_aircraft = " + std::to_string(config_.max_aircraft) +
+                            " aircraft (" + Ordinal(refused_fleet_full_) + " sample refused so)");
     return nullptr;
   }
   if (!admission_.Admit(id, arrived)) {
@@ -131,15 +132,16 @@ AircraftRecord* Fleet::Start(const TelemetrySample& sample, MonotonicTime arrive
     if (PowerOfTen(++refused_admission_))
       outcome.log.push_back(Prefix(id) + "refused for now: new aircraft come faster than max_new_aircraft_rate_hz = " +
                             FormatSignificant(config_.max_new_aircraft_rate_hz) + " Hz (" +
-                            Ordinal(refused_admission_) + " sample refused so; an aircraft that keeps sending gets in)");
+                            Ordinal(refused_admission_) +
+                            " sample refused so; an aircraft that keeps sending gets in)");
     return nullptr;
   }
   auto monitor = AircraftMonitor::Create(id, library_, config_.monitor);
   if (!monitor.ok()) {  // the initial model cannot read the telemetry: every new aircraft fails alike
     ++samples_rejected_;
     if (PowerOfTen(++failed_starts_))
-      outcome.error = monitor.status().WithContext(Prefix(id) + "cannot start monitoring (" +
-                                                   Ordinal(failed_starts_) + " sample refused so)");
+      outcome.error = monitor.status().WithContext(Prefix(id) + "cannot start monitoring (" + Ordinal(failed_starts_) +
+                                                   " sample refused so)");
     return nullptr;
   }
   auto& record =
@@ -192,8 +194,8 @@ void Fleet::Apply(AircraftRecord& record, const MonitorEvent& event, FleetOutcom
       ++samples_rejected_;
       const std::int64_t n = record.monitor.rejected(*event.rejected);
       if (PowerOfTen(n))
-        outcome.log.push_back(Prefix(id) + "refused a sample (" + RejectCauseName(*event.rejected) + ", " +
-                              Ordinal(n) + "): " + event.detail);
+        outcome.log.push_back(Prefix(id) + "refused a sample (" + RejectCauseName(*event.rejected) + ", " + Ordinal(n) +
+                              "): " + event.detail);
       return;
     }
     case MonitorEvent::Kind::kTimeBaseRestarted:
@@ -202,7 +204,14 @@ void Fleet::Apply(AircraftRecord& record, const MonitorEvent& event, FleetOutcom
       outcome.log.push_back(Prefix(id) + event.detail);
       return;
     case MonitorEvent::Kind::kAlarm:
-      alarm = {AlarmState::kRaised, event.time_s, event.time_s, record.monitor.current_model(), OutputFields(record.monitor.current_model()), event.alarm, "", 0};
+      alarm = {AlarmState::kRaised,
+               event.time_s,
+               event.time_s,
+               record.monitor.current_model(),
+               OutputFields(record.monitor.current_model()),
+               event.alarm,
+               "",
+               0};
       Ask(Publication::Topic::kAlarm, id);
       outcome.log.push_back(Prefix(id) + "ALARM at " + FormatSeconds(event.time_s, 0) + ": " + event.detail);
       return;
@@ -218,8 +227,8 @@ void Fleet::Apply(AircraftRecord& record, const MonitorEvent& event, FleetOutcom
     case MonitorEvent::Kind::kStateChanged:
       record.state_since_s = event.time_s;
       if (event.state == MonitorState::kRecognised || event.state == MonitorState::kUnrecognised) {
-        const bool recognised = event.state == MonitorState::kRecognised && record.hypotheses &&
-                                record.hypotheses->recognised;
+        const bool recognised =
+            event.state == MonitorState::kRecognised && record.hypotheses && record.hypotheses->recognised;
         const AlarmState state = recognised ? AlarmState::kRecognised : AlarmState::kUnrecognised;
         const std::string model = recognised ? *record.hypotheses->recognised : "";
         // Unrecognised again after fresh data is the same condition: it keeps its start.
@@ -232,8 +241,8 @@ void Fleet::Apply(AircraftRecord& record, const MonitorEvent& event, FleetOutcom
         }
       }
       Ask(Publication::Topic::kStatus, id);
-      outcome.log.push_back(Prefix(id) + MonitorStateName(event.state) + " at " + FormatSeconds(event.time_s, 0) + ": " +
-                            event.detail);
+      outcome.log.push_back(Prefix(id) + MonitorStateName(event.state) + " at " + FormatSeconds(event.time_s, 0) +
+                            ": " + event.detail);
       return;
   }
 }

@@ -63,8 +63,7 @@ Result<std::optional<LikelihoodStep>> LikelihoodWatch::Observe(const GridRow& ro
   // The window each mask just read, ending at this row, is the one it counts.
   AUGUR_RETURN_IF_ERROR(past_->Roll(levels));
   for (std::size_t k = 0; k < outputs_.size(); ++k)
-    AUGUR_RETURN_IF_ERROR(
-        outputs_[k].Count(states_[k], levels[static_cast<std::size_t>(outputs_[k].output_column())]));
+    AUGUR_RETURN_IF_ERROR(outputs_[k].Count(states_[k], levels[static_cast<std::size_t>(outputs_[k].output_column())]));
   if (unjudged_rows_ > 0) {
     --unjudged_rows_;
     return std::optional<LikelihoodStep>();

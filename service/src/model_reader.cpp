@@ -16,9 +16,8 @@ Result<ModelReader> ModelReader::Create(const library::LoadedModel& model) {
     const auto& v = model.stored.variables(column);
     auto channel = FindChannel(v.telemetry_field());
     if (!channel)
-      return Status::InvalidArgument("model '" + model.stored.name() + "': variable '" + v.name() +
-                                     "' reads '" + v.telemetry_field() +
-                                     "', which telemetry does not carry");
+      return Status::InvalidArgument("model '" + model.stored.name() + "': variable '" + v.name() + "' reads '" +
+                                     v.telemetry_field() + "', which telemetry does not carry");
     channels.push_back(*channel);
     deviation.push_back(v.preprocessing() == v1::PREPROCESSING_DEVIATION);
     if (const auto& recoding = generative.recoding(column)) {
@@ -41,15 +40,13 @@ void ModelReader::Values(const TelemetrySample& sample, std::span<double> values
   for (std::size_t c = 0; c < channels_.size(); ++c) values[c] = sample.*channels_[c];
 }
 
-Result<std::vector<int>> ModelReader::Recode(const std::vector<double>& values,
-                                             const std::vector<double>& mean) const {
+Result<std::vector<int>> ModelReader::Recode(const std::vector<double>& values, const std::vector<double>& mean) const {
   std::vector<int> levels(values.size());
   AUGUR_RETURN_IF_ERROR(Recode(values, mean, levels));
   return levels;
 }
 
-Status ModelReader::Recode(std::span<const double> values, std::span<const double> mean,
-                           std::span<int> levels) const {
+Status ModelReader::Recode(std::span<const double> values, std::span<const double> mean, std::span<int> levels) const {
   for (std::size_t c = 0; c < values.size(); ++c) {
     const double x = deviation_[c] ? values[c] - mean[c] : values[c];
     if (recodings_[c]) {

@@ -22,7 +22,7 @@ Status NominalWatch::FinishWarmup() {
   AUGUR_ASSIGN_OR_RETURN(auto past, reader_.RecodeRows(warmup_, mean_));
   std::vector<reasoning::Mask> masks(generative.masks().begin(), generative.masks().end());
   AUGUR_ASSIGN_OR_RETURN(auto forecaster, reasoning::Forecaster::Create(generative.source_model(), std::move(masks),
-                                                  std::move(past), config_.seed));
+                                                                        std::move(past), config_.seed));
   forecaster_.emplace(std::move(forecaster));
   warmup_.clear();
   return Status::Ok();
@@ -43,8 +43,7 @@ Result<std::optional<WatchStep>> NominalWatch::Observe(const GridRow& row) {
     return std::optional<WatchStep>();
   }
   AUGUR_ASSIGN_OR_RETURN(auto alarm, filter_.Push(forecast.error, forecast.saturation));
-  return std::optional<WatchStep>(WatchStep{row.index, row.time_s, std::move(levels),
-                                            std::move(forecast), alarm});
+  return std::optional<WatchStep>(WatchStep{row.index, row.time_s, std::move(levels), std::move(forecast), alarm});
 }
 
 }  // namespace augur::service

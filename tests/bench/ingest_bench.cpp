@@ -80,7 +80,8 @@ using std::chrono::milliseconds;
 using std::chrono::seconds;
 using testing::ChildProcess;
 
-constexpr std::string_view kUsage = R"(augur-bench-ingest: measure the augur-service process over Cyclone DDS on loopback
+constexpr std::string_view kUsage =
+    R"(augur-bench-ingest: measure the augur-service process over Cyclone DDS on loopback
 
 usage: augur-bench-ingest [options]
 
@@ -110,16 +111,18 @@ const std::vector<cli::Option> kOptions = {
     {"parts", "A,B", "ingest, max-rate, latency (default all three)"},
     {"ingest", "NxR", "an ingest run: N aircraft at R Hz each (default 1000x10 and 10000x1)", true},
     {"duration-s", "D", "seconds of each ingest run (default 20)"},
-    {"warm-up", "", "ingest: before measuring, feed each aircraft the 1260 samples its monitor's warm-up takes, "
-                    "so CPU and memory are those of nominal monitors (slow for many aircraft)"},
+    {"warm-up", "",
+     "ingest: before measuring, feed each aircraft the 1260 samples its monitor's warm-up takes, "
+     "so CPU and memory are those of nominal monitors (slow for many aircraft)"},
     {"warm-up-rate", "X", "ingest --warm-up: total samples/s of the warm-up feed (default 20000)"},
     {"max-rate-aircraft", "N", "max-rate: aircraft (default 1000)"},
     {"max-rate-start-hz", "R", "max-rate: first rate per aircraft (default 10), doubled each step"},
     {"max-rate-limit-hz", "R", "max-rate: highest rate per aircraft tried (default 1280)"},
     {"max-rate-step-s", "S", "max-rate: seconds per step (default 6)"},
     {"max-rate-refine", "K", "max-rate: bisection steps after the first failure (default 2)"},
-    {"max-rate-writes", "KIND", "max-rate: plain (a datagram per sample), batched (Cyclone write batching, as "
-                                "ddsperf writes, flushed at most every millisecond) or both (the default)"},
+    {"max-rate-writes", "KIND",
+     "max-rate: plain (a datagram per sample), batched (Cyclone write batching, as "
+     "ddsperf writes, flushed at most every millisecond) or both (the default)"},
     {"ddsperf", "PATH", "ddsperf binary (default " AUGUR_DDSPERF_BIN ")"},
     {"ddsperf-s", "S", "seconds ddsperf publishes (default 10)"},
     {"no-ddsperf", "", "max-rate: leave ddsperf out"},
@@ -128,8 +131,9 @@ const std::vector<cli::Option> kOptions = {
     {"latency-background", "NxR", "latency: background aircraft and rate (default 1000x10)"},
     {"latency-duration-s", "D", "latency: seconds of the run (default 30)"},
     {"status-period-s", "X", "the service's status republishing period (default 30)"},
-    {"bench-cyclone", "XML", "more Cyclone configuration for the bench's own participant only, e.g. "
-                             "'<Internal><Watermarks><WhcHigh>2MB</WhcHigh></Watermarks></Internal>' (a tuned publisher)"},
+    {"bench-cyclone", "XML",
+     "more Cyclone configuration for the bench's own participant only, e.g. "
+     "'<Internal><Watermarks><WhcHigh>2MB</WhcHigh></Watermarks></Internal>' (a tuned publisher)"},
     {"db", "FILE", "the mask library (default: bootstrapped afresh into the work folder)"},
     {"domain", "N", "DDS domain id (default: a free one, claimed as the tests claim theirs)"},
     {"keep", "DIR", "work folder to keep (service and ddsperf logs); default a temporary one, removed"},
@@ -221,12 +225,13 @@ struct Stream {
 
 // Aircraft spread evenly over each period: n aircraft at rate_hz, one write every
 // 1/(n·rate_hz), so the load is smooth rather than a burst per period.
-Stream EvenFleet(const std::vector<augur_wire_Telemetry>& rows, int first_id, int n, double rate_hz, std::int64_t k_begin,
-                 std::int64_t k_end) {
+Stream EvenFleet(const std::vector<augur_wire_Telemetry>& rows, int first_id, int n, double rate_hz,
+                 std::int64_t k_begin, std::int64_t k_end) {
   const auto size = static_cast<std::int64_t>(rows.size());
   // 7919 is prime and the flight is not a multiple of it: offsets spread over the flight.
-  return {&rows, 1.0, first_id, n, rate_hz, 0.0, 1.0 / (n * rate_hz), k_begin, k_end,
-          [size](int i) { return (static_cast<std::int64_t>(i) * 7919) % size; }};
+  return {&rows, 1.0, first_id, n, rate_hz, 0.0, 1.0 / (n * rate_hz), k_begin, k_end, [size](int i) {
+            return (static_cast<std::int64_t>(i) * 7919) % size;
+          }};
 }
 
 struct Published {
@@ -235,8 +240,8 @@ struct Published {
   std::int64_t written_at_steady = 0;
   Clock::time_point begin, steady, end;  // first write's schedule, the steady part's start, the last write
   dds_time_t steady_wall_ns = 0, end_wall_ns = 0;
-  double max_late_s = 0;                       // worst lateness of a write against its schedule
-  double in_write_s = 0;                       // time spent inside dds_write (blocked on acknowledgements, or sending)
+  double max_late_s = 0;  // worst lateness of a write against its schedule
+  double in_write_s = 0;  // time spent inside dds_write (blocked on acknowledgements, or sending)
   std::vector<std::vector<std::vector<WriteStamp>>> stamps;  // [stream][aircraft][k - k_begin] when recorded
   dds_time_t begin_wall_ns = 0;
   std::vector<std::pair<dds_time_t, std::int64_t>> progress;  // (wall clock, written) every kProgressEvery
@@ -276,7 +281,9 @@ Published Publish(dds_entity_t writer, const std::vector<Stream>& streams, doubl
   Published out;
   out.stamps.resize(streams.size());
   const Clock::time_point t0 = Clock::now() + milliseconds(20);
-  const auto after = [&](double s) { return t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s)); };
+  const auto after = [&](double s) {
+    return t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
+  };
   std::priority_queue<Due, std::vector<Due>, std::greater<>> due;
   for (int s = 0; s < static_cast<int>(streams.size()); ++s) {
     const Stream& st = streams[s];
@@ -402,11 +409,11 @@ MatchedRates Matched(const std::vector<SeenHealth>& healths, const Published& p,
 struct RunSpec {
   std::string name;
   std::vector<Stream> streams;
-  double steady_after_s = 2;             // the part before (new aircraft, discovery) is not measured
+  double steady_after_s = 2;                   // the part before (new aircraft, discovery) is not measured
   std::optional<std::vector<Stream>> warm_up;  // fed first, not measured
   int aircraft_total = 0;
-  double offered_target_per_s = 0;       // of the measured streams
-  bool batched = false;                  // Publish's
+  double offered_target_per_s = 0;  // of the measured streams
+  bool batched = false;             // Publish's
 };
 
 struct RunFigures {
@@ -414,7 +421,7 @@ struct RunFigures {
   int aircraft = 0;
   std::int64_t written = 0, write_timeouts = 0;
   double offered_target_per_s = 0, offered_per_s = 0, taken_per_s = 0;
-  double offered_matched_per_s = 0;  // written over the health periods taken_per_s is measured on
+  double offered_matched_per_s = 0;                      // written over the health periods taken_per_s is measured on
   std::vector<std::pair<double, double>> health_series;  // (s since the first write, ingest samples/s reported)
   std::int64_t seen = 0, rejected = 0, lost = 0;
   int statuses_missing = 0;
@@ -628,9 +635,11 @@ DdsperfFigures RunDdsperf(const std::string& binary, const Setup& setup, int sec
     return text;
   };
   d.commands = {line(sub_args), line(pub_args)};
-  ChildProcess sub(binary, sub_args, {{"CYCLONEDDS_URI", kLoopbackUri}}, setup.work_dir + "/ddsperf-" + label + "-sub.log");
+  ChildProcess sub(binary, sub_args, {{"CYCLONEDDS_URI", kLoopbackUri}},
+                   setup.work_dir + "/ddsperf-" + label + "-sub.log");
   std::this_thread::sleep_for(seconds(1));
-  ChildProcess pub(binary, pub_args, {{"CYCLONEDDS_URI", kLoopbackUri}}, setup.work_dir + "/ddsperf-" + label + "-pub.log");
+  ChildProcess pub(binary, pub_args, {{"CYCLONEDDS_URI", kLoopbackUri}},
+                   setup.work_dir + "/ddsperf-" + label + "-pub.log");
   const auto pub_code = pub.Wait(seconds(seconds_run + 20));
   const auto sub_code = sub.Wait(seconds(seconds_run + 25));
   d.pub_exit = pub_code ? *pub_code : -1;
@@ -710,8 +719,9 @@ double SteadyAfter(FleetSize fleet, double duration_s) {
   return std::min(duration_s / 4, std::max(2.0, 5.0 / fleet.rate_hz));
 }
 
-RunFigures IngestRun(Probe& probe, const Setup& setup, const Config& config, const std::vector<augur_wire_Telemetry>& normal,
-                     FleetSize fleet, double duration_s, const std::string& name, bool warm_up, bool batched = false) {
+RunFigures IngestRun(Probe& probe, const Setup& setup, const Config& config,
+                     const std::vector<augur_wire_Telemetry>& normal, FleetSize fleet, double duration_s,
+                     const std::string& name, bool warm_up, bool batched = false) {
   RunSpec spec;
   spec.name = name;
   spec.batched = batched;
@@ -740,13 +750,12 @@ struct MaxRateStep {
 
 MaxRateStep MaxRateRun(Probe& probe, const Setup& setup, const Config& config,
                        const std::vector<augur_wire_Telemetry>& normal, double rate_hz, bool batched) {
-  MaxRateStep step{rate_hz,
-                   IngestRun(probe, setup, config, normal, {config.max_rate_aircraft, rate_hz}, config.max_rate_step_s,
-                             std::string(batched ? "batched-" : "plain-") + FleetName(config.max_rate_aircraft, rate_hz),
-                             false, batched),
-                   true,
-                   true,
-                   ""};
+  MaxRateStep step{
+      rate_hz,
+      IngestRun(probe, setup, config, normal, {config.max_rate_aircraft, rate_hz}, config.max_rate_step_s,
+                std::string(batched ? "batched-" : "plain-") + FleetName(config.max_rate_aircraft, rate_hz), false,
+                batched),
+      true, true, ""};
   const RunFigures& f = step.figures;
   std::vector<std::string> why;
   if (f.lost != 0) why.push_back(std::to_string(f.lost) + " lost");
@@ -826,9 +835,11 @@ LatencyFigures LatencyRun(Probe& probe, const Setup& setup, const Config& config
                           const std::vector<augur_wire_Telemetry>& normal,
                           const std::vector<augur_wire_Telemetry>& accident) {
   constexpr int kFirstAccidentId = 100001;
-  const auto first_row = static_cast<std::int64_t>(std::llround(kAccident_s / kAccidentInterval_s)) - kRowsBeforeAccident;
+  const auto first_row =
+      static_cast<std::int64_t>(std::llround(kAccident_s / kAccidentInterval_s)) - kRowsBeforeAccident;
   const std::int64_t rows = kRowsBeforeAccident + kRowsAfterAccident + 1;
-  if (first_row < 0 || first_row + rows > static_cast<std::int64_t>(accident.size())) Fail("the accident flight is too short");
+  if (first_row < 0 || first_row + rows > static_cast<std::int64_t>(accident.size()))
+    Fail("the accident flight is too short");
   const FleetSize bg = config.latency_background;
   const double d = config.latency_duration_s;
   const double replay_s = static_cast<double>(rows) / config.latency_rate_hz;
@@ -836,10 +847,11 @@ LatencyFigures LatencyRun(Probe& probe, const Setup& setup, const Config& config
   if (spread_s <= 0) Fail("--latency-duration-s is too short for one accident replay");
   RunSpec spec;
   spec.name = "latency";
-  spec.streams = {EvenFleet(normal, 1, bg.aircraft, bg.rate_hz, 0, static_cast<std::int64_t>(std::llround(d * bg.rate_hz))),
-                  Stream{&accident, kAccidentInterval_s, kFirstAccidentId, config.latency_aircraft,
-                         config.latency_rate_hz, 1.0, spread_s / std::max(1, config.latency_aircraft - 1), 0, rows,
-                         [first_row](int) { return first_row; }, true}};
+  spec.streams = {
+      EvenFleet(normal, 1, bg.aircraft, bg.rate_hz, 0, static_cast<std::int64_t>(std::llround(d * bg.rate_hz))),
+      Stream{&accident, kAccidentInterval_s, kFirstAccidentId, config.latency_aircraft, config.latency_rate_hz, 1.0,
+             spread_s / std::max(1, config.latency_aircraft - 1), 0, rows, [first_row](int) { return first_row; },
+             true}};
   spec.steady_after_s = 2;
   spec.aircraft_total = bg.aircraft + config.latency_aircraft;
   spec.offered_target_per_s = bg.aircraft * bg.rate_hz;  // the background; the accident replays come on top
@@ -858,8 +870,8 @@ LatencyFigures LatencyRun(Probe& probe, const Setup& setup, const Config& config
   }
   for (const auto& [aircraft, a] : raised) {
     const auto& writes = stamps[static_cast<std::size_t>(aircraft - kFirstAccidentId)];
-    const auto completing = std::find_if(writes.begin(), writes.end(),
-                                         [&](const WriteStamp& w) { return w.time_s >= a->raised_s; });
+    const auto completing =
+        std::find_if(writes.begin(), writes.end(), [&](const WriteStamp& w) { return w.time_s >= a->raised_s; });
     if (completing == writes.end()) continue;
     out.latency_ms.push_back(SecondsBetween(completing->steady, a->received) * 1e3);
     out.service_ms.push_back(static_cast<double>(a->source_ns - completing->wall_ns) / 1e6);
@@ -923,10 +935,14 @@ Result<Config> ParseConfig(const cli::Arguments& args) {
     config.parts_ingest = config.parts_max_rate = config.parts_latency = false;
     std::istringstream list(*parts);
     for (std::string part; std::getline(list, part, ',');) {
-      if (part == "ingest") config.parts_ingest = true;
-      else if (part == "max-rate") config.parts_max_rate = true;
-      else if (part == "latency") config.parts_latency = true;
-      else return Status::InvalidArgument("--parts: '" + part + "' is not ingest, max-rate or latency");
+      if (part == "ingest")
+        config.parts_ingest = true;
+      else if (part == "max-rate")
+        config.parts_max_rate = true;
+      else if (part == "latency")
+        config.parts_latency = true;
+      else
+        return Status::InvalidArgument("--parts: '" + part + "' is not ingest, max-rate or latency");
     }
   }
   if (auto writes = args.Value("max-rate-writes")) {
@@ -1022,8 +1038,8 @@ Figures RunParts(const Config& config, const Setup& setup, Clock::time_point sta
     if (config.use_ddsperf) {
       Progress("ddsperf: 2 x " + std::to_string(config.ddsperf_s) + " s");
       figures.ddsperfs.push_back(RunDdsperf(config.ddsperf, setup, config.ddsperf_s, kSampleBytes, 0, "default"));
-      figures.ddsperfs.push_back(RunDdsperf(config.ddsperf, setup, config.ddsperf_s, kSampleBytes,
-                                            config.max_rate_aircraft, "as-service"));
+      figures.ddsperfs.push_back(
+          RunDdsperf(config.ddsperf, setup, config.ddsperf_s, kSampleBytes, config.max_rate_aircraft, "as-service"));
     }
   }
 
@@ -1158,8 +1174,8 @@ void JsonLatency(json::Writer& w, const LatencyFigures& latency) {
   w.Key("alarms").Int(latency.alarms);
   w.Key("missed").Int(latency.missed);
   w.Key("other_alarms").Int(latency.other_alarms);
-  for (auto [key, p] : {std::pair{"p50_ms", 50.0}, std::pair{"p90_ms", 90.0}, std::pair{"p99_ms", 99.0},
-                        std::pair{"max_ms", 100.0}})
+  for (auto [key, p] :
+       {std::pair{"p50_ms", 50.0}, std::pair{"p90_ms", 90.0}, std::pair{"p99_ms", 99.0}, std::pair{"max_ms", 100.0}})
     w.Key(key).Number(Percentile(latency.latency_ms, p));
   w.Key("service_p50_ms").Number(Percentile(latency.service_ms, 50));
   w.Key("service_p99_ms").Number(Percentile(latency.service_ms, 99));
@@ -1188,8 +1204,8 @@ void PrintLadder(const Config& config, const Ladder& ladder) {
   std::printf("%s writes (%s)\n", ladder.batched ? "Batched" : "Plain",
               ladder.batched ? "Cyclone write batching as ddsperf writes, flushed at most every millisecond"
                              : "a datagram per sample, as augur-plant publish writes");
-  std::printf("%8s %10s %10s %10s %9s %6s %6s %7s %6s %5s  %s\n", "Hz/acft", "target/s", "offered/s", "taken/s",
-              "lost", "rej", "cores", "bench", "in-wr", "tmo", "verdict");
+  std::printf("%8s %10s %10s %10s %9s %6s %6s %7s %6s %5s  %s\n", "Hz/acft", "target/s", "offered/s", "taken/s", "lost",
+              "rej", "cores", "bench", "in-wr", "tmo", "verdict");
   for (const auto& st : ladder.steps)
     std::printf("%8g %10.0f %10.0f %10.0f %9lld %6lld %6.2f %7.2f %5.0f%% %5lld  %s\n", st.rate_hz,
                 st.figures.offered_target_per_s, st.figures.offered_per_s, st.figures.taken_per_s,
@@ -1198,8 +1214,7 @@ void PrintLadder(const Config& config, const Ladder& ladder) {
                 static_cast<long long>(st.figures.write_timeouts), st.passed ? "pass" : ("FAIL: " + st.why).c_str());
   for (const auto& st : ladder.steps)
     std::printf("  %s: cores by thread: service %s; bench %s\n", st.figures.name.c_str(),
-                Threads(st.figures.service_cores_by_thread).c_str(),
-                Threads(st.figures.bench_cores_by_thread).c_str());
+                Threads(st.figures.service_cores_by_thread).c_str(), Threads(st.figures.bench_cores_by_thread).c_str());
   std::printf("  highest passed: %.0f samples/s", ladder.best_per_s(config.max_rate_aircraft));
   if (ladder.best_hz) std::printf(" (%g Hz x %d aircraft)", *ladder.best_hz, config.max_rate_aircraft);
   std::printf("; the most taken with nothing lost, refused or left: %.0f samples/s\n", ladder.kept_up_per_s());
@@ -1212,18 +1227,20 @@ void PrintDdsperf(const Config& config, const Setup& setup, const DdsperfFigures
                 setup.work_dir.c_str(), d.label.c_str());
     return;
   }
-  std::printf("  ddsperf reliable, %s, %d-byte samples: %.0f samples/s (%lld received, %lld lost; exit sub %d pub %d)\n",
-              d.label == "default" ? "its defaults (1 key, KEEP_ALL, listener)"
-                                   : "as the service reads (-n keys, sub KEEP_LAST 64 from a waitset)",
-              kSampleBytes, d.rate_per_s, static_cast<long long>(d.received), static_cast<long long>(d.lost),
-              d.sub_exit, d.pub_exit);
+  std::printf(
+      "  ddsperf reliable, %s, %d-byte samples: %.0f samples/s (%lld received, %lld lost; exit sub %d pub %d)\n",
+      d.label == "default" ? "its defaults (1 key, KEEP_ALL, listener)"
+                           : "as the service reads (-n keys, sub KEEP_LAST 64 from a waitset)",
+      kSampleBytes, d.rate_per_s, static_cast<long long>(d.received), static_cast<long long>(d.lost), d.sub_exit,
+      d.pub_exit);
   for (const auto& c : d.commands) std::printf("    %s\n", c.c_str());
   for (const Ladder& ladder : ladders)
-    std::printf("    service (%s writes) / ddsperf (%s): highest passed %.0f / %.0f = %.2f, most taken %.0f / %.0f = "
-                "%.2f (target >= 0.5)\n",
-                ladder.batched ? "batched" : "plain", d.label.c_str(), ladder.best_per_s(config.max_rate_aircraft),
-                d.rate_per_s, ladder.best_per_s(config.max_rate_aircraft) / d.rate_per_s, ladder.kept_up_per_s(),
-                d.rate_per_s, ladder.kept_up_per_s() / d.rate_per_s);
+    std::printf(
+        "    service (%s writes) / ddsperf (%s): highest passed %.0f / %.0f = %.2f, most taken %.0f / %.0f = "
+        "%.2f (target >= 0.5)\n",
+        ladder.batched ? "batched" : "plain", d.label.c_str(), ladder.best_per_s(config.max_rate_aircraft),
+        d.rate_per_s, ladder.best_per_s(config.max_rate_aircraft) / d.rate_per_s, ladder.kept_up_per_s(), d.rate_per_s,
+        ladder.kept_up_per_s() / d.rate_per_s);
 }
 
 void PrintLatency(const Config& config, const LatencyFigures& latency) {
@@ -1241,20 +1258,23 @@ void PrintLatency(const Config& config, const LatencyFigures& latency) {
 }
 
 void PrintText(const Config& config, const Setup& setup, const Figures& figures) {
-  std::printf("augur-bench-ingest: augur-service over Cyclone DDS %s on loopback, domain %d, %d-byte samples, "
-              "status every %g s, health every 0.5 s\n",
-              DDS_VERSION, setup.domain, kSampleBytes, setup.status_period_s);
+  std::printf(
+      "augur-bench-ingest: augur-service over Cyclone DDS %s on loopback, domain %d, %d-byte samples, "
+      "status every %g s, health every 0.5 s\n",
+      DDS_VERSION, setup.domain, kSampleBytes, setup.status_period_s);
   if (!figures.ingest.empty()) {
-    std::printf("\nSustained ingest (%g s each; rates and CPU over the steady part: after the first 2 s or 5 "
-                "samples per aircraft%s)\n",
-                config.duration_s, config.warm_up ? "; monitors warmed up first" : "");
+    std::printf(
+        "\nSustained ingest (%g s each; rates and CPU over the steady part: after the first 2 s or 5 "
+        "samples per aircraft%s)\n",
+        config.duration_s, config.warm_up ? "; monitors warmed up first" : "");
     PrintRunTable(figures.ingest);
     std::printf("  target: no sample lost; resident memory per monitored aircraft <= 32 KiB\n");
   }
   if (config.parts_max_rate) {
-    std::printf("\nMaximum sustainable ingest rate (%d aircraft, %g s steps; pass: nothing lost or rejected, "
-                ">= 98 %% offered and taken)\n",
-                config.max_rate_aircraft, config.max_rate_step_s);
+    std::printf(
+        "\nMaximum sustainable ingest rate (%d aircraft, %g s steps; pass: nothing lost or rejected, "
+        ">= 98 %% offered and taken)\n",
+        config.max_rate_aircraft, config.max_rate_step_s);
     for (const Ladder& ladder : figures.ladders) PrintLadder(config, ladder);
     for (const DdsperfFigures& d : figures.ddsperfs) PrintDdsperf(config, setup, d, figures.ladders);
   }
@@ -1285,7 +1305,8 @@ int Main(int argc, char** argv) {
   const bool remove_work_dir = MakeWorkFolder(*args, *setup);
   // The bench's own participant may take more Cyclone settings (--bench-cyclone); the
   // service and ddsperf always run on the loopback file alone.
-  const std::string bench_uri = std::string(kLoopbackUri) + (args->Has("bench-cyclone") ? "," + *args->Value("bench-cyclone") : "");
+  const std::string bench_uri =
+      std::string(kLoopbackUri) + (args->Has("bench-cyclone") ? "," + *args->Value("bench-cyclone") : "");
   ::setenv("CYCLONEDDS_URI", bench_uri.c_str(), 1);
   ::prctl(PR_SET_TIMERSLACK, 1UL);  // the pacing sleeps end when asked, not 50 µs later
 

@@ -70,16 +70,16 @@ class Probe {
   explicit Probe(dds_domainid_t domain) {
     participant_ = Check(dds_create_participant(domain, nullptr, nullptr), "creating the participant");
     dds_qos_t* telemetry_qos = augur_wire_telemetry_qos();
-    const dds_entity_t topic = Check(dds_create_topic(participant_, &augur_wire_Telemetry_desc,
-                                                      AUGUR_WIRE_TELEMETRY_TOPIC, telemetry_qos, nullptr),
-                                     "creating the Telemetry topic");
+    const dds_entity_t topic = Check(
+        dds_create_topic(participant_, &augur_wire_Telemetry_desc, AUGUR_WIRE_TELEMETRY_TOPIC, telemetry_qos, nullptr),
+        "creating the Telemetry topic");
     dds_qset_history(telemetry_qos, DDS_HISTORY_KEEP_ALL, 0);  // see the header comment
     writer_ = Check(dds_create_writer(participant_, topic, telemetry_qos, nullptr), "creating the Telemetry writer");
     // Cyclone 0.10 fixes a writer's batching when the writer is created: a write then
     // only queues the sample, and dds_write_flush (or a full datagram) sends the queue.
     dds_write_set_batch(true);
-    batched_writer_ = Check(dds_create_writer(participant_, topic, telemetry_qos, nullptr),
-                            "creating the batching Telemetry writer");
+    batched_writer_ =
+        Check(dds_create_writer(participant_, topic, telemetry_qos, nullptr), "creating the batching Telemetry writer");
     dds_write_set_batch(false);
     dds_delete_qos(telemetry_qos);
     for (dds_entity_t writer : {writer_, batched_writer_})
@@ -235,7 +235,8 @@ class Probe {
     }
   }
 
-  dds_entity_t participant_ = 0, writer_ = 0, batched_writer_ = 0, alarm_ = 0, status_ = 0, health_ = 0, waitset_ = 0, guard_ = 0;
+  dds_entity_t participant_ = 0, writer_ = 0, batched_writer_ = 0, alarm_ = 0, status_ = 0, health_ = 0, waitset_ = 0,
+               guard_ = 0;
   std::thread thread_;
   std::mutex mutex_;
   std::condition_variable arrived_;

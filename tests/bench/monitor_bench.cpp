@@ -46,8 +46,7 @@ T Must(Result<T> result, const char* what) {
 }
 
 // As augur-eval flies them: B4 in normal flight, CINT = 1 s, broken at `accident_s`.
-std::vector<TelemetrySample> Fly(std::optional<std::string> broken, double accident_s, double duration_s,
-                                 double seed) {
+std::vector<TelemetrySample> Fly(std::optional<std::string> broken, double accident_s, double duration_s, double seed) {
   plant::Scenario s;
   if (broken) {
     s.broken = Must(plant::LoadAircraft(*broken), "the broken aircraft");
@@ -107,8 +106,9 @@ const NominalFlight& Nominal() {
       std::fprintf(stderr, "augur-bench-monitor: the flight left the nominal state after %zu samples\n", end - i);
       std::exit(1);
     }
-    return NominalFlight{nominal, {samples.begin() + static_cast<std::ptrdiff_t>(i),
-                                   samples.begin() + static_cast<std::ptrdiff_t>(end)}};
+    return NominalFlight{
+        nominal,
+        {samples.begin() + static_cast<std::ptrdiff_t>(i), samples.begin() + static_cast<std::ptrdiff_t>(end)}};
   }();
   return flight;
 }

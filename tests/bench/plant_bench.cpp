@@ -27,8 +27,8 @@ void BM_DetectionFlightRecords(benchmark::State& state) {
     auto records = Simulate(s);
     benchmark::DoNotOptimize(records);
   }
-  state.counters["sim_s_per_s"] = benchmark::Counter(
-      s.settings.duration_s, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["sim_s_per_s"] =
+      benchmark::Counter(s.settings.duration_s, benchmark::Counter::kIsIterationInvariantRate);
   state.counters["rk4_steps_per_s"] =
       benchmark::Counter(s.settings.duration_s / 0.1, benchmark::Counter::kIsIterationInvariantRate);
 }
@@ -49,8 +49,8 @@ void BM_FormatCsvOnly(benchmark::State& state) {
     auto csv = FormatCsv(records);
     benchmark::DoNotOptimize(csv);
   }
-  state.counters["rows_per_s"] = benchmark::Counter(static_cast<double>(records.size()),
-                                                    benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["rows_per_s"] =
+      benchmark::Counter(static_cast<double>(records.size()), benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_FormatCsvOnly)->Unit(benchmark::kMillisecond);
 

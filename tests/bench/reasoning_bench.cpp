@@ -38,8 +38,8 @@ ThesisProblem ShakenFlight() {
   };
   std::vector<std::vector<Level>> columns{*LevelsFromNumbers(column(&augur::plant::Record::pde), 3),
                                           *LevelsFromNumbers(column(&augur::plant::Record::ptr), 3)};
-  for (auto m : {&augur::plant::Record::lift_lbf, &augur::plant::Record::drag_lbf,
-                 &augur::plant::Record::flight_path_rad}) {
+  for (auto m :
+       {&augur::plant::Record::lift_lbf, &augur::plant::Record::drag_lbf, &augur::plant::Record::flight_path_rad}) {
     const auto values = column(m);
     columns.push_back(*Rekode(values, 3)->Recode(values));
   }
@@ -129,12 +129,13 @@ BENCHMARK(BM_LargeProblemTwoWorkers)
 void BM_ThesisShapeByRows(benchmark::State& state) {
   const auto problem = LargeProblem(static_cast<int>(state.range(0)));
   // The thesis's shape on synthetic data: 2 inputs and 3 outputs of the 10 variables.
-  auto model = *SourceModel::Create({{"u0", Role::kInput, 3}, {"u1", Role::kInput, 3},
-                                     {"y0", Role::kOutput, 3}, {"y1", Role::kOutput, 3},
+  auto model = *SourceModel::Create({{"u0", Role::kInput, 3},
+                                     {"u1", Role::kInput, 3},
+                                     {"y0", Role::kOutput, 3},
+                                     {"y1", Role::kOutput, 3},
                                      {"y2", Role::kOutput, 3}});
   std::vector<std::vector<Level>> columns;
-  for (int c : {0, 1, 7, 8, 9})
-    columns.emplace_back(problem.series.column(c).begin(), problem.series.column(c).end());
+  for (int c : {0, 1, 7, 8, 9}) columns.emplace_back(problem.series.column(c).begin(), problem.series.column(c).end());
   auto series = *QualitativeSeries::FromColumns({3, 3, 3, 3, 3}, std::move(columns));
   const auto candidates = *OmhisCandidates(model, 2);
   std::vector<MaskSearchResult> results;
@@ -145,7 +146,12 @@ void BM_ThesisShapeByRows(benchmark::State& state) {
   }
   ReportSearch(state, results);
 }
-BENCHMARK(BM_ThesisShapeByRows)->ArgName("rows")->Arg(1000)->Arg(2500)->Arg(10000)->Arg(40000)
+BENCHMARK(BM_ThesisShapeByRows)
+    ->ArgName("rows")
+    ->Arg(1000)
+    ->Arg(2500)
+    ->Arg(10000)
+    ->Arg(40000)
     ->Unit(benchmark::kMillisecond);
 
 void BM_LargeShapeByComplexity(benchmark::State& state) {
@@ -160,8 +166,7 @@ void BM_LargeShapeByComplexity(benchmark::State& state) {
   }
   ReportSearch(state, results);
 }
-BENCHMARK(BM_LargeShapeByComplexity)->ArgName("complexity")->DenseRange(2, 5)
-    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LargeShapeByComplexity)->ArgName("complexity")->DenseRange(2, 5)->Unit(benchmark::kMillisecond);
 
 // (c) Target ≤ 1 µs per step: forecast three outputs, compare, append the measured row.
 void BM_EnnustusStepThreeMasks(benchmark::State& state) {
@@ -169,10 +174,9 @@ void BM_EnnustusStepThreeMasks(benchmark::State& state) {
   const SourceModel& model = problem.model;
   // Thesis 4.4 optima m_l, m_d, m_γ.
   auto masks = [&] {
-    return std::vector<Mask>{
-        *Mask::FromCells(model, 3, {{0, 0}, {0, 4}, {1, 0}, {1, 1}}, {2, 2}),
-        *Mask::FromCells(model, 3, {{0, 0}, {1, 0}, {1, 1}, {1, 3}}, {2, 3}),
-        *Mask::FromCells(model, 3, {{1, 0}, {1, 4}}, {2, 4})};
+    return std::vector<Mask>{*Mask::FromCells(model, 3, {{0, 0}, {0, 4}, {1, 0}, {1, 1}}, {2, 2}),
+                             *Mask::FromCells(model, 3, {{0, 0}, {1, 0}, {1, 1}, {1, 3}}, {2, 3}),
+                             *Mask::FromCells(model, 3, {{1, 0}, {1, 4}}, {2, 4})};
   };
   const auto past = *problem.series.Slice(0, 1000);
   std::vector<std::vector<int>> rows;

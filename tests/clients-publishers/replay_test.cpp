@@ -26,7 +26,6 @@ namespace {
 
 constexpr auto kPatience = std::chrono::seconds(10);
 
-
 class ReplayTest : public TempDirTest {
  protected:
   void SetUp() override {
@@ -132,7 +131,8 @@ TEST_F(ReplayTest, ABadFileIsRefusedWholeWithExit2NamingItsLineAndColumn) {
       {"a time jump", Write("jump.csv", "t,L\n0,1\n1,1\n3602,1\n"), "--time-column t --map lift_lbf=L",
        "jump.csv:4: column 't': t = 3602 s is 3601 s after the previous sample, more than --max-time-jump-s 3600"},
       {"a time jump beyond a raised limit", Write("jump2.csv", "t,L\n0,1\n7201,1\n"),
-       "--time-column t --map lift_lbf=L --max-time-jump-s 7200", "jump2.csv:3: column 't': t = 7201 s is 7201 s after"},
+       "--time-column t --map lift_lbf=L --max-time-jump-s 7200",
+       "jump2.csv:3: column 't': t = 7201 s is 7201 s after"},
       {"not the plant's format", Write("other.csv", "t,L\n0,1\n"), "--time-column t",
        "other.csv (not the plant's format? give --map): the recording has no column 'pde'"},
       {"no time column", Write("notime.csv", "L\n1\n"), "--map lift_lbf=L",
@@ -144,9 +144,8 @@ TEST_F(ReplayTest, ABadFileIsRefusedWholeWithExit2NamingItsLineAndColumn) {
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.what);
-    const ToolRun run =
-        RunTool(AUGUR_REPLAY_BIN, c.file + " --aircraft-id 1 --wait-for-service 0 --domain " +
-                                      std::to_string(TestDomain()) + " " + c.flags);
+    const ToolRun run = RunTool(AUGUR_REPLAY_BIN, c.file + " --aircraft-id 1 --wait-for-service 0 --domain " +
+                                                      std::to_string(TestDomain()) + " " + c.flags);
     EXPECT_EQ(run.exit_code, 2) << run.output;
     EXPECT_NE(run.output.find("augur-replay: "), std::string::npos) << run.output;
     EXPECT_NE(run.output.find(c.message), std::string::npos) << run.output;
@@ -166,7 +165,9 @@ TEST_F(ReplayTest, ABadFileIsRefusedWholeWithExit2NamingItsLineAndColumn) {
 TEST_F(ReplayTest, TheControlCharactersOfARecordingAreShownInItsRefusalNotActedOn) {
   const std::string hostile_name = "L\x1b]0;pwned\x07";
   const std::vector<std::pair<std::string, std::string>> cases = {
-      {Write("field.csv", "t_s," + hostile_name + "\n0,\x1b[2J\xc2\x9b" "2J\xe2\x80\xae\n"),
+      {Write("field.csv", "t_s," + hostile_name +
+                              "\n0,\x1b[2J\xc2\x9b"
+                              "2J\xe2\x80\xae\n"),
        R"(field.csv:2: column 'L\x1b]0;pwned\x07': '\x1b[2J\u009b2J\u202e' is not a number)"},
       {Write("header.csv", "t_s," + hostile_name + "\n0,1\n"),
        R"(the recording has no column 'pde' (it has t_s, L\x1b]0;pwned\x07))"},

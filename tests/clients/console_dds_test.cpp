@@ -59,7 +59,8 @@ TEST_F(ConsoleDdsTest, AFollowingConsoleSeesTheFlightAndALateConsoleItsCurrentSt
   // A console that starts after the publisher finished: the late-joiner history.
   const ToolRun late = RunTool(AUGUR_CONSOLE_BIN, "--once --json --wait 3 --domain " + Domain(), /*with_stderr=*/false);
   ASSERT_EQ(late.exit_code, 0) << late.output;
-  EXPECT_EQ(late.output.rfind("{\"aircraft\": [{\"id\": 5, \"service_id\": 1, \"gone\": false, ", 0), 0u) << late.output;
+  EXPECT_EQ(late.output.rfind("{\"aircraft\": [{\"id\": 5, \"service_id\": 1, \"gone\": false, ", 0), 0u)
+      << late.output;
   EXPECT_NE(late.output.find("\"state\": \"nominal\""), std::string::npos) << late.output;
   EXPECT_NE(late.output.find("\"current_model\": \"B4\", \"samples_seen\": 1501"), std::string::npos) << late.output;
   EXPECT_NE(late.output.find("\"feed\": \"lost\""), std::string::npos) << "the publisher is gone: " << late.output;
@@ -99,7 +100,9 @@ TEST_F(ConsoleDdsTest, TextFromTheWireIsShownWithItsControlsVisibleAndActsOnNoTe
   status.state = augur_wire_MONITOR_NOMINAL;
   status.mode = augur_wire_MODE_AUGUR;
   status.feed = augur_wire_FEED_LIVE;
-  std::strcpy(status.current_model, "B4\x1b]0;pwned\x07\x1b[2J\xc2\x9b" "2J\xe2\x80\xae");
+  std::strcpy(status.current_model,
+              "B4\x1b]0;pwned\x07\x1b[2J\xc2\x9b"
+              "2J\xe2\x80\xae");
   ASSERT_EQ(dds_write(writer, &status), 0);
 
   // The writer stays while the consoles run: they get the sample as late joiners.
@@ -146,7 +149,7 @@ TEST_F(ConsoleDdsTest, BadFlagsAndAMissingTerminalExitTwoSayingWhatToDo) {
   EXPECT_EQ(no_terminal.exit_code, 2);
   EXPECT_NE(no_terminal.output.find("use --follow"), std::string::npos) << no_terminal.output;
   for (const char* bad : {"--domain 233", "--domain x", "--json", "--once --follow", "--wait -1 --once",
-                                 "--aircraft 1.5 --once", "--frobnicate", "--wait 2", "extra"}) {
+                          "--aircraft 1.5 --once", "--frobnicate", "--wait 2", "extra"}) {
     const ToolRun run = RunTool(AUGUR_CONSOLE_BIN, bad);
     EXPECT_EQ(run.exit_code, 2) << bad << ": " << run.output;
     EXPECT_EQ(run.output.rfind("augur-console: ", 0), 0u) << bad << ": " << run.output;

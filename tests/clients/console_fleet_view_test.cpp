@@ -25,7 +25,7 @@ TEST(ConsoleFleetView, SortsRaisedThenUnrecognisedThenRecognisedThenNotLiveThenB
   const auto live = [&](AircraftId id) {
     (void)fleet.Observe(Status(id, MonitorState::kNominal, FeedState::kLive, "B4"), kArrival);
   };
-  live(1);                                                                                // nominal, live
+  live(1);                                                                                    // nominal, live
   (void)fleet.Observe(Status(2, MonitorState::kNominal, FeedState::kStale, "B4"), kArrival);  // stale
   live(3);
   (void)fleet.Observe(WithState(RaisedAlarm(3), AlarmState::kRecognised), kArrival);
@@ -93,12 +93,12 @@ TEST(ConsoleFleetView, TheAlarmListAndTheLogKeepOnlyTheirNewest) {
 }
 
 TEST(ConsoleFleetView, ATraceKeepsTheLastSixtyPointsOnePerSpacingOfSampleTime) {
-  FleetView fleet;  // 60 points, 6 s apart
+  FleetView fleet;                                                                   // 60 points, 6 s apart
   for (int t = 0; t < 600; ++t) fleet.Observe(Telemetry(1, t, 497000 + t, 500, 0));  // a 1 Hz feed
   const Trace* trace = fleet.TraceOf(1);
   ASSERT_NE(trace, nullptr);
   ASSERT_EQ(trace->times_s.size(), 60u);
-  EXPECT_EQ(trace->times_s.Newest(), 594);   // 0, 6, ..., 594 were kept: the last 60
+  EXPECT_EQ(trace->times_s.Newest(), 594);  // 0, 6, ..., 594 were kept: the last 60
   EXPECT_EQ(trace->times_s[0], 594 - 59 * 6);
   EXPECT_EQ(trace->channels[static_cast<std::size_t>(Channel::lift_lbf)].Newest(), 497594);
   // A time that goes back is a new flight: the trace starts again.

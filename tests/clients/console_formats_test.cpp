@@ -46,8 +46,9 @@ TEST(ConsoleFollow, HypothesesLinesRankEveryModelWithItsScoreAndVerdict) {
 }
 
 TEST(ConsoleFollow, StatusAndServiceLines) {
-  EXPECT_EQ(StatusEvent(Status(5, MonitorState::kNominal, FeedState::kLive, "B4"), nullptr, false, kReceivedWall).fields,
-            "aircraft=5 service=1 state=nominal since_s=1200 feed=live model=B4 samples=6500");
+  EXPECT_EQ(
+      StatusEvent(Status(5, MonitorState::kNominal, FeedState::kLive, "B4"), nullptr, false, kReceivedWall).fields,
+      "aircraft=5 service=1 state=nominal since_s=1200 feed=live model=B4 samples=6500");
   EXPECT_EQ(ServiceUpEvent(Health(), false, kReceivedWall).fields,
             "id=1 up pid=4242 version=\"augur 0.1.0\" library=3 models=5 aircraft=3");
 }
@@ -62,7 +63,10 @@ TEST(ConsoleFollow, AValueIsBareOrQuotedWithItsQuotesAndBackslashesEscaped) {
 
 TEST(ConsoleFollow, ControlsInAValueAreShownAndCannotBeTakenForTheTextTheyLookLike) {
   EXPECT_EQ(FollowValue("B4\x1b]0;pwned\x07"), "\"B4\\x1b]0;pwned\\x07\"") << "OSC: the window title";
-  EXPECT_EQ(FollowValue("\xc2\x9b" "2J\xe2\x80\xae"), "\"\\u009b2J\\u202e\"") << "C1 CSI, RIGHT-TO-LEFT OVERRIDE";
+  EXPECT_EQ(FollowValue("\xc2\x9b"
+                        "2J\xe2\x80\xae"),
+            "\"\\u009b2J\\u202e\"")
+      << "C1 CSI, RIGHT-TO-LEFT OVERRIDE";
   EXPECT_EQ(FollowValue("a\\x1b"), "\"a\\\\x1b\"") << "a backslash the value holds is doubled";
   EXPECT_EQ(FollowValue("Réduire"), "\"Réduire\"");
 }

@@ -121,7 +121,8 @@ TEST(ConsoleRender, AnAircraftWhoseServiceIsGoneIsShownGoneAndTheServiceLineSays
   const MemoryScreen screen = Draw(fleet, Showing(View::kFleet), 100, 12);
   EXPECT_EQ(screen.Line(1), "service 1 GONE since 00:00:00Z | pid 4242 | was monitoring 3 aircraft, library v3");
   EXPECT_EQ(screen.AttributeAt(1, 0), Attribute::kWarning);
-  EXPECT_EQ(screen.Line(5), "       2  nominal      GONE       B4         -                    -                          1");
+  EXPECT_EQ(screen.Line(5),
+            "       2  nominal      GONE       B4         -                    -                          1");
 }
 
 TEST(ConsoleRender, AServiceWhoseIngestStalledSaysSoOnItsLineAndInTheDetailOfItsAircraft) {
@@ -134,7 +135,8 @@ TEST(ConsoleRender, AServiceWhoseIngestStalledSaysSoOnItsLineAndInTheDetailOfIts
             "augur 0.1.0 | pid 4242");
   EXPECT_EQ(screen.AttributeAt(1, 22), Attribute::kAlarm);
   const MemoryScreen detail = Draw(fleet, Showing(View::kDetail, 3), 120, 12);
-  EXPECT_EQ(detail.Line(2), "service 1 INGEST STALLED 1m05s: this aircraft's status is not current and its samples wait");
+  EXPECT_EQ(detail.Line(2),
+            "service 1 INGEST STALLED 1m05s: this aircraft's status is not current and its samples wait");
   EXPECT_EQ(detail.AttributeAt(2, 0), Attribute::kAlarm);
   EXPECT_EQ(detail.Line(3), "samples 6500 | last sample at 6500 s | gaps 0 | rejected: none");
 }
@@ -184,7 +186,8 @@ TEST(ConsoleRender, AlarmListAndEventLogAreNewestFirst) {
   const FleetView fleet = FleetOfThree();
   const MemoryScreen alarms = Draw(fleet, Showing(View::kAlarms), 100, 12);
   EXPECT_EQ(alarms.Line(1), "TIME       AIRCRAFT  ALARM");
-  EXPECT_EQ(alarms.Line(2), "00:00:00Z         3  RECOGNISED as B747 (confidence 0.97) at 6946 s; raised at 6012 s under B4");
+  EXPECT_EQ(alarms.Line(2),
+            "00:00:00Z         3  RECOGNISED as B747 (confidence 0.97) at 6946 s; raised at 6012 s under B4");
   EXPECT_EQ(alarms.Line(3), "00:00:00Z         1  ALARM raised at 6012 s under B4 (surprise 23.1 bits)");
   EXPECT_EQ(alarms.Line(4), "");
   EXPECT_EQ(alarms.AttributeAt(2, 0), Attribute::kSelected);

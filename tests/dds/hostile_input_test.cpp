@@ -150,8 +150,8 @@ TEST_F(HostileInputTest, AFloodOfFakeAircraftIdsDoesNotKeepARealNewAircraftOut) 
     Write(TelemetryAt(7, k * 0.1));
     std::this_thread::sleep_for(milliseconds(100));
   }
-  const auto seven = observer_->Status([](const SeenStatus& s) { return s.aircraft == 7 && s.samples_seen >= 9; },
-                                       seconds(10));
+  const auto seven =
+      observer_->Status([](const SeenStatus& s) { return s.aircraft == 7 && s.samples_seen >= 9; }, seconds(10));
   ASSERT_TRUE(seven) << service_->Output();
   EXPECT_LT(Clock::now() - first_sent, seconds(3));
   const auto health = observer_->Health(

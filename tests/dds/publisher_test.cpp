@@ -185,7 +185,8 @@ TEST_F(PublisherTest, FlightArrivesCompleteInOrderWithTheSimulatedValues) {
 TEST_F(PublisherTest, PublisherWaitsForItsFirstReaderBeforeTheFirstSample) {
   // Watch the publisher's writer appear in the discovery data, and only then create the
   // reader: had the publisher not waited, t = 0 would be gone (VOLATILE).
-  const dds_entity_t publications = dds_create_reader(participant_, DDS_BUILTIN_TOPIC_DCPSPUBLICATION, nullptr, nullptr);
+  const dds_entity_t publications =
+      dds_create_reader(participant_, DDS_BUILTIN_TOPIC_DCPSPUBLICATION, nullptr, nullptr);
   ASSERT_GT(publications, 0) << dds_strretcode(publications);
   ChildProcess publisher = Publish(Split("--tmx 30 --cint 1"));
   bool writer_seen = false;

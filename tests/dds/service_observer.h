@@ -41,7 +41,7 @@ struct SeenStatus {
   std::string current_model;
   std::int64_t samples_seen, gaps;
   std::map<augur_wire_RejectCause, std::int64_t> rejected;
-  bool alive;  // false: the instance lost its writer (the sample carries only the key)
+  bool alive;          // false: the instance lost its writer (the sample carries only the key)
   dds_time_t written;  // the service's source timestamp: when it wrote the sample
 };
 struct SeenHealth {
@@ -55,18 +55,21 @@ inline SeenAlarm Copy(const augur_wire_Alarm& a) {
   return {a.aircraft_id, a.state, a.raised_s, a.watching_model, a.recognised_model, a.outputs._length};
 }
 inline SeenHypotheses Copy(const augur_wire_Hypotheses& h) {
-  return {h.aircraft_id, h.consultation, h.recognised, h.complete, h.recognised_model,
-          h.ranked._length > 0 ? h.ranked._buffer[0].model : "", h.models_consulted};
+  return {h.aircraft_id,     h.consultation,     h.recognised,
+          h.complete,        h.recognised_model, h.ranked._length > 0 ? h.ranked._buffer[0].model : "",
+          h.models_consulted};
 }
 inline SeenStatus Copy(const augur_wire_MonitorStatus& s) {
   SeenStatus seen{s.aircraft_id, s.service_id, s.state, s.feed, s.current_model, s.samples_seen, s.gaps, {}, true, 0};
-  for (std::uint32_t i = 0; i < s.rejected._length; ++i) seen.rejected[s.rejected._buffer[i].cause] = s.rejected._buffer[i].samples;
+  for (std::uint32_t i = 0; i < s.rejected._length; ++i)
+    seen.rejected[s.rejected._buffer[i].cause] = s.rejected._buffer[i].samples;
   return seen;
 }
 inline SeenHealth Copy(const augur_wire_ServiceHealth& h) {
-  return {h.service_id, h.process_id, h.aircraft_monitored, h.library_models_enabled, h.library_snapshot_version,
-          h.samples_rejected, h.errors, h.new_aircraft_refused, h.last_refused_aircraft_id, h.ingest_samples_per_s,
-          h.ingest_turn_age_s};
+  return {
+      h.service_id,       h.process_id, h.aircraft_monitored,   h.library_models_enabled,   h.library_snapshot_version,
+      h.samples_rejected, h.errors,     h.new_aircraft_refused, h.last_refused_aircraft_id, h.ingest_samples_per_s,
+      h.ingest_turn_age_s};
 }
 
 class ServiceObserver {
@@ -134,8 +137,9 @@ class ServiceObserver {
   template <typename Wire, typename Seen>
   // `with_gone`: an instance that lost its writer is seen too, as its key with `alive`
   // false (only SeenStatus has it); otherwise such samples are passed over.
-  std::optional<Seen> Await(dds_entity_t reader, std::vector<Seen>& history, const std::function<bool(const Seen&)>& wanted,
-                            std::chrono::seconds patience, bool with_gone = false) {
+  std::optional<Seen> Await(dds_entity_t reader, std::vector<Seen>& history,
+                            const std::function<bool(const Seen&)>& wanted, std::chrono::seconds patience,
+                            bool with_gone = false) {
     const dds_entity_t waitset = dds_create_waitset(participant_);
     const dds_entity_t condition = dds_create_readcondition(reader, DDS_ANY_STATE);
     dds_waitset_attach(waitset, condition, 0);

@@ -50,7 +50,7 @@ TEST_F(ServiceTest, AccidentFlightRaisesTheAlarmAndRanksB747FirstAndLateConsoles
   EXPECT_EQ(alarm->watching_model, "B4");
   EXPECT_GE(alarm->raised_s, kAccident_s);
   EXPECT_LE(alarm->raised_s, kAccident_s + 3 * kB4Interval_s);  // within 3 of B4's samples
-  EXPECT_GT(alarm->outputs, 0u);                                   // with the evidence per output
+  EXPECT_GT(alarm->outputs, 0u);                                // with the evidence per output
 
   const auto decided = console.Hypotheses([](const SeenHypotheses& h) { return h.recognised; }, seconds(60));
   ASSERT_TRUE(decided) << service.Output();
@@ -94,11 +94,12 @@ TEST_F(ServiceTest, AKilledPublisherIsLostWithinTheDeadlineKeepingItsStateAndFor
   const auto killed = std::chrono::steady_clock::now();
   // Its liveliness lease (5 s) expires before the configured 10 s deadline
   // (stale_after_s): the feed is LOST, the stale feed that has no writer at all.
-  const auto lost = console.Status([](const SeenStatus& s) { return s.aircraft == 7 && s.feed == augur_wire_FEED_LOST; },
-                                   seconds(20));
+  const auto lost = console.Status(
+      [](const SeenStatus& s) { return s.aircraft == 7 && s.feed == augur_wire_FEED_LOST; }, seconds(20));
   ASSERT_TRUE(lost) << service.Output();
   EXPECT_LT(std::chrono::steady_clock::now() - killed, seconds(10)) << "not within the deadline";
-  EXPECT_EQ(lost->state, augur_wire_MONITOR_NOMINAL) << "a dead feed is not a finished flight: the monitor's state stays";
+  EXPECT_EQ(lost->state, augur_wire_MONITOR_NOMINAL)
+      << "a dead feed is not a finished flight: the monitor's state stays";
   EXPECT_EQ(lost->current_model, "B4");
   EXPECT_NE(service.Output().find("aircraft 7: feed LOST"), std::string::npos) << service.Output();
   // 12 s after its last sample the aircraft is forgotten: its status instance is
@@ -145,13 +146,13 @@ TEST_F(BadInputTest, EachKindOfBadInputIsCountedAndTheOtherAircraftIsUnaffected)
   augur_wire_Telemetry nan = Sample(2, 20);
   nan.lift_lbf = std::numeric_limits<double>::quiet_NaN();
   write(nan);
-  write(Sample(2, 10));   // backwards
+  write(Sample(2, 10));  // backwards
   write(Sample(2, 21));
-  write(Sample(2, 21));   // repeats
+  write(Sample(2, 21));  // repeats
   augur_wire_Telemetry level = Sample(2, 22);
   level.pde = 2.5;
   write(level);
-  write(Sample(2, 61));   // 40 s after the last: a gap longer than 6 s
+  write(Sample(2, 61));  // 40 s after the last: a gap longer than 6 s
   sent_bad = 6;
   ASSERT_TRUE(settled(2, 26));
   sleep(1);  // the bucket refills: 30 tokens
@@ -172,8 +173,8 @@ TEST_F(BadInputTest, EachKindOfBadInputIsCountedAndTheOtherAircraftIsUnaffected)
   (void)sent_bad;
 
   // Aircraft 1 saw none of it.
-  const auto one = console.Status([&](const SeenStatus& s) { return s.aircraft == 1 && s.samples_seen == sent_good; },
-                                  seconds(5));
+  const auto one =
+      console.Status([&](const SeenStatus& s) { return s.aircraft == 1 && s.samples_seen == sent_good; }, seconds(5));
   ASSERT_TRUE(one);
   EXPECT_TRUE(one->rejected.empty());
   EXPECT_EQ(one->gaps, 0);
@@ -207,16 +208,17 @@ TEST_F(BadInputTest, AFeedThatFallsSilentWithItsPublisherAliveIsStaleAfterTheDea
   }
   ASSERT_TRUE(console.Status([](const SeenStatus& s) { return s.aircraft == 9 && s.samples_seen == 5; }, seconds(5)));
   const auto silent_since = std::chrono::steady_clock::now();
-  const auto stale = console.Status([](const SeenStatus& s) { return s.aircraft == 9 && s.feed == augur_wire_FEED_STALE; },
-                                    seconds(20));
+  const auto stale = console.Status(
+      [](const SeenStatus& s) { return s.aircraft == 9 && s.feed == augur_wire_FEED_STALE; }, seconds(20));
   ASSERT_TRUE(stale) << service.Output();
   EXPECT_GE(std::chrono::steady_clock::now() - silent_since, std::chrono::seconds(9))
       << "stale only once the 10 s deadline passed";
   EXPECT_EQ(stale->samples_seen, 5);
   const auto t = Sample(9, 5);
   ASSERT_EQ(dds_write(writer, &t), 0);
-  ASSERT_TRUE(console.Status([](const SeenStatus& s) { return s.aircraft == 9 && s.feed == augur_wire_FEED_LIVE && s.samples_seen == 6; },
-                             seconds(5)));
+  ASSERT_TRUE(console.Status(
+      [](const SeenStatus& s) { return s.aircraft == 9 && s.feed == augur_wire_FEED_LIVE && s.samples_seen == 6; },
+      seconds(5)));
 }
 
 TEST_F(ServiceTest, ARestartedServiceResumesMonitoringTheFlight) {
@@ -224,8 +226,8 @@ TEST_F(ServiceTest, ARestartedServiceResumesMonitoringTheFlight) {
   std::optional<ChildProcess> first(Service({}, "first.log"));
   AwaitUp(console, *first);
   ChildProcess publisher = Publisher(3, {"--tmx", "100000", "--speed", "300"});
-  ASSERT_TRUE(console.Status([](const SeenStatus& s) { return s.aircraft == 3 && s.state == augur_wire_MONITOR_NOMINAL; },
-                             seconds(30)))
+  ASSERT_TRUE(console.Status(
+      [](const SeenStatus& s) { return s.aircraft == 3 && s.state == augur_wire_MONITOR_NOMINAL; }, seconds(30)))
       << first->Output();
   ASSERT_TRUE(first->Signal(SIGTERM));
   ASSERT_EQ(first->Wait(std::chrono::seconds(15)), 0) << first->Output();
@@ -234,8 +236,8 @@ TEST_F(ServiceTest, ARestartedServiceResumesMonitoringTheFlight) {
   AwaitUp(console, second);
   // The new instance starts the aircraft afresh (its count restarts), warms up on the
   // live feed and forecasts again.
-  ASSERT_TRUE(console.Status([](const SeenStatus& s) { return s.aircraft == 3 && s.state == augur_wire_MONITOR_WARMING_UP; },
-                             seconds(20)))
+  ASSERT_TRUE(console.Status(
+      [](const SeenStatus& s) { return s.aircraft == 3 && s.state == augur_wire_MONITOR_WARMING_UP; }, seconds(20)))
       << second.Output();
   const auto resumed = console.Status(
       [](const SeenStatus& s) { return s.aircraft == 3 && s.state == augur_wire_MONITOR_NOMINAL; }, seconds(30));
@@ -258,8 +260,8 @@ TEST_F(BadInputTest, TwoInstancesOnTwoPartitionsSplitTheFleetWithoutOverlap) {
     dds_delete_qos(qos);
     dds_qos_t* telemetry = augur_wire_telemetry_qos();
     dds_qset_history(telemetry, DDS_HISTORY_KEEP_ALL, 0);
-    const dds_entity_t topic =
-        dds_create_topic(console.participant(), &augur_wire_Telemetry_desc, AUGUR_WIRE_TELEMETRY_TOPIC, telemetry, nullptr);
+    const dds_entity_t topic = dds_create_topic(console.participant(), &augur_wire_Telemetry_desc,
+                                                AUGUR_WIRE_TELEMETRY_TOPIC, telemetry, nullptr);
     const dds_entity_t writer = dds_create_writer(publisher, topic, telemetry, nullptr);
     dds_delete_qos(telemetry);
     return writer;
@@ -323,15 +325,16 @@ TEST_F(ServiceTest, StartUpErrorsSayWhatAndExitWithTheDocumentedCodes) {
   const ToolRun missing = RunTool(AUGUR_SERVICE_BIN, "--library " + Path("none.db") + " --domain " + Domain());
   EXPECT_EQ(missing.exit_code, 3);
   EXPECT_NE(missing.output.find("none.db"), std::string::npos) << missing.output;
-  const ToolRun no_model = RunTool(AUGUR_SERVICE_BIN, "--library " + Library() + " --initial-model B9 --domain " + Domain());
+  const ToolRun no_model =
+      RunTool(AUGUR_SERVICE_BIN, "--library " + Library() + " --initial-model B9 --domain " + Domain());
   EXPECT_EQ(no_model.exit_code, 3);
   EXPECT_NE(no_model.output.find("initial_model B9 is not an enabled model"), std::string::npos) << no_model.output;
   {
     std::ofstream file(Path("augur.conf"));
     file << "library: \"" << Library() << "\"\nservice_id: 7\nstale_after_s: 30\n";
   }
-  const ToolRun check =
-      RunTool("AUGUR_SERVICE_ID=8 " + std::string(AUGUR_SERVICE_BIN), "--config " + Path("augur.conf") + " --check-config");
+  const ToolRun check = RunTool("AUGUR_SERVICE_ID=8 " + std::string(AUGUR_SERVICE_BIN),
+                                "--config " + Path("augur.conf") + " --check-config");
   EXPECT_EQ(check.exit_code, 0) << check.output;
   EXPECT_NE(check.output.find("service_id: 8"), std::string::npos) << "the environment overrides the file";
   EXPECT_NE(check.output.find("stale_after_s: 30"), std::string::npos) << check.output;

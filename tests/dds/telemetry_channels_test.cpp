@@ -4,6 +4,8 @@
 // from the generated serializer's instructions (augur_wire_Telemetry_desc.m_ops): the
 // type holds the aircraft's key and then exactly the listed channels, doubles, at the
 // places of the table's members and in its order.
+#include "augur/telemetry_channels.h"
+
 #include <dds/dds.h>
 #include <dds/ddsc/dds_opcodes.h>
 #include <gtest/gtest.h>
@@ -13,7 +15,6 @@
 #include <vector>
 
 #include "augur.h"
-#include "augur/telemetry_channels.h"
 #include "augur/wire_columns.h"
 
 namespace augur::wire {
@@ -71,7 +72,8 @@ TEST(TelemetryChannels, TheGeneratedTypeIsTheKeyThenTheListedChannelsInTheirOrde
 TEST(TelemetryChannels, TheGeneratedTypeHoldsNothingBeyondThem) {
   EXPECT_EQ(augur_wire_Telemetry_desc.m_size, sizeof(augur_wire_Telemetry));
   EXPECT_EQ(augur_wire_Telemetry_desc.m_nkeys, 1u);
-  EXPECT_EQ(sizeof(augur_wire_Telemetry), offsetof(augur_wire_Telemetry, time_s) + kTelemetryChannels.size() * sizeof(double))
+  EXPECT_EQ(sizeof(augur_wire_Telemetry),
+            offsetof(augur_wire_Telemetry, time_s) + kTelemetryChannels.size() * sizeof(double))
       << "the key, its padding, then the 16 doubles";
 }
 

@@ -24,7 +24,8 @@ inline dds_entity_t ThirdPartyWriter(dds_entity_t participant) {
   dds_qos_t* qos = augur_wire_telemetry_qos();
   dds_qset_history(qos, DDS_HISTORY_KEEP_ALL, 0);
   dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, DDS_SECS(10));
-  const dds_entity_t topic = dds_create_topic(participant, &augur_wire_Telemetry_desc, AUGUR_WIRE_TELEMETRY_TOPIC, qos, nullptr);
+  const dds_entity_t topic =
+      dds_create_topic(participant, &augur_wire_Telemetry_desc, AUGUR_WIRE_TELEMETRY_TOPIC, qos, nullptr);
   const dds_entity_t writer = dds_create_writer(participant, topic, qos, nullptr);
   dds_delete_qos(qos);
   EXPECT_GT(writer, 0) << dds_strretcode(writer);

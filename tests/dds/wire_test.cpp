@@ -311,8 +311,10 @@ struct Consultation {
   augur_wire_Hypothesis ranked[2]{};
   augur_wire_Hypotheses hypotheses{};
   explicit Consultation(std::int32_t number) {
-    Copy(b747_reasons[0], "score 0.31 bits/row over 120 rows: surprise +0.21 over its normal flight, level divergence 0.005");
-    Copy(b5_reasons[0], "score 4.12 bits/row over 64 rows: surprise +1.02 over its normal flight, level divergence 0.155");
+    Copy(b747_reasons[0],
+         "score 0.31 bits/row over 120 rows: surprise +0.21 over its normal flight, level divergence 0.005");
+    Copy(b5_reasons[0],
+         "score 4.12 bits/row over 64 rows: surprise +1.02 over its normal flight, level divergence 0.155");
     Copy(b5_reasons[1], "above the acceptance of 1.50 bits/row");
     augur_wire_Hypothesis& b747 = ranked[0];
     Copy(b747.model, "B747");

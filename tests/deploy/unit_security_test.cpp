@@ -26,8 +26,8 @@ TEST(ServiceUnit, SystemdAnalyzeRatesItsExposureAtMostTwoAndAHalf) {
 
 TEST(ServiceUnit, RunsUnderTheWatchdogAsItsOwnUserWithinAMemoryLimit) {
   const std::string unit = ReadFile(AUGUR_SERVICE_UNIT);
-  for (const char* line : {"\nType=notify\n", "\nWatchdogSec=15s\n", "\nRestart=on-failure\n", "\nMemoryMax=",
-                           "\nUser=augur\n", "\nStateDirectory=augur\n", "\nNoNewPrivileges=yes\n",
+  for (const char* line : {"\nType=notify\n", "\nWatchdogSec=15s\n", "\nRestart=on-failure\n",
+                           "\nMemoryMax=", "\nUser=augur\n", "\nStateDirectory=augur\n", "\nNoNewPrivileges=yes\n",
                            "\nCapabilityBoundingSet=\n", "\nProtectSystem=strict\n"})
     EXPECT_NE(unit.find(line), std::string::npos) << line;
 }

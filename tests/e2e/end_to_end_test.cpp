@@ -41,8 +41,8 @@ class EndToEndTest : public AugurSystemTest, public ::testing::WithParamInterfac
     ChildProcess console = Console({"--follow"});
     ChildProcess publisher = publish();
     EXPECT_EQ(publisher.Wait(std::chrono::seconds(120)), 0) << publisher.Output();
-    EXPECT_TRUE(observer.Status([](const SeenStatus& s) { return s.aircraft == 1 && s.samples_seen == 8001; },
-                                seconds(20)))
+    EXPECT_TRUE(
+        observer.Status([](const SeenStatus& s) { return s.aircraft == 1 && s.samples_seen == 8001; }, seconds(20)))
         << "last status: " << (observer.statuses.empty() ? -1 : observer.statuses.back().samples_seen) << "\n"
         << service.Output();
     EXPECT_TRUE(AwaitOutput(console, last, seconds(10))) << console.Output();
@@ -90,15 +90,18 @@ TEST_F(EndToEndTest, TheControlFlightRaisesNoAlarm) {
 }
 
 TEST_F(EndToEndTest, AReplayedRecordingOfTheB747AccidentIsRecognisedToo) {
-  const ToolRun recorded = RunTool(AUGUR_PLANT_BIN, "simulate --inpt 4 --cint 1 --seed 555 --broken B747 --tbreak 6000 "
-                                                    "--tmx 8000 --output " + Path("b747.csv"));
+  const ToolRun recorded = RunTool(AUGUR_PLANT_BIN,
+                                   "simulate --inpt 4 --cint 1 --seed 555 --broken B747 --tbreak 6000 "
+                                   "--tmx 8000 --output " +
+                                       Path("b747.csv"));
   ASSERT_EQ(recorded.exit_code, 0) << recorded.output;
-  ExpectRecognised(Fly([&] {
-                     return ChildProcess(AUGUR_REPLAY_BIN,
-                                         {Path("b747.csv"), "--aircraft-id", "1", "--domain", Domain(),
-                                          "--wait-for-service", "20", "--linger", "2"},
-                                         {}, Path("replay.log"));
-                   },
+  ExpectRecognised(Fly(
+                       [&] {
+                         return ChildProcess(AUGUR_REPLAY_BIN,
+                                             {Path("b747.csv"), "--aircraft-id", "1", "--domain", Domain(),
+                                              "--wait-for-service", "20", "--linger", "2"},
+                                             {}, Path("replay.log"));
+                       },
                        kRecognisedLine),
                    "B747");
 }

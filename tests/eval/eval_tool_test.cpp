@@ -30,8 +30,10 @@ TEST_F(EvalReport, RecognizeOverSeveralConditionsWritesTheConfusionAndItsReport)
   const auto run = Eval("recognize --true B747,FLAPJAM --seeds 1-2 --json --report " + Path("report"), false);
   ASSERT_EQ(run.exit_code, 0) << run.output;
   // FLAPJAM is outside the library: "unrecognised" is its right decision.
-  for (const char* key : {"\"confusion\": {\"B747\": {", "\"FLAPJAM\": {\"B4\": 0, \"B747\": 0, \"B5\": 0, \"B13\": 0, \"B14\": 0, \"unrecognised\": 2}",
-                          "\"accuracy\": {\"B747\": 1, \"FLAPJAM\": 1}", "\"time_to_recognition_s\": {\"B747\": {\"median\": "})
+  for (const char* key :
+       {"\"confusion\": {\"B747\": {",
+        "\"FLAPJAM\": {\"B4\": 0, \"B747\": 0, \"B5\": 0, \"B13\": 0, \"B14\": 0, \"unrecognised\": 2}",
+        "\"accuracy\": {\"B747\": 1, \"FLAPJAM\": 1}", "\"time_to_recognition_s\": {\"B747\": {\"median\": "})
     EXPECT_NE(run.output.find(key), std::string::npos) << key << " in " << run.output;
   const std::string markdown = augur::testing::ReadFile(Path("report/report.md"));
   EXPECT_NE(markdown.find("| FLAPJAM | 0 | 0 | 0 | 0 | 0 | 2 | 2 |"), std::string::npos) << markdown;
@@ -40,11 +42,11 @@ TEST_F(EvalReport, RecognizeOverSeveralConditionsWritesTheConfusionAndItsReport)
 }
 
 TEST(EvalTool, BadInputExitsTwo) {
-  for (const char* args : {"", "fly", "detect", "detect --true B999", "detect --true B747 --seeds 5-1",
-                           "recognize --true normal",
-                           "detect --true B747 --set-broken CLAX=1", "detect --true B747 --threads 0",
-                           "detect --true B747,B5", "detect --true B747 --compare", "recognize --true B747,",
-                           "recognize --true B747 --tune min_rows=2.5", "recognize --true B747 --tune nothing=1"}) {
+  for (const char* args :
+       {"", "fly", "detect", "detect --true B999", "detect --true B747 --seeds 5-1", "recognize --true normal",
+        "detect --true B747 --set-broken CLAX=1", "detect --true B747 --threads 0", "detect --true B747,B5",
+        "detect --true B747 --compare", "recognize --true B747,", "recognize --true B747 --tune min_rows=2.5",
+        "recognize --true B747 --tune nothing=1"}) {
     const auto run = Eval(args);
     EXPECT_EQ(run.exit_code, 2) << args << ": " << run.output;
   }

@@ -37,8 +37,8 @@ class LibraryImportFuzz : public augur::testing::TempDirTest {
 // Whether a refusal says what it refuses: the input's own name (a parse error), or the
 // model, rule or format version an import found wrong.
 bool NamesWhatIsWrong(const std::string& message, const std::string& origin) {
-  for (const std::string& what : {origin + ":", std::string("model '"), std::string("rule '"),
-                                  std::string("format version")})
+  for (const std::string& what :
+       {origin + ":", std::string("model '"), std::string("rule '"), std::string("format version")})
     if (message.find(what) != std::string::npos) return true;
   return false;
 }
@@ -51,27 +51,29 @@ TEST_F(LibraryImportFuzz, EveryInputIsImportedAndSoundOrRefusedNamingWhatIsWrong
   const std::string before = Content(*library);
   int imported = 0, refused = 0;
 
-  const auto outcome = augur::testing::SeededFuzz({.name = "library-import", .seed = 20260101, .max_inputs = 3000,
-                                                   .max_seconds = 3})
-                           .Run(augur::testing::LoadCorpus(AUGUR_FUZZ_CORPUS "/library_import"),
-                                [&](const augur::testing::FuzzInput& input) -> std::optional<std::string> {
-    auto file = ParseLibraryFile(input.bytes, FormatForPath(input.name), input.name);
-    const Status status = file.ok() ? library->Import(*file, ImportMode::kReplace) : file.status();
-    if (!status.ok()) {
-      ++refused;
-      if (!NamesWhatIsWrong(status.message(), input.name)) return "refused without naming what: " + status.message();
-      if (Content(*library) != before) return "a refused import changed the library: " + status.message();
-      return std::nullopt;
-    }
-    ++imported;
-    auto report = library->Verify();
-    if (!report.ok()) return "imported, then verify failed: " + report.status().message();
-    if (!report->problems.empty()) return "imported, then verify found: " + report->problems.front();
-    library.reset();  // the baseline again for the next input
-    std::filesystem::copy_file(Path("baseline.db"), path, std::filesystem::copy_options::overwrite_existing);
-    library = std::make_unique<Library>(std::move(Library::Open(path, false)).value());
-    return std::nullopt;
-  });
+  const auto outcome =
+      augur::testing::SeededFuzz({.name = "library-import", .seed = 20260101, .max_inputs = 3000, .max_seconds = 3})
+          .Run(augur::testing::LoadCorpus(AUGUR_FUZZ_CORPUS "/library_import"),
+               [&](const augur::testing::FuzzInput& input) -> std::optional<std::string> {
+                 auto file = ParseLibraryFile(input.bytes, FormatForPath(input.name), input.name);
+                 const Status status = file.ok() ? library->Import(*file, ImportMode::kReplace) : file.status();
+                 if (!status.ok()) {
+                   ++refused;
+                   if (!NamesWhatIsWrong(status.message(), input.name))
+                     return "refused without naming what: " + status.message();
+                   if (Content(*library) != before) return "a refused import changed the library: " + status.message();
+                   return std::nullopt;
+                 }
+                 ++imported;
+                 auto report = library->Verify();
+                 if (!report.ok()) return "imported, then verify failed: " + report.status().message();
+                 if (!report->problems.empty()) return "imported, then verify found: " + report->problems.front();
+                 library.reset();  // the baseline again for the next input
+                 std::filesystem::copy_file(Path("baseline.db"), path,
+                                            std::filesystem::copy_options::overwrite_existing);
+                 library = std::make_unique<Library>(std::move(Library::Open(path, false)).value());
+                 return std::nullopt;
+               });
   EXPECT_FALSE(outcome.failure) << *outcome.failure;
   if (!augur::testing::OneFuzzInput()) {
     EXPECT_GE(imported, 3) << "the corpus's valid files";

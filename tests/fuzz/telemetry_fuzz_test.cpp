@@ -77,45 +77,48 @@ TEST(TelemetryFuzz, EverySampleIsAcceptedOrRefusedOnceTheMonitorNeverFailsAndAnI
       augur::testing::SeededFuzz({.name = "telemetry", .seed = 20261219, .max_inputs = 2000, .max_seconds = 3})
           .Run(augur::testing::LoadCorpus(AUGUR_FUZZ_CORPUS "/telemetry"),
                [&](const augur::testing::FuzzInput& input) -> std::optional<std::string> {
-    Fleet fleet(library, FastDecisions());
-    MonotonicTime now{};
-    std::size_t flown = 0;  // of the innocent's samples
-    const auto ingest = [&](const TelemetrySample& sample) -> std::optional<std::string> {
-      const std::int64_t rejected = fleet.samples_rejected();
-      const AircraftRecord* before = fleet.Find(sample.aircraft_id);
-      const std::int64_t seen = before ? before->monitor.samples_seen() : 0;
-      const FleetOutcome out = fleet.Ingest(sample, now);
-      if (out.error) return "the monitor failed at t = " + std::to_string(sample.time_s) + ": " + out.error->message();
-      const AircraftRecord* after = fleet.Find(sample.aircraft_id);
-      const bool taken = after && after->monitor.samples_seen() == seen + 1;
-      const std::int64_t counted = fleet.samples_rejected() - rejected;
-      if (taken == (counted == 1) || counted > 1)
-        return "a sample of aircraft " + std::to_string(sample.aircraft_id) + " at t = " +
-               std::to_string(sample.time_s) + " was " + (taken ? "taken" : "not taken") + " and counted " +
-               std::to_string(counted) + " times as refused";
-      (taken ? accepted : refused) += 1;
-      for (const Publication& p : out.publish) {
-        alarms += p.topic() == Publication::Topic::kAlarm && after && after->alarm.state == AlarmState::kRaised;
-        consultations += p.topic() == Publication::Topic::kHypotheses;
-      }
-      return std::nullopt;
-    };
-    std::size_t row = 0;
-    for (const TelemetrySample& sample : Samples(input.bytes)) {
-      if (row++ % 4 == 0 && flown < innocent.size()) {  // the innocent aircraft, 1 Hz against 4 Hz
-        TelemetrySample own = innocent[flown++];
-        own.aircraft_id = kInnocent;
-        const std::int64_t seen = fleet.Find(kInnocent) ? fleet.Find(kInnocent)->monitor.samples_seen() : 0;
-        if (auto broken = ingest(own)) return broken;
-        if (fleet.Find(kInnocent)->monitor.samples_seen() != seen + 1)
-          return "the innocent aircraft's sample at " + std::to_string(own.time_s) + " s was refused";
-      }
-      if (auto broken = ingest(sample)) return broken;
-      now += std::chrono::milliseconds(20);
-      if (row % 100 == 0) fleet.CheckFeeds(now);
-    }
-    return std::nullopt;
-  });
+                 Fleet fleet(library, FastDecisions());
+                 MonotonicTime now{};
+                 std::size_t flown = 0;  // of the innocent's samples
+                 const auto ingest = [&](const TelemetrySample& sample) -> std::optional<std::string> {
+                   const std::int64_t rejected = fleet.samples_rejected();
+                   const AircraftRecord* before = fleet.Find(sample.aircraft_id);
+                   const std::int64_t seen = before ? before->monitor.samples_seen() : 0;
+                   const FleetOutcome out = fleet.Ingest(sample, now);
+                   if (out.error)
+                     return "the monitor failed at t = " + std::to_string(sample.time_s) + ": " + out.error->message();
+                   const AircraftRecord* after = fleet.Find(sample.aircraft_id);
+                   const bool taken = after && after->monitor.samples_seen() == seen + 1;
+                   const std::int64_t counted = fleet.samples_rejected() - rejected;
+                   if (taken == (counted == 1) || counted > 1)
+                     return "a sample of aircraft " + std::to_string(sample.aircraft_id) +
+                            " at t = " + std::to_string(sample.time_s) + " was " + (taken ? "taken" : "not taken") +
+                            " and counted " + std::to_string(counted) + " times as refused";
+                   (taken ? accepted : refused) += 1;
+                   for (const Publication& p : out.publish) {
+                     alarms +=
+                         p.topic() == Publication::Topic::kAlarm && after && after->alarm.state == AlarmState::kRaised;
+                     consultations += p.topic() == Publication::Topic::kHypotheses;
+                   }
+                   return std::nullopt;
+                 };
+                 std::size_t row = 0;
+                 for (const TelemetrySample& sample : Samples(input.bytes)) {
+                   if (row++ % 4 == 0 && flown < innocent.size()) {  // the innocent aircraft, 1 Hz against 4 Hz
+                     TelemetrySample own = innocent[flown++];
+                     own.aircraft_id = kInnocent;
+                     const std::int64_t seen =
+                         fleet.Find(kInnocent) ? fleet.Find(kInnocent)->monitor.samples_seen() : 0;
+                     if (auto broken = ingest(own)) return broken;
+                     if (fleet.Find(kInnocent)->monitor.samples_seen() != seen + 1)
+                       return "the innocent aircraft's sample at " + std::to_string(own.time_s) + " s was refused";
+                   }
+                   if (auto broken = ingest(sample)) return broken;
+                   now += std::chrono::milliseconds(20);
+                   if (row % 100 == 0) fleet.CheckFeeds(now);
+                 }
+                 return std::nullopt;
+               });
   EXPECT_FALSE(outcome.failure) << *outcome.failure;
   if (!augur::testing::OneFuzzInput()) {
     EXPECT_GT(accepted, 0);

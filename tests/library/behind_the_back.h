@@ -18,7 +18,8 @@ inline void Sql(const std::string& path, const std::string& sql, std::string_vie
   ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
   if (blob.empty()) {
     char* error = nullptr;
-    EXPECT_EQ(sqlite3_exec(db, sql.c_str(), nullptr, nullptr, &error), SQLITE_OK) << sql << ": " << (error ? error : "");
+    EXPECT_EQ(sqlite3_exec(db, sql.c_str(), nullptr, nullptr, &error), SQLITE_OK)
+        << sql << ": " << (error ? error : "");
     sqlite3_free(error);
   } else {
     sqlite3_stmt* statement = nullptr;

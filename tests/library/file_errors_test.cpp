@@ -46,9 +46,11 @@ std::pair<std::int64_t, std::int64_t> PageOf(const std::string& path, const std:
   sqlite3_stmt* query = nullptr;
   std::int64_t page = 0, bytes = 0;
   if (sqlite3_open(path.c_str(), &db) == SQLITE_OK &&
-      sqlite3_prepare_v2(db, "SELECT rootpage, (SELECT page_size FROM pragma_page_size) FROM sqlite_schema WHERE name = ?",
+      sqlite3_prepare_v2(db,
+                         "SELECT rootpage, (SELECT page_size FROM pragma_page_size) FROM sqlite_schema WHERE name = ?",
                          -1, &query, nullptr) == SQLITE_OK &&
-      sqlite3_bind_text(query, 1, table.c_str(), -1, SQLITE_TRANSIENT) == SQLITE_OK && sqlite3_step(query) == SQLITE_ROW) {
+      sqlite3_bind_text(query, 1, table.c_str(), -1, SQLITE_TRANSIENT) == SQLITE_OK &&
+      sqlite3_step(query) == SQLITE_ROW) {
     page = sqlite3_column_int64(query, 0);
     bytes = sqlite3_column_int64(query, 1);
   }
@@ -124,8 +126,9 @@ TEST_F(LibraryFileErrors, AReadOnlyFolderIsSaidAndAnInitInItLeavesNoFile) {
     ~Writable() { ::chmod(folder.c_str(), 0755); }
   } writable{dir_.string()};
   const std::string folder = "the folder '" + dir_.string() + "' of the library '";
-  const std::string why = "' is read-only for this user (mode 0555): SQLite keeps the library's -wal and -shm files "
-                          "beside it while it is used\n";
+  const std::string why =
+      "' is read-only for this user (mode 0555): SQLite keeps the library's -wal and -shm files "
+      "beside it while it is used\n";
   for (const char* command : {"priority B4 3", "list"}) {
     const ToolRun run = Library(command, Path("lib.db"), true);
     EXPECT_EQ(run.exit_code, 2) << command;
@@ -142,8 +145,8 @@ TEST_F(LibraryFileErrors, AFileThisUserMayNotReadIsPermissionDenied) {
   ::chmod(Path("lib.db").c_str(), 0);
   const ToolRun run = Library("list", Path("lib.db"), true);
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_EQ(run.output,
-            "augur-library: permission denied: this user may not read the library '" + Path("lib.db") + "' (mode 0000)\n");
+  EXPECT_EQ(run.output, "augur-library: permission denied: this user may not read the library '" + Path("lib.db") +
+                            "' (mode 0000)\n");
 }
 
 TEST_F(LibraryFileErrors, ALibraryAnotherProcessHoldsIsLockedAfterTheBusyTimeout) {

@@ -110,12 +110,16 @@ TEST_F(LibraryTest, VersionOneFileIsMigratedWithItsModels) {
             std::string::npos)
       << "a model from before schema 2 cannot be consulted: verify says so";
   // The version 2 and 3 tables take training data now.
-  ASSERT_TRUE(library->Import([] {
-    v1::LibraryFile f;
-    f.set_format_version(1);
-    *f.add_models() = FullyFilledB4();
-    return f;
-  }(), ImportMode::kReplace).ok());
+  ASSERT_TRUE(library
+                  ->Import(
+                      [] {
+                        v1::LibraryFile f;
+                        f.set_format_version(1);
+                        *f.add_models() = FullyFilledB4();
+                        return f;
+                      }(),
+                      ImportMode::kReplace)
+                  .ok());
 }
 
 TEST_F(LibraryTest, FileFromANewerAugurIsRefusedUntouched) {
@@ -169,8 +173,7 @@ TEST_F(LibraryTest, VerifyFindsMasksDamagedByHand) {
   auto report = library->Verify();
   ASSERT_TRUE(report.ok());
   ASSERT_EQ(report->problems.size(), 2u);
-  EXPECT_NE(report->problems[0].find("model 'B4': masks[0] 'l'"), std::string::npos)
-      << report->problems[0];
+  EXPECT_NE(report->problems[0].find("model 'B4': masks[0] 'l'"), std::string::npos) << report->problems[0];
   EXPECT_NE(report->problems[1].find("model 'B747'"), std::string::npos) << report->problems[1];
   EXPECT_NE(report->problems[1].find("mask has 2 rows"), std::string::npos) << report->problems[1];
 }
@@ -212,8 +215,7 @@ TEST_F(LibraryTest, MalformedImportsAreRejectedByNameAndChangeNothing) {
       {"landmarks not increasing",
        [](auto& f) { f.mutable_models(0)->mutable_variables(4)->set_inner_landmarks(1, -0.01); },
        "model 'B747': variables[4] 'ga'"},
-      {"duplicate name", [](auto& f) { f.mutable_models(0)->set_name("B4"); },
-       "model 'B4' is already in the library"},
+      {"duplicate name", [](auto& f) { f.mutable_models(0)->set_name("B4"); }, "model 'B4' is already in the library"},
       {"rule naming a missing model", [](auto& f) { *f.add_rules() = TryFirstRule("x", "B13"); },
        "rule 'x': target: names the model 'B13', which is not in the library"},
       {"output without a mask", [](auto& f) { f.mutable_models(0)->mutable_masks()->RemoveLast(); },

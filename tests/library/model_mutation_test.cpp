@@ -35,8 +35,7 @@ void OnceMore(v1::BehaviourCount& count) { count.set_count(count.count() + 1); }
 
 std::vector<Mutation> Mutations() {
   return {
-      {"an interval that asks for more rows than memory holds",
-       [](v1::Model& m) { m.set_sampling_interval_s(1e-300); },
+      {"an interval that asks for more rows than memory holds", [](v1::Model& m) { m.set_sampling_interval_s(1e-300); },
        "UPDATE model SET sampling_interval_s = 1e-300 WHERE name = 'B747'",
        "model 'B747': sampling_interval_s must be 0.1..60 s, the intervals the monitor runs; got 1e-300"},
       {"an interval that never leaves warming up", [](v1::Model& m) { m.set_sampling_interval_s(1e9); },
@@ -73,8 +72,7 @@ std::vector<Mutation> Mutations() {
       {"no level counts", [](v1::Model& m) { m.mutable_variables(3)->clear_normal_level_counts(); },
        "DELETE FROM normal_level_count" + Where("variable_position = 3"),
        "model 'B747': variables[3] 'v': normal_level_counts are missing"},
-      {"level counts of a variable too many",
-       [](v1::Model& m) { m.mutable_variables(1)->add_normal_level_counts(0); },
+      {"level counts of a variable too many", [](v1::Model& m) { m.mutable_variables(1)->add_normal_level_counts(0); },
        "INSERT INTO normal_level_count VALUES (" + IdOf("B747") + ", 1, 5, 0)",
        "model 'B747': variables[1] 'ptr': normal_level_counts must hold levels+2 = 5 counts (levels 0..n+1), got 6"},
       {"level counts of another flight",
@@ -110,7 +108,8 @@ std::vector<Mutation> Mutations() {
          *masks->add_training_counts() = masks->training_counts(0);
        },
        "INSERT INTO training_count SELECT model_id, output, 1000, input_levels, output_level, count FROM "
-       "training_count" + Where("output = 'l' AND position = 0"),
+       "training_count" +
+           Where("output = 'l' AND position = 0"),
        "model 'B747': masks[0] 'l'.training_counts[51]: counts the same input levels and output level as "
        "training_counts[0]; a table lists each pair once"},
   };

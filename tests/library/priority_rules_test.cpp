@@ -2,11 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "augur/library/model_validation.h"
 #include "augur/library/rule_features.h"
 #include "thesis_models.h"
-
-#include <cmath>
 
 namespace augur::library {
 namespace {
@@ -24,9 +24,8 @@ v1::Model Named(const std::string& name, int priority, std::vector<std::string> 
 
 // The library of thesis 5.5 with the tags a curator might give it.
 std::vector<v1::Model> ThesisLibrary() {
-  return {Named("B4", 0, {"cruise"}), Named("B747", 0, {"accident", "slow"}),
-          Named("B5", 0, {"accident"}), Named("B13", 0, {"accident"}),
-          Named("B14", 0, {"accident"})};
+  return {Named("B4", 0, {"cruise"}), Named("B747", 0, {"accident", "slow"}), Named("B5", 0, {"accident"}),
+          Named("B13", 0, {"accident"}), Named("B14", 0, {"accident"})};
 }
 
 v1::Rule Rule(const std::string& name, int order) {
@@ -92,8 +91,7 @@ TEST(PriorityRules, FeatureConditionRaisesTheSlowModelAndExcludesTheCruise) {
             "raises by 10");
   ASSERT_EQ(list.excluded.size(), 1u);
   EXPECT_EQ(list.excluded[0].name, "B4");
-  EXPECT_EQ(list.excluded[0].reasons[1],
-            "rule 'not-cruise' (mean_airspeed_ft_s 245 < 350) excludes it");
+  EXPECT_EQ(list.excluded[0].reasons[1], "rule 'not-cruise' (mean_airspeed_ft_s 245 < 350) excludes it");
 
   // At cruise speed neither rule applies.
   context.features["mean_airspeed_ft_s"] = 500;

@@ -28,8 +28,8 @@ inline v1::Variable Levels(const std::string& name, const std::string& field) {
 }
 
 // A from-matrix of three levels: outer limits and the two inner landmarks.
-inline v1::Variable Deviation(const std::string& name, const std::string& field, double lower,
-                              double inner1, double inner2, double upper) {
+inline v1::Variable Deviation(const std::string& name, const std::string& field, double lower, double inner1,
+                              double inner2, double upper) {
   v1::Variable v;
   v.set_name(name);
   v.set_role(v1::ROLE_OUTPUT);

@@ -39,11 +39,10 @@ TEST_F(LibraryTool, BootstrapListsTheThesisLibraryWithItsIntervals) {
   Bootstrap();
   const ToolRun list = Library("list", false);
   ASSERT_EQ(list.exit_code, 0);
-  for (const char* line : {"B4               enabled         0        6 s",
-                           "B747             enabled         0       11 s",
-                           "B5               enabled         0       19 s",
-                           "B13              enabled         0       16 s",
-                           "B14              enabled         0       12 s"})
+  for (const char* line :
+       {"B4               enabled         0        6 s", "B747             enabled         0       11 s",
+        "B5               enabled         0       19 s", "B13              enabled         0       16 s",
+        "B14              enabled         0       12 s"})
     EXPECT_NE(list.output.find(line), std::string::npos) << line << "\n" << list.output;
   const ToolRun show = Library("show B4", false);
   EXPECT_NE(show.output.find("       -1  0  0  0 -2\n       -3 -4  0  0  0\n        0  0  1  0  0\n"),
@@ -101,8 +100,9 @@ TEST_F(LibraryTool, RulesExplainThePriorityList) {
 
 TEST_F(LibraryTool, VerifyReportsAModelDamagedByHand) {
   Bootstrap();
-  BehindTheBack("UPDATE mask SET cells = '0 0 0 0 0; 0 -1 0 0 -2; 0 0 1 0 1' WHERE rank = 0 AND output = 'l' AND "
-                "model_id = (SELECT id FROM model WHERE name = 'B13')");
+  BehindTheBack(
+      "UPDATE mask SET cells = '0 0 0 0 0; 0 -1 0 0 -2; 0 0 1 0 1' WHERE rank = 0 AND output = 'l' AND "
+      "model_id = (SELECT id FROM model WHERE name = 'B13')");
   const ToolRun verify = Library("verify", false);
   EXPECT_EQ(verify.exit_code, 1);
   EXPECT_NE(verify.output.find("problem: model 'B13': masks[0] 'l'"), std::string::npos) << verify.output;
@@ -132,8 +132,9 @@ TEST_F(LibraryTool, AModelTheServiceCannotRunIsRefusedByImportAndReportedByVerif
             std::string::npos)
       << import.output;
 
-  BehindTheBack("UPDATE variable SET telemetry_field = 'lift_newtons' WHERE name = 'l' AND "
-                "model_id = (SELECT id FROM model WHERE name = 'B13')");
+  BehindTheBack(
+      "UPDATE variable SET telemetry_field = 'lift_newtons' WHERE name = 'l' AND "
+      "model_id = (SELECT id FROM model WHERE name = 'B13')");
   const ToolRun verify = Library("verify", false);
   EXPECT_EQ(verify.exit_code, 1);
   EXPECT_NE(verify.output.find("problem: model 'B13': variables[2] 'l': telemetry_field 'lift_newtons' is not a "
@@ -144,9 +145,8 @@ TEST_F(LibraryTool, AModelTheServiceCannotRunIsRefusedByImportAndReportedByVerif
 
 TEST_F(LibraryTool, AnalyzeFindsTheThesisMaskOfLiftInAShakenFlight) {
   const std::string csv = Path("shaken.csv");
-  ASSERT_EQ(augur::testing::RunTool(AUGUR_PLANT_BIN, "simulate --inpt 2 --tmx 15000 --cint 6 --output " + csv)
-                .exit_code,
-            0);
+  ASSERT_EQ(
+      augur::testing::RunTool(AUGUR_PLANT_BIN, "simulate --inpt 2 --tmx 15000 --cint 6 --output " + csv).exit_code, 0);
   const ToolRun run = Library("analyze " + csv +
                                   " --inputs pde,ptr --outputs lift_lbf,airspeed_ft_s,flight_path_rad "
                                   "--deviation --json",
@@ -167,14 +167,16 @@ TEST_F(LibraryTool, TextFromAnImportedFileIsShownWithItsControlsVisibleAndActsOn
   Bootstrap();
   ASSERT_EQ(Library("export B5 --output " + Path("b5.txtpb")).exit_code, 0);
   std::string file = augur::testing::ReadFile(Path("b5.txtpb"));
-  const std::string hostile = R"(T\033]0;pwned\007 \033[2J\302\2332J \342\200\256desrever\rover\n  enabled, priority 99)";
+  const std::string hostile =
+      R"(T\033]0;pwned\007 \033[2J\302\2332J \342\200\256desrever\rover\n  enabled, priority 99)";
   const std::string shown = R"(T\x1b]0;pwned\x07 \x1b[2J\u009b2J \u202edesrever\rover)";
   const auto description = file.find("  description: ");
   ASSERT_NE(description, std::string::npos) << file;
   file.replace(description, file.find('\n', description) - description,
                "  description: \"" + hostile + "\"\n  strategy { text: \"" + hostile + "\" }");
   file.replace(file.find("name: \"B5\""), 10, "name: \"Hostile\"");
-  file += "rules { name: \"r\" reason: \"" + hostile + "\" target { model: \"Hostile\" } effect { try_first: true } }\n";
+  file +=
+      "rules { name: \"r\" reason: \"" + hostile + "\" target { model: \"Hostile\" } effect { try_first: true } }\n";
   std::ofstream(Path("hostile.txtpb")) << file;
   ASSERT_EQ(Library("import " + Path("hostile.txtpb")).exit_code, 0);
 
@@ -208,10 +210,10 @@ TEST_F(LibraryTool, TextFromAnImportedFileIsShownWithItsControlsVisibleAndActsOn
 }
 
 TEST_F(LibraryTool, BadInputExitsTwoWithOneLine) {
-  for (const char* args : {"frobnicate", "show", "show B4", "priority B4 high", "list --bogus",
-                           "analyze /nonexistent.csv", "learn X --broken B999", "learn X --sampling-interval -3",
-                           "learn 'bad name'", "learn X --shaken a.csv --normal b.csv --seed 3 --sampling-interval 6",
-                           "import /tmp"}) {
+  for (const char* args :
+       {"frobnicate", "show", "show B4", "priority B4 high", "list --bogus", "analyze /nonexistent.csv",
+        "learn X --broken B999", "learn X --sampling-interval -3", "learn 'bad name'",
+        "learn X --shaken a.csv --normal b.csv --seed 3 --sampling-interval 6", "import /tmp"}) {
     const ToolRun run = Library(args);
     EXPECT_EQ(run.exit_code, 2) << args << ": " << run.output;
     EXPECT_EQ(std::count(run.output.begin(), run.output.end(), '\n'), 1) << args << ": " << run.output;
@@ -219,8 +221,8 @@ TEST_F(LibraryTool, BadInputExitsTwoWithOneLine) {
 }
 
 TEST_F(LibraryTool, EveryCommandHasHelp) {
-  for (const char* command : {"init", "list", "show", "remove", "enable", "disable", "priority", "rules",
-                              "export", "import", "verify", "analyze", "learn", "bootstrap"}) {
+  for (const char* command : {"init", "list", "show", "remove", "enable", "disable", "priority", "rules", "export",
+                              "import", "verify", "analyze", "learn", "bootstrap"}) {
     const ToolRun run = Library(std::string(command) + " --help");
     EXPECT_EQ(run.exit_code, 0) << command;
     EXPECT_NE(run.output.find("usage: augur-library"), std::string::npos) << command;

@@ -2,8 +2,6 @@
 // text-format file, the AUGUR_* environment (handed in as a map, never setenv) and the
 // flags, each layer overriding the one before; validation with errors that name the
 // source and the field; the monitor's settings; the printed configuration.
-#include "service_config.h"
-
 #include <google/protobuf/text_format.h>
 #include <google/protobuf/util/message_differencer.h>
 #include <gtest/gtest.h>
@@ -16,6 +14,7 @@
 
 #include "augur/service/monitor_settings.h"
 #include "augur/wire_qos.h"
+#include "service_config.h"
 #include "service_settings.h"
 
 namespace augur::service::node {
@@ -171,8 +170,8 @@ TEST(ServiceConfig, CommaListsAreSplitInTheEnvironmentAndInTheFlags) {
 }
 
 TEST(ServiceConfig, TheTuneKnobsModeAndInitialModelReachTheMonitorConfig) {
-  const cli::Arguments flags = Flags({"--tune", "drift_bits=3", "--tune", "past_rows=150,consult_every_s=30",
-                                      "--mode", "thesis", "--initial-model", "B747"});
+  const cli::Arguments flags = Flags({"--tune", "drift_bits=3", "--tune", "past_rows=150,consult_every_s=30", "--mode",
+                                      "thesis", "--initial-model", "B747"});
   auto config = LoadServiceConfig({std::nullopt, kWithLibrary, &flags});
   ASSERT_TRUE(config.ok()) << config.status().message();
   auto monitor = MonitorConfigFrom(*config);
@@ -287,12 +286,17 @@ TEST(ServiceConfig, NonFiniteOrOutOfRangeNumbersInTheFileAreRefusedByField) {
     const char* line;
     const char* field;
   } cases[] = {
-      {"stale_after_s: nan", "stale_after_s"},     {"status_period_s: inf", "status_period_s"},
-      {"health_period_s: 0.01", "health_period_s"}, {"library_poll_s: 7200", "library_poll_s"},
-      {"max_aircraft: 0", "max_aircraft"},         {"max_aircraft_rate_hz: nan", "max_aircraft_rate_hz"},
-      {"service_id: -1", "service_id"},            {"partitions: \"\"", "partitions"},
+      {"stale_after_s: nan", "stale_after_s"},
+      {"status_period_s: inf", "status_period_s"},
+      {"health_period_s: 0.01", "health_period_s"},
+      {"library_poll_s: 7200", "library_poll_s"},
+      {"max_aircraft: 0", "max_aircraft"},
+      {"max_aircraft_rate_hz: nan", "max_aircraft_rate_hz"},
+      {"service_id: -1", "service_id"},
+      {"partitions: \"\"", "partitions"},
       {"initial_model: \"\"", "initial_model"},
-      {"forget_after_s: 5", "forget_after_s"},     {"forget_after_s: -1", "forget_after_s"},
+      {"forget_after_s: 5", "forget_after_s"},
+      {"forget_after_s: -1", "forget_after_s"},
   };
   for (const auto& [line, field] : cases) {
     SCOPED_TRACE(line);
@@ -430,7 +434,6 @@ TEST(ServiceConfig, HelpNamesEveryFieldsFlagAndEnvironmentVariable) {
   // The settings table's help, with the range and the default, is the flag's.
   EXPECT_TRUE(Contains(help, "DDS domain id, 0..232 (default 0) [AUGUR_DOMAIN]")) << help;
 }
-
 
 // ---- the settings' table -----------------------------------------------------------
 

@@ -45,7 +45,6 @@ Snapshot Library() {
   return library;
 }
 
-
 const std::vector<TelemetrySample>& NormalFlight() { return testing::Flight("", 0, 1400); }
 
 // The normal flight's sample at whole second `time_s` (0..1400), of `aircraft`.
@@ -232,8 +231,9 @@ TEST(Fleet, BeyondMaxAircraftANewAircraftsSamplesAreRefusedAndCounted) {
   EXPECT_EQ(fleet.Find(3), nullptr);
   EXPECT_EQ(fleet.aircraft().size(), 2u);
   // Logged at the 1st and the 10th refusal.
-  EXPECT_EQ(logged, (Lines{"aircraft 3: refused: already monitoring max_aircraft = 2 aircraft (1st sample refused so)",
-                           "aircraft 3: refused: already monitoring max_aircraft = 2 aircraft (10th sample refused so)"}));
+  EXPECT_EQ(logged,
+            (Lines{"aircraft 3: refused: already monitoring max_aircraft = 2 aircraft (1st sample refused so)",
+                   "aircraft 3: refused: already monitoring max_aircraft = 2 aircraft (10th sample refused so)"}));
   for (const AircraftId id : {1, 2}) {
     EXPECT_EQ(Record(fleet, id).monitor.samples_seen(), 11) << id;
     EXPECT_EQ(Record(fleet, id).monitor.rejected(RejectCause::kNonFinite), 0) << id;
@@ -302,8 +302,8 @@ TEST(Fleet, AFloodOfFakeIdsIsAdmittedAtTheNewAircraftRateAndARealAircraftAfterIt
   // A real aircraft 0.1 s later: 10 tokens have come back.
   clock.Advance(0.1);
   const FleetOutcome first = Ingest(fleet, Restamped(100, 7), clock.now);
-  EXPECT_EQ(first.log.front(), "aircraft 7: new aircraft, watching with B4 (" +
-                                   std::to_string(fleet.aircraft().size()) + " monitored)");
+  EXPECT_EQ(first.log.front(),
+            "aircraft 7: new aircraft, watching with B4 (" + std::to_string(fleet.aircraft().size()) + " monitored)");
 }
 
 TEST(Fleet, DuringAFloodOfOneShotIdsAnAircraftThatKeepsSendingGetsInWithItsSecondSample) {
@@ -336,8 +336,9 @@ TEST(Fleet, AircraftThatNeverProveThemselvesAreForgottenAfterForgetUnprovenAfter
   const FleetOutcome outcome = fleet.CheckFeeds(clock.now);
   ASSERT_EQ(outcome.forgotten.size(), 1u);
   EXPECT_EQ(outcome.forgotten[0].aircraft, 2);
-  EXPECT_EQ(outcome.log.front(), "aircraft 2: forgotten: no sample for 31 s (forget_unproven_after_s 30 s, fewer "
-                                 "than 10 samples accepted); a later sample starts afresh");
+  EXPECT_EQ(outcome.log.front(),
+            "aircraft 2: forgotten: no sample for 31 s (forget_unproven_after_s 30 s, fewer "
+            "than 10 samples accepted); a later sample starts afresh");
   ASSERT_NE(fleet.Find(1), nullptr);  // kept until forget_after_s
   EXPECT_EQ(Record(fleet, 1).feed, FeedState::kStale);
 }
@@ -482,7 +483,7 @@ TEST(Fleet, AnAircraftWithoutASampleForForgetAfterSIsForgottenAndStartsAfreshOnI
 
   clock.Advance(30);
   Ingest(fleet, At(101, 6), clock.now);  // aircraft 6 goes on
-  clock.Advance(30);                      // 5: exactly forget_after_s, still kept (and stale)
+  clock.Advance(30);                     // 5: exactly forget_after_s, still kept (and stale)
   EXPECT_TRUE(fleet.CheckFeeds(clock.now).forgotten.empty());
   ASSERT_NE(fleet.Find(5), nullptr);
 
@@ -495,7 +496,7 @@ TEST(Fleet, AnAircraftWithoutASampleForForgetAfterSIsForgottenAndStartsAfreshOnI
             (Lines{"aircraft 5: forgotten: no sample for 61 s (forget_after_s 60 s); a later sample starts afresh"}));
   EXPECT_EQ(fleet.Find(5), nullptr);
   EXPECT_EQ(fleet.order(), (std::vector<AircraftId>{6}));
-  EXPECT_EQ(Record(fleet, 6).monitor.samples_seen(), 2);  // untouched
+  EXPECT_EQ(Record(fleet, 6).monitor.samples_seen(), 2);       // untouched
   EXPECT_TRUE(fleet.CheckFeeds(clock.now).forgotten.empty());  // said once
 
   // Back: a new monitor, as for an aircraft never heard.
@@ -551,8 +552,8 @@ TEST(Fleet, AnAccidentIsRaisedConsultedAndRecognisedAsB747) {
   Fleet fleet(Library(), Config());
   ManualClock clock;
   constexpr AircraftId kId = 11;
-  std::vector<AlarmRecord> alarms;      // the record at each Alarm publication
-  std::vector<int> consultations;       // the record's number at each Hypotheses publication
+  std::vector<AlarmRecord> alarms;  // the record at each Alarm publication
+  std::vector<int> consultations;   // the record's number at each Hypotheses publication
   std::vector<double> hypotheses_times;
   Lines logged;
   double last_time_s = 0;

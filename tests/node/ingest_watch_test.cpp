@@ -29,7 +29,8 @@ TEST(IngestWatch, ATurnOlderThanTheBoundIsAStallLoggedOnceAndTheTurnAfterItsLeng
   const auto stalled = watch.Judge(kStart, kStart + seconds(5) + milliseconds(1));
   EXPECT_TRUE(stalled.stalled);
   ASSERT_TRUE(stalled.change);
-  EXPECT_EQ(*stalled.change, "ingest stalled: no turn completed for 5.0 s; no aircraft is monitored until it turns again");
+  EXPECT_EQ(*stalled.change,
+            "ingest stalled: no turn completed for 5.0 s; no aircraft is monitored until it turns again");
   const auto still = watch.Judge(kStart, kStart + seconds(65));
   EXPECT_TRUE(still.stalled);
   EXPECT_EQ(still.age, seconds(65));

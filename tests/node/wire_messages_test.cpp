@@ -308,7 +308,8 @@ TEST(WireMessages, HypothesesKeepTheRankingTheReasonsAndTheScores) {
     EXPECT_EQ(x.priority_position, positions[i]);
     EXPECT_EQ(x.verdict, verdicts[i]);
     ASSERT_EQ(x.reasons._length, result.ranked[i].reasons.size());
-    for (std::size_t r = 0; r < x.reasons._length; ++r) EXPECT_EQ(Text(x.reasons._buffer[r]), result.ranked[i].reasons[r]);
+    for (std::size_t r = 0; r < x.reasons._length; ++r)
+      EXPECT_EQ(Text(x.reasons._buffer[r]), result.ranked[i].reasons[r]);
   }
   EXPECT_EQ(h.ranked._buffer[0].rows, 61);
   EXPECT_EQ(h.ranked._buffer[0].score_bits, 0.21);
@@ -359,7 +360,8 @@ TEST(WireMessages, MoreReasonsThanTheBoundListTheFirstEight) {
 TEST(WireMessages, MoreModelsThanMaxHypothesesListTheFirst64AndCountAll) {
   ConsultationResult result;
   for (int i = 1; i <= 70; ++i)
-    result.ranked.push_back(Evidence("M" + std::to_string(i), i, Verdict::kRejected, {"reason of M" + std::to_string(i)}));
+    result.ranked.push_back(
+        Evidence("M" + std::to_string(i), i, Verdict::kRejected, {"reason of M" + std::to_string(i)}));
   const HypothesesMessage message(7, HypothesesOf(2, 7000, result, *ThesisLibrary()), DecisionMode::kAugur);
   const augur_wire_Hypotheses& h = message.sample();
   EXPECT_EQ(h.models_consulted, 70);
@@ -403,7 +405,7 @@ TelemetrySample Sample(double time_s) {
 TEST(WireMessages, TheStatusListsOnlyTheRejectionCausesSeenWithTheirCounts) {
   FleetConfig config;
   config.monitor.detector.mode = DecisionMode::kThesis;  // FMB4 as printed: the thesis's detector
-  config.max_aircraft_rate_hz = 3;                        // a bucket of 3 samples
+  config.max_aircraft_rate_hz = 3;                       // a bucket of 3 samples
   Fleet fleet(ThesisLibrary(), config);
   const MonotonicTime t0 = MonotonicTime{} + std::chrono::hours(2);
   TelemetrySample nan = Sample(2);
@@ -464,7 +466,8 @@ TEST(WireMessages, ACleanFeedsStatusListsNoRejectionsAndItsFeedState) {
 
 TEST(WireMessages, HealthCopiesEveryFigureAndCutsALongError) {
   const std::string error(300, 'e');
-  const HealthFigures figures{3, 4242, 1.7e9, 1.7e9 + 60, 9, 5, 1, 17, 250.5, 12, 2, error, 1.7e9 + 30, 40, 99, 1.7e9 + 45, 0.25, 2};
+  const HealthFigures figures{3,  4242, 1.7e9, 1.7e9 + 60, 9,  5,  1,          17,   250.5,
+                              12, 2,    error, 1.7e9 + 30, 40, 99, 1.7e9 + 45, 0.25, 2};
   const augur_wire_ServiceHealth h = HealthSample(figures);
   EXPECT_EQ(h.service_id, 3);
   EXPECT_EQ(h.process_id, 4242);

@@ -116,13 +116,13 @@ TEST(Flight, RecordsAlgebraicsBeforeAndReferencesAfterTheDynamicSection) {
   ASSERT_DOUBLE_EQ(at_step.t_s, 10.0);
   EXPECT_NEAR(at_step.elevator_trim_rad, 0.027886 - 0.001, 1e-15);
   EXPECT_NEAR(at_step.elevator_rad, 0.027886, 1e-5);  // the 1e-3 step is not in it yet
-  EXPECT_LT(records[101].elevator_rad, 0.0275);  // one instant later the step is felt
+  EXPECT_LT(records[101].elevator_rad, 0.0275);       // one instant later the step is felt
 }
 
 TEST(Flight, ElevatorStepMakesLiftPeak4349PoundsAboveTrimAt12Point8Seconds) {
   const auto records = Fly(ElevatorStep());  // figure 2.3: -0.001 rad at 10 s
-  const auto peak = std::max_element(records.begin(), records.end(),
-                                     [](auto& a, auto& b) { return a.lift_lbf < b.lift_lbf; });
+  const auto peak =
+      std::max_element(records.begin(), records.end(), [](auto& a, auto& b) { return a.lift_lbf < b.lift_lbf; });
   EXPECT_NEAR(peak->lift_lbf - records[0].lift_lbf, 4349, 5);
   EXPECT_NEAR(peak->t_s, 12.8, 0.15);
 }
@@ -150,11 +150,11 @@ TEST(Flight, B747AccidentHalvesTheSpeedAndSettlesInAbout100Seconds) {
   const auto r = Fly(Accident("B747", 1000, 3000, 1));
   const Record& before = r[999];
   const Record& after = r.back();
-  EXPECT_NEAR(after.airspeed_ft_s / 500.0, 0.49, 0.005);          // thesis 5.4, DESIGN §3
+  EXPECT_NEAR(after.airspeed_ft_s / 500.0, 0.49, 0.005);  // thesis 5.4, DESIGN §3
   EXPECT_NEAR(after.thrust_lbf / 33006.0, 0.69, 0.005);
   EXPECT_NEAR(after.flight_path_rad, -0.058, 0.001);
   EXPECT_NEAR(after.drag_lbf / before.drag_lbf, 1.68, 0.01);
-  EXPECT_NEAR(after.elevator_trim_rad, -0.0366, 1e-12);            // the new DEZ
+  EXPECT_NEAR(after.elevator_trim_rad, -0.0366, 1e-12);  // the new DEZ
   // Settled after about 100 s: large transients first, within 2% afterwards.
   double late = 0, early = 0;
   for (const auto& x : r) {

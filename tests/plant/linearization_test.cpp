@@ -44,8 +44,7 @@ TEST(Linearization, B4JacobianAtStartIsTheThesisAMatrix) {
 
 TEST(Linearization, B4ModesGiveTimeConstantsOf12And2SecondsAndA6SecondSampling) {
   const Linearization lin = AtStart();
-  ExpectEigenvalues(lin, {{-0.0850, 0.0056}, {-0.0850, -0.0056}, {-0.5901, 0.8722},
-                          {-0.5901, -0.8722}});  // thesis 4.3
+  ExpectEigenvalues(lin, {{-0.0850, 0.0056}, {-0.0850, -0.0056}, {-0.5901, 0.8722}, {-0.5901, -0.8722}});  // thesis 4.3
   ASSERT_EQ(lin.time_constants_s.size(), 2u);
   EXPECT_NEAR(lin.time_constants_s[0], 11.7648, 0.02);  // thesis: tau = 11.7648, 1.6948
   EXPECT_NEAR(lin.time_constants_s[1], 1.6948, 0.01);
@@ -55,22 +54,19 @@ TEST(Linearization, B4ModesGiveTimeConstantsOf12And2SecondsAndA6SecondSampling) 
 
 TEST(Linearization, B747SettlesToTheThesisModesAndAnElevenSecondSampling) {
   const Linearization lin = AfterAccident("B747");
-  ExpectEigenvalues(lin, {{-0.0461, 0.1596}, {-0.0461, -0.1596}, {-0.4600, 0.6876},
-                          {-0.4600, -0.6876}});  // thesis 5.4
+  ExpectEigenvalues(lin, {{-0.0461, 0.1596}, {-0.0461, -0.1596}, {-0.4600, 0.6876}, {-0.4600, -0.6876}});  // thesis 5.4
   EXPECT_EQ(lin.sampling_interval_s.value_or(0), 11.0);  // t_s B747 = 11
 }
 
 TEST(Linearization, B5SettlesToTheThesisModesAndA19SecondSampling) {
   const Linearization lin = AfterAccident("B5");
-  ExpectEigenvalues(lin, {{-0.0262, 0.0696}, {-0.0262, -0.0696}, {-0.5284, 0.9631},
-                          {-0.5284, -0.9631}});  // thesis 5.5
+  ExpectEigenvalues(lin, {{-0.0262, 0.0696}, {-0.0262, -0.0696}, {-0.5284, 0.9631}, {-0.5284, -0.9631}});  // thesis 5.5
   EXPECT_EQ(lin.sampling_interval_s.value_or(0), 19.0);  // sintb5 = 19
 }
 
 TEST(Linearization, B13PhugoidSplitsIntoTwoDecaysAndA16SecondSampling) {
   const Linearization lin = AfterAccident("B13");
-  ExpectEigenvalues(lin, {{-0.0322, 0.0}, {-0.0937, 0.0}, {-0.6994, 0.9452},
-                          {-0.6994, -0.9452}});  // thesis 5.5
+  ExpectEigenvalues(lin, {{-0.0322, 0.0}, {-0.0937, 0.0}, {-0.6994, 0.9452}, {-0.6994, -0.9452}});  // thesis 5.5
   ASSERT_EQ(lin.time_constants_s.size(), 3u);
   EXPECT_NEAR(lin.time_constants_s[0], 31.0, 0.5);  // "about 31 seconds"
   // 5.6 says 15 s, but round(31.06 / 2) = 16 and the printed B13 masks need 16 (DESIGN §5).
@@ -79,8 +75,7 @@ TEST(Linearization, B13PhugoidSplitsIntoTwoDecaysAndA16SecondSampling) {
 
 TEST(Linearization, B14SettlesToTheThesisModesAndA12SecondSampling) {
   const Linearization lin = AfterAccident("B14");
-  ExpectEigenvalues(lin, {{-0.0406, 0.0740}, {-0.0406, -0.0740}, {-0.5109, 0.7413},
-                          {-0.5109, -0.7413}});  // thesis 5.5
+  ExpectEigenvalues(lin, {{-0.0406, 0.0740}, {-0.0406, -0.0740}, {-0.5109, 0.7413}, {-0.5109, -0.7413}});  // thesis 5.5
   EXPECT_NEAR(lin.time_constants_s[0], 25.0, 0.5);  // "about 25 seconds"
   EXPECT_EQ(lin.sampling_interval_s.value_or(0), 12.0);
 }

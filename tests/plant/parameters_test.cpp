@@ -70,8 +70,8 @@ TEST(Parameters, AssignmentsNameTheirConstant) {
 
 TEST(AircraftCatalog, ShipsTheThesisConditionsAndTheirLiteralVariants) {
   const auto names = ShippedAircraftNames();
-  for (const char* name : {"B4", "B747", "B5", "B13", "B14", "B747-literal", "B5-literal",
-                           "B13-literal", "B14-literal", "B747-fitted"})
+  for (const char* name :
+       {"B4", "B747", "B5", "B13", "B14", "B747-literal", "B5-literal", "B13-literal", "B14-literal", "B747-fitted"})
     EXPECT_NE(std::find(names.begin(), names.end(), name), names.end()) << name;
 }
 
@@ -79,8 +79,7 @@ TEST(AircraftCatalog, B4FileIsTheListing) {
   auto b4 = LoadAircraft("B4");
   ASSERT_TRUE(b4.ok()) << b4.status().message();
   const AircraftParameters listing;
-  for (const auto& spec : AircraftSpecs())
-    EXPECT_EQ((*b4).*(spec.member), listing.*(spec.member)) << spec.name;
+  for (const auto& spec : AircraftSpecs()) EXPECT_EQ((*b4).*(spec.member), listing.*(spec.member)) << spec.name;
   EXPECT_FALSE(b4->mass_override_slug.has_value());
 }
 
@@ -107,9 +106,7 @@ TEST(AircraftCatalog, UnknownNamesListWhatIsShipped) {
 }
 
 TEST(AircraftCatalog, MalformedFilesNameTheLine) {
-  const auto error = [](std::string_view text) {
-    return ParseAircraft(text, "my.params").status().message();
-  };
+  const auto error = [](std::string_view text) { return ParseAircraft(text, "my.params").status().message(); };
   EXPECT_EQ(error("S = 5000\nCLAX = 1\n"), "my.params:2: unknown listing constant 'CLAX'");
   EXPECT_EQ(error("# comment\nS = five\n"), "my.params:2: S: 'five' is not a number");
   EXPECT_EQ(error("S = 1\nS = 2\n"), "my.params:2: S is given twice");

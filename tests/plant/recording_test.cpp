@@ -26,8 +26,7 @@ TEST(Recording, MalformedCsvNamesTheLineAndColumn) {
   EXPECT_EQ(error(""), "r.csv: empty, no header row");
   auto table = ParseCsv("t_s,pde\r\n0,1\r\n", "crlf.csv");
   ASSERT_TRUE(table.ok());
-  EXPECT_EQ(table->Column("missing").status().message(),
-            "the recording has no column 'missing' (it has t_s, pde)");
+  EXPECT_EQ(table->Column("missing").status().message(), "the recording has no column 'missing' (it has t_s, pde)");
 }
 
 TEST(Recording, ARecordingWhoseStepDoesNotDivideTheIntervalIsRefused) {

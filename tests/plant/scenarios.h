@@ -44,7 +44,7 @@ inline Scenario ElevatorStep() {
 }
 inline Scenario ThrustStep() {
   Scenario s = ElevatorStep();
-  s.settings.elevator_step1_rad = 0.0;  // DDE1=0
+  s.settings.elevator_step1_rad = 0.0;   // DDE1=0
   s.settings.thrust_step1_lbf = 3000.0;  // DTR1 at TTR1=10
   s.settings.thrust_step1_time_s = 10.0;
   return s;

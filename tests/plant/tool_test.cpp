@@ -99,8 +99,9 @@ TEST_F(PlantTool, PublishBadFlagIsOneLineNamingTheFlagExitTwo) {
       {"--tmx -1", "TMX must not be negative"},
       // Times augur-service would refuse (wire_qos.h).
       {"--tmx 2e10 --cint 1e6 --h-max 1e6", "aircraft 1: TMX: t = 2e+10 s is beyond ±1e+10 s"},
-      {"--cint 7200 --tmx 72000", "aircraft 1: CINT: t = 7200 s is 7200 s after the previous sample, more than "
-                                  "--max-time-jump-s 3600"},
+      {"--cint 7200 --tmx 72000",
+       "aircraft 1: CINT: t = 7200 s is 7200 s after the previous sample, more than "
+       "--max-time-jump-s 3600"},
       {"--max-time-jump-s 0", "--max-time-jump-s must be more than 0 seconds"},
   };
   for (const Case& c : cases) {
@@ -131,7 +132,8 @@ TEST_F(PlantTool, TheControlCharactersOfAParameterFileAreShownInItsRefusalNotAct
   const std::string file = Path("hostile.params");
   for (const auto& [line, message] : std::vector<std::pair<std::string, std::string>>{
            {"CLAL\x1b[2J = 4.5\n", R"(hostile.params:1: unknown listing constant 'CLAL\x1b[2J')"},
-           {"CLAL = \x1b]0;pwned\x07\xc2\x9b\n", R"(hostile.params:1: CLAL: '\x1b]0;pwned\x07\u009b' is not a number)"}}) {
+           {"CLAL = \x1b]0;pwned\x07\xc2\x9b\n",
+            R"(hostile.params:1: CLAL: '\x1b]0;pwned\x07\u009b' is not a number)"}}) {
     std::ofstream(file) << line;
     const ToolRun run = Plant("simulate --aircraft " + file + " --tmx 10");
     EXPECT_EQ(run.exit_code, 2);
@@ -154,8 +156,7 @@ TEST_F(PlantTool, UserParameterFilesRoundTripThroughParams) {
 TEST_F(PlantTool, LinearizeJsonHasTheDocumentedKeys) {
   const ToolRun run = Plant("linearize --after-accident B747 --json", false);
   ASSERT_EQ(run.exit_code, 0);
-  for (const char* key : {"\"a_matrix\"", "\"eigenvalues\"", "\"time_constants_s\"",
-                          "\"sampling_interval_s\": 11"})
+  for (const char* key : {"\"a_matrix\"", "\"eigenvalues\"", "\"time_constants_s\"", "\"sampling_interval_s\": 11"})
     EXPECT_NE(run.output.find(key), std::string::npos) << key << " in " << run.output;
 }
 

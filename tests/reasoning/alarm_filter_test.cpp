@@ -3,11 +3,12 @@
 // level 0 or 4"; in the B4/B14 section † marks level-2 states instead, which are not
 // saturation. Several printed 5.7 alarm vectors have 11 entries for 10 forecasts; in
 // every such case the last ten entries are the filter's output and the first is extra.
+#include "augur/reasoning/alarm_filter.h"
+
 #include <gtest/gtest.h>
 
 #include <vector>
 
-#include "augur/reasoning/alarm_filter.h"
 #include "matrix_literal.h"
 
 namespace augur::reasoning {
@@ -37,14 +38,12 @@ std::vector<int> LastTen(std::vector<int> printed) {
 
 TEST(AlarmFilter, Section56AccidentRaisesTheAlarmAt6012AndKeepsItOnSaturation) {
   // Thesis 5.6 RESULTS, instants 991..1030 (t = 5940..6174 s).
-  const Matrix error = M<Matrix>({{0, 0, 0},  {0, 0, 0},  {-1, 0, 0}, {0, 0, 0},  {0, 0, 1},
-                                  {0, 0, 0},  {0, 0, 0},  {0, 0, 0},  {0, 0, 0},  {0, 0, 0},
-                                  {0, 0, -1}, {0, 0, 0},  {-2, 3, -1}, {-3, 1, -1}, {1, 0, 0},
-                                  {0, 0, 0},  {0, 0, 4},  {-3, 2, 2}, {-1, 3, 0}, {0, 0, 0},
-                                  {-1, 0, -2}, {-2, 2, 3}, {-2, 0, 3}, {-3, 2, 0}, {0, 0, 0},
-                                  {0, 0, 0},  {0, 0, 0},  {-3, 1, 0}, {0, 0, 0},  {0, 0, 0},
-                                  {-3, 0, 0}, {-1, -2, 0}, {0, 0, 0}, {0, 0, 0},  {-3, 0, 3},
-                                  {-3, 0, 0}, {0, 0, 0},  {-3, 0, 0}, {0, 0, 0},  {0, 0, 0}});
+  const Matrix error =
+      M<Matrix>({{0, 0, 0}, {0, 0, 0},  {-1, 0, 0}, {0, 0, 0},  {0, 0, 1},   {0, 0, 0},   {0, 0, 0},  {0, 0, 0},
+                 {0, 0, 0}, {0, 0, 0},  {0, 0, -1}, {0, 0, 0},  {-2, 3, -1}, {-3, 1, -1}, {1, 0, 0},  {0, 0, 0},
+                 {0, 0, 4}, {-3, 2, 2}, {-1, 3, 0}, {0, 0, 0},  {-1, 0, -2}, {-2, 2, 3},  {-2, 0, 3}, {-3, 2, 0},
+                 {0, 0, 0}, {0, 0, 0},  {0, 0, 0},  {-3, 1, 0}, {0, 0, 0},   {0, 0, 0},   {-3, 0, 0}, {-1, -2, 0},
+                 {0, 0, 0}, {0, 0, 0},  {-3, 0, 3}, {-3, 0, 0}, {0, 0, 0},   {-3, 0, 0},  {0, 0, 0},  {0, 0, 0}});
   ASSERT_EQ(error.rows(), 40);
   // "All data after time 6006 seconds (exclusive) are saturated": instants 1003.. .
   Matrix saturation = Matrix::Zero(40, 3);
@@ -60,88 +59,206 @@ TEST(AlarmFilter, Section56AccidentRaisesTheAlarmAt6012AndKeepsItOnSaturation) {
 
 TEST(AlarmFilter, Section57B4747AccidentLibraryModels) {
   // fmb4: every instant saturated or badly forecast. Printed alarm_b4 has 11 ones.
-  const Matrix e_b4 = M<Matrix>({{0, 0, 1}, {0, -1, -1}, {-2, -2, 0}, {1, -1, 0}, {1, 0, 0},
-                                 {0, -1, 1}, {-2, -2, 0}, {0, 0, -1}, {0, 0, -1}, {2, 1, -2}});
+  const Matrix e_b4 = M<Matrix>({{0, 0, 1},
+                                 {0, -1, -1},
+                                 {-2, -2, 0},
+                                 {1, -1, 0},
+                                 {1, 0, 0},
+                                 {0, -1, 1},
+                                 {-2, -2, 0},
+                                 {0, 0, -1},
+                                 {0, 0, -1},
+                                 {2, 1, -2}});
   const Matrix s_b4 = Saturated(10, {{1, 3}, {4, 3}, {5, 1}, {6, 3}, {7, 3}, {9, 3}, {10, 3}});
   EXPECT_EQ(Alarms(e_b4, s_b4), LastTen({1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1}));
 
   // fmb5 (sintb5 = 19 s): printed 1 1 1 1 1 1 1 1 1 0 1 (11 entries).
-  const Matrix e_b5 = M<Matrix>({{0, 0, 0}, {0, -2, 0}, {2, -1, 1}, {0, 0, -1}, {1, -1, 0},
-                                 {-2, -2, 0}, {0, 0, 0}, {2, 1, 0}, {0, 0, 0}, {1, 0, 0}});
-  EXPECT_EQ(Alarms(e_b5, Saturated(10, {{4, 3}, {10, 1}})),
-            LastTen({1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 1}));
+  const Matrix e_b5 = M<Matrix>({{0, 0, 0},
+                                 {0, -2, 0},
+                                 {2, -1, 1},
+                                 {0, 0, -1},
+                                 {1, -1, 0},
+                                 {-2, -2, 0},
+                                 {0, 0, 0},
+                                 {2, 1, 0},
+                                 {0, 0, 0},
+                                 {1, 0, 0}});
+  EXPECT_EQ(Alarms(e_b5, Saturated(10, {{4, 3}, {10, 1}})), LastTen({1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 1}));
 
   // fmb13: printed 1 1 1 1 1 1 1 1 1 0 (10 entries); no saturation needed.
-  const Matrix e_b13 = M<Matrix>({{0, 0, -1}, {-2, 0, 1}, {0, 0, 1}, {-1, 0, 1}, {1, 0, 2},
-                                  {1, 0, 2}, {0, 0, 2}, {1, 0, 0}, {0, 0, 2}, {0, 0, 1}});
+  const Matrix e_b13 = M<Matrix>({{0, 0, -1},
+                                  {-2, 0, 1},
+                                  {0, 0, 1},
+                                  {-1, 0, 1},
+                                  {1, 0, 2},
+                                  {1, 0, 2},
+                                  {0, 0, 2},
+                                  {1, 0, 0},
+                                  {0, 0, 2},
+                                  {0, 0, 1}});
   EXPECT_EQ(Alarms(e_b13, Matrix::Zero(10, 3)), (std::vector<int>{1, 1, 1, 1, 1, 1, 1, 1, 1, 0}));
 
   // fmb14: printed ten ones.
-  const Matrix e_b14 = M<Matrix>({{-2, -2, -1}, {-1, -1, 0}, {0, 0, 2}, {1, 0, -1}, {0, 1, -1},
-                                  {1, 1, -1}, {0, 2, -1}, {1, 0, 0}, {-1, -2, 1}, {-1, -1, -1}});
+  const Matrix e_b14 = M<Matrix>({{-2, -2, -1},
+                                  {-1, -1, 0},
+                                  {0, 0, 2},
+                                  {1, 0, -1},
+                                  {0, 1, -1},
+                                  {1, 1, -1},
+                                  {0, 2, -1},
+                                  {1, 0, 0},
+                                  {-1, -2, 1},
+                                  {-1, -1, -1}});
   const Matrix s_b14 = Saturated(10, {{1, 3}, {8, 1}, {9, 1}, {9, 3}, {10, 1}, {10, 3}});
   EXPECT_EQ(Alarms(e_b14, s_b14), std::vector<int>(10, 1));
 
   // fmb747, the right model: no saturation; printed 0 0 0 1 0 0 0 0 1 0.
-  const Matrix e_b747 = M<Matrix>({{0, -1, 0}, {0, 0, -2}, {0, 0, -1}, {-1, 0, -1}, {1, 0, 0},
-                                   {0, 0, 0}, {1, 0, -1}, {0, -1, 0}, {-1, 0, -1}, {0, 0, 0}});
+  const Matrix e_b747 = M<Matrix>({{0, -1, 0},
+                                   {0, 0, -2},
+                                   {0, 0, -1},
+                                   {-1, 0, -1},
+                                   {1, 0, 0},
+                                   {0, 0, 0},
+                                   {1, 0, -1},
+                                   {0, -1, 0},
+                                   {-1, 0, -1},
+                                   {0, 0, 0}});
   EXPECT_EQ(Alarms(e_b747, Matrix::Zero(10, 3)), (std::vector<int>{0, 0, 0, 1, 0, 0, 0, 0, 1, 0}));
 }
 
 TEST(AlarmFilter, Section57B4B13AccidentLibraryModels) {
   // fmb13 on its own data: printed ten zeros.
-  const Matrix e_b13 = M<Matrix>({{0, 0, 0}, {0, 0, 1}, {0, 0, 1}, {0, 0, 0}, {-1, 0, 1},
-                                  {0, 0, 0}, {0, -1, 0}, {-2, 0, 0}, {0, 0, -1}, {0, 0, 0}});
+  const Matrix e_b13 = M<Matrix>({{0, 0, 0},
+                                  {0, 0, 1},
+                                  {0, 0, 1},
+                                  {0, 0, 0},
+                                  {-1, 0, 1},
+                                  {0, 0, 0},
+                                  {0, -1, 0},
+                                  {-2, 0, 0},
+                                  {0, 0, -1},
+                                  {0, 0, 0}});
   EXPECT_EQ(Alarms(e_b13, Matrix::Zero(10, 3)), std::vector<int>(10, 0));
   // fmb5: clean errors, alarm from v's saturation (†): printed 1 1 1 1 0 0 0 0 1 1.
-  const Matrix e_b5 = M<Matrix>({{0, 0, 0}, {0, 0, 0}, {-1, 0, 0}, {1, 0, 0}, {-1, 0, 0},
-                                 {0, -1, 0}, {0, 0, -1}, {0, 1, 0}, {0, 1, -1}, {-1, 1, 0}});
+  const Matrix e_b5 = M<Matrix>({{0, 0, 0},
+                                 {0, 0, 0},
+                                 {-1, 0, 0},
+                                 {1, 0, 0},
+                                 {-1, 0, 0},
+                                 {0, -1, 0},
+                                 {0, 0, -1},
+                                 {0, 1, 0},
+                                 {0, 1, -1},
+                                 {-1, 1, 0}});
   const Matrix s_b5 = Saturated(10, {{1, 2}, {2, 2}, {3, 2}, {4, 2}, {9, 2}, {10, 2}});
   EXPECT_EQ(Alarms(e_b5, s_b5), (std::vector<int>{1, 1, 1, 1, 0, 0, 0, 0, 1, 1}));
 }
 
 TEST(AlarmFilter, Section57B4B5AccidentLibraryModels) {
   // fmb5 on its own data: printed 0 0 0 0 0 0 0 0 1 0 (|error| 2+2+1 = 5 at instant 9).
-  const Matrix e_b5 = M<Matrix>({{-1, 1, 0}, {0, 0, -1}, {0, 0, 0}, {0, 0, 0}, {0, 0, 1},
-                                 {0, 0, 0}, {1, 0, 1}, {0, -1, -1}, {0, -1, 0}, {-1, 0, 0}});
+  const Matrix e_b5 = M<Matrix>({{-1, 1, 0},
+                                 {0, 0, -1},
+                                 {0, 0, 0},
+                                 {0, 0, 0},
+                                 {0, 0, 1},
+                                 {0, 0, 0},
+                                 {1, 0, 1},
+                                 {0, -1, -1},
+                                 {0, -1, 0},
+                                 {-1, 0, 0}});
   EXPECT_EQ(Alarms(e_b5, Matrix::Zero(10, 3)), (std::vector<int>{0, 0, 0, 0, 0, 0, 0, 0, 1, 0}));
 
   // fmb747: printed 0 0 0 1 1 1 0 0 0 0. The errors give 0 0 0 1 1 0 0 0 0 0; the text
   // rejects the model "considering the sporadic saturation of v_rec", which the error
   // matrix does not mark: the printed 1 at instant 6 needs v saturated there (inferred).
-  const Matrix e_b747 = M<Matrix>({{0, 0, 0}, {1, 0, 0}, {1, -1, -1}, {-1, -2, 0}, {0, 0, 0},
-                                   {0, -1, 0}, {-2, -1, 0}, {0, 0, 0}, {0, 0, 1}, {1, 1, 0}});
+  const Matrix e_b747 = M<Matrix>({{0, 0, 0},
+                                   {1, 0, 0},
+                                   {1, -1, -1},
+                                   {-1, -2, 0},
+                                   {0, 0, 0},
+                                   {0, -1, 0},
+                                   {-2, -1, 0},
+                                   {0, 0, 0},
+                                   {0, 0, 1},
+                                   {1, 1, 0}});
   EXPECT_EQ(Alarms(e_b747, Matrix::Zero(10, 3)), (std::vector<int>{0, 0, 0, 1, 1, 0, 0, 0, 0, 0}));
   EXPECT_EQ(Alarms(e_b747, Saturated(10, {{6, 2}})), (std::vector<int>{0, 0, 0, 1, 1, 1, 0, 0, 0, 0}));
 
   // fmb13: printed ten zeros.
-  const Matrix e_b13 = M<Matrix>({{0, 0, 0}, {0, 0, 0}, {0, 0, -1}, {0, 0, 0}, {1, 0, 0},
-                                  {0, -1, 1}, {0, -1, 0}, {0, 0, 0}, {-1, 0, 0}, {0, 0, 0}});
+  const Matrix e_b13 = M<Matrix>({{0, 0, 0},
+                                  {0, 0, 0},
+                                  {0, 0, -1},
+                                  {0, 0, 0},
+                                  {1, 0, 0},
+                                  {0, -1, 1},
+                                  {0, -1, 0},
+                                  {0, 0, 0},
+                                  {-1, 0, 0},
+                                  {0, 0, 0}});
   EXPECT_EQ(Alarms(e_b13, Matrix::Zero(10, 3)), std::vector<int>(10, 0));
 
   // fmb14, saturated l (†) at instants 4 and 6: printed 1 1 1 1 1 0 1 0 0 0 0 (11 entries).
-  const Matrix e_b14 = M<Matrix>({{-1, 1, -1}, {0, 1, -1}, {0, 0, 1}, {-1, 0, 1}, {0, 0, 0},
-                                  {1, 2, 0}, {0, 0, 0}, {0, 1, 0}, {0, 1, -1}, {0, 0, 0}});
-  EXPECT_EQ(Alarms(e_b14, Saturated(10, {{4, 1}, {6, 1}})),
-            LastTen({1, 1, 1, 1, 1, 0, 1, 0, 0, 0, 0}));
+  const Matrix e_b14 = M<Matrix>({{-1, 1, -1},
+                                  {0, 1, -1},
+                                  {0, 0, 1},
+                                  {-1, 0, 1},
+                                  {0, 0, 0},
+                                  {1, 2, 0},
+                                  {0, 0, 0},
+                                  {0, 1, 0},
+                                  {0, 1, -1},
+                                  {0, 0, 0}});
+  EXPECT_EQ(Alarms(e_b14, Saturated(10, {{4, 1}, {6, 1}})), LastTen({1, 1, 1, 1, 1, 0, 1, 0, 0, 0, 0}));
 }
 
 TEST(AlarmFilter, Section57B4B14AccidentLibraryModels) {
   // fmb14 on its own data: printed ten zeros.
-  const Matrix e_b14 = M<Matrix>({{-1, 0, 0}, {0, 0, 0}, {0, 0, 0}, {-1, -1, 0}, {0, 0, 0},
-                                  {0, 1, 0}, {0, 0, 0}, {1, 0, 0}, {1, 0, 0}, {0, 0, 0}});
+  const Matrix e_b14 = M<Matrix>({{-1, 0, 0},
+                                  {0, 0, 0},
+                                  {0, 0, 0},
+                                  {-1, -1, 0},
+                                  {0, 0, 0},
+                                  {0, 1, 0},
+                                  {0, 0, 0},
+                                  {1, 0, 0},
+                                  {1, 0, 0},
+                                  {0, 0, 0}});
   EXPECT_EQ(Alarms(e_b14, Matrix::Zero(10, 3)), std::vector<int>(10, 0));
   // fmb747 ("triggered for two consecutive time instants"): printed 0 0 0 0 0 0 0 0 1 1 0.
-  const Matrix e_b747 = M<Matrix>({{-1, 0, 0}, {0, 0, 0}, {0, -1, -1}, {0, -1, 0}, {0, 0, 0},
-                                   {0, -1, -1}, {0, 1, -1}, {0, 0, -1}, {1, 0, 1}, {0, 0, 0}});
+  const Matrix e_b747 = M<Matrix>({{-1, 0, 0},
+                                   {0, 0, 0},
+                                   {0, -1, -1},
+                                   {0, -1, 0},
+                                   {0, 0, 0},
+                                   {0, -1, -1},
+                                   {0, 1, -1},
+                                   {0, 0, -1},
+                                   {1, 0, 1},
+                                   {0, 0, 0}});
   EXPECT_EQ(Alarms(e_b747, Matrix::Zero(10, 3)), LastTen({0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 0}));
   // fmb5 ("triggered for three time instants"): printed 0 0 0 0 0 0 0 1 1 1 0.
-  const Matrix e_b5 = M<Matrix>({{0, 0, 0}, {0, -1, 0}, {0, 0, 0}, {0, 0, 0}, {0, 0, 1},
-                                 {0, -2, -1}, {1, 1, 1}, {0, -1, -1}, {0, 0, 0}, {0, 0, 0}});
+  const Matrix e_b5 = M<Matrix>({{0, 0, 0},
+                                 {0, -1, 0},
+                                 {0, 0, 0},
+                                 {0, 0, 0},
+                                 {0, 0, 1},
+                                 {0, -2, -1},
+                                 {1, 1, 1},
+                                 {0, -1, -1},
+                                 {0, 0, 0},
+                                 {0, 0, 0}});
   EXPECT_EQ(Alarms(e_b5, Matrix::Zero(10, 3)), LastTen({0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 0}));
   // fmb13: printed 0 0 0 0 1 0 0 0 0 0.
-  const Matrix e_b13 = M<Matrix>({{0, 0, 0}, {-1, 0, 0}, {2, 0, -1}, {0, 0, 0}, {-1, -1, 0},
-                                  {0, 0, 0}, {-1, 0, 0}, {1, 0, 0}, {0, 0, 0}, {0, 0, -1}});
+  const Matrix e_b13 = M<Matrix>({{0, 0, 0},
+                                  {-1, 0, 0},
+                                  {2, 0, -1},
+                                  {0, 0, 0},
+                                  {-1, -1, 0},
+                                  {0, 0, 0},
+                                  {-1, 0, 0},
+                                  {1, 0, 0},
+                                  {0, 0, 0},
+                                  {0, 0, -1}});
   EXPECT_EQ(Alarms(e_b13, Matrix::Zero(10, 3)), (std::vector<int>{0, 0, 0, 0, 1, 0, 0, 0, 0, 0}));
 }
 
@@ -163,8 +280,16 @@ TEST(AlarmFilter, RejectsMismatchedOrTooShortInput) {
 }
 
 TEST(AlarmFilter, StreamingFormAgreesWithTheBatchFormFromTheThirdInstant) {
-  const Matrix error = M<Matrix>({{0, -1, 0}, {0, 0, -2}, {0, 0, -1}, {-1, 0, -1}, {1, 0, 0},
-                                  {0, 0, 0}, {1, 0, -1}, {0, -1, 0}, {-1, 0, -1}, {0, 0, 0}});
+  const Matrix error = M<Matrix>({{0, -1, 0},
+                                  {0, 0, -2},
+                                  {0, 0, -1},
+                                  {-1, 0, -1},
+                                  {1, 0, 0},
+                                  {0, 0, 0},
+                                  {1, 0, -1},
+                                  {0, -1, 0},
+                                  {-1, 0, -1},
+                                  {0, 0, 0}});
   Matrix saturation = Matrix::Zero(10, 3);
   saturation(6, 1) = -1;
   const auto batch = *FilterAlarms(error, saturation);

@@ -1,8 +1,9 @@
+#include "augur/reasoning/behaviour_table.h"
+
 #include <gtest/gtest.h>
 
 #include <map>
 
-#include "augur/reasoning/behaviour_table.h"
 #include "matrix_literal.h"
 
 namespace augur::reasoning {
@@ -33,8 +34,7 @@ QualitativeSeries Section34DataModel() {
 }
 
 Mask Section34Mask() {
-  return *Mask::Create(FourInputsOneOutput(),
-                       M({{0, 0, -1, 0, 0}, {-2, 0, 0, -3, 0}, {0, -4, 0, 0, 1}}));
+  return *Mask::Create(FourInputsOneOutput(), M({{0, 0, -1, 0, 0}, {-2, 0, 0, -3, 0}, {0, -4, 0, 0, 1}}));
 }
 
 TEST(BehaviourModel, Section34MaskOnTheTenRowDataModelGivesTheEightListedRows) {

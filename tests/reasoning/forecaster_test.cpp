@@ -1,6 +1,7 @@
+#include "augur/reasoning/forecaster.h"
+
 #include <gtest/gtest.h>
 
-#include "augur/reasoning/forecaster.h"
 #include "matrix_literal.h"
 
 namespace augur::reasoning {
@@ -8,14 +9,10 @@ namespace {
 
 using test_support::M;
 
-SourceModel InputAndOutput() {
-  return *SourceModel::Create({{"u", Role::kInput, 3}, {"y", Role::kOutput, 3}});
-}
+SourceModel InputAndOutput() { return *SourceModel::Create({{"u", Role::kInput, 3}, {"y", Role::kOutput, 3}}); }
 
 // y(t) from y(t-1) and u(t).
-Mask PreviousOutputAndPresentInput() {
-  return *Mask::Create(InputAndOutput(), M({{0, -1}, {-2, 1}}));
-}
+Mask PreviousOutputAndPresentInput() { return *Mask::Create(InputAndOutput(), M({{0, -1}, {-2, 1}})); }
 
 // Rows (u, y): the windows (y(t-1), u(t)) → y(t) are (1,2)→2 twice, (2,2)→3 once,
 // (2,2)→2 once, (3,1)→1 once.
@@ -59,8 +56,7 @@ TEST(Forecaster, EnnustusAppendsTheMeasuredRowAndLearnsFromIt) {
   EXPECT_EQ((*a)[0].level, (*b)[0].level);
   EXPECT_DOUBLE_EQ((*a)[0].probability, (*b)[0].probability);
   // And (2,2) now forecasts 3 (seen twice against once).
-  auto again = *Forecaster::Create(InputAndOutput(), {PreviousOutputAndPresentInput()},
-                                   *f.past().Slice(0, 6), 7);
+  auto again = *Forecaster::Create(InputAndOutput(), {PreviousOutputAndPresentInput()}, *f.past().Slice(0, 6), 7);
   const int row[] = {2, 0};
   EXPECT_EQ((*again.Forecast(row))[0].level, 2);  // the original past still ties → 2
 }

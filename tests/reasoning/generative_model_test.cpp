@@ -1,6 +1,7 @@
+#include "augur/reasoning/generative_model.h"
+
 #include <gtest/gtest.h>
 
-#include "augur/reasoning/generative_model.h"
 #include "matrix_literal.h"
 
 namespace augur::reasoning {
@@ -61,8 +62,10 @@ TEST(GenerativeModel, RejectsWhatWouldMakeItUnusable) {
   five_levels[0].recoding = *Recoding::Create(5, {-2, -1, 1, 2}, -3, 3);
   EXPECT_FALSE(GenerativeModel::Create(ThesisSourceModel("v"), 6.0, five_levels, Mb4()).ok());
   // A mask made for a source model whose third variable is an input does not fit.
-  auto other = *SourceModel::Create({{"a", Role::kInput, 3}, {"b", Role::kInput, 3},
-                                     {"c", Role::kInput, 3}, {"v", Role::kOutput, 3},
+  auto other = *SourceModel::Create({{"a", Role::kInput, 3},
+                                     {"b", Role::kInput, 3},
+                                     {"c", Role::kInput, 3},
+                                     {"v", Role::kOutput, 3},
                                      {"gamma", Role::kOutput, 3}});
   auto foreign = Mb4();
   foreign[0] = *Mask::Create(other, M({{0, 0, 0, 0, 0}, {0, 0, 0, 0, 0}, {0, 0, -1, 1, 0}}));

@@ -1,9 +1,10 @@
+#include "augur/reasoning/mask_search.h"
+
 #include <gtest/gtest.h>
 
 #include <cstdint>
 #include <vector>
 
-#include "augur/reasoning/mask_search.h"
 #include "matrix_literal.h"
 
 namespace augur::reasoning {
@@ -143,8 +144,10 @@ TEST(MaskSearch, RejectsEmptySeriesBadOptionsAndMismatchedModels) {
   EXPECT_FALSE(SearchOptimalMask(model, Synthetic(100, 1), candidates[0], {.max_complexity = 1}).ok());
   EXPECT_FALSE(SearchOptimalMask(model, Synthetic(100, 1), candidates[0], {.workers = 0}).ok());
   EXPECT_FALSE(SearchOptimalMask(model, *Synthetic(100, 1).Slice(0, 2), candidates[0]).ok());
-  auto four_levels = *SourceModel::Create({{"pde", Role::kInput, 3}, {"ptr", Role::kInput, 3},
-                                           {"l", Role::kOutput, 4}, {"d", Role::kOutput, 3},
+  auto four_levels = *SourceModel::Create({{"pde", Role::kInput, 3},
+                                           {"ptr", Role::kInput, 3},
+                                           {"l", Role::kOutput, 4},
+                                           {"d", Role::kOutput, 3},
                                            {"gamma", Role::kOutput, 3}});
   auto mismatch = SearchOptimalMask(four_levels, Synthetic(100, 1), candidates[0]);
   ASSERT_FALSE(mismatch.ok());

@@ -1,6 +1,7 @@
+#include "augur/reasoning/mask.h"
+
 #include <gtest/gtest.h>
 
-#include "augur/reasoning/mask.h"
 #include "augur/reasoning/mask_search.h"
 #include "matrix_literal.h"
 
@@ -10,9 +11,7 @@ namespace {
 using test_support::M;
 using test_support::ThesisSourceModel;
 
-bool Mentions(const Status& status, std::string_view text) {
-  return status.message().find(text) != std::string::npos;
-}
+bool Mentions(const Status& status, std::string_view text) { return status.message().find(text) != std::string::npos; }
 
 TEST(Mask, NumbersSamplingVariablesRowMajorInputsFirst) {
   // Thesis 4.4 m_l.
@@ -56,16 +55,11 @@ TEST(Mask, RejectsAnOutputToOutputLinkAtTheSameInstant) {
 
 TEST(Mask, RejectsMisplacedOrMissingOutputsAndBadNumbering) {
   const SourceModel model = ThesisSourceModel();
-  EXPECT_TRUE(Mentions(Mask::Create(model, M({{0, 0, 1, 0, 0}, {-1, 0, 0, 0, 0}})).status(),
-                       "not in the bottom row"));
-  EXPECT_TRUE(Mentions(Mask::Create(model, M({{-1, 0, 0, 0, 0}, {0, 0, 0, 0, 0}})).status(),
-                       "exactly one output"));
-  EXPECT_TRUE(Mentions(Mask::Create(model, M({{-1, 0, 0, 0, 0}, {0, 0, 1, 1, 0}})).status(),
-                       "exactly one output"));
-  EXPECT_TRUE(Mentions(Mask::Create(model, M({{-1, 0, 0, 0, 0}, {1, 0, 0, 0, 0}})).status(),
-                       "an input variable"));
-  EXPECT_TRUE(Mentions(Mask::Create(model, M({{-2, 0, 0, 0, 0}, {-1, 0, 1, 0, 0}})).status(),
-                       "row-major numbering"));
+  EXPECT_TRUE(Mentions(Mask::Create(model, M({{0, 0, 1, 0, 0}, {-1, 0, 0, 0, 0}})).status(), "not in the bottom row"));
+  EXPECT_TRUE(Mentions(Mask::Create(model, M({{-1, 0, 0, 0, 0}, {0, 0, 0, 0, 0}})).status(), "exactly one output"));
+  EXPECT_TRUE(Mentions(Mask::Create(model, M({{-1, 0, 0, 0, 0}, {0, 0, 1, 1, 0}})).status(), "exactly one output"));
+  EXPECT_TRUE(Mentions(Mask::Create(model, M({{-1, 0, 0, 0, 0}, {1, 0, 0, 0, 0}})).status(), "an input variable"));
+  EXPECT_TRUE(Mentions(Mask::Create(model, M({{-2, 0, 0, 0, 0}, {-1, 0, 1, 0, 0}})).status(), "row-major numbering"));
   EXPECT_TRUE(Mentions(Mask::Create(model, M({{-1, 0, 0, 0, 0}, {0, 0, 2, 0, 0}})).status(), "+1"));
 }
 

@@ -1,6 +1,6 @@
-#include <gtest/gtest.h>
-
 #include "augur/reasoning/model_checks.h"
+
+#include <gtest/gtest.h>
 
 namespace augur::reasoning {
 namespace {

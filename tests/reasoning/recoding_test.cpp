@@ -1,17 +1,15 @@
+#include "augur/reasoning/recoding.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
-#include "augur/reasoning/recoding.h"
-
 namespace augur::reasoning {
 namespace {
 
-bool Mentions(const Status& status, std::string_view text) {
-  return status.message().find(text) != std::string::npos;
-}
+bool Mentions(const Status& status, std::string_view text) { return status.message().find(text) != std::string::npos; }
 
 TEST(Rekode, EqualFrequencyLandmarksFollowTheThesisFormula) {
   // N = 9, sorted d = 1..9: r(9/3) = 3, r(18/3) = 6 → 0.5·(3+4), 0.5·(6+7) (thesis 4.3 code).

@@ -50,8 +50,7 @@ struct RecodedFlight {
 
 // {pde ptr outputs...}: the inputs are levels already, the outputs are rekoded into 3
 // levels, raw (thesis 4.3) or as deviations from their mean (thesis 5.3).
-RecodedFlight Recode(const std::vector<Record>& records, std::vector<OutputColumn> outputs,
-                     bool deviations) {
+RecodedFlight Recode(const std::vector<Record>& records, std::vector<OutputColumn> outputs, bool deviations) {
   std::vector<Variable> variables{{"pde", Role::kInput, 3}, {"ptr", Role::kInput, 3}};
   for (const auto& o : outputs) variables.push_back({o.name, Role::kOutput, 3});
   auto model = SourceModel::Create(variables);
@@ -88,9 +87,9 @@ TEST(ShakenFlight, SearchFindsTheSection44OptimalMasksForEverySeed) {
     SCOPED_TRACE("seed " + std::to_string(seed));
     const auto records = ShakenFlight(seed);
     ASSERT_EQ(records.size(), 2501u);  // thesis 4.3: TMX=15000, CINT=6
-    const auto flight = Recode(records, {{"l", &Record::lift_lbf}, {"d", &Record::drag_lbf},
-                                         {"gamma", &Record::flight_path_rad}},
-                               /*deviations=*/false);
+    const auto flight =
+        Recode(records, {{"l", &Record::lift_lbf}, {"d", &Record::drag_lbf}, {"gamma", &Record::flight_path_rad}},
+               /*deviations=*/false);
     auto candidates = OmhisCandidates(flight.model, 2);
     ASSERT_TRUE(candidates.ok());
     auto results = SearchOptimalMasks(flight.model, flight.series, *candidates, {.max_complexity = 5});
@@ -99,8 +98,7 @@ TEST(ShakenFlight, SearchFindsTheSection44OptimalMasksForEverySeed) {
     for (const auto& r : *results) EXPECT_EQ(r.masks_evaluated, 793);  // thesis 4.4 candidates
     EXPECT_EQ((*results)[0].optimum.mask.matrix(), kThesisMl) << (*results)[0].optimum.mask.ToString();
     EXPECT_EQ((*results)[1].optimum.mask.matrix(), kThesisMd) << (*results)[1].optimum.mask.ToString();
-    EXPECT_EQ((*results)[2].optimum.mask.matrix(), kThesisMgamma)
-        << (*results)[2].optimum.mask.ToString();
+    EXPECT_EQ((*results)[2].optimum.mask.matrix(), kThesisMgamma) << (*results)[2].optimum.mask.ToString();
   }
 }
 
@@ -109,25 +107,21 @@ TEST(ShakenFlight, SearchFindsTheSection44OptimalMasksForEverySeed) {
 // m_gamma4 likewise differs between our seeds; for those two the thesis's mask must be
 // within 10 % of the best Q at its complexity instead of being the best.
 TEST(ShakenFlight, MaskHistoriesMatchTheSection44HistoriesTheThesisSeedsAgreeOn) {
-  const MaskMatrix l_history[] = {
-      M({{0, 0, 0, 0, 0}, {-1, 0, 0, 0, 0}, {0, 0, 1, 0, 0}}),
-      M({{-1, 0, 0, 0, 0}, {-2, 0, 0, 0, 0}, {0, 0, 1, 0, 0}}),
-      M({{-1, 0, 0, 0, 0}, {-2, -3, 0, 0, 0}, {0, 0, 1, 0, 0}}), kThesisMl};
-  const MaskMatrix d_history[] = {
-      M({{-1, 0, 0, 0, 0}, {0, 0, 0, 0, 0}, {0, 0, 0, 1, 0}}),
-      M({{-1, 0, 0, 0, 0}, {-2, -3, 0, 0, 0}, {0, 0, 0, 1, 0}}), kThesisMd};
-  const MaskMatrix gamma_history[] = {
-      M({{0, 0, 0, 0, 0}, {-1, 0, 0, 0, 0}, {0, 0, 0, 0, 1}}), kThesisMgamma,
-      M({{0, 0, 0, 0, -1}, {-2, 0, 0, -3, 0}, {0, 0, 0, 0, 1}}),
-      M({{-1, 0, 0, 0, 0}, {-2, 0, 0, -3, -4}, {0, 0, 0, 0, 1}})};
+  const MaskMatrix l_history[] = {M({{0, 0, 0, 0, 0}, {-1, 0, 0, 0, 0}, {0, 0, 1, 0, 0}}),
+                                  M({{-1, 0, 0, 0, 0}, {-2, 0, 0, 0, 0}, {0, 0, 1, 0, 0}}),
+                                  M({{-1, 0, 0, 0, 0}, {-2, -3, 0, 0, 0}, {0, 0, 1, 0, 0}}), kThesisMl};
+  const MaskMatrix d_history[] = {M({{-1, 0, 0, 0, 0}, {0, 0, 0, 0, 0}, {0, 0, 0, 1, 0}}),
+                                  M({{-1, 0, 0, 0, 0}, {-2, -3, 0, 0, 0}, {0, 0, 0, 1, 0}}), kThesisMd};
+  const MaskMatrix gamma_history[] = {M({{0, 0, 0, 0, 0}, {-1, 0, 0, 0, 0}, {0, 0, 0, 0, 1}}), kThesisMgamma,
+                                      M({{0, 0, 0, 0, -1}, {-2, 0, 0, -3, 0}, {0, 0, 0, 0, 1}}),
+                                      M({{-1, 0, 0, 0, 0}, {-2, 0, 0, -3, -4}, {0, 0, 0, 0, 1}})};
   const MaskMatrix d3_seed_1177 = M({{-1, 0, 0, 0, 0}, {-2, 0, 0, 0, 0}, {0, 0, 0, 1, 0}});
   const MaskMatrix d3_seed_555 = M({{-1, 0, 0, 0, 0}, {0, -2, 0, 0, 0}, {0, 0, 0, 1, 0}});
   for (std::uint64_t seed : kSeeds) {
     SCOPED_TRACE("seed " + std::to_string(seed));
-    const auto flight = Recode(ShakenFlight(seed),
-                               {{"l", &Record::lift_lbf}, {"d", &Record::drag_lbf},
-                                {"gamma", &Record::flight_path_rad}},
-                               false);
+    const auto flight =
+        Recode(ShakenFlight(seed),
+               {{"l", &Record::lift_lbf}, {"d", &Record::drag_lbf}, {"gamma", &Record::flight_path_rad}}, false);
     auto candidates = OmhisCandidates(flight.model, 2);
     ASSERT_TRUE(candidates.ok());
     auto results = SearchOptimalMasks(flight.model, flight.series, *candidates, {.max_complexity = 5});
@@ -164,10 +158,9 @@ TEST(ShakenFlight, MaskHistoriesMatchTheSection44HistoriesTheThesisSeedsAgreeOn)
 TEST(ShakenFlight, RekodeInnerLandmarksMatchTheThesisFromMatrices) {
   for (std::uint64_t seed : kSeeds) {
     SCOPED_TRACE("seed " + std::to_string(seed));
-    const auto flight = Recode(ShakenFlight(seed),
-                               {{"l", &Record::lift_lbf}, {"d", &Record::drag_lbf},
-                                {"gamma", &Record::flight_path_rad}},
-                               false);
+    const auto flight =
+        Recode(ShakenFlight(seed),
+               {{"l", &Record::lift_lbf}, {"d", &Record::drag_lbf}, {"gamma", &Record::flight_path_rad}}, false);
     // Thesis 4.3/4.4 from-matrices (seeds 555, 1177): fl 4.9885e5/5.0110e5 and
     // 4.9891e5/5.0107e5; fd 32936/33073 and 32937/33072; fga ±0.0013 and ±0.0012.
     // DESIGN §3: l ≈ 498.9e3/501.1e3, d ≈ 32937/33074, γ ≈ ±0.00125.
@@ -185,10 +178,10 @@ TEST(ShakenFlight, RekodeInnerLandmarksMatchTheThesisFromMatrices) {
 TEST(ShakenFlight, DeviationSourceModelGivesTheSection53MasksForLiftAndSpeed) {
   for (std::uint64_t seed : kSeeds) {
     SCOPED_TRACE("seed " + std::to_string(seed));
-    const auto flight = Recode(ShakenFlight(seed),
-                               {{"l", &Record::lift_lbf}, {"v", &Record::airspeed_ft_s},
-                                {"gamma", &Record::flight_path_rad}},
-                               /*deviations=*/true);
+    const auto flight =
+        Recode(ShakenFlight(seed),
+               {{"l", &Record::lift_lbf}, {"v", &Record::airspeed_ft_s}, {"gamma", &Record::flight_path_rad}},
+               /*deviations=*/true);
     auto candidates = OmhisCandidates(flight.model, 2);
     ASSERT_TRUE(candidates.ok());
     auto results = SearchOptimalMasks(flight.model, flight.series, *candidates, {.max_complexity = 5});
@@ -196,7 +189,8 @@ TEST(ShakenFlight, DeviationSourceModelGivesTheSection53MasksForLiftAndSpeed) {
     EXPECT_EQ((*results)[0].optimum.mask.matrix(), kThesisMb4l) << (*results)[0].optimum.mask.ToString();
     ASSERT_TRUE((*results)[1].runner_up.has_value());
     EXPECT_EQ((*results)[1].runner_up->mask.matrix(), kThesisMb4v)
-        << "optimum\n" << (*results)[1].optimum.mask.ToString() << "\nrunner-up\n"
+        << "optimum\n"
+        << (*results)[1].optimum.mask.ToString() << "\nrunner-up\n"
         << (*results)[1].runner_up->mask.ToString();
     // Thesis 5.3 prints fb4_l inner landmarks -0.1101e4/0.1059e4 and fb4_v -0.7844/0.7376.
     EXPECT_NEAR(flight.recodings[0].inner_landmarks()[0], -1101, 150);

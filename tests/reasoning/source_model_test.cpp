@@ -1,8 +1,9 @@
+#include "augur/reasoning/source_model.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "augur/reasoning/source_model.h"
 #include "matrix_literal.h"
 
 namespace augur::reasoning {

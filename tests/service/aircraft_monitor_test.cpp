@@ -38,9 +38,9 @@ namespace augur::service {
 
 namespace {
 
+using testing::Flight;
 using testing::Fly;
 using testing::LearnedLibrary;
-using testing::Flight;
 using testing::OnlyB4;
 using Kind = MonitorEvent::Kind;
 using Snapshot = std::shared_ptr<const library::LibrarySnapshot>;
@@ -72,8 +72,7 @@ const std::vector<TelemetrySample>& Accident(const std::string& broken, double d
 }
 
 // The samples with from_s <= t < to_s.
-std::vector<TelemetrySample> Between(const std::vector<TelemetrySample>& samples, double from_s,
-                                     double to_s = kInf) {
+std::vector<TelemetrySample> Between(const std::vector<TelemetrySample>& samples, double from_s, double to_s = kInf) {
   std::vector<TelemetrySample> out;
   for (const auto& s : samples)
     if (s.time_s >= from_s && s.time_s < to_s) out.push_back(s);
@@ -181,8 +180,8 @@ MonitorRun Feed(AircraftMonitor& monitor, const std::vector<TelemetrySample>& sa
 // The events as "kind state @time" lines, for comparing runs and readable failures.
 std::string Describe(const MonitorEvent& e) {
   static const char* const kKinds[] = {"state", "alarm", "hypotheses", "rejected"};
-  std::string text = std::string(kKinds[static_cast<int>(e.kind)]) + " " + MonitorStateName(e.state) + " @" +
-                     std::to_string(e.time_s);
+  std::string text =
+      std::string(kKinds[static_cast<int>(e.kind)]) + " " + MonitorStateName(e.state) + " @" + std::to_string(e.time_s);
   if (e.hypotheses) text += e.hypotheses->recognised ? " recognised " + *e.hypotheses->recognised : " none";
   return text;
 }
@@ -237,9 +236,8 @@ TEST(AircraftMonitor, DetectsStabilisesCollectsAndConsultsOnTheThesisFlight) {
   ASSERT_TRUE(alarm->alarm.has_value());
   EXPECT_EQ(alarm->alarm->errors.size(), 3u);  // l, v, γ: the thesis's forecast errors
   // 600 s of stabilisation, then 19 s · 210 of data for the slowest model (B5).
-  const auto hypotheses = std::find_if(run.events.begin(), run.events.end(), [](const MonitorEvent& e) {
-    return e.kind == MonitorEvent::Kind::kHypotheses;
-  });
+  const auto hypotheses = std::find_if(run.events.begin(), run.events.end(),
+                                       [](const MonitorEvent& e) { return e.kind == MonitorEvent::Kind::kHypotheses; });
   ASSERT_NE(hypotheses, run.events.end());
   EXPECT_NEAR(hypotheses->time_s, 6006 + 600 + 19 * 210, 1.0);
   EXPECT_EQ(hypotheses->hypotheses->ranked.size(), 5u);
@@ -363,12 +361,12 @@ void ExpectNominalAfterWarmupRows(const MonitorConfig& config, int warmup_rows) 
   EXPECT_EQ(monitor.current_model(), "B4");
   const double nominal_s = 1002 + (warmup_rows - 1) * 6.0;
   // Up to one more row: thesis mode may raise a false alarm soon after a short warm-up.
-  const MonitorRun run = Feed(monitor, Between(NormalFlight(7200), 1001, nominal_s + 7),
-                              [&](const TelemetrySample& s, const AircraftMonitor& m) {
-                                EXPECT_EQ(m.state(), s.time_s < nominal_s ? MonitorState::kWarmingUp
-                                                                          : MonitorState::kNominal)
-                                    << "t = " << s.time_s;
-                              });
+  const MonitorRun run =
+      Feed(monitor, Between(NormalFlight(7200), 1001, nominal_s + 7),
+           [&](const TelemetrySample& s, const AircraftMonitor& m) {
+             EXPECT_EQ(m.state(), s.time_s < nominal_s ? MonitorState::kWarmingUp : MonitorState::kNominal)
+                 << "t = " << s.time_s;
+           });
   ASSERT_EQ(run.events.size(), 1u) << ::testing::PrintToString(Describe(run.Of(Kind::kStateChanged)));
   EXPECT_EQ(run.events[0].kind, Kind::kStateChanged);
   EXPECT_EQ(run.events[0].state, MonitorState::kNominal);
@@ -530,8 +528,7 @@ TEST(AircraftMonitorStateMachine, ZeroStabilisationCollectsFromTheSampleAfterThe
   MonitorConfig config = AugurMode();
   config.scoring.stabilisation_s = 0;
   auto monitor = Monitor(config);
-  const MonitorRun run =
-      Feed(monitor, WithSaturatingStep(Between(NormalFlight(7200), kAugurStart_s, 5810), 5800.5));
+  const MonitorRun run = Feed(monitor, WithSaturatingStep(Between(NormalFlight(7200), kAugurStart_s, 5810), 5800.5));
   const MonitorEvent* collecting = run.Entered(MonitorState::kCollecting);
   ASSERT_NE(collecting, nullptr);
   EXPECT_EQ(collecting->time_s, 5803);  // the alarm sample itself is not collected
@@ -636,9 +633,9 @@ TEST(AircraftMonitorStateMachine, AugurModePublishesProvisionalHypothesesEveryMi
   }
   EXPECT_EQ(KindsOf(run.At(decided_s)),
             (std::vector<Kind>{Kind::kStateChanged, Kind::kHypotheses, Kind::kStateChanged, Kind::kStateChanged}));
-  EXPECT_EQ(run.states, (std::vector<MonitorState>{MonitorState::kNominal, MonitorState::kStabilising,
-                                                   MonitorState::kCollecting, MonitorState::kConsulting,
-                                                   MonitorState::kRecognised, MonitorState::kNominal}));
+  EXPECT_EQ(run.states,
+            (std::vector<MonitorState>{MonitorState::kNominal, MonitorState::kStabilising, MonitorState::kCollecting,
+                                       MonitorState::kConsulting, MonitorState::kRecognised, MonitorState::kNominal}));
   EXPECT_EQ(run.Entered(MonitorState::kNominal, decided_s - 1)->time_s, decided_s);
   EXPECT_EQ(monitor.current_model(), "B747");
   EXPECT_EQ(monitor.state(), MonitorState::kNominal);
@@ -881,13 +878,12 @@ TEST(AircraftMonitorStateMachine, AGapInNominalRaisesNoAlarmAndTheRowsGoOnAfterI
     const bool accident = gap_s < 240;
     const auto& flight = accident ? Accident("B747", 6100) : NormalFlight(9600);
     auto monitor = Monitor(AugurMode());
-    const MonitorRun run =
-        Feed(monitor, WithGap(Between(flight, kAugurStart_s), 5760, 5760 + gap_s),
-             [&](const TelemetrySample& s, const AircraftMonitor& m) {
-               if (s.time_s >= kAugurNominal_s && s.time_s < 6006) {
-                 EXPECT_EQ(m.state(), MonitorState::kNominal);
-               }
-             });
+    const MonitorRun run = Feed(monitor, WithGap(Between(flight, kAugurStart_s), 5760, 5760 + gap_s),
+                                [&](const TelemetrySample& s, const AircraftMonitor& m) {
+                                  if (s.time_s >= kAugurNominal_s && s.time_s < 6006) {
+                                    EXPECT_EQ(m.state(), MonitorState::kNominal);
+                                  }
+                                });
     std::vector<std::string> expected = {"state nominal @" + std::to_string(kAugurNominal_s)};
     if (accident) {
       expected.push_back("alarm alarm @" + std::to_string(kB747Alarm_s));
@@ -1011,10 +1007,9 @@ TEST(AircraftMonitorStateMachine, ALevelChannelThatIsNotALevelIsRejectedCountedA
   auto monitor = Monitor(AugurMode(), Library(), 7);
   ASSERT_TRUE(monitor.Observe(SampleAt(10, 7)).ok());
   int expected = 0;
-  for (const auto& [field, value, detail] :
-       {std::tuple{&TelemetrySample::pde, 1.5, "pde = 1.5 is not a level 0..4"},
-        std::tuple{&TelemetrySample::pde, 5.0, "pde = 5 is not a level 0..4"},
-        std::tuple{&TelemetrySample::ptr, -1.0, "ptr = -1 is not a level 0..4"}}) {
+  for (const auto& [field, value, detail] : {std::tuple{&TelemetrySample::pde, 1.5, "pde = 1.5 is not a level 0..4"},
+                                             std::tuple{&TelemetrySample::pde, 5.0, "pde = 5 is not a level 0..4"},
+                                             std::tuple{&TelemetrySample::ptr, -1.0, "ptr = -1 is not a level 0..4"}}) {
     SCOPED_TRACE(detail);
     TelemetrySample bad = SampleAt(11, 7);
     bad.*field = value;
@@ -1077,9 +1072,9 @@ TEST(AircraftMonitorStateMachine, NonFiniteSamplesInEveryStateLeaveTheDecisionsU
   EXPECT_EQ(b.rejected(RejectCause::kNonFinite), injected);
   EXPECT_EQ(b.samples_seen(), a.samples_seen());
   EXPECT_EQ(b.samples_seen(), static_cast<std::int64_t>(clean.size()));
-  EXPECT_EQ(states_rejected_in, (std::set<MonitorState>{MonitorState::kWarmingUp, MonitorState::kNominal,
-                                                        MonitorState::kStabilising, MonitorState::kCollecting,
-                                                        MonitorState::kUnrecognised}));
+  EXPECT_EQ(states_rejected_in,
+            (std::set<MonitorState>{MonitorState::kWarmingUp, MonitorState::kNominal, MonitorState::kStabilising,
+                                    MonitorState::kCollecting, MonitorState::kUnrecognised}));
 }
 
 TEST(AircraftMonitorStateMachine, TimeGoingBackwardsOrRepeatedIsRejectedAsNotIncreasing) {
@@ -1179,7 +1174,8 @@ TEST(AircraftMonitorStateMachine, AfterAnAcceptedSampleAheadTheRealFeedLosesTwoS
   ASSERT_TRUE(third.ok());
   ASSERT_EQ(third->size(), 1u);
   EXPECT_EQ(third->front().kind, Kind::kTimeBaseRestarted);
-  EXPECT_EQ(third->front().detail, "3 samples in a row agree on t = 14 s, after 1811 s: the feed's time base restarted");
+  EXPECT_EQ(third->front().detail,
+            "3 samples in a row agree on t = 14 s, after 1811 s: the feed's time base restarted");
   EXPECT_EQ(monitor.last_sample_time_s(), 14.0);
   for (double t = 15; t <= 30; ++t) EXPECT_EQ(Refusal(monitor, t), std::nullopt) << t;
   EXPECT_EQ(monitor.time_base_restarts(), 1);

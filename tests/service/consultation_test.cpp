@@ -103,8 +103,8 @@ TEST(AugurConsultation, AModelThatDidNotLoadDoesNotBlockTheDecision) {
   library::LibrarySnapshot library = LearnedLibrary();
   library.all.push_back(library.all.front());
   library.all.back().set_name("B99");  // in the library, but no generative model for it
-  auto result = ConsultAugur(PostAccidentSamples("B747", 555), library, {}, ConsultationConfig{},
-                             AugurScoringConfig{}, B4Cruise());
+  auto result = ConsultAugur(PostAccidentSamples("B747", 555), library, {}, ConsultationConfig{}, AugurScoringConfig{},
+                             B4Cruise());
   ASSERT_TRUE(result.ok()) << result.status().message();
   const auto& b99 = Find(*result, "B99");
   EXPECT_EQ(b99.verdict, Verdict::kNotTried);

@@ -39,9 +39,8 @@ TEST(GridResampler, OneSecondDataReadEverySixSecondsKeepsEverySixthSample) {
 TEST(GridResampler, JitteredSamplesGiveTheNearestToEachGridInstant) {
   auto r = *GridResampler::Create(6.0, 6.0);
   // 1 s samples with ±0.3 s jitter; the one nearest 6 s is the one stamped 5.8 s.
-  const auto rows = Feed(r, {At(0.0, 0), At(1.2, 1), At(2.1, 2), At(3.3, 3), At(3.9, 4), At(5.1, 5),
-                             At(5.8, 6), At(7.3, 7), At(8.0, 8), At(9.1, 9), At(10.2, 10), At(10.9, 11),
-                             At(12.25, 12)});
+  const auto rows = Feed(r, {At(0.0, 0), At(1.2, 1), At(2.1, 2), At(3.3, 3), At(3.9, 4), At(5.1, 5), At(5.8, 6),
+                             At(7.3, 7), At(8.0, 8), At(9.1, 9), At(10.2, 10), At(10.9, 11), At(12.25, 12)});
   ASSERT_EQ(rows.size(), 3u);
   EXPECT_EQ(rows[1].sample.lift_lbf, 6);   // 5.8 s is 0.2 s from 6 s, 7.3 s is 1.3 s away
   EXPECT_EQ(rows[2].sample.lift_lbf, 12);  // 12.25 s is nearer to 12 s than 10.9 s

@@ -40,16 +40,18 @@ class AugurSystemTest : public TempDirTest {
 
   // The service, reporting every half second so the tests need not wait long.
   ChildProcess Service(std::vector<std::string> settings = {}, const std::string& log = "service.log") {
-    std::vector<std::string> arguments = {"--library", Library(), "--domain", Domain(), "--status-period-s", "0.5",
-                                          "--health-period-s", "0.5", "--library-poll-s", "0.5"};
+    std::vector<std::string> arguments = {"--library",         Library(), "--domain",          Domain(),
+                                          "--status-period-s", "0.5",     "--health-period-s", "0.5",
+                                          "--library-poll-s",  "0.5"};
     arguments.insert(arguments.end(), settings.begin(), settings.end());
     return ChildProcess(AUGUR_SERVICE_BIN, arguments, {}, Path(log));
   }
 
   // One B4 flight of the plant as augur-eval flies it (INPT 4, CINT 1 s, seed 555), published.
   ChildProcess Publisher(int aircraft, std::vector<std::string> flight, const std::string& log = "publisher.log") {
-    std::vector<std::string> arguments = {"publish", "--domain", Domain(), "--aircraft-id", std::to_string(aircraft),
-                                          "--inpt", "4", "--cint", "1", "--seed", "555", "--wait-for-service", "20"};
+    std::vector<std::string> arguments = {
+        "publish", "--domain", Domain(), "--aircraft-id", std::to_string(aircraft), "--inpt", "4",
+        "--cint",  "1",        "--seed", "555",           "--wait-for-service",     "20"};
     arguments.insert(arguments.end(), flight.begin(), flight.end());
     return ChildProcess(AUGUR_PLANT_BIN, arguments, {}, Path(log));
   }

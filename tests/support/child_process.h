@@ -170,7 +170,8 @@ class ChildProcess {
         return exit_code_;
       }
       if (reaped < 0 && errno != EINTR) throw std::system_error(errno, std::generic_category(), "waitpid");
-      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+      const auto left =
+          std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
       if (left.count() <= 0) return std::nullopt;
       if (pidfd_ >= 0) {
         pollfd readable{pidfd_, POLLIN, 0};

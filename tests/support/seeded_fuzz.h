@@ -40,7 +40,7 @@
 namespace augur::testing {
 
 struct FuzzInput {
-  std::string name;   // the corpus file's, e.g. "b747.binpb"
+  std::string name;  // the corpus file's, e.g. "b747.binpb"
   std::string bytes;
 };
 
@@ -63,10 +63,10 @@ inline const char* OneFuzzInput() {
 }
 
 struct FuzzLimits {
-  std::string name;                // the target's, for the files it leaves
+  std::string name;  // the target's, for the files it leaves
   std::uint64_t seed = 1;
-  int max_inputs = 2000;           // the corpus entries included
-  double max_seconds = 3;          // wall time; the inputs stop when it is spent
+  int max_inputs = 2000;             // the corpus entries included
+  double max_seconds = 3;            // wall time; the inputs stop when it is spent
   double max_seconds_per_input = 1;  // an input that takes longer breaks the property
 };
 
@@ -93,10 +93,27 @@ class ByteMutator {
   void MutateOnce(std::string& bytes, const std::vector<FuzzInput>& corpus) {
     // Values that often find the edges: zero, sign and top bits, varint extremes,
     // numbers a text parser takes that a validator must not, broken UTF-8.
-    static const std::vector<std::string_view> kInteresting = {
-        std::string_view("\x00", 1), "\x01", "\x7f", "\x80", "\xff",
-        "\xff\xff\xff\xff\xff\xff\xff\xff\xff\x01", "\x80\x80\x80\x80\x10", "-1", "0", "1e-300", "1e308", "nan",
-        "inf", "-0", "4294967295", "18446744073709551615", "\"\"", "{", "}", "\\", "\xc3\x28"};
+    static const std::vector<std::string_view> kInteresting = {std::string_view("\x00", 1),
+                                                               "\x01",
+                                                               "\x7f",
+                                                               "\x80",
+                                                               "\xff",
+                                                               "\xff\xff\xff\xff\xff\xff\xff\xff\xff\x01",
+                                                               "\x80\x80\x80\x80\x10",
+                                                               "-1",
+                                                               "0",
+                                                               "1e-300",
+                                                               "1e308",
+                                                               "nan",
+                                                               "inf",
+                                                               "-0",
+                                                               "4294967295",
+                                                               "18446744073709551615",
+                                                               "\"\"",
+                                                               "{",
+                                                               "}",
+                                                               "\\",
+                                                               "\xc3\x28"};
     switch (Below(bytes.empty() ? 2 : 6)) {
       case 0: {  // insert random bytes
         std::string inserted(static_cast<std::size_t>(1 + Below(8)), '\0');
@@ -107,8 +124,10 @@ class ByteMutator {
       case 1: {  // insert or overwrite with an interesting value
         const auto value = kInteresting[Below(kInteresting.size())];
         const std::size_t at = Position(bytes);
-        if (Below(2) == 0 || at == bytes.size()) bytes.insert(at, value);
-        else bytes.replace(at, std::min(value.size(), bytes.size() - at), value);
+        if (Below(2) == 0 || at == bytes.size())
+          bytes.insert(at, value);
+        else
+          bytes.replace(at, std::min(value.size(), bytes.size() - at), value);
         break;
       }
       case 2:  // flip a bit
@@ -162,8 +181,8 @@ class SeededFuzz {
          ++i) {
       const FuzzInput& origin = corpus[static_cast<std::size_t>(i) % corpus.size()];
       // Every entry as it is first, then mutations of the entries in turn.
-      const FuzzInput input{origin.name, i < static_cast<int>(corpus.size()) ? origin.bytes
-                                                                                : mutator.Mutate(origin.bytes, corpus)};
+      const FuzzInput input{origin.name,
+                            i < static_cast<int>(corpus.size()) ? origin.bytes : mutator.Mutate(origin.bytes, corpus)};
       Keep(input, "current");
       const auto began = std::chrono::steady_clock::now();
       std::optional<std::string> broken = property(input);

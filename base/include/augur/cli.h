@@ -19,8 +19,8 @@ namespace augur::cli {
 
 // Exit codes shared by the tools.
 inline constexpr int kExitOk = 0;
-inline constexpr int kExitFailure = 1;    // the work itself failed (I/O, divergence, ...)
-inline constexpr int kExitBadInput = 2;   // a wrong flag, value, name or file
+inline constexpr int kExitFailure = 1;   // the work itself failed (I/O, divergence, ...)
+inline constexpr int kExitBadInput = 2;  // a wrong flag, value, name or file
 
 struct Option {
   std::string_view name;        // without the leading "--"
@@ -33,8 +33,7 @@ class Arguments {
  public:
   // Parses argv[first..argc). Unknown options, missing values and repeated
   // non-repeatable options are errors.
-  static Result<Arguments> Parse(std::span<const Option> options, int argc, const char* const* argv,
-                                 int first) {
+  static Result<Arguments> Parse(std::span<const Option> options, int argc, const char* const* argv, int first) {
     Arguments args;
     bool options_end = false;  // after "--" everything is positional
     for (int i = first; i < argc; ++i) {
@@ -53,18 +52,16 @@ class Arguments {
         value = std::string(name.substr(eq + 1));
         name = name.substr(0, eq);
       }
-      const auto spec = std::find_if(options.begin(), options.end(),
-                                     [&](const Option& o) { return o.name == name; });
+      const auto spec = std::find_if(options.begin(), options.end(), [&](const Option& o) { return o.name == name; });
       if (spec == options.end())
-        return Status::InvalidArgument("unknown option '--" + std::string(name) +
-                                       "' (see --help)");
+        return Status::InvalidArgument("unknown option '--" + std::string(name) + "' (see --help)");
       if (spec->value_name.empty()) {
         if (value) return Status::InvalidArgument("--" + std::string(name) + " takes no value");
         value = "";
       } else if (!value) {
         if (i + 1 >= argc)
-          return Status::InvalidArgument("--" + std::string(name) + " needs a value (" +
-                                         std::string(spec->value_name) + ")");
+          return Status::InvalidArgument("--" + std::string(name) + " needs a value (" + std::string(spec->value_name) +
+                                         ")");
         value = argv[++i];
       }
       auto& values = args.values_[std::string(name)];

@@ -107,8 +107,10 @@ class Writer {
         case '\t': out_ += "\\t"; break;
         case '\r': out_ += "\\r"; break;
         default:
-          if (NeedsEscape(*c)) AppendEscape(*c);
-          else out_.append(s.substr(start, at - start));
+          if (NeedsEscape(*c))
+            AppendEscape(*c);
+          else
+            out_.append(s.substr(start, at - start));
       }
     }
     out_ += '"';

@@ -23,8 +23,7 @@ namespace augur {
 class RecordingTable {
  public:
   // Validates: distinct non-empty column names, equal column lengths.
-  static Result<RecordingTable> Create(std::vector<std::string> names,
-                                       std::vector<std::vector<double>> columns);
+  static Result<RecordingTable> Create(std::vector<std::string> names, std::vector<std::vector<double>> columns);
 
   std::size_t rows() const { return columns_.empty() ? 0 : columns_.front().size(); }
   const std::vector<std::string>& names() const { return names_; }

@@ -27,21 +27,13 @@ enum class ErrorCode {
 class [[nodiscard]] Status {
  public:
   static Status Ok() { return Status(); }
-  static Status InvalidArgument(std::string message) {
-    return Status(ErrorCode::kInvalidArgument, std::move(message));
-  }
-  static Status NotFound(std::string message) {
-    return Status(ErrorCode::kNotFound, std::move(message));
-  }
+  static Status InvalidArgument(std::string message) { return Status(ErrorCode::kInvalidArgument, std::move(message)); }
+  static Status NotFound(std::string message) { return Status(ErrorCode::kNotFound, std::move(message)); }
   static Status FailedPrecondition(std::string message) {
     return Status(ErrorCode::kFailedPrecondition, std::move(message));
   }
-  static Status DataLoss(std::string message) {
-    return Status(ErrorCode::kDataLoss, std::move(message));
-  }
-  static Status Internal(std::string message) {
-    return Status(ErrorCode::kInternal, std::move(message));
-  }
+  static Status DataLoss(std::string message) { return Status(ErrorCode::kDataLoss, std::move(message)); }
+  static Status Internal(std::string message) { return Status(ErrorCode::kInternal, std::move(message)); }
 
   bool ok() const { return !error_; }
   ErrorCode code() const { return code_; }
@@ -55,8 +47,7 @@ class [[nodiscard]] Status {
 
  private:
   Status() = default;
-  Status(ErrorCode code, std::string message)
-      : error_(true), code_(code), message_(std::move(message)) {}
+  Status(ErrorCode code, std::string message) : error_(true), code_(code), message_(std::move(message)) {}
 
   bool error_ = false;
   ErrorCode code_ = ErrorCode::kInternal;
@@ -66,7 +57,7 @@ class [[nodiscard]] Status {
 template <class T>
 class [[nodiscard]] Result {
  public:
-  Result(T value) : v_(std::move(value)) {}  // NOLINT: implicit by design
+  Result(T value) : v_(std::move(value)) {}      // NOLINT: implicit by design
   Result(Status error) : v_(std::move(error)) {  // NOLINT: implicit by design
     assert(!std::get<Status>(v_).ok() && "a Result holds a value or an error");
   }
@@ -92,10 +83,9 @@ class [[nodiscard]] Result {
 // named per use so that the macro nests (a lambda inside its argument may use it too).
 #define AUGUR_STATUS_CONCAT_INNER(a, b) a##b
 #define AUGUR_STATUS_CONCAT(a, b) AUGUR_STATUS_CONCAT_INNER(a, b)
-#define AUGUR_RETURN_IF_ERROR(expr) \
-  AUGUR_RETURN_IF_ERROR_IMPL(AUGUR_STATUS_CONCAT(augur_status_, __COUNTER__), expr)
-#define AUGUR_RETURN_IF_ERROR_IMPL(name, expr)         \
-  do {                                                 \
+#define AUGUR_RETURN_IF_ERROR(expr) AUGUR_RETURN_IF_ERROR_IMPL(AUGUR_STATUS_CONCAT(augur_status_, __COUNTER__), expr)
+#define AUGUR_RETURN_IF_ERROR_IMPL(name, expr) \
+  do { \
     if (::augur::Status name = (expr); !name.ok()) return name; \
   } while (false)
 
@@ -104,6 +94,6 @@ class [[nodiscard]] Result {
 #define AUGUR_ASSIGN_OR_RETURN(lhs, ...) \
   AUGUR_ASSIGN_OR_RETURN_IMPL(AUGUR_STATUS_CONCAT(augur_result_, __COUNTER__), lhs, __VA_ARGS__)
 #define AUGUR_ASSIGN_OR_RETURN_IMPL(result, lhs, ...) \
-  auto result = (__VA_ARGS__);                        \
-  if (!result.ok()) return result.status();           \
+  auto result = (__VA_ARGS__); \
+  if (!result.ok()) return result.status(); \
   lhs = std::move(result).value()

@@ -28,21 +28,21 @@
 // kMeasurement; `thesis_name` the thesis's short name for the variable ("l" for the
 // lift), which a learned model calls it by, or "" when the thesis has none. The comment
 // gives the ACSL listing's name.
-#define AUGUR_TELEMETRY_CHANNELS(X)                            \
-  X(pde, "", kLevels, "pde")                      /* PDE */    \
-  X(ptr, "", kLevels, "ptr")                      /* PTR */    \
-  X(elevator_rad, "rad", kMeasurement, "")        /* DE */     \
+#define AUGUR_TELEMETRY_CHANNELS(X) \
+  X(pde, "", kLevels, "pde")                      /* PDE */ \
+  X(ptr, "", kLevels, "ptr")                      /* PTR */ \
+  X(elevator_rad, "rad", kMeasurement, "")        /* DE */ \
   X(elevator_trim_rad, "rad", kMeasurement, "")   /* DETRIM */ \
-  X(thrust_lbf, "lbf", kMeasurement, "")          /* TR */     \
+  X(thrust_lbf, "lbf", kMeasurement, "")          /* TR */ \
   X(thrust_trim_lbf, "lbf", kMeasurement, "")     /* TRTRIM */ \
-  X(lift_lbf, "lbf", kMeasurement, "l")           /* L */      \
-  X(drag_lbf, "lbf", kMeasurement, "d")           /* D */      \
-  X(airspeed_ft_s, "ft/s", kMeasurement, "v")     /* V */      \
-  X(flight_path_rad, "rad", kMeasurement, "ga")   /* GA */     \
-  X(pitch_rad, "rad", kMeasurement, "th")         /* TH */     \
-  X(pitch_rate_rad_s, "rad/s", kMeasurement, "q") /* Q */      \
-  X(alpha_rad, "rad", kMeasurement, "al")         /* AL */     \
-  X(altitude_ft, "ft", kMeasurement, "")          /* H */      \
+  X(lift_lbf, "lbf", kMeasurement, "l")           /* L */ \
+  X(drag_lbf, "lbf", kMeasurement, "d")           /* D */ \
+  X(airspeed_ft_s, "ft/s", kMeasurement, "v")     /* V */ \
+  X(flight_path_rad, "rad", kMeasurement, "ga")   /* GA */ \
+  X(pitch_rad, "rad", kMeasurement, "th")         /* TH */ \
+  X(pitch_rate_rad_s, "rad/s", kMeasurement, "q") /* Q */ \
+  X(alpha_rad, "rad", kMeasurement, "al")         /* AL */ \
+  X(altitude_ft, "ft", kMeasurement, "")          /* H */ \
   X(range_ft, "ft", kMeasurement, "")             /* X */
 
 // `double pde = 0.0; double ptr = 0.0; ...`: the channels after the time as the members
@@ -59,8 +59,8 @@ enum class TelemetryChannelKind {
 };
 
 struct TelemetryChannelSpec {
-  std::string_view name;         // with its unit: lift_lbf, airspeed_ft_s
-  std::string_view unit;         // "lbf", "ft/s"; "" for levels
+  std::string_view name;  // with its unit: lift_lbf, airspeed_ft_s
+  std::string_view unit;  // "lbf", "ft/s"; "" for levels
   TelemetryChannelKind kind;
   std::string_view thesis_name;  // "l", "ga"; "" when the thesis has none
 
@@ -98,10 +98,9 @@ struct TelemetryMember {
 //   constexpr auto kColumns = TelemetryMembers<Record, &Record::t_s>();
 template <class Struct, double Struct::*kTime>
 constexpr std::array<TelemetryMember<Struct>, kTelemetryChannels.size()> TelemetryMembers() {
-  return {{
-      {kTelemetryTimeChannel, kTime},
+  return {{{kTelemetryTimeChannel, kTime},
 #define AUGUR_TELEMETRY_MEMBER_(name, ...) {#name, &Struct::name},
-      AUGUR_TELEMETRY_CHANNELS(AUGUR_TELEMETRY_MEMBER_)
+           AUGUR_TELEMETRY_CHANNELS(AUGUR_TELEMETRY_MEMBER_)
 #undef AUGUR_TELEMETRY_MEMBER_
   }};
 }

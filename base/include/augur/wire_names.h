@@ -63,7 +63,8 @@ class ShortText {
 
 template <typename Enum>
 struct EnumName {
-  constexpr EnumName(Enum v, std::string_view wire_name) : value(v), wire(wire_name), words(ShortText::Spaced(wire_name)) {}
+  constexpr EnumName(Enum v, std::string_view wire_name)
+      : value(v), wire(wire_name), words(ShortText::Spaced(wire_name)) {}
   constexpr EnumName(Enum v, std::string_view wire_name, std::string_view people)
       : value(v), wire(wire_name), words(people) {}
 
@@ -78,10 +79,10 @@ inline constexpr std::array kDecisionModeNames{
     EnumName{DecisionMode::kAugur, "augur"},
 };
 inline constexpr std::array kMonitorStateNames{
-    EnumName{MonitorState::kWarmingUp, "warming_up"},   EnumName{MonitorState::kNominal, "nominal"},
-    EnumName{MonitorState::kAlarm, "alarm"},            EnumName{MonitorState::kStabilising, "stabilising"},
-    EnumName{MonitorState::kCollecting, "collecting"},  EnumName{MonitorState::kConsulting, "consulting"},
-    EnumName{MonitorState::kRecognised, "recognised"},  EnumName{MonitorState::kUnrecognised, "unrecognised"},
+    EnumName{MonitorState::kWarmingUp, "warming_up"},  EnumName{MonitorState::kNominal, "nominal"},
+    EnumName{MonitorState::kAlarm, "alarm"},           EnumName{MonitorState::kStabilising, "stabilising"},
+    EnumName{MonitorState::kCollecting, "collecting"}, EnumName{MonitorState::kConsulting, "consulting"},
+    EnumName{MonitorState::kRecognised, "recognised"}, EnumName{MonitorState::kUnrecognised, "unrecognised"},
 };
 inline constexpr std::array kRejectCauseNames{
     EnumName{RejectCause::kNonFinite, "non_finite", "non-finite channel"},
@@ -118,7 +119,9 @@ constexpr std::span<const EnumName<AlarmState>> Table(AlarmState) { return kAlar
 constexpr std::span<const EnumName<FeedState>> Table(FeedState) { return kFeedStateNames; }
 
 template <typename Enum>
-concept WireEnum = requires(Enum value) { Table(value); };
+concept WireEnum = requires(Enum value) {
+  Table(value);
+};
 
 // Each table's row k is the enumerator of value k.
 template <WireEnum Enum>

@@ -35,8 +35,7 @@ class FirstTextError : public google::protobuf::io::ErrorCollector {
 // `what` names the kind of file in the error when the parser gives no position
 // ("origin: not a <what>").
 template <class Message>
-Result<Message> ParseTextProto(std::string_view text, std::string_view origin, std::string_view what,
-                               int max_nesting) {
+Result<Message> ParseTextProto(std::string_view text, std::string_view origin, std::string_view what, int max_nesting) {
   google::protobuf::TextFormat::Parser parser;
   detail::FirstTextError errors(origin);
   parser.RecordErrorsTo(&errors);

@@ -23,12 +23,10 @@ inline constexpr std::size_t kMaxExchangeFileBytes = 64u << 20;
 // Text for names ending in .txtpb, .textproto or .pbtxt; binary otherwise.
 FileFormat FormatForPath(std::string_view path);
 
-Result<v1::LibraryFile> ParseLibraryFile(std::string_view bytes, FileFormat format,
-                                         std::string_view origin);
+Result<v1::LibraryFile> ParseLibraryFile(std::string_view bytes, FileFormat format, std::string_view origin);
 std::string SerializeLibraryFile(const v1::LibraryFile& file, FileFormat format);
 
-Result<v1::LibraryFile> ReadLibraryFile(const std::string& path,
-                                        std::optional<FileFormat> format = std::nullopt);
+Result<v1::LibraryFile> ReadLibraryFile(const std::string& path, std::optional<FileFormat> format = std::nullopt);
 // Writes through a temporary file, so a failure leaves no partial file.
 Status WriteLibraryFile(const std::string& path, const v1::LibraryFile& file,
                         std::optional<FileFormat> format = std::nullopt);

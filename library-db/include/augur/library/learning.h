@@ -69,9 +69,9 @@ std::string AnalysisText(const Analysis& analysis);
 struct LearnRequest {
   std::string name;
   std::string description;
-  AnalysisRequest analysis;      // deviation is forced on (thesis 5.2)
-  double sampling_interval_s;    // the interval of the recordings' rows
-  v1::Provenance provenance;     // filled in further by the learner
+  AnalysisRequest analysis;    // deviation is forced on (thesis 5.2)
+  double sampling_interval_s;  // the interval of the recordings' rows
+  v1::Provenance provenance;   // filled in further by the learner
   std::vector<std::string> tags;
 };
 
@@ -80,13 +80,12 @@ using Progress = std::function<void(std::string_view)>;
 // Masks and inner landmarks from the shaken flight, outer limits from the normal
 // flight (its deviations' extremes), training counts and normal level counts for
 // consultation. Both recordings hold one row per sampling interval.
-Result<v1::Model> LearnFromRecordings(const RecordingTable& shaken,
-                                      const RecordingTable& normal,
+Result<v1::Model> LearnFromRecordings(const RecordingTable& shaken, const RecordingTable& normal,
                                       const LearnRequest& request, const Progress& progress = {});
 
 struct ScenarioLearnRequest {
-  LearnRequest learn;                        // sampling_interval_s <= 0: use the plant's suggestion
-  plant::AircraftParameters aircraft;        // the aircraft before the accident (B4)
+  LearnRequest learn;                               // sampling_interval_s <= 0: use the plant's suggestion
+  plant::AircraftParameters aircraft;               // the aircraft before the accident (B4)
   std::optional<plant::AircraftParameters> broken;  // the condition to learn, if not B4 itself
   std::uint64_t seed = 555;
   double h_max_s = 0.1;
@@ -96,8 +95,7 @@ struct ScenarioLearnRequest {
 // model the accident at 10 intervals and the first 100 records discarded), 2501 rows;
 // the outer limits from an INPT=4 flight flown at CINT=1 (or the largest step below
 // 1 s that divides a non-integer interval) and sampled every interval.
-Result<v1::Model> LearnFromScenario(const ScenarioLearnRequest& request,
-                                    const Progress& progress = {});
+Result<v1::Model> LearnFromScenario(const ScenarioLearnRequest& request, const Progress& progress = {});
 
 // The library of thesis 5.5 learned from the plant: B4, B747, B5, B13, B14 at the
 // thesis's sampling intervals (6, 11, 19, 16, 12 s; 5.6 prints 15 s for B13, but its

@@ -73,7 +73,7 @@ class Library {
   Result<v1::Model> Get(const std::string& name);
   Result<std::vector<v1::Model>> GetAll();
 
-  Status Add(const v1::Model& model);  // the name must be new
+  Status Add(const v1::Model& model);      // the name must be new
   Status Remove(const std::string& name);  // refused while a rule names the model
   Status SetEnabled(const std::string& name, bool enabled);
   Status SetPriority(const std::string& name, int priority);

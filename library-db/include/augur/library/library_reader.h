@@ -70,8 +70,12 @@ class LibraryReader {
 
   LibraryReader(std::string path, FileStamp stamp, Library library, std::int64_t data_version,
                 std::shared_ptr<const LibrarySnapshot> s)
-      : path_(std::move(path)), file_(stamp.file), stamp_(stamp), library_(std::move(library)),
-        data_version_(data_version), snapshot_(std::move(s)) {}
+      : path_(std::move(path)),
+        file_(stamp.file),
+        stamp_(stamp),
+        library_(std::move(library)),
+        data_version_(data_version),
+        snapshot_(std::move(s)) {}
   static Result<std::shared_ptr<const LibrarySnapshot>> Load(Library& library, std::int64_t version);
 
   std::string path_;

@@ -23,8 +23,8 @@ namespace augur::library {
 
 // What a consultation knows when it asks for the list.
 struct ConsultationContext {
-  std::map<std::string, double, std::less<>> features;   // e.g. mean_airspeed_ft_s
-  std::set<std::string, std::less<>> aircraft_tags;       // e.g. cruise, b747-family
+  std::map<std::string, double, std::less<>> features;       // e.g. mean_airspeed_ft_s
+  std::set<std::string, std::less<>> aircraft_tags;          // e.g. cruise, b747-family
   std::map<std::string, v1::Verdict, std::less<>> outcomes;  // earlier verdicts per model
 };
 

@@ -10,12 +10,12 @@ namespace augur::plant {
 
 // The integrated states of the listing.
 struct State {
-  double pitch_rate_rad_s = 0.0;   // Q
-  double pitch_rad = 0.0;          // TH
-  double airspeed_ft_s = 0.0;      // V
-  double flight_path_rad = 0.0;    // GA
-  double altitude_ft = 0.0;        // H
-  double range_ft = 0.0;           // X
+  double pitch_rate_rad_s = 0.0;  // Q
+  double pitch_rad = 0.0;         // TH
+  double airspeed_ft_s = 0.0;     // V
+  double flight_path_rad = 0.0;   // GA
+  double altitude_ft = 0.0;       // H
+  double range_ft = 0.0;          // X
 };
 
 // What the DYNAMIC section feeds the control laws (2.12): the trim references.
@@ -28,13 +28,13 @@ struct ControlReferences {
 
 // One evaluation of the DERIVATIVE section: the algebraic variables and the rates.
 struct Evaluation {
-  double elevator_rad;          // DE
-  double thrust_lbf;            // TR
-  double lift_lbf;              // L
-  double drag_lbf;              // D
-  double alpha_rad;             // AL
-  double speed_x_ft_s;          // U, the stability-axis x component of the velocity
-  State rate;                   // QD, Q, VD, GAD, HD, XD
+  double elevator_rad;  // DE
+  double thrust_lbf;    // TR
+  double lift_lbf;      // L
+  double drag_lbf;      // D
+  double alpha_rad;     // AL
+  double speed_x_ft_s;  // U, the stability-axis x component of the velocity
+  State rate;           // QD, Q, VD, GAD, HD, XD
 };
 
 // The constants of one parameter set in the form the derivative needs, computed once
@@ -59,9 +59,9 @@ class AircraftModel {
   // Reciprocals and products of the constants, so an evaluation divides only once.
   double inverse_mass_per_slug_;
   double inverse_inertia_per_slug_ft2_;
-  double half_density_area_;     // 0.5·RO·S: QP·S = half_density_area·V²
-  double half_chord_ft_;         // CBAR/2
-  double inverse_gad_inertia_;   // 1 / (MASS + 0.25·RO·S·CBAR·CLAD): GAD's denominator is this·V
+  double half_density_area_;    // 0.5·RO·S: QP·S = half_density_area·V²
+  double half_chord_ft_;        // CBAR/2
+  double inverse_gad_inertia_;  // 1 / (MASS + 0.25·RO·S·CBAR·CLAD): GAD's denominator is this·V
 };
 
 }  // namespace augur::plant

@@ -46,7 +46,7 @@ struct Scenario {
   AircraftParameters aircraft;               // before the accident (B4 by default)
   std::optional<AircraftParameters> broken;  // from TBREAK on, if the flight has an accident
   FlightSettings settings;
-  double h_max_s = 0.1;                      // largest RK4 step
+  double h_max_s = 0.1;  // largest RK4 step
 
   // More RK4 steps than this per communication interval is a mistake, not a flight.
   static constexpr double kMaxStepsPerInterval = 1e6;
@@ -60,18 +60,18 @@ struct Scenario {
 // One pass of the trim iteration: the rates at the trial initial conditions, their
 // weighted error, and the trial values for the next pass (unchanged once accepted).
 struct TrimPass {
-  double airspeed_rate_ft_s2;      // VD
-  double pitch_accel_rad_s2;       // QD
-  double flight_path_rate_rad_s;   // GAD
-  double weighted_error;           // (KEVD·VD)² + (KEQD·QD)² + (KEGAD·GAD)²
-  bool accepted;                   // weighted_error <= ERMX: the flight starts
-  double flight_path_rad;          // GAZ
-  double pitch_rad;                // THZ
-  double elevator_rad;             // DEZ
-  double thrust_lbf;               // TRZ (the listing prints it; trim never changes it)
+  double airspeed_rate_ft_s2;     // VD
+  double pitch_accel_rad_s2;      // QD
+  double flight_path_rate_rad_s;  // GAD
+  double weighted_error;          // (KEVD·VD)² + (KEQD·QD)² + (KEGAD·GAD)²
+  bool accepted;                  // weighted_error <= ERMX: the flight starts
+  double flight_path_rad;         // GAZ
+  double pitch_rad;               // THZ
+  double elevator_rad;            // DEZ
+  double thrust_lbf;              // TRZ (the listing prints it; trim never changes it)
 };
 struct TrimReport {
-  std::vector<TrimPass> passes;    // the last one is accepted
+  std::vector<TrimPass> passes;  // the last one is accepted
 };
 
 class Flight {
@@ -106,18 +106,18 @@ class Flight {
   bool Reached(double t_s, double event_s) const { return t_s >= event_s - time_tolerance_s_; }
 
   FlightSettings settings_;
-  AircraftModel model_;                 // the parameter set in force
+  AircraftModel model_;  // the parameter set in force
   std::optional<AircraftModel> broken_;
   TrimReport trim_;
   SplitMix64 random_;
   State state_;
   ControlReferences refs_;
-  double pde_ = 0.0, ptr_ = 0.0;        // ACSL variables start at zero
-  double next_pulse_s_ = 0.0;           // TPULSE
+  double pde_ = 0.0, ptr_ = 0.0;  // ACSL variables start at zero
+  double next_pulse_s_ = 0.0;     // TPULSE
   bool accident_happened_ = false;
   std::int64_t instant_ = 0, last_instant_ = 0;
-  int substeps_ = 1;                    // RK4 steps per communication interval
-  double time_tolerance_s_ = 0.0;       // instants are k·CINT, events are compared loosely
+  int substeps_ = 1;               // RK4 steps per communication interval
+  double time_tolerance_s_ = 0.0;  // instants are k·CINT, events are compared loosely
   Record record_{};
 };
 

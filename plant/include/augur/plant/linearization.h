@@ -17,15 +17,14 @@
 namespace augur::plant {
 
 struct Linearization {
-  Eigen::Matrix4d a;                                // rows and columns: GA, Q, TH, V
-  std::vector<std::complex<double>> eigenvalues;    // slowest first, +imag before -imag
-  std::vector<double> time_constants_s;             // -1/Re, one per mode, slowest first
-  std::optional<double> sampling_interval_s;        // round(slowest τ / 2); none if unstable
+  Eigen::Matrix4d a;                              // rows and columns: GA, Q, TH, V
+  std::vector<std::complex<double>> eigenvalues;  // slowest first, +imag before -imag
+  std::vector<double> time_constants_s;           // -1/Re, one per mode, slowest first
+  std::optional<double> sampling_interval_s;      // round(slowest τ / 2); none if unstable
 };
 
 // Central differences at the given state with the given references held fixed.
-Linearization Linearize(const AircraftModel& model, const ControlReferences& refs,
-                        const State& x);
+Linearization Linearize(const AircraftModel& model, const ControlReferences& refs, const State& x);
 
 // The point a broken model settles at after the accident: the scenario's flight made
 // undriven, with the accident at t = 0, flown until the transients are over and then

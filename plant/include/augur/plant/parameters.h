@@ -35,19 +35,19 @@ struct AircraftParameters {
   std::optional<double> mass_override_slug;
 
   // Aerodynamic coefficients.
-  double cm0 = 0.039;                        // CMZ
-  double cl0 = 0.5455;                       // CLZ
-  double cd0 = 0.036667;                     // CDZ
-  double cm_alpha_per_rad = -0.74;           // CMAL
-  double cl_alpha_per_rad = 5.2;             // CLAL
-  double cd_alpha_per_rad = 0.26;            // CDAL
-  double cm_elevator_per_rad = -1.4;         // CMDE
-  double cl_elevator_per_rad = 0.36;         // CLDE
-  double cd_elevator_per_rad = 0.0;          // CDDE
-  double cm_alpha_rate_per_rad_s = -8.0;     // CMAD
-  double cl_alpha_rate_per_rad_s = 2.0;      // CLAD
-  double cm_pitch_rate_per_rad_s = -22.0;    // CMQ
-  double cl_pitch_rate_per_rad_s = 5.5;      // CLQ
+  double cm0 = 0.039;                      // CMZ
+  double cl0 = 0.5455;                     // CLZ
+  double cd0 = 0.036667;                   // CDZ
+  double cm_alpha_per_rad = -0.74;         // CMAL
+  double cl_alpha_per_rad = 5.2;           // CLAL
+  double cd_alpha_per_rad = 0.26;          // CDAL
+  double cm_elevator_per_rad = -1.4;       // CMDE
+  double cl_elevator_per_rad = 0.36;       // CLDE
+  double cd_elevator_per_rad = 0.0;        // CDDE
+  double cm_alpha_rate_per_rad_s = -8.0;   // CMAD
+  double cl_alpha_rate_per_rad_s = 2.0;    // CLAD
+  double cm_pitch_rate_per_rad_s = -22.0;  // CMQ
+  double cl_pitch_rate_per_rad_s = 5.5;    // CLQ
 
   // Initial conditions and control references.
   double initial_airspeed_ft_s = 500.1375;   // VZ
@@ -61,13 +61,13 @@ struct AircraftParameters {
   double thrust_reference_lbf = 33005.5;     // TRZ
 
   // Feedback gains.
-  double pitch_gain = 0.25;                  // KTH, rad elevator per rad pitch
-  double speed_gain_lbf_per_ft_s = 40.0;     // KU
+  double pitch_gain = 0.25;               // KTH, rad elevator per rad pitch
+  double speed_gain_lbf_per_ft_s = 40.0;  // KU
 
   // Pulse sizes and interval of the shaken flight (INPT 2, 4).
-  double elevator_pulse_rad = 0.001;         // DDE
-  double thrust_pulse_lbf = 3000.0;          // DTR
-  double pulse_interval_s = 6.0;             // SINT
+  double elevator_pulse_rad = 0.001;  // DDE
+  double thrust_pulse_lbf = 3000.0;   // DTR
+  double pulse_interval_s = 6.0;      // SINT
 
   double mass_slug() const { return mass_override_slug.value_or(weight_lbf / gravity_ft_s2); }
 
@@ -78,57 +78,57 @@ struct AircraftParameters {
 
 // Which driving function perturbs the trimmed flight (the listing's INPT switch).
 enum class DrivingFunction {
-  kUndriven = 0,        // undisturbed cruise
-  kSteps = 1,           // up to three steps in each control reference
-  kShaken = 2,          // random steps every SINT·UNIF(DELTA1, DELTA2) s
-  kHarmonic = 3,        // sine perturbations of frequencies WDE, WTR
-  kNormalSteps = 4,     // random steps every DELTA·UNIF(DELTA1, DELTA2) s
+  kUndriven = 0,     // undisturbed cruise
+  kSteps = 1,        // up to three steps in each control reference
+  kShaken = 2,       // random steps every SINT·UNIF(DELTA1, DELTA2) s
+  kHarmonic = 3,     // sine perturbations of frequencies WDE, WTR
+  kNormalSteps = 4,  // random steps every DELTA·UNIF(DELTA1, DELTA2) s
 };
 
 struct FlightSettings {
   // Run control.
-  double duration_s = 12000.0;               // TMX
-  double communication_interval_s = 6.0;     // CINT
-  double seed = 555.0;                       // SEED
-  double accident_time_s = 30000.0;          // TBREAK
-  double driving_function = 0.0;             // INPT
+  double duration_s = 12000.0;            // TMX
+  double communication_interval_s = 6.0;  // CINT
+  double seed = 555.0;                    // SEED
+  double accident_time_s = 30000.0;       // TBREAK
+  double driving_function = 0.0;          // INPT
 
   // Trim phase.
-  double trim_error_max = 0.1;               // ERMX
-  double trim_gain_flight_path = 0.02;       // K1
-  double trim_gain_pitch = -1.0;             // K2
-  double trim_gain_elevator = 3.0;           // K3
-  double trim_weight_airspeed = 1.0;         // KEVD
-  double trim_weight_pitch_rate = 10.0;      // KEQD
-  double trim_weight_flight_path = 100.0;    // KEGAD
-  double elevator_trim_rad = 0.027886;       // DETRIM, before the first instant
-  double pitch_trim_rad = -0.000055;         // THTRIM
-  double thrust_trim_lbf = 33005.5;          // TRTRIM, before the first instant
-  double speed_trim_ft_s = 500.1375;         // UTRIM
+  double trim_error_max = 0.1;             // ERMX
+  double trim_gain_flight_path = 0.02;     // K1
+  double trim_gain_pitch = -1.0;           // K2
+  double trim_gain_elevator = 3.0;         // K3
+  double trim_weight_airspeed = 1.0;       // KEVD
+  double trim_weight_pitch_rate = 10.0;    // KEQD
+  double trim_weight_flight_path = 100.0;  // KEGAD
+  double elevator_trim_rad = 0.027886;     // DETRIM, before the first instant
+  double pitch_trim_rad = -0.000055;       // THTRIM
+  double thrust_trim_lbf = 33005.5;        // TRTRIM, before the first instant
+  double speed_trim_ft_s = 500.1375;       // UTRIM
 
   // INPT 1: steps of size DDEi / DTRi at times TDEi / TTRi.
-  double elevator_step1_rad = -0.001;        // DDE1
-  double elevator_step2_rad = 0.001;         // DDE2
-  double elevator_step3_rad = 0.0;           // DDE3
-  double elevator_step1_time_s = 10.0;       // TDE1
-  double elevator_step2_time_s = 250.0;      // TDE2
-  double elevator_step3_time_s = 0.0;        // TDE3
-  double thrust_step1_lbf = 3000.0;          // DTR1
-  double thrust_step2_lbf = 0.0;             // DTR2
-  double thrust_step3_lbf = 0.0;             // DTR3
-  double thrust_step1_time_s = 500.0;        // TTR1
-  double thrust_step2_time_s = 0.0;          // TTR2
-  double thrust_step3_time_s = 0.0;          // TTR3
+  double elevator_step1_rad = -0.001;    // DDE1
+  double elevator_step2_rad = 0.001;     // DDE2
+  double elevator_step3_rad = 0.0;       // DDE3
+  double elevator_step1_time_s = 10.0;   // TDE1
+  double elevator_step2_time_s = 250.0;  // TDE2
+  double elevator_step3_time_s = 0.0;    // TDE3
+  double thrust_step1_lbf = 3000.0;      // DTR1
+  double thrust_step2_lbf = 0.0;         // DTR2
+  double thrust_step3_lbf = 0.0;         // DTR3
+  double thrust_step1_time_s = 500.0;    // TTR1
+  double thrust_step2_time_s = 0.0;      // TTR2
+  double thrust_step3_time_s = 0.0;      // TTR3
 
   // INPT 2 and 4: random pulses.
-  double first_pulse_time_s = 0.0;           // TPULSE
-  double normal_pulse_interval_s = 20.0;     // DELTA
-  double pulse_spread_low = 0.9;             // DELTA1
-  double pulse_spread_high = 1.1;            // DELTA2
+  double first_pulse_time_s = 0.0;        // TPULSE
+  double normal_pulse_interval_s = 20.0;  // DELTA
+  double pulse_spread_low = 0.9;          // DELTA1
+  double pulse_spread_high = 1.1;         // DELTA2
 
   // INPT 3: harmonic perturbations.
-  double elevator_frequency_rad_s = 0.1;     // WDE
-  double thrust_frequency_rad_s = 0.05;      // WTR
+  double elevator_frequency_rad_s = 0.1;  // WDE
+  double thrust_frequency_rad_s = 0.05;   // WTR
 
   DrivingFunction driving() const { return static_cast<DrivingFunction>(driving_function); }
 

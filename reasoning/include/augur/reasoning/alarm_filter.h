@@ -24,17 +24,16 @@
 namespace augur::reasoning {
 
 struct AlarmSample {
-  double moving_average;   // of Σ|error| over the window
-  bool forecast_alarm;     // round(1.49·average/4) >= 1
-  bool saturation_alarm;   // an output was saturated at this instant
+  double moving_average;  // of Σ|error| over the window
+  bool forecast_alarm;    // round(1.49·average/4) >= 1
+  bool saturation_alarm;  // an output was saturated at this instant
   bool alarm() const { return forecast_alarm || saturation_alarm; }
 };
 
 // The thesis's batch `filter(error, bounds)`: rows = instants, columns = outputs. An
 // empty `saturation` matrix means "no saturation information" (the thesis calls
 // `filter(error)` in 5.7); otherwise it must have the shape of `error`.
-Result<std::vector<AlarmSample>> FilterAlarms(const Eigen::MatrixXi& error,
-                                              const Eigen::MatrixXi& saturation);
+Result<std::vector<AlarmSample>> FilterAlarms(const Eigen::MatrixXi& error, const Eigen::MatrixXi& saturation);
 
 // 0/1 per instant, as the thesis prints its alarm vectors.
 std::vector<int> AlarmVector(std::span<const AlarmSample> samples);

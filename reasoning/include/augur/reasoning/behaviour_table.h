@@ -31,9 +31,9 @@ Result<Eigen::MatrixXi> BehaviourModel(const Mask& mask, const QualitativeSeries
 struct StateTransition {
   std::vector<int> input_levels;  // in the mask's input numbering order
   int output_level;
-  std::int64_t count;             // windows with this input and output state
-  std::int64_t input_count;       // windows with this input state
-  double probability;             // count / input_count
+  std::int64_t count;        // windows with this input and output state
+  std::int64_t input_count;  // windows with this input state
+  double probability;        // count / input_count
 };
 
 class BehaviourTable {

@@ -47,8 +47,8 @@ class Forecaster {
  public:
   // One mask per output of the model (any order); `past` over the model's columns; the
   // seed drives invented states. The past must be at least as long as the deepest mask.
-  static Result<Forecaster> Create(const SourceModel& model, std::vector<Mask> masks,
-                                   QualitativeSeries past, std::uint64_t seed);
+  static Result<Forecaster> Create(const SourceModel& model, std::vector<Mask> masks, QualitativeSeries past,
+                                   std::uint64_t seed);
 
   // Forecasts the outputs of a new row whose inputs are given (`row` has one value per
   // column; its output columns are not read). Does not change the past, but an
@@ -64,14 +64,13 @@ class Forecaster {
   const QualitativeSeries& past() const { return past_; }
 
  private:
-  Forecaster(const SourceModel& model, std::vector<BehaviourTable> tables, QualitativeSeries past,
-             std::uint64_t seed);
+  Forecaster(const SourceModel& model, std::vector<BehaviourTable> tables, QualitativeSeries past, std::uint64_t seed);
   Status CheckRow(std::span<const int> row, bool outputs_too) const;
   Status AppendRow(std::span<const int> row);
   std::uint64_t NextRandom();
 
-  std::vector<int> output_levels_;    // per table: regular levels of its output
-  std::vector<bool> is_output_;       // per column
+  std::vector<int> output_levels_;      // per table: regular levels of its output
+  std::vector<bool> is_output_;         // per column
   std::vector<BehaviourTable> tables_;  // in output-column order
   QualitativeSeries past_;
   std::uint64_t random_state_;
@@ -90,13 +89,11 @@ struct ForecastRun {
 
 // Thesis `ennustus(past, future, mask, nl)`: `future` holds the inputs and the measured
 // outputs of the instants to forecast.
-Result<ForecastRun> Ennustus(const SourceModel& model, const QualitativeSeries& past,
-                             const QualitativeSeries& future, std::vector<Mask> masks,
-                             std::uint64_t seed);
+Result<ForecastRun> Ennustus(const SourceModel& model, const QualitativeSeries& past, const QualitativeSeries& future,
+                             std::vector<Mask> masks, std::uint64_t seed);
 
 // Thesis `frc(past, inpt, m1, m2, m3, nl)`: only the input columns of `future` are read.
-Result<ForecastRun> Frc(const SourceModel& model, const QualitativeSeries& past,
-                        const QualitativeSeries& future, std::vector<Mask> masks,
-                        std::uint64_t seed);
+Result<ForecastRun> Frc(const SourceModel& model, const QualitativeSeries& past, const QualitativeSeries& future,
+                        std::vector<Mask> masks, std::uint64_t seed);
 
 }  // namespace augur::reasoning

@@ -38,8 +38,7 @@ class Mask {
   // and the absence of same-instant output-to-output links.
   static Result<Mask> Create(const SourceModel& model, const MaskMatrix& matrix);
   // The same mask from its cells; the inputs are numbered in row-major order.
-  static Result<Mask> FromCells(const SourceModel& model, int rows, std::vector<MaskCell> inputs,
-                                MaskCell output);
+  static Result<Mask> FromCells(const SourceModel& model, int rows, std::vector<MaskCell> inputs, MaskCell output);
 
   int rows() const { return rows_; }
   int depth() const { return rows_ - 1; }
@@ -56,8 +55,7 @@ class Mask {
   std::string ToString() const;
 
   friend bool operator==(const Mask& a, const Mask& b) {
-    return a.rows_ == b.rows_ && a.columns_ == b.columns_ && a.inputs_ == b.inputs_ &&
-           a.output_ == b.output_;
+    return a.rows_ == b.rows_ && a.columns_ == b.columns_ && a.inputs_ == b.inputs_ && a.output_ == b.output_;
   }
 
  private:

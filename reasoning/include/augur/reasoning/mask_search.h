@@ -34,7 +34,7 @@ namespace augur::reasoning {
 struct SearchOptions {
   int max_complexity = 5;  // thesis: 5 (at most four inputs per output)
   QualityMeasure measure = QualityMeasure::kTableComplexity;
-  int workers = 1;         // threads; results do not depend on it
+  int workers = 1;  // threads; results do not depend on it
 };
 
 struct RankedMask {
@@ -59,14 +59,11 @@ Result<std::vector<MaskCandidate>> OmhisCandidates(const SourceModel& model, int
 // The number of masks the search evaluates: Σ_{k=1}^{max_complexity-1} C(allowed, k).
 std::int64_t MasksInSearch(const MaskCandidate& candidate, int max_complexity);
 
-Result<MaskSearchResult> SearchOptimalMask(const SourceModel& model,
-                                           const QualitativeSeries& series,
-                                           const MaskCandidate& candidate,
-                                           const SearchOptions& options = {});
+Result<MaskSearchResult> SearchOptimalMask(const SourceModel& model, const QualitativeSeries& series,
+                                           const MaskCandidate& candidate, const SearchOptions& options = {});
 
 // One search per candidate, sharing the worker threads; results in candidate order.
-Result<std::vector<MaskSearchResult>> SearchOptimalMasks(const SourceModel& model,
-                                                         const QualitativeSeries& series,
+Result<std::vector<MaskSearchResult>> SearchOptimalMasks(const SourceModel& model, const QualitativeSeries& series,
                                                          std::span<const MaskCandidate> candidates,
                                                          const SearchOptions& options = {});
 

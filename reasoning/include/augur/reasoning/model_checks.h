@@ -27,8 +27,8 @@ struct ModelCheckLimits {
 
 struct OutputCheck {
   int column;
-  double saturated_share;              // levels 0 and n+1
-  std::optional<double> central_share; // level (n+1)/2; only for an odd n
+  double saturated_share;               // levels 0 and n+1
+  std::optional<double> central_share;  // level (n+1)/2; only for an odd n
   int guessed_forecasts;
   bool saturated;    // saturated_share > limit
   bool non_varying;  // central_share > limit
@@ -36,9 +36,8 @@ struct OutputCheck {
 
 // One check per output of `model`, over the recoded data `recoded`; `guessed` is the
 // forecasts' guessed flags (rows = instants, columns = outputs), or empty.
-Result<std::vector<OutputCheck>> CheckOutputs(
-    const SourceModel& model, const QualitativeSeries& recoded,
-    const Eigen::Array<bool, Eigen::Dynamic, Eigen::Dynamic>& guessed,
-    const ModelCheckLimits& limits = {});
+Result<std::vector<OutputCheck>> CheckOutputs(const SourceModel& model, const QualitativeSeries& recoded,
+                                              const Eigen::Array<bool, Eigen::Dynamic, Eigen::Dynamic>& guessed,
+                                              const ModelCheckLimits& limits = {});
 
 }  // namespace augur::reasoning

@@ -24,9 +24,9 @@
 namespace augur::reasoning {
 
 enum class QualityMeasure {
-  kTableComplexity,  // C_m = n_var·n_compl/d_max, the default (reproduces 4.4)
-  kFormula34,        // C_m = n_var·d_act·n_compl/d_max, eq. 3.4 as printed
-  kObservationRatio, // Q = H_r·OR
+  kTableComplexity,   // C_m = n_var·n_compl/d_max, the default (reproduces 4.4)
+  kFormula34,         // C_m = n_var·d_act·n_compl/d_max, eq. 3.4 as printed
+  kObservationRatio,  // Q = H_r·OR
 };
 
 struct MaskShape {
@@ -48,8 +48,8 @@ struct MaskQuality {
 };
 
 // Q of a mask from its entropy and, for the observation-ratio form, its OR.
-MaskQuality QualityOf(QualityMeasure measure, const MaskShape& shape, double h_m,
-                      int output_levels, double observation_ratio);
+MaskQuality QualityOf(QualityMeasure measure, const MaskShape& shape, double h_m, int output_levels,
+                      double observation_ratio);
 
 // H_m of a behaviour table; 0 for a table without windows.
 double MaskEntropy(const BehaviourTable& table);
@@ -58,8 +58,7 @@ double MaskEntropy(const BehaviourTable& table);
 double ObservationRatio(std::span<const std::uint32_t> input_state_counts, double legal_states);
 
 // H_m, H_r, C_m and Q of a mask over a series, for a candidate of `candidate_rows` rows.
-Result<MaskQuality> EvaluateMask(const Mask& mask, const QualitativeSeries& series,
-                                 int candidate_rows,
+Result<MaskQuality> EvaluateMask(const Mask& mask, const QualitativeSeries& series, int candidate_rows,
                                  QualityMeasure measure = QualityMeasure::kTableComplexity);
 
 }  // namespace augur::reasoning

@@ -31,8 +31,8 @@ class Recoding {
  public:
   // `inner_landmarks` has levels-1 strictly increasing finite values; the outer limits
   // are finite with lower <= first inner landmark and upper >= last one.
-  static Result<Recoding> Create(int levels, std::vector<double> inner_landmarks,
-                                 double lower_limit, double upper_limit);
+  static Result<Recoding> Create(int levels, std::vector<double> inner_landmarks, double lower_limit,
+                                 double upper_limit);
 
   int levels() const { return levels_; }
   std::span<const double> inner_landmarks() const { return inner_; }
@@ -84,8 +84,7 @@ struct Deviations {
   double mean;
   std::vector<double> values;
 };
-Result<Deviations> DeviationsFromMean(std::span<const double> values,
-                                      std::optional<int> mean_rows = std::nullopt);
+Result<Deviations> DeviationsFromMean(std::span<const double> values, std::optional<int> mean_rows = std::nullopt);
 
 // A column that already holds levels (pde and ptr of the shaken flight are 1..3 as
 // numbers): each value must be an integer in 0..levels+1.
@@ -94,7 +93,6 @@ Result<std::vector<Level>> LevelsFromNumbers(std::span<const double> values, int
 // Eq. 4.1: the suggested number of recordings, 5·∏ levels of the sampling variables.
 std::int64_t SuggestedRecordings(std::span<const int> sampling_variable_levels);
 // The eq. 4.1 warning, or nothing when `rows` is enough.
-std::optional<std::string> DataSizeWarning(std::int64_t rows,
-                                           std::span<const int> sampling_variable_levels);
+std::optional<std::string> DataSizeWarning(std::int64_t rows, std::span<const int> sampling_variable_levels);
 
 }  // namespace augur::reasoning

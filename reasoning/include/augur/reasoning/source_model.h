@@ -78,10 +78,8 @@ class QualitativeSeries {
  public:
   // `levels[j]` is the number of regular levels of column j; every value must lie in
   // 0..levels[j]+1. Rows are given oldest first, each with one value per column.
-  static Result<QualitativeSeries> FromRows(std::vector<int> levels,
-                                            const std::vector<std::vector<int>>& rows);
-  static Result<QualitativeSeries> FromColumns(std::vector<int> levels,
-                                               std::vector<std::vector<Level>> columns);
+  static Result<QualitativeSeries> FromRows(std::vector<int> levels, const std::vector<std::vector<int>>& rows);
+  static Result<QualitativeSeries> FromColumns(std::vector<int> levels, std::vector<std::vector<Level>> columns);
   // An empty series with the source model's levels, to be filled with Append.
   static QualitativeSeries Empty(const SourceModel& model);
 

@@ -16,9 +16,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cstddef>
+#include <cstdint>
 #include <deque>
 #include <optional>
-#include <cstdint>
 #include <unordered_map>
 #include <utility>
 
@@ -55,8 +55,8 @@ class NewAircraftAdmission {
  private:
   void Remember(AircraftId aircraft);
 
-  RateLimit first_;   // ids not refused before
-  RateLimit again_;   // ids refused before that came again
+  RateLimit first_;  // ids not refused before
+  RateLimit again_;  // ids refused before that came again
   // Each remembered id with the number of its refusal; the refusals oldest first, to
   // forget beyond kRemembered (an entry whose number is no longer its id's is void).
   std::unordered_map<AircraftId, std::uint64_t> refused_;

@@ -81,22 +81,20 @@ const char* RejectCauseName(RejectCause cause);  // for people: "non-finite chan
 // Refused samples in a row that agree on a new time base before it is accepted.
 inline constexpr int kRestartSamples = 3;
 
-
 struct MonitorEvent {
   enum class Kind { kStateChanged, kAlarm, kHypotheses, kSampleRejected, kTimeBaseRestarted };
   Kind kind;
   double time_s;
-  MonitorState state;                           // after the event
-  std::optional<Judgement> alarm;               // kAlarm: the row that raised it
-  std::optional<ConsultationResult> hypotheses; // kHypotheses
-  std::optional<RejectCause> rejected;          // kSampleRejected
-  std::string detail;                           // one line for the log
+  MonitorState state;                            // after the event
+  std::optional<Judgement> alarm;                // kAlarm: the row that raised it
+  std::optional<ConsultationResult> hypotheses;  // kHypotheses
+  std::optional<RejectCause> rejected;           // kSampleRejected
+  std::string detail;                            // one line for the log
 };
 
 class AircraftMonitor {
  public:
-  static Result<AircraftMonitor> Create(AircraftId aircraft,
-                                        std::shared_ptr<const library::LibrarySnapshot> library,
+  static Result<AircraftMonitor> Create(AircraftId aircraft, std::shared_ptr<const library::LibrarySnapshot> library,
                                         const MonitorConfig& config);
 
   // Runs the pipeline on one sample; the events it caused, in order. An error is a
@@ -121,8 +119,7 @@ class AircraftMonitor {
   std::int64_t time_base_restarts() const { return time_base_restarts_; }
 
  private:
-  AircraftMonitor(AircraftId aircraft, std::shared_ptr<const library::LibrarySnapshot> library,
-                  MonitorConfig config)
+  AircraftMonitor(AircraftId aircraft, std::shared_ptr<const library::LibrarySnapshot> library, MonitorConfig config)
       : aircraft_(aircraft), library_(std::move(library)), config_(std::move(config)) {}
 
   // A channel some model of the library reads as levels (pde, ptr): a sample must
@@ -165,7 +162,7 @@ class AircraftMonitor {
   TelemetrySample operating_sum_;
   std::int64_t operating_rows_ = 0;
   std::optional<OperatingPoint> watched_;  // at the last alarm
-  library::ConsultationContext context_;  // outcomes of earlier consultations
+  library::ConsultationContext context_;   // outcomes of earlier consultations
   std::optional<double> last_time_s_;
   struct TimeBaseRun {
     double last_s;

@@ -22,8 +22,8 @@
 #include <string>
 #include <vector>
 
-#include "augur/library/snapshot.h"
 #include "augur/library/priority_rules.h"
+#include "augur/library/snapshot.h"
 #include "augur/service/telemetry.h"
 #include "augur/status.h"
 #include "augur/wire_names.h"
@@ -99,36 +99,36 @@ const char* VerdictName(Verdict verdict);  // for people: "put aside"
 
 struct OutputEvidence {
   std::string output;
-  double saturated_share;              // of the past + future rows in levels 0 and n+1
-  std::optional<double> central_share; // of the rows in the central level
+  double saturated_share;               // of the past + future rows in levels 0 and n+1
+  std::optional<double> central_share;  // of the rows in the central level
   int guessed_forecasts;
-  int error_sum;                       // Σ|error| over the future rows
+  int error_sum;  // Σ|error| over the future rows
 };
 
 struct ModelEvidence {
   std::string model;
-  int priority_position;               // 1-based, in the rules' list
+  int priority_position;  // 1-based, in the rules' list
   Verdict verdict;
   std::vector<std::string> reasons;
-  int alarms = 0;                      // future rows on which the alarm fired
-  int error_sum = 0;                   // Σ|error| over outputs and future rows
+  int alarms = 0;     // future rows on which the alarm fired
+  int error_sum = 0;  // Σ|error| over outputs and future rows
   std::vector<OutputEvidence> outputs;
-  std::vector<int> alarm_vector;       // per future row, as the thesis prints it
+  std::vector<int> alarm_vector;  // per future row, as the thesis prints it
   // Augur mode: the score and its parts, bits per row (lower explains the data better).
   double score_bits = 0;
   double excess_surprise_bits = 0;
   double level_divergence_bits = 0;
-  double excitation_factor = 1;        // the outputs' scaling to the training excitation
-  int rows = 0;                        // rows of the data model
-  bool ruled_out = false;              // out of the question whatever its score: its operating
-                                       // point moved, or it did not load
+  double excitation_factor = 1;  // the outputs' scaling to the training excitation
+  int rows = 0;                  // rows of the data model
+  bool ruled_out = false;        // out of the question whatever its score: its operating
+                                 // point moved, or it did not load
 };
 
 struct ConsultationResult {
-  std::vector<ModelEvidence> ranked;   // accepted, put aside, rejected, not tried
+  std::vector<ModelEvidence> ranked;  // accepted, put aside, rejected, not tried
   std::optional<std::string> recognised;
-  double confidence = 0.0;             // 0..1
-  bool complete = true;                // every model judged on all its rows: final
+  double confidence = 0.0;  // 0..1
+  bool complete = true;     // every model judged on all its rows: final
 };
 
 // How long the collected samples must span for every model to get its rows at its own
@@ -137,15 +137,14 @@ double RequiredSpan_s(const library::LibrarySnapshot& library, const Consultatio
 
 Result<ConsultationResult> ConsultThesis(std::span<const TelemetrySample> collected,
                                          const library::LibrarySnapshot& library,
-                                         const library::ConsultationContext& context,
-                                         const ConsultationConfig& config);
+                                         const library::ConsultationContext& context, const ConsultationConfig& config);
 
 // One sequential consultation with Augur's scoring on the samples collected so far.
 // `watched`: the model that raised the alarm and its operating point, if known.
 Result<ConsultationResult> ConsultAugur(std::span<const TelemetrySample> collected,
                                         const library::LibrarySnapshot& library,
-                                        const library::ConsultationContext& context,
-                                        const ConsultationConfig& config, const AugurScoringConfig& scoring,
+                                        const library::ConsultationContext& context, const ConsultationConfig& config,
+                                        const AugurScoringConfig& scoring,
                                         const std::optional<OperatingPoint>& watched = std::nullopt);
 
 // The span the samples must cover for every model to get `rows` rows.

@@ -43,8 +43,8 @@
 #include <unordered_map>
 #include <vector>
 
-#include "augur/service/admission.h"
 #include "augur/library/snapshot.h"
+#include "augur/service/admission.h"
 #include "augur/service/aircraft_monitor.h"
 #include "augur/service/publication.h"
 #include "augur/status.h"
@@ -74,10 +74,10 @@ struct AircraftRecord {
   AircraftMonitor monitor;
   RateLimit rate;
   MonotonicTime last_arrival;
-  double state_since_s = 0;              // sample time the monitor's state began
+  double state_since_s = 0;  // sample time the monitor's state began
   FeedState feed = FeedState::kLive;
   AlarmRecord alarm;
-  int consultations = 0;                 // Hypotheses published, numbered 1, 2, ...
+  int consultations = 0;                         // Hypotheses published, numbered 1, 2, ...
   std::optional<ConsultationResult> hypotheses;  // the last
   double hypotheses_time_s = 0;
   std::int64_t refused_rate = 0;

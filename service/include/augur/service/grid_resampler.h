@@ -26,10 +26,10 @@
 namespace augur::service {
 
 struct GridRow {
-  std::int64_t index;       // k: the row is at k·interval
-  double time_s;            // k·interval
-  TelemetrySample sample;   // the nearest sample
-  bool after_gap;           // grid instants before this one were skipped
+  std::int64_t index;      // k: the row is at k·interval
+  double time_s;           // k·interval
+  TelemetrySample sample;  // the nearest sample
+  bool after_gap;          // grid instants before this one were skipped
 };
 
 class GridResampler {
@@ -57,7 +57,7 @@ class GridResampler {
   double interval_s_;
   double max_gap_s_;
   std::optional<TelemetrySample> previous_;
-  std::int64_t next_index_ = 0;   // the first grid instant not yet emitted
+  std::int64_t next_index_ = 0;  // the first grid instant not yet emitted
   bool pending_gap_ = false;
   std::int64_t gaps_ = 0;
 };

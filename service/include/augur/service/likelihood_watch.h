@@ -33,21 +33,21 @@ namespace augur::service {
 // normal flight costs more than H_m (B5, adopted after its accident) raised 1.8 alarm
 // episodes an hour against H_m with drift 3.5, and 0.46 now.
 struct LikelihoodConfig {
-  int warmup_rows = 200;          // the flight's own past before judging starts
-  double prior_weight = 20.0;     // pseudo-windows of training behaviour per input state
-  double floor = 0.01;            // share of probability spread evenly over all levels
-  double drift_bits = 2.0;        // per row, beyond the expected surprise
-  double threshold_bits = 20.0;   // accumulated surprise that raises the alarm
+  int warmup_rows = 200;         // the flight's own past before judging starts
+  double prior_weight = 20.0;    // pseudo-windows of training behaviour per input state
+  double floor = 0.01;           // share of probability spread evenly over all levels
+  double drift_bits = 2.0;       // per row, beyond the expected surprise
+  double threshold_bits = 20.0;  // accumulated surprise that raises the alarm
 };
 
 struct LikelihoodStep {
   std::int64_t row_index;
   double time_s;
-  std::vector<int> levels;              // the recoded row
-  std::vector<double> surprise_bits;    // per output
-  std::vector<int> saturation;          // −1 / 0 / +1 per output
-  double evidence_bits;                 // the CUSUM after this row
-  bool alarm;                           // evidence_bits >= threshold (then it restarts)
+  std::vector<int> levels;            // the recoded row
+  std::vector<double> surprise_bits;  // per output
+  std::vector<int> saturation;        // −1 / 0 / +1 per output
+  double evidence_bits;               // the CUSUM after this row
+  bool alarm;                         // evidence_bits >= threshold (then it restarts)
 };
 
 class LikelihoodWatch {
@@ -70,9 +70,9 @@ class LikelihoodWatch {
   LikelihoodConfig config_;
   std::vector<std::vector<double>> warmup_;
   std::vector<double> mean_;
-  std::optional<reasoning::QualitativeSeries> past_;  // once started, only the rows the masks read
-  std::vector<TransitionModel> outputs_;  // one per mask, in output-column order
-  std::vector<double> values_;            // the row being judged, reused row after row
+  std::optional<reasoning::QualitativeSeries> past_;           // once started, only the rows the masks read
+  std::vector<TransitionModel> outputs_;                       // one per mask, in output-column order
+  std::vector<double> values_;                                 // the row being judged, reused row after row
   std::vector<reasoning::BehaviourTable::InputState> states_;  // per mask, the row's input state
   bool started_ = false;
   double expected_bits_ = 0.0;

@@ -26,15 +26,15 @@
 namespace augur::service {
 
 struct WatchConfig {
-  int warmup_rows = 990;        // thesis 5.6: past = the first 990 rows
-  std::uint64_t seed = 1;       // invented states
+  int warmup_rows = 990;   // thesis 5.6: past = the first 990 rows
+  std::uint64_t seed = 1;  // invented states
 };
 
 struct WatchStep {
-  std::int64_t row_index;           // of the model's grid
+  std::int64_t row_index;  // of the model's grid
   double time_s;
-  std::vector<int> levels;          // the recoded row, one level per variable
-  reasoning::EnnustusStep forecast; // forecasts, error = forecast − measured, saturation
+  std::vector<int> levels;           // the recoded row, one level per variable
+  reasoning::EnnustusStep forecast;  // forecasts, error = forecast − measured, saturation
   reasoning::AlarmSample alarm;
 };
 
@@ -58,7 +58,7 @@ class NominalWatch {
 
   ModelReader reader_;
   WatchConfig config_;
-  std::vector<std::vector<double>> warmup_;                    // raw rows
+  std::vector<std::vector<double>> warmup_;  // raw rows
   std::vector<double> mean_;
   std::optional<reasoning::Forecaster> forecaster_;
   reasoning::AlarmFilter filter_;

@@ -31,19 +31,19 @@ using AlarmState = wire_names::AlarmState;
 // Where an aircraft's alarm stands: the Alarm topic's content.
 struct AlarmRecord {
   AlarmState state = AlarmState::kClear;
-  double since_s = 0;                    // sample time the state began
-  double raised_s = 0;                   // sample time of the row that raised the alarm
-  std::string watching_model;            // whose forecasts failed
+  double since_s = 0;                      // sample time the state began
+  double raised_s = 0;                     // sample time of the row that raised the alarm
+  std::string watching_model;              // whose forecasts failed
   std::vector<std::string> output_fields;  // its outputs' telemetry fields, as when it raised
-  std::optional<Judgement> evidence;     // that row
+  std::optional<Judgement> evidence;       // that row
   std::string recognised_model;
   double confidence = 0;
 };
 
 // One consultation's ranking: the Hypotheses topic's content.
 struct HypothesesRecord {
-  int consultation = 0;                  // 1, 2, ... per aircraft
-  double time_s = 0;                     // sample time of the consultation
+  int consultation = 0;  // 1, 2, ... per aircraft
+  double time_s = 0;     // sample time of the consultation
   ConsultationResult result;
   // Per ranked model, in ranking order: its recommended strategy in the library the
   // fleet holds, "" when that library has no such model.
@@ -54,15 +54,15 @@ struct HypothesesRecord {
 // is counted when the status is written (from last_arrival).
 struct StatusRecord {
   MonitorState state = MonitorState::kWarmingUp;
-  double state_since_s = 0;              // sample time the state began
+  double state_since_s = 0;  // sample time the state began
   std::string current_model;
   std::int64_t samples_seen = 0;
   std::map<RejectCause, std::int64_t> rejected;  // by the monitor: only the causes seen
-  std::int64_t refused_rate = 0;         // by the fleet's rate limit (REJECT_RATE)
+  std::int64_t refused_rate = 0;                 // by the fleet's rate limit (REJECT_RATE)
   std::int64_t gaps = 0;
   std::optional<double> last_sample_time_s;
   FeedState feed = FeedState::kLive;
-  MonotonicTime last_arrival{};          // of the last accepted sample
+  MonotonicTime last_arrival{};  // of the last accepted sample
 };
 
 // One sample to publish about one aircraft.

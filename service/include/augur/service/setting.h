@@ -79,15 +79,13 @@ struct SettingMember {
 template <class Config, class Path>
 constexpr auto AccessMember(Path path) {
   using T = std::remove_reference_t<decltype(path(std::declval<Config&>()))>;
-  return MemberAccess<T, Config>{static_cast<T& (*)(Config&)>(path),
-                                 static_cast<const T& (*)(const Config&)>(path)};
+  return MemberAccess<T, Config>{static_cast<T& (*)(Config&)>(path), static_cast<const T& (*)(const Config&)>(path)};
 }
 
 // The member `path` of Config, named as written: AUGUR_SETTING_MEMBER(MonitorConfig, scoring.floor).
-#define AUGUR_SETTING_MEMBER(Config, path)                    \
-  ::augur::service::SettingMember<Config> {                   \
-    #path, ::augur::service::AccessMember<Config>(            \
-               [](auto& config) -> auto& { return config.path; }) \
+#define AUGUR_SETTING_MEMBER(Config, path) \
+  ::augur::service::SettingMember<Config> { \
+#path, ::augur::service::AccessMember < Config>([](auto& config) -> auto& { return config.path; }) \
   }
 
 // "SUBJECT must be RANGE (is VALUE)", or the reason of the lower bound for a value below it.
@@ -98,9 +96,9 @@ struct Setting {
   std::string_view group;  // a heading of the help (the monitor's Detector, Scoring, Thesis); may be empty
   std::string_view name;   // as people write it: `tune: "threshold_bits=25"`, `stale_after_s: 30`
   SettingMember<Config> member;
-  std::string_view unit;   // "s", "bits", "rows"; empty for a plain number
+  std::string_view unit;  // "s", "bits", "rows"; empty for a plain number
   SettingRange range;
-  std::string_view help;   // one line, without the range and the default
+  std::string_view help;  // one line, without the range and the default
 
   bool integer() const { return member.access.index() == 1; }
 

@@ -24,8 +24,7 @@ class TransitionModel {
  public:
   // The model's mask for the output in `mask_index` (output-column order), over `data`.
   static Result<TransitionModel> Create(const library::LoadedModel& model, std::size_t mask_index,
-                                        const reasoning::QualitativeSeries& data, double prior_weight,
-                                        double floor);
+                                        const reasoning::QualitativeSeries& data, double prior_weight, double floor);
 
   // The input state of a new row after the rows of `past`.
   Result<reasoning::BehaviourTable::InputState> StateFor(const reasoning::QualitativeSeries& past,

@@ -25,18 +25,18 @@
 
 #include "augur.h"
 #include "augur/cli.h"
-#include "augur/wire_qos.h"
 #include "augur/publishing/telemetry_writer.h"
 #include "augur/status.h"
+#include "augur/wire_qos.h"
 
 namespace augur::publishing {
 
 struct FeedSettings {
-  std::uint32_t domain = 0;              // DDS domain id, 0..kMaxDomain
-  std::string partition;                 // "" = the default partition
-  std::optional<double> speed;           // sample seconds per wall second; none = as fast as acknowledged
-  double wait_for_service_s = 10.0;      // 0 = write without waiting for a reader
-  double linger_s = 5.0;                 // 0 = do not wait for acknowledgements at the end
+  std::uint32_t domain = 0;          // DDS domain id, 0..kMaxDomain
+  std::string partition;             // "" = the default partition
+  std::optional<double> speed;       // sample seconds per wall second; none = as fast as acknowledged
+  double wait_for_service_s = 10.0;  // 0 = write without waiting for a reader
+  double linger_s = 5.0;             // 0 = do not wait for acknowledgements at the end
   double max_time_jump_s = AUGUR_WIRE_DEFAULT_MAX_TIME_JUMP_S;  // as the service's setting
 
   static constexpr std::uint32_t kMaxDomain = 232;

@@ -78,13 +78,12 @@ class TelemetryWriter {
   Result<std::uint32_t> ReliableReaders() const;
 
  private:
-  TelemetryWriter(dds_entity_t participant, const std::atomic<bool>& stop)
-      : participant_(participant), stop_(&stop) {}
+  TelemetryWriter(dds_entity_t participant, const std::atomic<bool>& stop) : participant_(participant), stop_(&stop) {}
   Result<WaitOutcome> AwaitAcks(std::chrono::nanoseconds patience, bool interruptible);
 
   dds_entity_t participant_ = 0;  // owns the rest; 0 once moved from
   dds_entity_t writer_ = 0;
-  dds_entity_t waitset_ = 0;      // the writer's status condition (publication matched)
+  dds_entity_t waitset_ = 0;  // the writer's status condition (publication matched)
   const std::atomic<bool>* stop_;
   std::uint32_t unacknowledged_ = 0;  // written since the last wait for acknowledgements
 };

@@ -418,6 +418,79 @@ Result<MaskSearchResult> SearchOptimalMask(const SourceModel& model, const Quali
   return std::move(results.front());
 }
 
+namespace {
+
+// The subtrees (candidate, first cell) the workers take; the biggest come first so the
+// workers finish together.
+struct Task {
+  int candidate;
+  int first;
+};
+
+std::vector<Task> Tasks(std::span<const MaskCandidate> candidates) {
+  std::vector<Task> tasks;
+  for (int first = 0; first < 256; ++first)
+    for (std::size_t c = 0; c < candidates.size(); ++c)
+      if (first < static_cast<int>(candidates[c].allowed_inputs().size()))
+        tasks.push_back({static_cast<int>(c), first});
+  return tasks;
+}
+
+// Runs the tasks on `workers` threads, each taking the next task left: the rankings of
+// each worker, per candidate (rankings[worker][candidate]).
+std::vector<std::vector<Ranking>> RunTasks(const std::vector<Problem>& problems, const std::vector<Task>& tasks,
+                                           int workers, int max_inputs) {
+  std::vector<std::vector<Ranking>> rankings(workers, std::vector<Ranking>(problems.size(), Ranking(max_inputs)));
+  std::atomic<std::size_t> next{0};
+  auto work = [&](int worker) {
+    std::vector<std::optional<SubtreeRunner>> walkers(problems.size());
+    for (std::size_t t; (t = next.fetch_add(1)) < tasks.size();) {
+      const Task task = tasks[t];
+      auto& walker = walkers[task.candidate];
+      if (!walker) walker.emplace(problems[task.candidate], rankings[worker][task.candidate]);
+      walker->Run(task.first);
+    }
+  };
+  if (workers == 1) {
+    work(0);
+  } else {
+    std::vector<std::thread> threads;
+    for (int w = 0; w < workers; ++w) threads.emplace_back(work, w);
+    for (auto& thread : threads) thread.join();
+  }
+  return rankings;
+}
+
+// One candidate's result from the workers' rankings of it: the optimum, the runner-up,
+// the best mask of each complexity, and eq. 4.1's warning.
+Result<MaskSearchResult> ResultOf(const SourceModel& model, const QualitativeSeries& series,
+                                  const MaskCandidate& candidate, const Problem& problem,
+                                  const std::vector<std::vector<Ranking>>& rankings, std::size_t c) {
+  Ranking total = rankings[0][c];
+  for (std::size_t w = 1; w < rankings.size(); ++w) total.Merge(rankings[w][c]);
+  AUGUR_ASSIGN_OR_RETURN(auto optimum, ToRanked(model, candidate, total.best));
+  MaskSearchResult result{std::move(optimum), std::nullopt, {}, total.masks, total.masks * problem.windows,
+                          std::nullopt};
+  if (total.second.valid()) {
+    AUGUR_ASSIGN_OR_RETURN(auto second, ToRanked(model, candidate, total.second));
+    result.runner_up = std::move(second);
+  }
+  for (std::size_t k = 1; k < total.per_complexity.size(); ++k) {
+    if (!total.per_complexity[k].valid()) continue;
+    AUGUR_ASSIGN_OR_RETURN(auto best, ToRanked(model, candidate, total.per_complexity[k]));
+    result.history.push_back(std::move(best));
+  }
+  // Eq. 4.1 for the most complex masks: the output and the inputs with most levels.
+  std::vector<int> levels{problem.output_levels};
+  std::vector<double> legal = problem.legal;
+  std::sort(legal.rbegin(), legal.rend());
+  for (int k = 0; k < problem.max_inputs; ++k) levels.push_back(static_cast<int>(legal[k]));
+  result.data_size_warning = DataSizeWarning(series.rows(), levels);
+  return result;
+}
+
+}  // namespace
+
 Result<std::vector<MaskSearchResult>> SearchOptimalMasks(const SourceModel& model, const QualitativeSeries& series,
                                                          std::span<const MaskCandidate> candidates,
                                                          const SearchOptions& options) {
@@ -443,62 +516,12 @@ Result<std::vector<MaskSearchResult>> SearchOptimalMasks(const SourceModel& mode
     }
   }
 
-  // Tasks are subtrees (candidate, first cell); the biggest come first so the workers
-  // finish together.
-  struct Task {
-    int candidate;
-    int first;
-  };
-  std::vector<Task> tasks;
-  for (int first = 0; first < 256; ++first)
-    for (std::size_t c = 0; c < candidates.size(); ++c)
-      if (first < static_cast<int>(candidates[c].allowed_inputs().size()))
-        tasks.push_back({static_cast<int>(c), first});
-
+  const std::vector<Task> tasks = Tasks(candidates);
   const int workers = std::min<int>(options.workers, static_cast<int>(tasks.size()));
-  // rankings[worker][candidate]
-  std::vector<std::vector<Ranking>> rankings(
-      workers, std::vector<Ranking>(candidates.size(), Ranking(options.max_complexity - 1)));
-  std::atomic<std::size_t> next{0};
-  auto work = [&](int worker) {
-    std::vector<std::optional<SubtreeRunner>> walkers(candidates.size());
-    for (std::size_t t; (t = next.fetch_add(1)) < tasks.size();) {
-      const Task task = tasks[t];
-      auto& walker = walkers[task.candidate];
-      if (!walker) walker.emplace(problems[task.candidate], rankings[worker][task.candidate]);
-      walker->Run(task.first);
-    }
-  };
-  if (workers == 1) {
-    work(0);
-  } else {
-    std::vector<std::thread> threads;
-    for (int w = 0; w < workers; ++w) threads.emplace_back(work, w);
-    for (auto& thread : threads) thread.join();
-  }
-
+  const auto rankings = RunTasks(problems, tasks, workers, options.max_complexity - 1);
   std::vector<MaskSearchResult> out;
   for (std::size_t c = 0; c < candidates.size(); ++c) {
-    Ranking total = rankings[0][c];
-    for (int w = 1; w < workers; ++w) total.Merge(rankings[w][c]);
-    AUGUR_ASSIGN_OR_RETURN(auto optimum, ToRanked(model, candidates[c], total.best));
-    MaskSearchResult result{std::move(optimum), std::nullopt, {}, total.masks, total.masks * problems[c].windows,
-                            std::nullopt};
-    if (total.second.valid()) {
-      AUGUR_ASSIGN_OR_RETURN(auto second, ToRanked(model, candidates[c], total.second));
-      result.runner_up = std::move(second);
-    }
-    for (std::size_t k = 1; k < total.per_complexity.size(); ++k) {
-      if (!total.per_complexity[k].valid()) continue;
-      AUGUR_ASSIGN_OR_RETURN(auto best, ToRanked(model, candidates[c], total.per_complexity[k]));
-      result.history.push_back(std::move(best));
-    }
-    // Eq. 4.1 for the most complex masks: the output and the inputs with most levels.
-    std::vector<int> levels{problems[c].output_levels};
-    std::vector<double> legal = problems[c].legal;
-    std::sort(legal.rbegin(), legal.rend());
-    for (int k = 0; k < problems[c].max_inputs; ++k) levels.push_back(static_cast<int>(legal[k]));
-    result.data_size_warning = DataSizeWarning(series.rows(), levels);
+    AUGUR_ASSIGN_OR_RETURN(auto result, ResultOf(model, series, candidates[c], problems[c], rankings, c));
     out.push_back(std::move(result));
   }
   return out;

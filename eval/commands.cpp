@@ -68,7 +68,7 @@ Status AddExampleFlight(const EvalFlight& flight, const library::LibrarySnapshot
       char line[256];
       std::snprintf(line, sizeof line, "%.0f s  %s: %s", e.time_s,
                     e.kind == MonitorEvent::Kind::kAlarm ? "ALARM" : MonitorStateName(e.state), e.detail.c_str());
-      report.events.push_back(line);
+      report.events.emplace_back(line);
     }
   }
   return Status::Ok();

@@ -131,7 +131,7 @@ int RunDetect(const cli::Arguments& args, const EvalFlight& flight, const librar
     char line[160];
     std::snprintf(line, sizeof line, "%d false alarm episodes in %.1f h of normal flight: %.2f per hour",
                   report->alarm_episodes, report->watched_hours, report->false_alarms_per_hour());
-    data.summary.push_back(line);
+    data.summary.emplace_back(line);
     if (flight.broken) data.detection_delay_s = report->delay_s;
     data.sample_interval_s = interval;
     if (Status s = AddExampleFlight(flight, library, options.first_seed, options.monitor, data); !s.ok())

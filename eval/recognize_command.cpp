@@ -118,7 +118,7 @@ void PrintJson(const std::vector<std::string>& columns, const std::vector<CaseRe
 void PrintText(const std::vector<std::string>& columns, const std::vector<CaseResult>& cases,
                const std::vector<std::pair<std::string, std::vector<CaseResult>>>& others, const EvalOptions& options) {
   std::printf("%llu flights per condition, %s mode; rows: true condition, columns: the decision\n",
-              static_cast<unsigned long long>(options.last_seed - options.first_seed + 1),
+              static_cast<unsigned long long>(options.last_seed) - options.first_seed + 1,
               DecisionModeName(options.monitor.detector.mode));
   std::printf("%-10s", "");
   for (const auto& c : columns) std::printf(" %12s", c.c_str());
@@ -164,7 +164,7 @@ Status WriteRecognitionReport(const std::string& directory, const std::vector<st
     char line[160];
     std::snprintf(line, sizeof line, "%s: the right decision (%s) in %.1f %% of %d flights", c.truth.c_str(),
                   c.right.c_str(), 100.0 * c.report.accuracy(c.right), c.report.flights);
-    report.summary.push_back(line);
+    report.summary.emplace_back(line);
     for (const auto& o : c.report.per_seed)
       report.detection_delay_s.push_back(o.alarm_s ? std::optional<double>(*o.alarm_s - c.report.accident_s)
                                                    : std::nullopt);
@@ -206,11 +206,11 @@ int RunRecognize(const cli::Arguments& args, const std::vector<EvalFlight>& flig
   }
   std::vector<std::string> columns;
   for (const auto& m : library.models) columns.push_back(m.stored.name());
-  columns.push_back("unrecognised");
+  columns.emplace_back("unrecognised");
   for (const char* other : {"undetected", "undecided"})
     for (const auto& c : by_method.front().second)
       if (c.report.top.count(other) && std::find(columns.begin(), columns.end(), other) == columns.end())
-        columns.push_back(other);
+        columns.emplace_back(other);
   const std::vector<CaseResult>& cases = by_method.front().second;
   const std::vector<std::pair<std::string, std::vector<CaseResult>>> others =
       by_method.size() > 1 ? by_method : decltype(by_method){};

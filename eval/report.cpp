@@ -622,7 +622,7 @@ std::string ConfusionSection(const ReportData& data, const Figures& figures) {
   if (!figures.confusion.svg) return "";
   std::vector<std::string> header = {"true condition"};
   for (const auto& column : data.columns) header.push_back(MarkdownCell(column));
-  header.push_back("flights");
+  header.emplace_back("flights");
   std::string md = "## Top hypothesis\n\n" + TableRow(header) + TableRule(header.size());
   for (const auto& [truth, counts] : data.confusion) {
     std::vector<std::string> cells = {MarkdownCell(truth)};
@@ -645,7 +645,7 @@ std::string MethodsSection(const ReportData& data) {
   if (data.methods.empty()) return "";
   std::vector<std::string> header = {"method"};
   for (const auto& [truth, counts] : data.confusion) header.push_back("accuracy " + MarkdownCell(truth));
-  header.push_back("median time to recognition");
+  header.emplace_back("median time to recognition");
   std::string md = "## Scoring methods side by side\n\n" + TableRow(header) + TableRule(header.size());
   for (const Method& method : data.methods) {
     std::vector<std::string> cells = {MarkdownCell(method.name)};

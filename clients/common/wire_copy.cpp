@@ -33,33 +33,25 @@ Result<Enum> EnumOf(const Wire& value, Enum last, const char* field) {
   return static_cast<Enum>(n);
 }
 
-// Each enum field of a sample, checked; the first unknown one refuses the sample.
-#define AUGUR_COPY_ENUM(to, wire_value, last, field) \
-  do { \
-    auto checked = EnumOf(wire_value, last, field); \
-    if (!checked.ok()) return checked.status(); \
-    to = *checked; \
-  } while (false)
-
 }  // namespace
 
 Result<StatusRecord> Copy(const augur_wire_MonitorStatus& w) {
   StatusRecord s;
   s.aircraft = w.aircraft_id;
   s.service_id = w.service_id;
-  AUGUR_COPY_ENUM(s.state, w.state, MonitorState::kUnrecognised, "MonitorStatus.state");
+  AUGUR_ASSIGN_OR_RETURN(s.state, EnumOf(w.state, MonitorState::kUnrecognised, "MonitorStatus.state"));
   s.state_since_s = w.state_since_s;
-  AUGUR_COPY_ENUM(s.mode, w.mode, DecisionMode::kAugur, "MonitorStatus.mode");
+  AUGUR_ASSIGN_OR_RETURN(s.mode, EnumOf(w.mode, DecisionMode::kAugur, "MonitorStatus.mode"));
   s.current_model = Text(w.current_model);
   s.samples_seen = w.samples_seen;
   for (std::uint32_t i = 0; i < w.rejected._length; ++i) {
-    RejectCause cause{};
-    AUGUR_COPY_ENUM(cause, w.rejected._buffer[i].cause, RejectCause::kTimeRange, "MonitorStatus.rejected.cause");
+    AUGUR_ASSIGN_OR_RETURN(const RejectCause cause, EnumOf(w.rejected._buffer[i].cause, RejectCause::kTimeRange,
+                                                           "MonitorStatus.rejected.cause"));
     s.rejected.emplace_back(cause, w.rejected._buffer[i].samples);
   }
   s.gaps = w.gaps;
   s.last_sample_time_s = w.last_sample_time_s;
-  AUGUR_COPY_ENUM(s.feed, w.feed, FeedState::kLost, "MonitorStatus.feed");
+  AUGUR_ASSIGN_OR_RETURN(s.feed, EnumOf(w.feed, FeedState::kLost, "MonitorStatus.feed"));
   s.data_age_s = w.data_age_s;
   return s;
 }
@@ -67,10 +59,10 @@ Result<StatusRecord> Copy(const augur_wire_MonitorStatus& w) {
 Result<AlarmRecord> Copy(const augur_wire_Alarm& w) {
   AlarmRecord a;
   a.aircraft = w.aircraft_id;
-  AUGUR_COPY_ENUM(a.state, w.state, AlarmState::kUnrecognised, "Alarm.state");
+  AUGUR_ASSIGN_OR_RETURN(a.state, EnumOf(w.state, AlarmState::kUnrecognised, "Alarm.state"));
   a.since_s = w.since_s;
   a.raised_s = w.raised_s;
-  AUGUR_COPY_ENUM(a.mode, w.mode, DecisionMode::kAugur, "Alarm.mode");
+  AUGUR_ASSIGN_OR_RETURN(a.mode, EnumOf(w.mode, DecisionMode::kAugur, "Alarm.mode"));
   a.watching_model = Text(w.watching_model);
   a.saturation_alarm = w.saturation_alarm;
   a.filter_average_levels = w.filter_average_levels;
@@ -90,7 +82,7 @@ Result<HypothesesRecord> Copy(const augur_wire_Hypotheses& w) {
   h.aircraft = w.aircraft_id;
   h.consultation = w.consultation;
   h.time_s = w.time_s;
-  AUGUR_COPY_ENUM(h.mode, w.mode, DecisionMode::kAugur, "Hypotheses.mode");
+  AUGUR_ASSIGN_OR_RETURN(h.mode, EnumOf(w.mode, DecisionMode::kAugur, "Hypotheses.mode"));
   h.complete = w.complete;
   h.recognised = w.recognised;
   h.recognised_model = Text(w.recognised_model);
@@ -101,7 +93,7 @@ Result<HypothesesRecord> Copy(const augur_wire_Hypotheses& w) {
     HypothesisRecord r;
     r.model = Text(m.model);
     r.priority_position = m.priority_position;
-    AUGUR_COPY_ENUM(r.verdict, m.verdict, Verdict::kNotTried, "Hypotheses.ranked.verdict");
+    AUGUR_ASSIGN_OR_RETURN(r.verdict, EnumOf(m.verdict, Verdict::kNotTried, "Hypotheses.ranked.verdict"));
     for (std::uint32_t k = 0; k < m.reasons._length; ++k) r.reasons.push_back(Text(m.reasons._buffer[k]));
     r.ruled_out = m.ruled_out;
     r.rows = m.rows;

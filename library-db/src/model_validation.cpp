@@ -273,8 +273,7 @@ Result<reasoning::GenerativeModel> ToGenerativeModel(const v1::Model& model) {
         AUGUR_ASSIGN_OR_RETURN(auto mask, ToMask(source, entry.mask().mask()));
         masks.push_back(mask);
       }
-  return reasoning::GenerativeModel::Create(source, model.sampling_interval_s(), std::move(recodings),
-                                            std::move(masks));
+  return reasoning::GenerativeModel::Create(source, model.sampling_interval_s(), std::move(recodings), masks);
 }
 
 }  // namespace augur::library

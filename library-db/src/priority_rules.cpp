@@ -87,7 +87,7 @@ PriorityList Prioritise(std::span<const v1::Model> models, std::span<const v1::R
   for (const auto& model : models) {
     RankedModel ranked{model.name(), model.priority(), false, {"library priority " + std::to_string(model.priority())}};
     if (!model.enabled()) {
-      ranked.reasons.push_back("disabled");
+      ranked.reasons.emplace_back("disabled");
       list.excluded.push_back(std::move(ranked));
       continue;
     }

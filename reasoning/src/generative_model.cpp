@@ -6,7 +6,8 @@
 namespace augur::reasoning {
 
 Result<GenerativeModel> GenerativeModel::Create(SourceModel model, double sampling_interval_s,
-                                                std::vector<VariableRecoding> recodings, std::vector<Mask> masks) {
+                                                std::vector<VariableRecoding> recodings,
+                                                const std::vector<Mask>& masks) {
   if (!std::isfinite(sampling_interval_s) || sampling_interval_s <= 0)
     return Status::InvalidArgument("the sampling interval must be a positive number of seconds");
 

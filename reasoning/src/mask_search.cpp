@@ -4,6 +4,7 @@
 #include <array>
 #include <atomic>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <thread>
 
@@ -19,7 +20,7 @@ constexpr std::uint64_t kMaxBins = std::uint64_t{1} << 26;
 
 // One evaluated mask, by the indices of its cells in the candidate's allowed list.
 struct Scored {
-  double q = -INFINITY;
+  double q = -std::numeric_limits<double>::infinity();
   MaskQuality quality{};
   int inputs = 0;
   std::array<std::uint8_t, kMaxInputs> cells{};
@@ -248,7 +249,7 @@ class Walker {
       std::uint32_t* slot[kBatch];
       for (int b = 0; b < n; ++b) {
         slot[b] = hist_.data() + static_cast<std::size_t>(b) * slot_;
-        std::fill(slot[b], slot[b] + mult * p_.radix[j + b], 0u);
+        std::fill(slot[b], slot[b] + static_cast<std::size_t>(mult * p_.radix[j + b]), 0u);
       }
       if (n == kBatch) {
         CountFourExtensions(parent, &p_.digits[j], mult, p_.windows, slot);

@@ -94,7 +94,7 @@ Result<Recoding> Rekode(std::span<const double> values, int levels) {
   for (int k = 1; k < levels; ++k) {
     // r(k·N/n) with round half away from zero, computed exactly in integers; N >= n
     // keeps the 1-based index r and r+1 inside 1..N.
-    const long long r = (2 * k * n_rec + levels) / (2LL * levels);
+    const long long r = (2LL * k * n_rec + levels) / (2LL * levels);
     inner.push_back(0.5 * (d[r - 1] + d[r]));
   }
   auto recoding = Recoding::Create(levels, std::move(inner), d.front(), d.back());

@@ -11,7 +11,7 @@ namespace {
 
 // The service takes the sample times the wire promises publishers (wire_qos.h).
 static_assert(kMaxTime_s == AUGUR_WIRE_MAX_TIME_S);
-static_assert(MonitorConfig{}.max_time_jump_s == AUGUR_WIRE_DEFAULT_MAX_TIME_JUMP_S);
+static_assert(kDefaultMaxTimeJump_s == AUGUR_WIRE_DEFAULT_MAX_TIME_JUMP_S);
 
 // `text` into a bounded string of `size` bytes (its bound + 1), cut short with "...".
 void CopyText(char* to, std::size_t size, std::string_view text) {

@@ -90,7 +90,7 @@ std::vector<std::string> OperatingShifts(const library::LoadedModel& model, cons
       char text[160];
       std::snprintf(text, sizeof text, "its operating point moved: %s by %+.1f central-level widths since the alarm",
                     v.name().c_str(), shift);
-      moved.push_back(text);
+      moved.emplace_back(text);
     }
   }
   return moved;
@@ -114,13 +114,13 @@ Result<ModelEvidence> ScoreModel(const library::LoadedModel& model, std::span<co
   const bool has_level_counts = std::all_of(model.stored.variables().begin(), model.stored.variables().end(),
                                             [](const auto& v) { return v.normal_level_counts_size() > 0; });
   if (!has_normal_counts || !has_level_counts || model.stored.excitation().empty())
-    evidence.reasons.push_back(
+    evidence.reasons.emplace_back(
         "learned without its normal flight's behaviour or level counts or its excitation: "
         "the score is rougher; relearn the model (augur-library learn or bootstrap)");
   AUGUR_ASSIGN_OR_RETURN(auto excess, ExcessSurprise(model, *data, scoring.floor));
   if (!excess) {
     evidence.verdict = Verdict::kNotTried;
-    evidence.reasons.push_back("no row has the past its masks read");
+    evidence.reasons.emplace_back("no row has the past its masks read");
     return evidence;
   }
   evidence.excess_surprise_bits = *excess;
@@ -130,7 +130,7 @@ Result<ModelEvidence> ScoreModel(const library::LoadedModel& model, std::span<co
   std::snprintf(text, sizeof text,
                 "score %.2f bits/row over %d rows: surprise %+.2f over its normal flight, level divergence %.3f",
                 evidence.score_bits, evidence.rows, evidence.excess_surprise_bits, evidence.level_divergence_bits);
-  evidence.reasons.push_back(text);
+  evidence.reasons.emplace_back(text);
   std::vector<std::string> moved;
   if (watched && watched->model == model.stored.name())
     moved = OperatingShifts(model, watched->mean, mean, evidence.excitation_factor, scoring.max_operating_shift);
@@ -139,9 +139,9 @@ Result<ModelEvidence> ScoreModel(const library::LoadedModel& model, std::span<co
       evidence.score_bits <= scoring.accept_bits && !evidence.ruled_out ? Verdict::kAccepted : Verdict::kRejected;
   if (evidence.score_bits > scoring.accept_bits) {
     std::snprintf(text, sizeof text, "above the acceptance of %.2f bits/row", scoring.accept_bits);
-    evidence.reasons.push_back(text);
+    evidence.reasons.emplace_back(text);
   }
-  for (auto& reason : moved) evidence.reasons.push_back(std::move(reason));
+  for (auto& reason : moved) evidence.reasons.emplace_back(std::move(reason));
   return evidence;
 }
 

@@ -61,7 +61,7 @@ Result<ModelEvidence> Try(const library::LoadedModel& model, std::span<const Tel
   }
   const std::string alarm_text = "the alarm fires on " + std::to_string(evidence.alarms) + " of " +
                                  std::to_string(config.future_rows) + " forecasts";
-  if (rejected) {
+  if (rejected) {  // NOLINT(bugprone-branch-clone): rejected whatever its alarms, as the last branch says
     evidence.verdict = Verdict::kRejected;
   } else if (evidence.alarms <= config.max_alarms_accepted) {
     evidence.verdict = Verdict::kAccepted;

@@ -40,7 +40,7 @@ Result<std::optional<reasoning::QualitativeSeries>> DataModel(const library::Loa
     char text[96];
     std::snprintf(text, sizeof text, "only %zu consecutive rows at %g s; it needs %d", rows.size(), interval,
                   range.min_rows);
-    evidence.reasons.push_back(text);
+    evidence.reasons.emplace_back(text);
     return std::optional<reasoning::QualitativeSeries>();
   }
   evidence.rows = static_cast<int>(rows.size());

@@ -24,7 +24,7 @@ Result<ModelReader> ModelReader::Create(const library::LoadedModel& model) {
       AUGUR_ASSIGN_OR_RETURN(auto saturated, reasoning::WithSaturationLevels(*recoding, {}));
       recodings.push_back(saturated);
     } else {
-      recodings.push_back(std::nullopt);
+      recodings.emplace_back(std::nullopt);
     }
   }
   return ModelReader(&model, std::move(channels), std::move(recodings), std::move(deviation));

@@ -626,8 +626,8 @@ DdsperfFigures RunDdsperf(const std::string& binary, const Setup& setup, int sec
     for (auto* args : {&sub_args, &pub_args}) args->insert(args->end(), {"-n", std::to_string(keys)});
     sub_args.insert(sub_args.end(), {"-k", std::to_string(AUGUR_WIRE_TELEMETRY_DEPTH)});
   }
-  sub_args.push_back("sub");
-  if (keys > 0) sub_args.push_back("waitset");
+  sub_args.emplace_back("sub");
+  if (keys > 0) sub_args.emplace_back("waitset");
   pub_args.insert(pub_args.end(), {"pub", "size", std::to_string(size_bytes)});
   const auto line = [&](const std::vector<std::string>& args) {
     std::string text = binary;
@@ -870,8 +870,9 @@ LatencyFigures LatencyRun(Probe& probe, const Setup& setup, const Config& config
   }
   for (const auto& [aircraft, a] : raised) {
     const auto& writes = stamps[static_cast<std::size_t>(aircraft - kFirstAccidentId)];
+    const double raised_s = a->raised_s;  // clang 14 cannot capture a structured binding
     const auto completing =
-        std::find_if(writes.begin(), writes.end(), [&](const WriteStamp& w) { return w.time_s >= a->raised_s; });
+        std::find_if(writes.begin(), writes.end(), [&](const WriteStamp& w) { return w.time_s >= raised_s; });
     if (completing == writes.end()) continue;
     out.latency_ms.push_back(SecondsBetween(completing->steady, a->received) * 1e3);
     out.service_ms.push_back(static_cast<double>(a->source_ns - completing->wall_ns) / 1e6);
@@ -1053,7 +1054,7 @@ Figures RunParts(const Config& config, const Setup& setup, Clock::time_point sta
 std::string Threads(const std::map<std::string, double>& by_thread) {
   std::vector<std::pair<double, std::string>> threads;
   for (const auto& [name, cores] : by_thread)
-    if (cores >= 0.005) threads.push_back({cores, name});
+    if (cores >= 0.005) threads.emplace_back(cores, name);
   std::sort(threads.rbegin(), threads.rend());
   std::string text;
   for (const auto& [cores, name] : threads) text += (text.empty() ? "" : ", ") + name + " " + Format("%.2f", cores);

@@ -50,7 +50,7 @@ TEST(ConsoleRender, FleetViewListsRaisedThenRecognisedThenStaleUnderTheServiceLi
       "       2  nominal      STALE 12s  B4         -                    -                          1",
   };
   expected.resize(29);
-  expected.push_back(" j/k select | Enter detail | a alarms | l log | ? help | q quit | aircraft 1-3 of 3");
+  expected.emplace_back(" j/k select | Enter detail | a alarms | l log | ? help | q quit | aircraft 1-3 of 3");
   ExpectRows(screen, expected);
   // The selection starts on the first row; the raised alarm is drawn as an alarm.
   EXPECT_EQ(screen.AttributeAt(3, 0), Attribute::kSelected);
@@ -89,7 +89,7 @@ TEST(ConsoleRender, DetailViewShowsTheEvidenceTheRankingTheStrategyAndSparklines
       "  flight_path_rad     -0.001 █▁█▁█▁█▁ 0         now -0.001",    // alternating 0 / -0.001 rad
   };
   expected.resize(29);
-  expected.push_back(" j/k scroll | Esc back | f fleet | a alarms | l log | ? help | q quit | lines 1-23 of 23");
+  expected.emplace_back(" j/k scroll | Esc back | f fleet | a alarms | l log | ? help | q quit | lines 1-23 of 23");
   ExpectRows(screen, expected);
   EXPECT_EQ(screen.AttributeAt(4, 0), Attribute::kAlarm);
   EXPECT_EQ(screen.AttributeAt(6, 2), Attribute::kWarning) << "a saturated output stands out";

@@ -92,14 +92,15 @@ class ServiceObserver {
 
   // The first sample (taken from now on, the late-joiner history first) that `wanted`
   // accepts within `patience`; every sample taken meanwhile is kept in the history.
-  std::optional<SeenAlarm> Alarm(std::function<bool(const SeenAlarm&)> wanted, std::chrono::seconds patience) {
+  std::optional<SeenAlarm> Alarm(const std::function<bool(const SeenAlarm&)>& wanted, std::chrono::seconds patience) {
     return Await<augur_wire_Alarm>(alarm_, alarms, wanted, patience);
   }
-  std::optional<SeenHypotheses> Hypotheses(std::function<bool(const SeenHypotheses&)> wanted,
+  std::optional<SeenHypotheses> Hypotheses(const std::function<bool(const SeenHypotheses&)>& wanted,
                                            std::chrono::seconds patience) {
     return Await<augur_wire_Hypotheses>(hypotheses_, hypotheses, wanted, patience);
   }
-  std::optional<SeenStatus> Status(std::function<bool(const SeenStatus&)> wanted, std::chrono::seconds patience) {
+  std::optional<SeenStatus> Status(const std::function<bool(const SeenStatus&)>& wanted,
+                                   std::chrono::seconds patience) {
     return Await<augur_wire_MonitorStatus>(status_, statuses, wanted, patience);
   }
   // Until the MonitorStatus instance of `aircraft` has lost its writer (the service
@@ -110,7 +111,8 @@ class ServiceObserver {
     };
     return Await<augur_wire_MonitorStatus>(status_, statuses, gone, patience, /*with_gone=*/true).has_value();
   }
-  std::optional<SeenHealth> Health(std::function<bool(const SeenHealth&)> wanted, std::chrono::seconds patience) {
+  std::optional<SeenHealth> Health(const std::function<bool(const SeenHealth&)>& wanted,
+                                   std::chrono::seconds patience) {
     return Await<augur_wire_ServiceHealth>(health_, healths, wanted, patience);
   }
 

@@ -13,7 +13,7 @@ namespace {
 
 using testing::ThesisB4;
 
-v1::Model Named(const std::string& name, int priority, std::vector<std::string> tags = {}) {
+v1::Model Named(const std::string& name, int priority, const std::vector<std::string>& tags = {}) {
   v1::Model m = ThesisB4();
   m.set_name(name);
   m.set_priority(priority);

@@ -20,7 +20,7 @@ class LibraryTool : public augur::testing::TempDirTest {
   void Bootstrap() { ASSERT_EQ(Library("bootstrap").exit_code, 0); }
   // `model` exported as text with its first `from` replaced by `to`, as a person edits it: the file's path.
   std::string EditedExport(const std::string& model, const std::string& from, const std::string& to) {
-    const std::string path = Path(model + ".txtpb");
+    std::string path = Path(model + ".txtpb");
     EXPECT_EQ(Library("export " + model + " --output " + path).exit_code, 0);
     std::string text = augur::testing::ReadFile(path);
     const auto at = text.find(from);

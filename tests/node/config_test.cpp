@@ -30,7 +30,7 @@ std::string TempPath(const std::string& name) {
 }
 
 std::string WriteFile(const std::string& name, const std::string& text) {
-  const std::string path = TempPath(name);
+  std::string path = TempPath(name);
   std::ofstream(path, std::ios::binary) << text;
   return path;
 }

@@ -50,7 +50,7 @@ struct RecodedFlight {
 
 // {pde ptr outputs...}: the inputs are levels already, the outputs are rekoded into 3
 // levels, raw (thesis 4.3) or as deviations from their mean (thesis 5.3).
-RecodedFlight Recode(const std::vector<Record>& records, std::vector<OutputColumn> outputs, bool deviations) {
+RecodedFlight Recode(const std::vector<Record>& records, const std::vector<OutputColumn>& outputs, bool deviations) {
   std::vector<Variable> variables{{"pde", Role::kInput, 3}, {"ptr", Role::kInput, 3}};
   for (const auto& o : outputs) variables.push_back({o.name, Role::kOutput, 3});
   auto model = SourceModel::Create(variables);

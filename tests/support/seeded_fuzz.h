@@ -130,9 +130,12 @@ class ByteMutator {
           bytes.replace(at, std::min(value.size(), bytes.size() - at), value);
         break;
       }
-      case 2:  // flip a bit
-        bytes[Below(bytes.size())] ^= static_cast<char>(1u << Below(8));
+      case 2: {  // flip a bit (drawn before the byte, the order of the stream of draws)
+        const auto bit = 1u << Below(8);
+        char& byte = bytes[Below(bytes.size())];
+        byte = static_cast<char>(byte ^ bit);
         break;
+      }
       case 3:  // a random byte
         bytes[Below(bytes.size())] = static_cast<char>(Below(256));
         break;
@@ -208,7 +211,7 @@ class SeededFuzz {
         .string();
   }
   std::string Keep(const FuzzInput& input, const std::string& what) const {
-    const std::string path = KeptPath(input, what);
+    std::string path = KeptPath(input, what);
     std::ofstream(path, std::ios::binary | std::ios::trunc) << input.bytes;
     return path;
   }

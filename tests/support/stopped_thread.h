@@ -62,10 +62,8 @@ class StoppedThread {
     while (attached_) {
       int status = 0;
       const pid_t got = ::waitpid(tid_, &status, __WALL | WNOHANG);
-      if (got == tid_ && (WIFEXITED(status) || WIFSIGNALED(status)))
-        attached_ = false;
-      else if (got < 0)
-        attached_ = false;  // gone already
+      if ((got == tid_ && (WIFEXITED(status) || WIFSIGNALED(status))) || got < 0)
+        attached_ = false;  // exited, or gone already
       else if (got == tid_ && WIFSTOPPED(status))
         ::ptrace(PTRACE_CONT, tid_, nullptr, nullptr);
       else if (std::chrono::steady_clock::now() >= deadline)

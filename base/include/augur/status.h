@@ -96,4 +96,4 @@ class [[nodiscard]] Result {
 #define AUGUR_ASSIGN_OR_RETURN_IMPL(result, lhs, ...) \
   auto result = (__VA_ARGS__); \
   if (!result.ok()) return result.status(); \
-  lhs = std::move(result).value()
+  lhs = std::move(result).value()  // NOLINT(bugprone-macro-parentheses): lhs may be a declaration

@@ -31,7 +31,7 @@ struct VariableRecoding {
 class GenerativeModel {
  public:
   static Result<GenerativeModel> Create(SourceModel model, double sampling_interval_s,
-                                        std::vector<VariableRecoding> recodings, std::vector<Mask> masks);
+                                        std::vector<VariableRecoding> recodings, const std::vector<Mask>& masks);
 
   const SourceModel& source_model() const { return model_; }
   double sampling_interval_s() const { return sampling_interval_s_; }

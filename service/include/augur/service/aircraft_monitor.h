@@ -57,7 +57,7 @@ struct MonitorConfig {
   AugurScoringConfig scoring;        // the consultation's scoring in Augur mode
   double max_gap_s = 6.0;            // samples further apart break the rows
   // A sample further ahead of the aircraft's last accepted one is refused (REJECT_TIME_JUMP).
-  double max_time_jump_s = 3600.0;
+  double max_time_jump_s = kDefaultMaxTimeJump_s;
   // Augur: the warm-up of a model adopted after a consultation, which starts from the
   // data collected for it (augur-eval: 0.08 false alarms an hour after 60 rows, 0.06
   // after the 200 of a new aircraft's watch).

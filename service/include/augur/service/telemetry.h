@@ -26,6 +26,10 @@ using AircraftId = std::int32_t;
 // int64 and double's exact integers.
 inline constexpr double kMaxTime_s = 1e10;
 
+// A sample further ahead of its aircraft's last accepted one than this is refused
+// (REJECT_TIME_JUMP) unless the monitor is configured otherwise (max_time_jump_s).
+inline constexpr double kDefaultMaxTimeJump_s = 3600.0;
+
 struct TelemetrySample {
   AircraftId aircraft_id = 0;
   double time_s = 0.0;

@@ -9,6 +9,10 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
+# Release builds at -O2, as RelWithDebInfo does: at -O3 GCC 12 warns falsely inside
+# std::string (-Wrestrict), which -Werror would make an error.
+string(REPLACE "-O3" "-O2" CMAKE_C_FLAGS_RELEASE "${CMAKE_C_FLAGS_RELEASE}")
+string(REPLACE "-O3" "-O2" CMAKE_CXX_FLAGS_RELEASE "${CMAKE_CXX_FLAGS_RELEASE}")
 
 option(AUGUR_WERROR "Treat compiler warnings as errors" OFF)
 set(AUGUR_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")

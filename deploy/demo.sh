@@ -35,7 +35,7 @@ case "$aircraft" in ''|*[!0-9]*) echo "deploy/demo.sh: --aircraft must be a numb
 [ "$aircraft" -ge 1 ] && [ "$aircraft" -le 50 ] || { echo "deploy/demo.sh: --aircraft must be 1..50" >&2; exit 2; }
 
 "$root/deploy/install-deps.sh"
-cmake -S "$root" -B "$root/build" -DAUGUR_WERROR=ON > /dev/null
+cmake -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=Release -DAUGUR_WERROR=ON > /dev/null
 cmake --build "$root/build" -j"$(nproc)" --target augur-plant augur-library augur-service augur-console
 
 bin="$root/build/bin"

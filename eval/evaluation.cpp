@@ -30,10 +30,14 @@ Result<std::vector<TelemetrySample>> Fly(const EvalFlight& flight, std::uint64_t
   AUGUR_ASSIGN_OR_RETURN(auto records, plant::Simulate(s));
   std::vector<TelemetrySample> samples;
   samples.reserve(records.size());
-  for (const auto& r : records) {
+  plant::Sensors sensors(flight.sensors, s.settings.seed);
+  for (const auto& record : records) {
+    const auto reading = sensors.Measure(record);
+    if (!reading) continue;  // lost
     TelemetrySample sample;
-    sample.time_s = r.t_s;
-    CopyTelemetryChannels(r, sample);
+    sample.time_s = reading->t_s;
+    CopyTelemetryChannels(*reading, sample);
+    if (!flight.pilot_levels) sample.pde = sample.ptr = 0.0;
     samples.push_back(sample);
   }
   return samples;

@@ -19,6 +19,7 @@
 
 #include "augur/library/library_reader.h"
 #include "augur/plant/parameters.h"
+#include "augur/plant/sensors.h"
 #include "augur/service/aircraft_monitor.h"
 #include "augur/service/likelihood_watch.h"
 #include "augur/status.h"
@@ -30,7 +31,9 @@ struct EvalFlight {
   std::optional<plant::AircraftParameters> broken;  // the true condition; none: normal flight
   std::string truth;                                // its name ("normal" without accident)
   double accident_s = 6000;
-  double duration_s = 0;  // 0: long enough for the evaluation
+  double duration_s = 0;         // 0: long enough for the evaluation
+  plant::SensorProfile sensors;  // between the aircraft and the monitor (exact by default)
+  bool pilot_levels = true;      // false: the monitor gets pde = ptr = 0, unknown
 };
 
 struct EvalOptions {

@@ -57,6 +57,10 @@ std::vector<cli::Option> Options() {
       {"duration", "SECONDS", "length of each flight (default: as long as the evaluation needs)"},
       {"set", "NAME=VALUE", "a constant of the aircraft before the accident", true},
       {"set-broken", "NAME=VALUE", "a constant of the broken aircraft (e.g. DDE=0.0015)", true},
+      {"sensors", "NAME|FILE",
+       "the instruments between the aircraft and the monitor: exact (default), typical, poor, "
+       "or a .sensors file (augur-plant sensors lists them)"},
+      {"no-pilot-levels", "", "the monitor gets pde = ptr = 0 (unknown), as from a publisher without pilot levels"},
       {"compare", "", "recognize: also the thesis's rules and Augur's variants, side by side"},
       {"report", "DIR", "also write DIR/report.md with SVG figures"},
       {"json", "", "print the results as JSON"},
@@ -262,6 +266,8 @@ int Main(int argc, char** argv) {
   auto duration = SecondsOption(*args, "duration", 0);
   if (!at.ok()) return Fail(at.status(), cli::kExitBadInput);
   if (!duration.ok()) return Fail(duration.status(), cli::kExitBadInput);
+  auto sensors = plant::LoadSensors(args->Value("sensors").value_or("exact"));
+  if (!sensors.ok()) return Fail(sensors.status().WithContext("--sensors"), cli::kExitBadInput);
   std::vector<EvalFlight> flights;
   for (std::size_t begin = 0; begin <= truths.size();) {
     const std::size_t comma = std::min(truths.find(',', begin), truths.size());
@@ -282,6 +288,8 @@ int Main(int argc, char** argv) {
       if (Status s = ApplySets(*args, "set-broken", *flight.broken); !s.ok()) return Fail(s, cli::kExitBadInput);
     flight.accident_s = *at;
     flight.duration_s = *duration;
+    flight.sensors = *sensors;
+    flight.pilot_levels = !args->Has("no-pilot-levels");
     flights.push_back(std::move(flight));
   }
   if (command != "recognize" && flights.size() != 1)

@@ -2,13 +2,11 @@
 
 #include <algorithm>
 #include <cctype>
-#include <filesystem>
-#include <fstream>
 #include <set>
-#include <sstream>
 
 #include "augur/number_text.h"
-#include "shipped_aircraft.h"
+#include "shipped_files.h"
+#include "text_file.h"
 
 namespace augur::plant {
 namespace {
@@ -19,20 +17,11 @@ bool SameName(std::string_view a, std::string_view b) {
   });
 }
 
-std::string_view Trim(std::string_view s) {
-  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
-  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
-  return s;
-}
-
 std::string KnownNames() {
   std::string names;
   for (auto name : ShippedAircraftNames()) names += (names.empty() ? "" : ", ") + std::string(name);
   return names;
 }
-
-// Parameter files are a few kilobytes; anything far larger is not one.
-constexpr std::streamsize kMaxFileBytes = 1 << 20;
 
 }  // namespace
 
@@ -52,15 +41,9 @@ Result<std::string_view> ShippedAircraftText(std::string_view name) {
 Result<AircraftParameters> ParseAircraft(std::string_view text, std::string_view origin) {
   AircraftParameters set;
   std::set<std::string, std::less<>> seen;
-  int line_number = 0;
-  std::istringstream lines{std::string(text)};
-  for (std::string raw; std::getline(lines, raw);) {
-    ++line_number;
-    const std::string where = std::string(origin) + ":" + std::to_string(line_number);
-    std::string_view line = raw;
-    line = Trim(line.substr(0, line.find('#')));
-    if (line.empty()) continue;
-    auto assignment = ParseAssignment(line);
+  for (const auto& line : detail::SettingLines(text)) {
+    const std::string where = std::string(origin) + ":" + std::to_string(line.number);
+    auto assignment = ParseAssignment(line.text);
     if (!assignment.ok()) return assignment.status().WithContext(where);
     const std::string& name = assignment->name;
     auto resolved = ResolveParameterName(name);
@@ -88,18 +71,7 @@ Result<AircraftParameters> LoadAircraft(std::string_view name_or_path) {
     return ParseAircraft(text, name_or_path);
   }
   const std::string path(name_or_path);
-  std::error_code error;
-  if (std::filesystem::exists(path, error) && !std::filesystem::is_regular_file(path, error))
-    return Status::InvalidArgument("'" + path + "' is not a regular file");
-  std::ifstream file(path, std::ios::binary);
-  if (!file) return Status::NotFound("cannot read aircraft file '" + path + "'");
-  std::string text(static_cast<std::size_t>(kMaxFileBytes) + 1, '\0');
-  file.read(text.data(), kMaxFileBytes + 1);
-  if (file.gcount() > kMaxFileBytes)
-    return Status::InvalidArgument("'" + path + "' is larger than 1 MiB: not a parameter file");
-  text.resize(static_cast<std::size_t>(file.gcount()));
-  if (text.find('\0') != std::string::npos)
-    return Status::InvalidArgument("'" + path + "' is a binary file, not a parameter file");
+  AUGUR_ASSIGN_OR_RETURN(auto text, detail::ReadSmallTextFile(path, "parameter file"));
   return ParseAircraft(text, path);
 }
 

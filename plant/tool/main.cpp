@@ -10,6 +10,7 @@
 #include "augur/plant/aircraft_catalog.h"
 #include "augur/plant/linearization.h"
 #include "augur/plant/recording.h"
+#include "augur/plant/sensors.h"
 #include "augur/printable.h"
 #include "publish_command.h"
 #include "scenario_options.h"
@@ -28,6 +29,7 @@ commands:
   trim        print the trim iteration that runs before every flight
   params      print a complete aircraft parameter set, to start a file of your own from
   aircraft    list the shipped aircraft parameter sets
+  sensors     list the shipped sensor profiles (--sensors of simulate and publish)
 
 `augur-plant COMMAND --help` lists the options of a command.
 Exit codes: 0 done, 1 the work failed (e.g. the flight diverged), 2 bad input.
@@ -62,12 +64,16 @@ int RunSimulate(const cli::Arguments& args) {
   auto named = ScenarioFromArguments(args);
   if (!named.ok()) return BadInput(named.status());
   NoteLateAccident(*named);
-  auto records = Simulate(named->scenario);
-  if (!records.ok()) return Fail(records.status(), cli::kExitFailure);
-  const std::string csv = FormatCsv(*records);
+  auto truth = Simulate(named->scenario);
+  if (!truth.ok()) return Fail(truth.status(), cli::kExitFailure);
+  std::vector<Record> records;
+  Sensors sensors(named->sensors, named->scenario.settings.seed);
+  for (const auto& record : *truth)
+    if (auto reading = named->Reading(sensors, record)) records.push_back(*reading);
+  const std::string csv = FormatCsv(records);
   if (auto path = args.Value("output"); path && *path != "-") {
     if (Status s = WriteFileAtomically(*path, csv); !s.ok()) return Fail(s, cli::kExitFailure);
-    std::cerr << "augur-plant: wrote " << records->size() << " records to " << *path << "\n";
+    std::cerr << "augur-plant: wrote " << records.size() << " records to " << *path << "\n";
   } else {
     std::cout << csv;
     if (Status s = FlushStandardOutput(); !s.ok()) return Fail(s, cli::kExitFailure);
@@ -185,14 +191,35 @@ int RunParams(const cli::Arguments& args) {
   return cli::kExitOk;
 }
 
+// The first line of a shipped file, without its "# ": the set's title.
+std::string_view TitleOf(std::string_view text) {
+  std::string_view title = text.substr(0, text.find('\n'));
+  if (title.starts_with("# ")) title.remove_prefix(2);
+  return title;
+}
+
 int RunAircraft(const cli::Arguments&) {
-  for (auto name : ShippedAircraftNames()) {
-    std::string_view text = *ShippedAircraftText(name);
-    std::string_view title = text.substr(0, text.find('\n'));
-    if (title.starts_with("# ")) title.remove_prefix(2);
-    std::cout << name << std::string(14 - std::min<std::size_t>(name.size(), 13), ' ') << title << "\n";
-  }
+  for (auto name : ShippedAircraftNames())
+    std::cout << name << std::string(14 - std::min<std::size_t>(name.size(), 13), ' ')
+              << TitleOf(*ShippedAircraftText(name)) << "\n";
   return cli::kExitOk;
+}
+
+int RunSensors(const cli::Arguments&) {
+  for (auto name : ShippedSensorNames())
+    std::cout << name << std::string(10 - std::min<std::size_t>(name.size(), 9), ' ')
+              << TitleOf(*ShippedSensorText(name)) << "\n";
+  std::cout << "\nchannels a profile may name (CHANNEL.sigma, CHANNEL.bias, CHANNEL.step):\n ";
+  for (const auto& channel : kTelemetryChannels)
+    if (channel.kind == TelemetryChannelKind::kMeasurement) std::cout << " " << channel.name;
+  std::cout << "\nand for every sample: dropout (a probability), jitter_s (seconds).\n"
+               "The format is in plant/data/sensors/typical.sensors.\n";
+  return cli::kExitOk;
+}
+
+std::vector<cli::Option> Joined(std::vector<cli::Option> a, const std::vector<cli::Option>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
 }
 
 std::vector<Command> Commands() {
@@ -206,7 +233,9 @@ std::vector<Command> Commands() {
   std::erase_if(without_broken, [](const cli::Option& o) { return o.name == "broken"; });
   return {
       {"simulate", "fly a scenario and write its recording",
-       with(ScenarioOptions(), {{"output", "FILE", "write the CSV here (default: stdout)"}}), RunSimulate},
+       with(ScenarioOptions(),
+            Joined(MeasurementOptions(), {{"output", "FILE", "write the CSV here (default: stdout)"}})),
+       RunSimulate},
       {"publish",
        "fly a scenario, or a fleet on one writer (--fleet, repeated), and publish each record as a DDS Telemetry\n"
        "sample, the aircraft interleaved in sample-time order (SIGINT or SIGTERM ends it early)\n\n"
@@ -217,7 +246,7 @@ std::vector<Command> Commands() {
        "named as the scenario flags; an item replaces the flag's default, or adds to it for set,\n"
        "set-broken and step. A shared --tbreak or --set-broken applies to the aircraft that have a\n"
        "broken model. Errors name the entry.",
-       with(ScenarioOptions(), PublishOptions()), RunPublish},
+       with(ScenarioOptions(), Joined(MeasurementOptions(), PublishOptions())), RunPublish},
       {"linearize", "linearize at t = 0 or after an accident",
        with(without_broken, {{"after-accident", "NAME|FILE", "linearize this broken model at its settled equilibrium"},
                              {"json", "", "print JSON: a_matrix, eigenvalues, time_constants_s, sampling_interval_s"}}),
@@ -229,6 +258,7 @@ std::vector<Command> Commands() {
             {}),
        RunParams},
       {"aircraft", "list the shipped aircraft parameter sets", with({}, {}), RunAircraft},
+      {"sensors", "list the shipped sensor profiles and the channels a profile may name", with({}, {}), RunSensors},
   };
 }
 

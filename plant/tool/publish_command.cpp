@@ -52,7 +52,8 @@ Result<PublishedAircraft> FleetEntry(const cli::Arguments& args, const std::stri
   if (!id.ok()) return fail("the aircraft id must be an int32 before the ':', not '" + std::string(id_text) + "'");
   aircraft.aircraft_id = *id;
 
-  const std::vector<cli::Option> options = ScenarioOptions();
+  std::vector<cli::Option> options = ScenarioOptions();
+  options.push_back(MeasurementOptions().front());  // --sensors; --no-pilot-levels is the command's
   std::map<std::string, std::vector<std::string>, std::less<>> values;
   for (const auto& option : options) values[std::string(option.name)] = args.Values(option.name);
   std::set<std::string, std::less<>> own;  // the options the entry sets
@@ -94,6 +95,7 @@ Result<PublishedAircraft> FleetEntry(const cli::Arguments& args, const std::stri
   auto named = ScenarioFromArguments(*entry_args);
   if (!named.ok()) return named.status().WithContext(aircraft.entry);
   aircraft.named = std::move(*named);
+  aircraft.named.pilot_levels = !args.Has("no-pilot-levels");
   return aircraft;
 }
 
@@ -101,6 +103,7 @@ Result<PublishedAircraft> FleetEntry(const cli::Arguments& args, const std::stri
 struct Flying {
   const PublishedAircraft* aircraft;
   Flight flight;
+  Sensors sensors;
   bool landed = false;  // its last record is written
   std::int64_t written = 0;
   double first_s = 0, last_s = 0;
@@ -169,7 +172,8 @@ Status Publish(const PublishSettings& settings, std::ostream& log) {
   for (const auto& aircraft : settings.fleet) {
     auto flight = Flight::Start(aircraft.named.scenario);
     if (!flight.ok()) return flight.status().WithContext(aircraft.Name());
-    fleet.push_back({&aircraft, std::move(*flight)});
+    fleet.push_back(
+        {&aircraft, std::move(*flight), Sensors(aircraft.named.sensors, aircraft.named.scenario.settings.seed)});
   }
   AUGUR_ASSIGN_OR_RETURN(auto feed, Feed::Open(settings.feed));
 
@@ -183,16 +187,17 @@ Status Publish(const PublishSettings& settings, std::ostream& log) {
     for (auto& f : fleet)
       if (!f.landed && (next == nullptr || f.flight.record().t_s < next->flight.record().t_s)) next = &f;
     if (next == nullptr) break;
-    const Record& record = next->flight.record();
-    AUGUR_ASSIGN_OR_RETURN(auto sent, feed.Send(ToTelemetry(record, next->aircraft->aircraft_id)));
-    if (sent == WaitOutcome::kStopped) break;
-    if (next->written++ == 0) next->first_s = record.t_s;
-    next->last_s = record.t_s;
-    ++written;
-    if (!next_progress_s) next_progress_s = 1000.0 * (std::floor(record.t_s / 1000.0) + 1.0);
-    if (settings.progress && record.t_s >= *next_progress_s) {
-      log << "augur-plant publish: t = " << FormatNumber(record.t_s) << " s, " << written << " samples written\n";
-      next_progress_s = 1000.0 * (std::floor(record.t_s / 1000.0) + 1.0);
+    if (const auto reading = next->aircraft->named.Reading(next->sensors, next->flight.record())) {
+      AUGUR_ASSIGN_OR_RETURN(auto sent, feed.Send(ToTelemetry(*reading, next->aircraft->aircraft_id)));
+      if (sent == WaitOutcome::kStopped) break;
+      if (next->written++ == 0) next->first_s = reading->t_s;
+      next->last_s = reading->t_s;
+      ++written;
+      if (!next_progress_s) next_progress_s = 1000.0 * (std::floor(reading->t_s / 1000.0) + 1.0);
+      if (settings.progress && reading->t_s >= *next_progress_s) {
+        log << "augur-plant publish: t = " << FormatNumber(reading->t_s) << " s, " << written << " samples written\n";
+        next_progress_s = 1000.0 * (std::floor(reading->t_s / 1000.0) + 1.0);
+      }
     }
     if (next->flight.finished()) {
       next->landed = true;

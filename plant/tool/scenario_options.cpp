@@ -58,6 +58,21 @@ std::vector<cli::Option> ScenarioOptions() {
   };
 }
 
+std::vector<cli::Option> MeasurementOptions() {
+  return {
+      {"sensors", "NAME|FILE",
+       "the instruments between the aircraft and what is sent: exact (default), typical, poor, or a .sensors file "
+       "(augur-plant sensors lists them)"},
+      {"no-pilot-levels", "", "send pde and ptr as 0 (unknown), as a publisher that knows no pilot levels does"},
+  };
+}
+
+std::optional<Record> NamedScenario::Reading(Sensors& instruments, const Record& truth) const {
+  auto reading = instruments.Measure(truth);
+  if (reading && !pilot_levels) reading->pde = reading->ptr = 0.0;
+  return reading;
+}
+
 Result<NamedScenario> ScenarioFromArguments(const cli::Arguments& args, std::string_view broken_option) {
   NamedScenario named;
   named.aircraft_name = args.Value("aircraft").value_or("B4");
@@ -85,6 +100,12 @@ Result<NamedScenario> ScenarioFromArguments(const cli::Arguments& args, std::str
     if (!value.ok()) return value.status().WithContext("--h-max");
     named.scenario.h_max_s = *value;
   }
+  named.sensors.name = "exact";
+  if (auto sensors = args.Value("sensors")) {
+    AUGUR_ASSIGN_OR_RETURN(auto profile, LoadSensors(*sensors).WithContext("--sensors"));
+    named.sensors = std::move(profile);
+  }
+  named.pilot_levels = !args.Has("no-pilot-levels");
   if (!named.scenario.broken && (args.Has("tbreak") || !args.Values("set-broken").empty()))
     return Status::InvalidArgument("--tbreak " + args.Value("tbreak").value_or("") +
                                    " is given but no broken model; name one with --" + std::string(broken_option));

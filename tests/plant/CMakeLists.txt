@@ -3,6 +3,7 @@ add_executable(augur_plant_tests
   flight_test.cpp
   linearization_test.cpp
   recording_test.cpp
+  sensors_test.cpp
   tool_test.cpp)
 target_include_directories(augur_plant_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_link_libraries(augur_plant_tests PRIVATE augur::plant GTest::gtest_main)

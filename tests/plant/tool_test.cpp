@@ -1,8 +1,10 @@
 // augur-plant as its users meet it: a real process, its output and its exit code.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -68,6 +70,8 @@ TEST_F(PlantTool, BadInputIsOneLineNamingTheOffenderExitTwoAndNothingWritten) {
       {"--h-max 1e-12", "RK4 steps per interval"},
       {"--tmx 1e13", "instants"},
       {"--aircraft /tmp", "not a regular file"},
+      {"--sensors noisy", "--sensors: unknown sensor profile 'noisy'"},
+      {"--sensors /tmp", "--sensors: '/tmp' is not a regular file"},
   };
   for (const Case& c : cases) {
     const ToolRun run = Plant("simulate " + c.arguments + " --output " + out);
@@ -168,8 +172,58 @@ TEST_F(PlantTool, TrimPrintsTheAcceptedPass) {
   EXPECT_EQ(run.output.find("pass 2:"), std::string::npos);
 }
 
+// The columns of a recording's text, by name.
+std::map<std::string, std::vector<double>> Columns(const std::string& csv) {
+  std::istringstream lines(csv);
+  std::string header;
+  std::getline(lines, header);
+  std::vector<std::string> names;
+  std::istringstream cells(header);
+  for (std::string name; std::getline(cells, name, ',');) names.push_back(name);
+  std::map<std::string, std::vector<double>> columns;
+  for (std::string row; std::getline(lines, row);) {
+    std::istringstream values(row);
+    std::size_t i = 0;
+    for (std::string value; std::getline(values, value, ',') && i < names.size(); ++i)
+      columns[names[i]].push_back(std::stod(value));
+  }
+  return columns;
+}
+
+TEST_F(PlantTool, SensorsAddTheirNoiseToTheMeasuredChannelsOnlyAndNoPilotLevelsSendsZeros) {
+  const std::string flight = "simulate --inpt 4 --tmx 600 --cint 1 --seed 7";
+  const ToolRun exact = Plant(flight, /*with_stderr=*/false);
+  const ToolRun typical = Plant(flight + " --sensors typical", /*with_stderr=*/false);
+  const ToolRun blind = Plant(flight + " --sensors typical --no-pilot-levels", /*with_stderr=*/false);
+  ASSERT_EQ(exact.exit_code, 0);
+  ASSERT_EQ(typical.exit_code, 0);
+  ASSERT_EQ(blind.exit_code, 0);
+  auto truth = Columns(exact.output), noisy = Columns(typical.output), levelless = Columns(blind.output);
+  ASSERT_EQ(truth["t_s"].size(), 601u);
+  ASSERT_EQ(noisy["t_s"].size(), 601u);
+  EXPECT_EQ(noisy["t_s"], truth["t_s"]);
+  EXPECT_EQ(noisy["elevator_trim_rad"], truth["elevator_trim_rad"]);  // the same pilot, the trims exact
+  EXPECT_EQ(noisy["pde"], truth["pde"]);
+  double squares = 0;
+  for (std::size_t i = 0; i < truth["lift_lbf"].size(); ++i)
+    squares += std::pow(noisy["lift_lbf"][i] - truth["lift_lbf"][i], 2);
+  EXPECT_NEAR(std::sqrt(squares / 601), 1000, 100);     // typical's lift sigma, within 3.5 of its 2.9 % spread
+  EXPECT_EQ(levelless["lift_lbf"], noisy["lift_lbf"]);  // the levels' absence draws nothing
+  for (double level : levelless["pde"]) EXPECT_EQ(level, 0);
+  for (double level : levelless["ptr"]) EXPECT_EQ(level, 0);
+}
+
+TEST_F(PlantTool, SensorsListsTheShippedProfilesAndTheChannelsAProfileMayName) {
+  const ToolRun run = Plant("sensors");
+  ASSERT_EQ(run.exit_code, 0);
+  for (const char* line : {"exact     exact: the plant's own values", "poor      poor: worn or cheap sensors: twice",
+                           "typical   typical: representative air-data", " lift_lbf ", " thrust_trim_lbf ", "jitter_s"})
+    EXPECT_NE(run.output.find(line), std::string::npos) << line << " in\n" << run.output;
+  EXPECT_EQ(run.output.find(" pde "), std::string::npos);  // levels are not measured
+}
+
 TEST_F(PlantTool, EveryCommandHasHelp) {
-  for (const char* command : {"simulate", "publish", "linearize", "trim", "params", "aircraft"}) {
+  for (const char* command : {"simulate", "publish", "linearize", "trim", "params", "aircraft", "sensors"}) {
     const ToolRun run = Plant(std::string(command) + " --help");
     EXPECT_EQ(run.exit_code, 0) << command;
     EXPECT_NE(run.output.find("usage: augur-plant"), std::string::npos) << command;

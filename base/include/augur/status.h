@@ -73,6 +73,12 @@ class [[nodiscard]] Result {
 
   Status status() const { return ok() ? Status::Ok() : std::get<Status>(v_); }
 
+  // The same error with "context: " in front; a value passes unchanged.
+  Result WithContext(std::string_view context) && {
+    if (ok()) return std::move(*this);
+    return std::get<Status>(v_).WithContext(context);
+  }
+
  private:
   std::variant<T, Status> v_;
 };

@@ -1,0 +1,52 @@
+#include "text_file.h"
+
+#include <cctype>
+#include <filesystem>
+#include <fstream>
+
+namespace augur::plant::detail {
+namespace {
+
+// The plant's files are a few kilobytes; anything far larger is not one.
+constexpr std::streamsize kMaxFileBytes = 1 << 20;
+
+}  // namespace
+
+Result<std::string> ReadSmallTextFile(const std::string& path, std::string_view kind) {
+  const std::string what(kind);
+  std::error_code error;
+  if (std::filesystem::exists(path, error) && !std::filesystem::is_regular_file(path, error))
+    return Status::InvalidArgument("'" + path + "' is not a regular file");
+  std::ifstream file(path, std::ios::binary);
+  if (!file) return Status::NotFound("cannot read " + what + " '" + path + "'");
+  std::string text(static_cast<std::size_t>(kMaxFileBytes) + 1, '\0');
+  file.read(text.data(), kMaxFileBytes + 1);
+  if (file.gcount() > kMaxFileBytes)
+    return Status::InvalidArgument("'" + path + "' is larger than 1 MiB: not a " + what);
+  text.resize(static_cast<std::size_t>(file.gcount()));
+  if (text.find('\0') != std::string::npos)
+    return Status::InvalidArgument("'" + path + "' is a binary file, not a " + what);
+  return text;
+}
+
+std::string_view Trim(std::string_view s) {
+  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
+  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
+  return s;
+}
+
+std::vector<TextLine> SettingLines(std::string_view text) {
+  std::vector<TextLine> lines;
+  int number = 0;
+  while (!text.empty()) {
+    const auto end = text.find('\n');
+    std::string_view line = text.substr(0, end);
+    text = end == std::string_view::npos ? std::string_view{} : text.substr(end + 1);
+    ++number;
+    line = Trim(line.substr(0, line.find('#')));
+    if (!line.empty()) lines.push_back({number, line});
+  }
+  return lines;
+}
+
+}  // namespace augur::plant::detail

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <exception>
 #include <iostream>
+#include <map>
 #include <sstream>
 
 #include "augur/atomic_file.h"
@@ -115,6 +116,19 @@ Result<library::LibrarySnapshot> LoadLibrary(const cli::Arguments& args) {
     snapshot.models.push_back({model, std::move(runnable)});
   }
   return snapshot;
+}
+
+// The library's models learn from flights of their provenance's seeds (the normal
+// flight of a seed is the one augur-eval flies): figures on those seeds are in sample.
+void WarnOfTrainingSeeds(const library::LibrarySnapshot& library, const EvalOptions& options) {
+  std::map<std::uint64_t, std::string> models_of_seed;
+  for (const auto& model : library.models)
+    for (const std::uint64_t seed : model.stored.provenance().seeds())
+      if (seed >= options.first_seed && seed <= options.last_seed)
+        models_of_seed[seed] += (models_of_seed[seed].empty() ? "" : ", ") + model.stored.name();
+  for (const auto& [seed, models] : models_of_seed)
+    std::cerr << "augur-eval: warning: seed " << seed << " is a training seed of the library (" << Printable(models)
+              << "): its figures are in sample; report on seeds the library was not trained on\n";
 }
 
 int RunDetect(const cli::Arguments& args, const EvalFlight& flight, const library::LibrarySnapshot& library,
@@ -316,6 +330,7 @@ int Main(int argc, char** argv) {
   if (Status s = options.monitor.Validate(); !s.ok()) return Fail(s.WithContext("--tune"), cli::kExitBadInput);
   auto library = LoadLibrary(*args);
   if (!library.ok()) return Fail(library.status(), cli::kExitBadInput);
+  WarnOfTrainingSeeds(*library, options);
   const int code = command == "detect"  ? RunDetect(*args, flight, *library, options)
                    : command == "trace" ? RunTrace(flight, *library, options)
                                         : RunRecognize(*args, flights, *library, options);

@@ -77,20 +77,23 @@ Result<Analysis> Analyze(const RecordingTable& recording, const AnalysisRequest&
   for (const auto* fields : {&request.inputs, &request.outputs}) {
     for (const auto& field : *fields) {
       AUGUR_ASSIGN_OR_RETURN(auto column, recording.Column(field));
-      AnalysedVariable v{field, AreLevels(column, request.levels), std::nullopt, 0.0};
+      AnalysedVariable v{field, AreLevels(column, request.levels), std::nullopt, false, 0.0};
       if (v.already_levels) {
         auto levels = reasoning::LevelsFromNumbers(column, request.levels);
         if (!levels.ok()) return levels.status().WithContext(field);
         columns.push_back(std::move(levels).value());
       } else {
         std::vector<double> values(column.begin(), column.end());
-        if (request.deviation) {
+        // A set point's levels are its values: a window's mean would shift them.
+        auto set_point = reasoning::RecodingOfFewValues(values, request.levels);
+        v.deviation = request.deviation && !set_point;
+        if (v.deviation) {
           auto deviations = reasoning::DeviationsFromMean(values);
           if (!deviations.ok()) return deviations.status().WithContext(field);
           v.mean = deviations->mean;
           values = std::move(deviations->values);
         }
-        auto recoding = reasoning::Rekode(values, request.levels);
+        auto recoding = set_point ? Result<reasoning::Recoding>(*set_point) : reasoning::Rekode(values, request.levels);
         if (!recoding.ok()) return recoding.status().WithContext(field);
         auto levels = recoding->Recode(values);
         if (!levels.ok()) return levels.status().WithContext(field);
@@ -221,13 +224,16 @@ Result<std::vector<reasoning::Level>> AddVariable(const AnalysedVariable& analys
     if (!levels.ok()) return levels.status().WithContext("normal flight " + analysed.field);
     normal_levels = std::move(levels).value();
   } else {
-    v->set_preprocessing(v1::PREPROCESSING_DEVIATION);
+    v->set_preprocessing(analysed.deviation ? v1::PREPROCESSING_DEVIATION : v1::PREPROCESSING_RAW);
     const auto inner = analysed.recoding->inner_landmarks();
     for (double landmark : inner) v->add_inner_landmarks(landmark);
     // Thesis 5.3: the outer limits are widened to the extremes of the normal flight's
-    // deviations. They also keep the shaken flight's own range, so the training counts
-    // (recoded within it) agree with the stored recoding.
-    auto deviations = Deviations(*normal_column);
+    // values (deviations). They also keep the shaken flight's own range, so the training
+    // counts (recoded within it) agree with the stored recoding.
+    auto deviations =
+        analysed.deviation
+            ? Deviations(*normal_column)
+            : Result<std::vector<double>>(std::vector<double>(normal_column->begin(), normal_column->end()));
     if (!deviations.ok()) return deviations.status().WithContext("normal flight " + analysed.field);
     const auto [lo, hi] = std::minmax_element(deviations->begin(), deviations->end());
     v->set_lower_limit(std::min(*lo, analysed.recoding->lower_limit()));
@@ -410,9 +416,8 @@ Result<std::vector<v1::Model>> LearnThesisLibrary(const ThesisLibraryRequest& re
     learn.learn.name = condition.name;
     learn.learn.description = condition.description;
     learn.learn.analysis = request.analysis;
-    if (learn.learn.analysis.inputs.empty()) learn.learn.analysis.inputs = {"pde", "ptr"};
-    if (learn.learn.analysis.outputs.empty())
-      learn.learn.analysis.outputs = {"lift_lbf", "airspeed_ft_s", "flight_path_rad"};
+    if (learn.learn.analysis.inputs.empty()) learn.learn.analysis.inputs = kThesisInputs;
+    if (learn.learn.analysis.outputs.empty()) learn.learn.analysis.outputs = kThesisOutputs;
     learn.learn.tags = {condition.tag};
     learn.learn.sampling_interval_s = request.derive_intervals ? 0 : condition.interval_s;
     if (learn.learn.sampling_interval_s <= 0) {

@@ -45,8 +45,8 @@ Result<int> Integer(const cli::Arguments& args, const char* option, int fallback
 // The analysis options shared by analyze and learn.
 Result<AnalysisRequest> AnalysisFromArguments(const cli::Arguments& args) {
   AnalysisRequest request;
-  request.inputs = SplitList(args.Value("inputs").value_or("pde,ptr"));
-  request.outputs = SplitList(args.Value("outputs").value_or("lift_lbf,airspeed_ft_s,flight_path_rad"));
+  request.inputs = args.Has("inputs") ? SplitList(*args.Value("inputs")) : kThesisInputs;
+  request.outputs = args.Has("outputs") ? SplitList(*args.Value("outputs")) : kThesisOutputs;
   request.deviation = args.Has("deviation");
   auto levels = Integer(args, "levels", 3, 2, 9);
   auto complexity = Integer(args, "max-complexity", 5, 2, 8);
@@ -70,10 +70,19 @@ Result<AnalysisRequest> AnalysisFromArguments(const cli::Arguments& args) {
   return request;
 }
 
+// "FIELDS, comma separated (default a,b)": the help of --inputs and --outputs.
+std::string FieldsHelp(std::string_view what, const std::vector<std::string>& fields) {
+  std::string help = std::string(what) + " fields, comma separated (default ";
+  for (std::size_t i = 0; i < fields.size(); ++i) help += (i ? "," : "") + fields[i];
+  return help + ")";
+}
+
 std::vector<cli::Option> AnalysisOptions() {
+  static const std::string inputs_help = FieldsHelp("input", kThesisInputs) + "; pde,ptr are the simulator's levels";
+  static const std::string outputs_help = FieldsHelp("output", kThesisOutputs);
   return {
-      {"inputs", "FIELDS", "input fields, comma separated (default pde,ptr)"},
-      {"outputs", "FIELDS", "output fields (default lift_lbf,airspeed_ft_s,flight_path_rad)"},
+      {"inputs", "FIELDS", inputs_help},
+      {"outputs", "FIELDS", outputs_help},
       {"levels", "N", "recoding levels (default 3, the thesis's rekode)"},
       {"max-complexity", "N", "largest mask complexity searched (default 5)"},
       {"depth", "N", "mask depth: rows - 1 (default 2)"},

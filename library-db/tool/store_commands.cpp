@@ -1,6 +1,7 @@
 // init, list, show, remove, enable, disable, priority, rules, export, import, verify.
 #include <google/protobuf/util/json_util.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cstdio>
 #include <iostream>
@@ -114,7 +115,9 @@ void PrintModel(const v1::Model& m) {
     std::cout << "\n";
   }
   std::cout << "  variables\n";
-  std::printf("    %-3s %-6s %-7s %-18s %-10s %-6s %s\n", "col", "name", "role", "field", "prep", "levels",
+  int name_width = 6;  // a trim's name is its field's: the column widens for it
+  for (const auto& v : m.variables()) name_width = std::max(name_width, static_cast<int>(Printable(v.name()).size()));
+  std::printf("    %-3s %-*s %-7s %-18s %-10s %-6s %s\n", "col", name_width, "name", "role", "field", "prep", "levels",
               "from-matrix (lower | inner | upper)");
   for (int i = 0; i < m.variables_size(); ++i) {
     const auto& v = m.variables(i);
@@ -127,7 +130,7 @@ void PrintModel(const v1::Model& m) {
     const char* prep = v.preprocessing() == v1::PREPROCESSING_LEVELS      ? "levels"
                        : v.preprocessing() == v1::PREPROCESSING_DEVIATION ? "deviation"
                                                                           : "raw";
-    std::printf("    %-3d %-6s %-7s %-18s %-10s %-6u %s\n", i, Printable(v.name()).c_str(),
+    std::printf("    %-3d %-*s %-7s %-18s %-10s %-6u %s\n", i, name_width, Printable(v.name()).c_str(),
                 v.role() == v1::ROLE_OUTPUT ? "output" : "input", Printable(v.telemetry_field()).c_str(), prep,
                 v.levels(), limits.c_str());
   }

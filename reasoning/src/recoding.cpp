@@ -102,6 +102,20 @@ Result<Recoding> Rekode(std::span<const double> values, int levels) {
   return recoding;
 }
 
+std::optional<Recoding> RecodingOfFewValues(std::span<const double> values, int levels) {
+  if (levels < 2 || !std::all_of(values.begin(), values.end(), [](double v) { return std::isfinite(v); }))
+    return std::nullopt;
+  std::vector<double> distinct(values.begin(), values.end());
+  std::sort(distinct.begin(), distinct.end());
+  distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
+  if (static_cast<int>(distinct.size()) != levels) return std::nullopt;
+  std::vector<double> inner;
+  for (std::size_t k = 1; k < distinct.size(); ++k) inner.push_back(0.5 * (distinct[k - 1] + distinct[k]));
+  auto recoding = Recoding::Create(levels, std::move(inner), distinct.front(), distinct.back());
+  if (!recoding.ok()) return std::nullopt;
+  return *recoding;
+}
+
 Result<Recoding> WithSaturationLevels(const Recoding& recoding, std::span<const double> data) {
   Recoding out = recoding;
   double low = recoding.lower_limit(), high = recoding.upper_limit();

@@ -112,6 +112,8 @@ TEST_F(ServiceTest, AKilledPublisherIsLostWithinTheDeadlineKeepingItsStateAndFor
 // This process is the publisher: a third party that sends every kind of bad input.
 class BadInputTest : public ServiceTest {
  protected:
+  // Models that read the simulator's levels, so that a sample whose level is none is refused.
+  std::string BootstrapOptions() const override { return " --inputs pde,ptr"; }
   static dds_entity_t Writer(dds_entity_t participant) { return ThirdPartyWriter(participant); }
   static augur_wire_Telemetry Sample(int aircraft, double time_s) { return TelemetryAt(aircraft, time_s); }
 };

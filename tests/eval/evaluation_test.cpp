@@ -130,6 +130,32 @@ TEST(AugurModeEvaluation, OtherPilotInputAmplitudesAreRecognisedToo) {
   }
 }
 
+// The thesis's library reads the pilot's inputs as the trims their pulses step, which
+// recode into the very levels the thesis's models read: a publisher that sends no
+// levels gets the decisions of one that does, and those of the levels' own models.
+TEST(AugurModeEvaluation, APublisherWithoutPilotLevelsGetsTheDecisionsOfTheLevelsOwnModels) {
+  const EvalOptions options = Seeds(1001, 1004, DecisionMode::kAugur);
+  const library::LibrarySnapshot levels_library = testing::LearnLibrary({"pde", "ptr"});
+  for (const char* broken : {"B747", "B14", "ICING"}) {
+    const EvalFlight with_levels = Accident(broken);
+    EvalFlight without_levels = with_levels;
+    without_levels.pilot_levels = false;
+    auto trims = EvaluateRecognition(with_levels, testing::LearnedLibrary(), options);
+    auto blind = EvaluateRecognition(without_levels, testing::LearnedLibrary(), options);
+    auto levels = EvaluateRecognition(with_levels, levels_library, options);
+    ASSERT_TRUE(trims.ok() && blind.ok() && levels.ok()) << broken;
+    ASSERT_EQ(trims->per_seed.size(), 4u);
+    for (std::size_t i = 0; i < 4; ++i) {
+      SCOPED_TRACE(std::string(broken) + " flight " + std::to_string(i));
+      for (const auto* other : {&*blind, &*levels}) {
+        EXPECT_EQ(other->per_seed[i].top, trims->per_seed[i].top);
+        EXPECT_EQ(other->per_seed[i].alarm_s, trims->per_seed[i].alarm_s);
+        EXPECT_EQ(other->per_seed[i].decided_s, trims->per_seed[i].decided_s);
+      }
+    }
+  }
+}
+
 TEST(AugurModeEvaluation, AccidentsOutsideTheLibraryAreUnrecognised) {
   const EvalOptions options = Seeds(1, 5, DecisionMode::kAugur);
   // A jammed flap keeps B4's dynamics: B4 is ruled out by its moved operating point.

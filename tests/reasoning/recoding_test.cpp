@@ -60,6 +60,25 @@ TEST(Rekode, RejectsEmptyNaNTooFewAndTiedData) {
   EXPECT_TRUE(Mentions(tied.status(), "not increasing"));
 }
 
+TEST(RecodingOfFewValues, ThreeTrimValuesAreThreeLevelsWhateverTheirShares) {
+  // A trim DEZ + (pde - 2)·DDE with DEZ = 0, DDE = 0.001: 2 rows of pde 1, 4 of pde 2, 3 of
+  // pde 3. Rekode's first landmark is 0.5·(d(3) + d(4)) = 0, a value of pde 2, which then
+  // shares level 1 with pde 1; the midpoints keep the three apart.
+  const std::vector<double> trim = {-0.001, 0, 0, 0.001, 0, -0.001, 0, 0.001, 0.001};
+  auto rekode = Rekode(trim, 3);
+  ASSERT_TRUE(rekode.ok());
+  EXPECT_EQ(*rekode->Recode(trim), (std::vector<Level>{1, 1, 1, 3, 1, 1, 1, 3, 3}));
+  auto few = RecodingOfFewValues(trim, 3);
+  ASSERT_TRUE(few.has_value());
+  EXPECT_DOUBLE_EQ(few->inner_landmarks()[0], -0.0005);
+  EXPECT_DOUBLE_EQ(few->inner_landmarks()[1], 0.0005);
+  EXPECT_EQ(*few->Recode(trim), (std::vector<Level>{1, 2, 2, 3, 2, 1, 2, 3, 3}));
+  // Columns of more or fewer values than levels, or with a NaN, are not few-valued.
+  EXPECT_FALSE(RecodingOfFewValues(std::vector<double>{9, 1, 8, 2, 7, 3, 6, 4, 5}, 3).has_value());
+  EXPECT_FALSE(RecodingOfFewValues(std::vector<double>{1, 2, 1, 2}, 3).has_value());
+  EXPECT_FALSE(RecodingOfFewValues(std::vector<double>{1, 2, std::nan("")}, 3).has_value());
+}
+
 TEST(Recoding, SharedBoundaryGoesToTheLowerLevel) {
   auto r = *Recoding::Create(3, {3.5, 6.5}, 1, 9);
   EXPECT_EQ(*r.LevelOf(1), 1);

@@ -41,6 +41,7 @@ namespace {
 using testing::Flight;
 using testing::Fly;
 using testing::LearnedLibrary;
+using testing::LearnLibrary;
 using testing::OnlyB4;
 using Kind = MonitorEvent::Kind;
 using Snapshot = std::shared_ptr<const library::LibrarySnapshot>;
@@ -1000,11 +1001,13 @@ TEST(AircraftMonitorStateMachine, ANonFiniteChannelIsRejectedCountedAndChangesNo
   EXPECT_EQ(monitor.last_sample_time_s(), 11.0);
 }
 
-// pde and ptr are perturbation levels the models read as they come (the listing's PDE
-// and PTR, 1..3): anything but a whole level 0..4 (0 unknown, 4 the saturation level
-// above 3) would make a model fail on the row, so such a sample is refused.
-TEST(AircraftMonitorStateMachine, ALevelChannelThatIsNotALevelIsRejectedCountedAndChangesNothing) {
-  auto monitor = Monitor(AugurMode(), Library(), 7);
+// pde and ptr are perturbation levels that models learned from them read as they come
+// (the listing's PDE and PTR, 1..3): anything but a whole level 0..4 (0 unknown, 4 the
+// saturation level above 3) would make such a model fail on the row, so such a sample
+// is refused.
+TEST(AircraftMonitorStateMachine, ALevelChannelAModelReadsThatIsNotALevelIsRejectedCountedAndChangesNothing) {
+  static const Snapshot levels_library = std::make_shared<const library::LibrarySnapshot>(LearnLibrary({"pde", "ptr"}));
+  auto monitor = Monitor(AugurMode(), levels_library, 7);
   ASSERT_TRUE(monitor.Observe(SampleAt(10, 7)).ok());
   int expected = 0;
   for (const auto& [field, value, detail] : {std::tuple{&TelemetrySample::pde, 1.5, "pde = 1.5 is not a level 0..4"},
@@ -1034,6 +1037,22 @@ TEST(AircraftMonitorStateMachine, ALevelChannelThatIsNotALevelIsRejectedCountedA
   }
   EXPECT_EQ(monitor.samples_seen(), 5);
   EXPECT_EQ(monitor.rejected(RejectCause::kNonFinite), 0);
+}
+
+// The thesis's library reads the pilot's inputs as the trims: levels a publisher sends,
+// or makes up, are not read, and so not refused.
+TEST(AircraftMonitorStateMachine, LevelsNoModelReadsAreTakenAsTheyCome) {
+  auto monitor = Monitor(AugurMode(), Library(), 7);
+  double t = 10;
+  for (const double level : {0.0, 1.5, 2.5, -1.0, 7.0}) {
+    TelemetrySample sample = SampleAt(t++, 7);
+    sample.pde = sample.ptr = level;
+    auto events = monitor.Observe(sample);
+    ASSERT_TRUE(events.ok()) << level << ": " << events.status().message();
+    EXPECT_TRUE(events->empty()) << level;
+  }
+  EXPECT_EQ(monitor.samples_seen(), 5);
+  EXPECT_EQ(monitor.rejected(RejectCause::kNotALevel), 0);
 }
 
 TEST(AircraftMonitorStateMachine, NonFiniteSamplesInEveryStateLeaveTheDecisionsUnchanged) {

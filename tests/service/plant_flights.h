@@ -48,18 +48,24 @@ inline std::vector<TelemetrySample> PostAccidentSamples(const std::string& broke
   return samples;
 }
 
-// The thesis's library learned from the plant once per test program (thesis 5.5).
+// The thesis's library learned from the plant (thesis 5.5), with `inputs` (default:
+// the trims).
+inline library::LibrarySnapshot LearnLibrary(std::vector<std::string> inputs = {}) {
+  library::LibrarySnapshot s;
+  library::ThesisLibraryRequest request;
+  request.analysis.inputs = std::move(inputs);
+  auto models = library::LearnThesisLibrary(request);
+  EXPECT_TRUE(models.ok()) << models.status().message();
+  for (const auto& model : *models) {
+    s.all.push_back(model);
+    s.models.push_back({model, *library::ToGenerativeModel(model)});
+  }
+  return s;
+}
+
+// The thesis's library, learned once per test program.
 inline const library::LibrarySnapshot& LearnedLibrary() {
-  static const library::LibrarySnapshot snapshot = [] {
-    library::LibrarySnapshot s;
-    auto models = library::LearnThesisLibrary({});
-    EXPECT_TRUE(models.ok()) << models.status().message();
-    for (const auto& model : *models) {
-      s.all.push_back(model);
-      s.models.push_back({model, *library::ToGenerativeModel(model)});
-    }
-    return s;
-  }();
+  static const library::LibrarySnapshot snapshot = LearnLibrary();
   return snapshot;
 }
 

@@ -30,9 +30,12 @@ class AugurSystemTest : public TempDirTest {
   void SetUp() override {
     TempDirTest::SetUp();
     setenv("CYCLONEDDS_URI", "file://" AUGUR_LOOPBACK_CONFIG, 1);
-    const ToolRun bootstrap = RunTool(AUGUR_LIBRARY_BIN, "bootstrap --db " + Library());
+    const ToolRun bootstrap = RunTool(AUGUR_LIBRARY_BIN, "bootstrap --db " + Library() + BootstrapOptions());
     ASSERT_EQ(bootstrap.exit_code, 0) << bootstrap.output;
   }
+
+  // What the library is bootstrapped with, after --db (none: the thesis's library).
+  virtual std::string BootstrapOptions() const { return ""; }
 
   dds_domainid_t DomainId() const { return TestDomain(); }
   std::string Domain() const { return std::to_string(DomainId()); }

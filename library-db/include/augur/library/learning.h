@@ -27,8 +27,15 @@
 
 namespace augur::library {
 
+// The thesis's variables, read as a publisher can send them: the pilot's inputs as the
+// trims their pulses step (DETRIM = DEZ + (PDE - 2)·DDE, one value per level, so they
+// recode into the thesis's pde and ptr levels without the publisher knowing them) and
+// the outputs of thesis 5.5.
+inline const std::vector<std::string> kThesisInputs = {"elevator_trim_rad", "thrust_trim_lbf"};
+inline const std::vector<std::string> kThesisOutputs = {"lift_lbf", "airspeed_ft_s", "flight_path_rad"};
+
 struct AnalysisRequest {
-  std::vector<std::string> inputs;   // recording fields, e.g. pde, ptr
+  std::vector<std::string> inputs;   // recording fields, e.g. elevator_trim_rad, or pde
   std::vector<std::string> outputs;  // e.g. lift_lbf, airspeed_ft_s, flight_path_rad
   bool deviation = false;            // remove each recoded field's mean first (thesis 5.2)
   int levels = 3;
@@ -42,7 +49,11 @@ struct AnalysedVariable {
   std::string field;
   bool already_levels;                          // used as it is
   std::optional<reasoning::Recoding> recoding;  // rekode's, for the others
-  double mean = 0.0;                            // removed when `deviation` is set
+  // Whether `mean` is removed: with `deviation` set, for every recoded column but a set
+  // point (one value per level, as a trim the pilot's pulses step), whose levels are
+  // its values.
+  bool deviation = false;
+  double mean = 0.0;
 };
 
 struct AnalysedOutput {

@@ -72,6 +72,14 @@ class Recoding {
 // landmarks coincide are an error (the levels would not be increasing).
 Result<Recoding> Rekode(std::span<const double> values, int levels = 3);
 
+// The recoding of a column of few values, such as a trim that takes one value per
+// pilot level: when it holds exactly `levels` distinct finite values, the landmarks
+// are the midpoints between them, so that each value is a level of its own whatever
+// its share of the rows (Rekode puts a landmark on a value that holds more than a
+// level's share, which then shares a level with its neighbour). Nothing for any other
+// column.
+std::optional<Recoding> RecodingOfFewValues(std::span<const double> values, int levels = 3);
+
 // Thesis `fadjust`: the same landmarks with saturation levels 0 and n+1 around the
 // outer limits, adjusted to `data` (whose extremes define how wide the printed extra
 // levels are; a value equal to an outer limit stays in level 1 or n).

@@ -30,4 +30,9 @@ Status AddExampleFlight(const EvalFlight& flight, const library::LibrarySnapshot
 int RunRecognize(const cli::Arguments& args, const std::vector<EvalFlight>& flights,
                  const library::LibrarySnapshot& library, const EvalOptions& options);
 
+// campaign: whole flights per condition (campaign.h); `command_line` for the report.
+struct CampaignSettings;
+int RunCampaignCommand(const cli::Arguments& args, const CampaignSettings& settings,
+                       const library::LibrarySnapshot& library, const std::string& command_line);
+
 }  // namespace augur::service::eval

@@ -1,16 +1,13 @@
 #include "evaluation.h"
 
 #include <algorithm>
-#include <atomic>
-#include <exception>
-#include <mutex>
-#include <thread>
 
 #include "augur/plant/flight.h"
 #include "augur/service/consultation.h"
 #include "augur/service/grid_resampler.h"
 #include "augur/service/nominal_watch.h"
 #include "augur/telemetry_channels.h"
+#include "parallel.h"
 
 namespace augur::service::eval {
 namespace {
@@ -43,37 +40,15 @@ Result<std::vector<TelemetrySample>> Fly(const EvalFlight& flight, std::uint64_t
   return samples;
 }
 
-// Runs `task(seed, slot)` for every seed on `threads` workers; the first error (or
-// exception, which must not escape a worker thread) wins and stops the others.
+// Runs `task(seed, slot)` for every seed of the options on their workers.
 template <class Task>
 Status ForEachSeed(const EvalOptions& options, const Progress& progress, Task task) {
   if (options.last_seed < options.first_seed) return Status::InvalidArgument("the seed range is empty");
   const auto total = static_cast<std::int64_t>(options.last_seed - options.first_seed + 1);
-  std::atomic<std::int64_t> next{0};
-  std::atomic<bool> failed{false};
-  std::int64_t done = 0;
-  std::mutex mutex;
-  Status first_error = Status::Ok();
-  const auto worker = [&] {
-    for (std::int64_t i; !failed && (i = next++) < total;) {
-      const std::uint64_t seed = options.first_seed + static_cast<std::uint64_t>(i);
-      Status status = Status::Ok();
-      try {
-        status = task(seed, static_cast<std::size_t>(i));
-      } catch (const std::exception& e) {
-        status = Status::Internal(e.what());
-      }
-      std::lock_guard lock(mutex);
-      if (!status.ok() && first_error.ok()) first_error = status.WithContext("seed " + std::to_string(seed));
-      if (!status.ok()) failed = true;
-      ++done;
-      if (progress) progress(static_cast<int>(done), static_cast<int>(total));
-    }
-  };
-  std::vector<std::thread> workers;
-  for (int t = 0; t < std::max(1, options.threads); ++t) workers.emplace_back(worker);
-  for (auto& w : workers) w.join();
-  return first_error;
+  const auto seed = [&](std::int64_t i) { return options.first_seed + static_cast<std::uint64_t>(i); };
+  return ForEachIndex(
+      total, options.threads, progress, [&](std::int64_t i) { return task(seed(i), static_cast<std::size_t>(i)); },
+      [&](std::int64_t i) { return "seed " + std::to_string(seed(i)); });
 }
 
 }  // namespace

@@ -23,6 +23,7 @@
 #include "augur/service/aircraft_monitor.h"
 #include "augur/service/likelihood_watch.h"
 #include "augur/status.h"
+#include "parallel.h"
 
 namespace augur::service::eval {
 
@@ -72,8 +73,6 @@ struct RecognitionReport {
   // From the accident to the decision, for the flights whose decision was `truth`.
   std::vector<double> time_to_recognition_s(const std::string& truth) const;
 };
-
-using Progress = std::function<void(int done, int total)>;
 
 // One flight watched by the full monitor (state machine), every event in order: the
 // example flight of a report, and the demo.

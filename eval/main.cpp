@@ -10,6 +10,7 @@
 #include <iostream>
 #include <map>
 #include <sstream>
+#include <tuple>
 
 #include "augur/atomic_file.h"
 #include "augur/cli.h"
@@ -21,6 +22,7 @@
 #include "augur/plant/aircraft_catalog.h"
 #include "augur/printable.h"
 #include "augur/service/monitor_settings.h"
+#include "campaign.h"
 #include "commands.h"
 
 namespace augur::service::eval {
@@ -31,6 +33,7 @@ constexpr std::string_view kUsage = R"(augur-eval: measure the monitor's decisio
 usage: augur-eval detect --true B747|B5|B13|B14|normal|FILE [options]
        augur-eval recognize --true CONDITION[,CONDITION...] [--compare] [options]
        augur-eval trace --true B747|B5|B13|B14|normal|FILE [--seeds N] [options]
+       augur-eval campaign [--conditions CONDITION,...] [--seeds A-B] [options]
 
   detect     the delay from the accident to the first alarm, per flight; with
              --true normal, alarm episodes per hour of normal flight
@@ -40,8 +43,16 @@ usage: augur-eval detect --true B747|B5|B13|B14|normal|FILE [options]
              from the accident to the right decision
   trace      one flight through the whole monitor: every state change, the alarm
              with its evidence, the ranked hypotheses with theirs
+  campaign   whole flights from their first sample, as the service sees them (6 h
+             by default, the accident at a seeded time in --accident-window, the
+             pilot's pulses changing size at seeded times): per condition the outcome
+             of every flight (right_in_time, right_late, false_alarm_before, wrong,
+             unrecognised, missed, undecided; healthy_ok, healthy_misjudged), detection
+             delays, times to the right decision, false alarms per hour, blind time.
+             One flight per seed of --seeds for every condition.
 
-Flights: B4 in normal flight (INPT=4, CINT=1 s), seeded; the accident at --at.
+Flights: B4 in normal flight (INPT=4, CINT=1 s), seeded; the accident at --at
+(campaign: at a seeded time in --accident-window).
 The library: --db FILE, or the thesis's library learned from the plant in-process.
 Exit codes: 0 done, 1 the evaluation failed, 2 bad input.
 )";
@@ -63,6 +74,9 @@ std::vector<cli::Option> Options() {
        "or a .sensors file (augur-plant sensors lists them)"},
       {"no-pilot-levels", "", "the monitor gets pde = ptr = 0 (unknown), as from a publisher without pilot levels"},
       {"compare", "", "recognize: also the thesis's rules and Augur's variants, side by side"},
+      {"conditions", "LIST", "campaign: the conditions, comma separated (default every shipped accident, and normal)"},
+      {"accident-window", "A-B", "campaign: the accident's seconds are drawn in A..B (default 5400-16200)"},
+      {"amplitude", "LOW-HIGH", "campaign: the pilot's pulses change to LOW..HIGH times their size (default 0.67-1.5)"},
       {"report", "DIR", "also write DIR/report.md with SVG figures"},
       {"json", "", "print the results as JSON"},
       {"help", "", "show this help"},
@@ -255,13 +269,90 @@ void PrintHelp() {
             << MonitorKnobHelp();
 }
 
+// The seeds, the decision rules and their knobs, the threads.
+Result<EvalOptions> EvalOptionsFrom(const cli::Arguments& args, const std::string& mode,
+                                    const std::string& default_seeds) {
+  EvalOptions options;
+  AUGUR_ASSIGN_OR_RETURN(auto seeds, SeedRange(args.Value("seeds").value_or(default_seeds)));
+  options.first_seed = seeds.first;
+  options.last_seed = seeds.second;
+  options.monitor.detector.mode = mode == "augur" ? DecisionMode::kAugur : DecisionMode::kThesis;
+  for (const auto& text : args.Values("tune"))
+    AUGUR_RETURN_IF_ERROR(TuneMonitor(options.monitor, text).WithContext("--tune"));
+  if (auto threads = args.Value("threads")) {
+    auto n = ParseNumber(*threads);
+    if (!n.ok() || *n < 1 || *n > 256 || *n != std::floor(*n))
+      return Status::InvalidArgument("--threads must be an integer 1..256");
+    options.threads = static_cast<int>(*n);
+  }
+  AUGUR_RETURN_IF_ERROR(options.monitor.Validate().WithContext("--tune"));
+  return options;
+}
+
+// "A-B" as two numbers A <= B.
+Result<std::pair<double, double>> NumberRange(const cli::Arguments& args, const char* option,
+                                              std::pair<double, double> fallback) {
+  const auto text = args.Value(option);
+  if (!text) return fallback;
+  const auto dash = text->find('-', 1);
+  auto a = ParseNumber(text->substr(0, dash));
+  auto b = dash == std::string::npos ? a : ParseNumber(text->substr(dash + 1));
+  if (!a.ok() || !b.ok() || *b < *a)
+    return Status::InvalidArgument(std::string("--") + option + " '" + *text + "' is not A-B with A <= B");
+  return std::pair{*a, *b};
+}
+
+constexpr std::string_view kCampaignConditions = "B747,B5,B13,B14,normal,ICING,AFTCG,FLAPJAM,TAILDMG";
+
+Result<CampaignSettings> CampaignFrom(const cli::Arguments& args, const EvalOptions& options,
+                                      const plant::SensorProfile& sensors) {
+  CampaignSettings settings;
+  AUGUR_ASSIGN_OR_RETURN(auto aircraft, plant::LoadAircraft("B4"));
+  settings.aircraft = aircraft;
+  AUGUR_RETURN_IF_ERROR(ApplySets(args, "set", settings.aircraft));
+  const std::string names = args.Value("conditions").value_or(std::string(kCampaignConditions));
+  for (std::size_t begin = 0; begin <= names.size();) {
+    const std::size_t comma = std::min(names.find(',', begin), names.size());
+    CampaignCondition condition{names.substr(begin, comma - begin), std::nullopt};
+    begin = comma + 1;
+    if (condition.name != "normal") {
+      AUGUR_ASSIGN_OR_RETURN(auto broken, plant::LoadAircraft(condition.name).WithContext("--conditions"));
+      AUGUR_RETURN_IF_ERROR(ApplySets(args, "set-broken", broken));
+      condition.broken = broken;
+    }
+    settings.conditions.push_back(std::move(condition));
+  }
+  settings.first_seed = options.first_seed;
+  settings.flights = static_cast<int>(options.last_seed - options.first_seed + 1);
+  AUGUR_ASSIGN_OR_RETURN(settings.duration_s, SecondsOption(args, "duration", settings.duration_s));
+  AUGUR_ASSIGN_OR_RETURN(
+      auto window, NumberRange(args, "accident-window", {settings.accident_earliest_s, settings.accident_latest_s}));
+  std::tie(settings.accident_earliest_s, settings.accident_latest_s) = window;
+  AUGUR_ASSIGN_OR_RETURN(auto amplitude,
+                         NumberRange(args, "amplitude", {settings.amplitude_low, settings.amplitude_high}));
+  if (!(amplitude.first > 0)) return Status::InvalidArgument("--amplitude must be positive");
+  std::tie(settings.amplitude_low, settings.amplitude_high) = amplitude;
+  settings.sensors = sensors;
+  settings.pilot_levels = !args.Has("no-pilot-levels");
+  settings.monitor = options.monitor;
+  settings.threads = options.threads;
+  return settings;
+}
+
+// The command line, for a report to say how it is made again.
+std::string CommandLine(int argc, char** argv) {
+  std::string line = "augur-eval";
+  for (int i = 1; i < argc; ++i) line += " " + std::string(argv[i]);
+  return line;
+}
+
 int Main(int argc, char** argv) {
   const std::string_view command = argc > 1 ? argv[1] : "";
   if (command.empty() || command == "--help" || command == "-h") {
     PrintHelp();
     return command.empty() ? cli::kExitBadInput : cli::kExitOk;
   }
-  if (command != "detect" && command != "recognize" && command != "trace")
+  if (command != "detect" && command != "recognize" && command != "trace" && command != "campaign")
     return Fail(Status::InvalidArgument("unknown command '" + std::string(command) + "' (see augur-eval --help)"),
                 cli::kExitBadInput);
   auto args = cli::Arguments::Parse(Options(), argc, argv, 2);
@@ -274,14 +365,29 @@ int Main(int argc, char** argv) {
   if (mode != "thesis" && mode != "augur")
     return Fail(Status::InvalidArgument("--mode must be thesis or augur"), cli::kExitBadInput);
 
+  auto sensors = plant::LoadSensors(args->Value("sensors").value_or("exact"));
+  if (!sensors.ok()) return Fail(sensors.status().WithContext("--sensors"), cli::kExitBadInput);
+  auto options = EvalOptionsFrom(*args, mode, command == "campaign" ? "10001-10100" : "1-20");
+  if (!options.ok()) return Fail(options.status(), cli::kExitBadInput);
+  if (command == "campaign") {
+    if (args->Has("true") || args->Has("at"))
+      return Fail(Status::InvalidArgument("campaign takes --conditions and --accident-window, not --true and --at"),
+                  cli::kExitBadInput);
+    auto settings = CampaignFrom(*args, *options, *sensors);
+    if (!settings.ok()) return Fail(settings.status(), cli::kExitBadInput);
+    auto library = LoadLibrary(*args);
+    if (!library.ok()) return Fail(library.status(), cli::kExitBadInput);
+    WarnOfTrainingSeeds(*library, *options);
+    const int code = RunCampaignCommand(*args, *settings, *library, CommandLine(argc, argv));
+    if (Status s = FlushStandardOutput(); !s.ok() && code == cli::kExitOk) return Fail(s, cli::kExitFailure);
+    return code;
+  }
   const std::string truths = args->Value("true").value_or("");
   if (truths.empty()) return Fail(Status::InvalidArgument("give --true CONDITION"), cli::kExitBadInput);
   auto at = SecondsOption(*args, "at", 6000);
   auto duration = SecondsOption(*args, "duration", 0);
   if (!at.ok()) return Fail(at.status(), cli::kExitBadInput);
   if (!duration.ok()) return Fail(duration.status(), cli::kExitBadInput);
-  auto sensors = plant::LoadSensors(args->Value("sensors").value_or("exact"));
-  if (!sensors.ok()) return Fail(sensors.status().WithContext("--sensors"), cli::kExitBadInput);
   std::vector<EvalFlight> flights;
   for (std::size_t begin = 0; begin <= truths.size();) {
     const std::size_t comma = std::min(truths.find(',', begin), truths.size());
@@ -312,28 +418,12 @@ int Main(int argc, char** argv) {
     return Fail(Status::InvalidArgument("--compare is an option of recognize"), cli::kExitBadInput);
   const EvalFlight& flight = flights.front();
 
-  EvalOptions options;
-  auto seeds = SeedRange(args->Value("seeds").value_or("1-20"));
-  if (!seeds.ok()) return Fail(seeds.status(), cli::kExitBadInput);
-  options.first_seed = seeds->first;
-  options.last_seed = seeds->second;
-  options.monitor.detector.mode = mode == "augur" ? DecisionMode::kAugur : DecisionMode::kThesis;
-  for (const auto& text : args->Values("tune"))
-    if (Status s = TuneMonitor(options.monitor, text); !s.ok())
-      return Fail(s.WithContext("--tune"), cli::kExitBadInput);
-  if (auto threads = args->Value("threads")) {
-    auto n = ParseNumber(*threads);
-    if (!n.ok() || *n < 1 || *n > 256 || *n != std::floor(*n))
-      return Fail(Status::InvalidArgument("--threads must be an integer 1..256"), cli::kExitBadInput);
-    options.threads = static_cast<int>(*n);
-  }
-  if (Status s = options.monitor.Validate(); !s.ok()) return Fail(s.WithContext("--tune"), cli::kExitBadInput);
   auto library = LoadLibrary(*args);
   if (!library.ok()) return Fail(library.status(), cli::kExitBadInput);
-  WarnOfTrainingSeeds(*library, options);
-  const int code = command == "detect"  ? RunDetect(*args, flight, *library, options)
-                   : command == "trace" ? RunTrace(flight, *library, options)
-                                        : RunRecognize(*args, flights, *library, options);
+  WarnOfTrainingSeeds(*library, *options);
+  const int code = command == "detect"  ? RunDetect(*args, flight, *library, *options)
+                   : command == "trace" ? RunTrace(flight, *library, *options)
+                                        : RunRecognize(*args, flights, *library, *options);
   if (Status s = FlushStandardOutput(); !s.ok() && code == cli::kExitOk) return Fail(s, cli::kExitFailure);
   return code;
 }

@@ -67,13 +67,23 @@ Status Scenario::Validate() const {
   if (settings.communication_interval_s / h_max_s > kMaxStepsPerInterval)
     return Status::InvalidArgument("CINT/h_max = " + FormatNumber(settings.communication_interval_s / h_max_s) +
                                    " RK4 steps per interval, more than " + FormatNumber(kMaxStepsPerInterval));
+  for (std::size_t i = 0; i < amplitude_changes.size(); ++i) {
+    const auto& change = amplitude_changes[i];
+    if (!std::isfinite(change.time_s) || !(change.factor > 0.0) || !std::isfinite(change.factor))
+      return Status::InvalidArgument("amplitude change " + std::to_string(i) + ": the time must be finite and the " +
+                                     "factor positive, got " + FormatNumber(change.factor) + " at " +
+                                     FormatNumber(change.time_s) + " s");
+    if (i > 0 && change.time_s < amplitude_changes[i - 1].time_s)
+      return Status::InvalidArgument("amplitude changes must be in time order");
+  }
   return Status::Ok();
 }
 
 Flight::Flight(const Scenario& scenario, AircraftModel nominal)
     : settings_(scenario.settings),
       model_(std::move(nominal)),
-      random_(static_cast<std::uint64_t>(scenario.settings.seed)) {
+      random_(static_cast<std::uint64_t>(scenario.settings.seed)),
+      amplitude_changes_(scenario.amplitude_changes) {
   if (scenario.broken) broken_.emplace(*scenario.broken);
   const double cint = settings_.communication_interval_s;
   time_tolerance_s_ = kRelativeTimeTolerance * cint;
@@ -102,6 +112,10 @@ void Flight::RunDynamic(double t) {
   const AircraftParameters& p = model_.parameters();
   const FlightSettings& s = settings_;
   const double dez = p.elevator_reference_rad, trz = p.thrust_reference_lbf;
+  while (next_amplitude_change_ < amplitude_changes_.size() &&
+         Reached(t, amplitude_changes_[next_amplitude_change_].time_s))
+    amplitude_ = amplitude_changes_[next_amplitude_change_++].factor;
+  const double dde = amplitude_ * p.elevator_pulse_rad, dtr = amplitude_ * p.thrust_pulse_lbf;
   const auto step = [&](double at_s) { return Reached(t, at_s) ? 1.0 : 0.0; };  // ACSL STEP
   const auto pulse = [&](double interval_s) {
     if (!Reached(t, next_pulse_s_)) return;
@@ -109,8 +123,8 @@ void Flight::RunDynamic(double t) {
     next_pulse_s_ += interval_s * random_.Uniform(s.pulse_spread_low, s.pulse_spread_high);
     pde_ = std::trunc(random_.Uniform(1.0, 3.9999));
     ptr_ = std::trunc(random_.Uniform(1.0, 3.9999));
-    refs_.elevator_trim_rad = dez + (pde_ - 2.0) * p.elevator_pulse_rad;
-    refs_.thrust_trim_lbf = trz + (ptr_ - 2.0) * p.thrust_pulse_lbf;
+    refs_.elevator_trim_rad = dez + (pde_ - 2.0) * dde;
+    refs_.thrust_trim_lbf = trz + (ptr_ - 2.0) * dtr;
   };
 
   switch (s.driving()) {
@@ -129,9 +143,9 @@ void Flight::RunDynamic(double t) {
     case DrivingFunction::kShaken: pulse(p.pulse_interval_s); break;
     case DrivingFunction::kHarmonic:
       pde_ = std::sin(s.elevator_frequency_rad_s * t);
-      refs_.elevator_trim_rad = dez + pde_ * p.elevator_pulse_rad;
+      refs_.elevator_trim_rad = dez + pde_ * dde;
       ptr_ = std::sin(s.thrust_frequency_rad_s * t);
-      refs_.thrust_trim_lbf = trz + ptr_ * p.thrust_pulse_lbf;
+      refs_.thrust_trim_lbf = trz + ptr_ * dtr;
       break;
     case DrivingFunction::kNormalSteps: pulse(s.normal_pulse_interval_s); break;
   }

@@ -209,7 +209,7 @@ Status Publish(const PublishSettings& settings, std::ostream& log) {
 
   // The participant (and with it the writer) lives on until the readers have the last
   // samples, or the linger is over.
-  const Status linger_status = feed.Finish();
+  Status linger_status = feed.Finish();
   if (feed.stopped()) log << "augur-plant publish: stopped by " << feed.StoppedBy() << "\n";
   for (const auto& f : fleet) {
     log << "augur-plant publish: aircraft " << f.aircraft->aircraft_id << ", " << f.written << " samples, ";

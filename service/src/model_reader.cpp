@@ -22,7 +22,7 @@ Result<ModelReader> ModelReader::Create(const library::LoadedModel& model) {
     deviation.push_back(v.preprocessing() == v1::PREPROCESSING_DEVIATION);
     if (const auto& recoding = generative.recoding(column)) {
       AUGUR_ASSIGN_OR_RETURN(auto saturated, reasoning::WithSaturationLevels(*recoding, {}));
-      recodings.push_back(saturated);
+      recodings.emplace_back(saturated);
     } else {
       recodings.emplace_back(std::nullopt);
     }

@@ -1,5 +1,5 @@
 # augur-eval: the evaluation over seeded flights and the tool as a process.
-add_executable(augur_eval_tests evaluation_test.cpp eval_tool_test.cpp)
+add_executable(augur_eval_tests evaluation_test.cpp campaign_test.cpp eval_tool_test.cpp)
 target_include_directories(augur_eval_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/service ${PROJECT_SOURCE_DIR}/tests/support)
 target_compile_definitions(augur_eval_tests PRIVATE AUGUR_EVAL_BIN="$<TARGET_FILE:augur-eval>")
 add_dependencies(augur_eval_tests augur-eval)

@@ -71,6 +71,40 @@ TEST(Flight, ShakenFlightLevelsAreUniformOverOneTwoThree) {
   }
 }
 
+TEST(Flight, AnAmplitudeChangeScalesTheLaterPulsesAroundTheSameTrimAndDrawsTheSamePilot) {
+  // B4's DDE = 0.001 rad, DTR = 3000 lbf around DEZ, TRZ: the pulses after 6000 s are
+  // 1.5 times those sizes, the pulses before and the levels (the same draws) unchanged.
+  const Scenario plain = ShakenFlight(555);
+  Scenario harder = plain;
+  harder.amplitude_changes = {{6000, 1.5}};
+  const auto a = Fly(plain), b = Fly(harder);
+  ASSERT_EQ(a.size(), b.size());
+  const auto level_two = std::find_if(a.begin(), a.end(), [](const Record& r) { return r.pde == 2; });
+  ASSERT_NE(level_two, a.end());
+  const double dez = level_two->elevator_trim_rad;
+  int later_pulses = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(b[i].pde, a[i].pde);
+    EXPECT_EQ(b[i].ptr, a[i].ptr);
+    const bool changed = b[i].elevator_trim_rad != a[i].elevator_trim_rad;
+    if (a[i].t_s < 6000) {
+      EXPECT_FALSE(changed) << a[i].t_s;
+    }
+    if (a[i].pde == 2) {
+      EXPECT_NEAR(b[i].elevator_trim_rad, dez, 1e-12);
+    }
+    if (a[i].t_s > 7000 && a[i].pde != 2) {
+      EXPECT_NEAR(b[i].elevator_trim_rad - dez, 1.5 * (a[i].elevator_trim_rad - dez), 1e-12) << a[i].t_s;
+      ++later_pulses;
+    }
+  }
+  EXPECT_GT(later_pulses, 100);
+  harder.amplitude_changes = {{6000, 1.5}, {5000, 1.0}};
+  EXPECT_FALSE(Simulate(harder).ok());
+  harder.amplitude_changes = {{6000, 0.0}};
+  EXPECT_FALSE(Simulate(harder).ok());
+}
+
 TEST(Flight, SameSeedGivesByteIdenticalRecordingsOtherSeedsOtherPulses) {
   const std::string a = FormatCsv(Fly(ShakenFlight(555)));
   const std::string b = FormatCsv(Fly(ShakenFlight(555)));
@@ -219,7 +253,7 @@ TEST(Flight, DivergenceIsAnErrorNotARecordingOfNaN) {
 }
 
 TEST(Scenario, RejectsWhatCannotBeFlown) {
-  const auto message = [](Scenario s) { return s.Validate().message(); };
+  const auto message = [](const Scenario& s) { return s.Validate().message(); };
   Scenario s;
   s.settings.communication_interval_s = 0.0;
   EXPECT_NE(message(s).find("CINT"), std::string::npos);

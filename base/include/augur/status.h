@@ -92,6 +92,7 @@ class [[nodiscard]] Result {
 #define AUGUR_RETURN_IF_ERROR(expr) AUGUR_RETURN_IF_ERROR_IMPL(AUGUR_STATUS_CONCAT(augur_status_, __COUNTER__), expr)
 #define AUGUR_RETURN_IF_ERROR_IMPL(name, expr) \
   do { \
+    /* NOLINTNEXTLINE(bugprone-macro-parentheses): name is declared */ \
     if (::augur::Status name = (expr); !name.ok()) return name; \
   } while (false)
 

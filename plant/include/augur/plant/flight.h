@@ -41,19 +41,27 @@ using RecordColumn = TelemetryMember<Record>;
 // The columns of a recording in their CSV order.
 std::span<const RecordColumn> RecordColumns();
 
+// From `time_s` on, the pilot's pulses (DDE, DTR of the set in force, in INPT 2, 3
+// and 4) are `factor` times their size: a pilot who flies harder or more gently.
+struct PilotAmplitudeChange {
+  double time_s;
+  double factor;
+};
+
 // Everything that determines a flight.
 struct Scenario {
   AircraftParameters aircraft;               // before the accident (B4 by default)
   std::optional<AircraftParameters> broken;  // from TBREAK on, if the flight has an accident
   FlightSettings settings;
-  double h_max_s = 0.1;  // largest RK4 step
+  double h_max_s = 0.1;                                 // largest RK4 step
+  std::vector<PilotAmplitudeChange> amplitude_changes;  // in time order; none: the sets' sizes
 
   // More RK4 steps than this per communication interval is a mistake, not a flight.
   static constexpr double kMaxStepsPerInterval = 1e6;
 
-  // The settings' and both sets' checks, and 0 < h_max with at most
-  // kMaxStepsPerInterval steps per interval. Without a broken set there is no
-  // accident, whatever TBREAK says.
+  // The settings' and both sets' checks, 0 < h_max with at most kMaxStepsPerInterval
+  // steps per interval, and amplitude changes in time order with finite positive
+  // factors. Without a broken set there is no accident, whatever TBREAK says.
   Status Validate() const;
 };
 
@@ -113,7 +121,10 @@ class Flight {
   State state_;
   ControlReferences refs_;
   double pde_ = 0.0, ptr_ = 0.0;  // ACSL variables start at zero
-  double next_pulse_s_ = 0.0;     // TPULSE
+  std::vector<PilotAmplitudeChange> amplitude_changes_;
+  std::size_t next_amplitude_change_ = 0;
+  double amplitude_ = 1.0;     // of the pilot's pulses
+  double next_pulse_s_ = 0.0;  // TPULSE
   bool accident_happened_ = false;
   std::int64_t instant_ = 0, last_instant_ = 0;
   int substeps_ = 1;               // RK4 steps per communication interval

@@ -76,17 +76,24 @@ struct SettingMember {
   std::variant<MemberAccess<double, Config>, MemberAccess<int, Config>> access;
 };
 
-template <class Config, class Path>
-constexpr auto AccessMember(Path path) {
-  using T = std::remove_reference_t<decltype(path(std::declval<Config&>()))>;
-  return MemberAccess<T, Config>{static_cast<T& (*)(Config&)>(path), static_cast<const T& (*)(const Config&)>(path)};
+// The access of a member from its two lambdas, for Config and for const Config (clang
+// does not convert one generic lambda to both function pointers).
+template <class Config, class Of, class Read>
+constexpr auto AccessMember(Of of, Read read) {
+  using T = std::remove_reference_t<decltype(of(std::declval<Config&>()))>;
+  return MemberAccess<T, Config>{+of, +read};
 }
 
 // The member `path` of Config, named as written: AUGUR_SETTING_MEMBER(MonitorConfig, scoring.floor).
-#define AUGUR_SETTING_MEMBER(Config, path) \
-  ::augur::service::SettingMember<Config> { \
-#path, ::augur::service::AccessMember < Config>([](auto& config) -> auto& { return config.path; }) \
+// clang-format off
+#define AUGUR_SETTING_MEMBER(Config, path)                                                      \
+  ::augur::service::SettingMember<Config> {                                                     \
+    #path, ::augur::service::AccessMember<Config>(                                              \
+               /* NOLINTNEXTLINE(bugprone-macro-parentheses): Config is a type */               \
+               [](Config& config) -> auto& { return config.path; },                             \
+               [](const Config& config) -> auto& { return config.path; })                       \
   }
+// clang-format on
 
 // "SUBJECT must be RANGE (is VALUE)", or the reason of the lower bound for a value below it.
 Status CheckSettingValue(std::string_view subject, const SettingRange& range, std::string_view unit, double value);

@@ -11,13 +11,15 @@
 #   deploy/demo.sh [--broken B747|B5|B13|B14|ICING|...[,MORE]] [--aircraft N] [--seed N]
 #                  [--speed X] [--domain N]
 # Several aircraft fly at once with --aircraft N (ids 1..N, seeds N, N+1, ...), their
-# accidents taken in turn from the --broken list.
+# accidents taken in turn from the --broken list. The default seed, 559, is not one the
+# library learned from (555); seed 558, for one, shows a false alarm at 1266 s and the
+# return to B4 before the accident (augur-eval campaign measures how often that happens).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 
 broken=B747
 aircraft=1
-seed=555
+seed=559
 speed=500
 domain=$((1 + $$ % 230))
 while [ $# -gt 0 ]; do
@@ -27,7 +29,7 @@ while [ $# -gt 0 ]; do
     --seed) seed=${2:?"--seed needs a number"}; shift 2 ;;
     --speed) speed=${2:?"--speed needs a number"}; shift 2 ;;
     --domain) domain=${2:?"--domain needs a number"}; shift 2 ;;
-    -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,16p' "$0"; exit 0 ;;
     *) echo "deploy/demo.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done

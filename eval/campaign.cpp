@@ -6,6 +6,7 @@
 #include "augur/number_text.h"
 #include "augur/plant/random.h"
 #include "augur/telemetry_channels.h"
+#include "evaluation.h"
 
 namespace augur::service::eval {
 namespace {
@@ -129,13 +130,7 @@ int ConditionReport::count(FlightOutcome outcome) const {
 
 plant::Scenario CampaignScenario(const CampaignSettings& settings, const CampaignCondition& condition,
                                  std::uint64_t seed) {
-  plant::Scenario s;
-  s.aircraft = settings.aircraft;
-  s.broken = condition.broken;
-  s.settings.driving_function = 4;  // normal flight, thesis 5.6
-  s.settings.communication_interval_s = 1;
-  s.settings.seed = static_cast<double>(seed);
-  s.settings.duration_s = settings.duration_s;
+  plant::Scenario s = NormalFlight(settings.aircraft, condition.broken, seed, settings.duration_s);
   // The draws are the same whatever the condition: flight k of a healthy condition is
   // flight k of an accident without its accident.
   plant::SplitMix64 draws(plant::SplitMix64(seed ^ kCampaignStreamSalt).Next());

@@ -16,13 +16,7 @@ namespace {
 constexpr double kNormalWatchedHours = 3.0;
 
 Result<std::vector<TelemetrySample>> Fly(const EvalFlight& flight, std::uint64_t seed, double duration_s) {
-  plant::Scenario s;
-  s.aircraft = flight.aircraft;
-  s.broken = flight.broken;
-  s.settings.driving_function = 4;  // normal flight, thesis 5.6
-  s.settings.communication_interval_s = 1;
-  s.settings.seed = static_cast<double>(seed);
-  s.settings.duration_s = duration_s;
+  plant::Scenario s = NormalFlight(flight.aircraft, flight.broken, seed, duration_s);
   if (flight.broken) s.settings.accident_time_s = flight.accident_s;
   AUGUR_ASSIGN_OR_RETURN(auto records, plant::Simulate(s));
   std::vector<TelemetrySample> samples;
@@ -52,6 +46,19 @@ Status ForEachSeed(const EvalOptions& options, const Progress& progress, Task ta
 }
 
 }  // namespace
+
+plant::Scenario NormalFlight(const plant::AircraftParameters& aircraft,
+                             const std::optional<plant::AircraftParameters>& broken, std::uint64_t seed,
+                             double duration_s) {
+  plant::Scenario s;
+  s.aircraft = aircraft;
+  s.broken = broken;
+  s.settings.driving_function = 4;
+  s.settings.communication_interval_s = 1;
+  s.settings.seed = static_cast<double>(seed);
+  s.settings.duration_s = duration_s;
+  return s;
+}
 
 Result<std::vector<MonitorEvent>> TraceFlight(const EvalFlight& flight, const library::LibrarySnapshot& library,
                                               std::uint64_t seed, const MonitorConfig& config) {

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "augur/library/library_reader.h"
+#include "augur/plant/flight.h"
 #include "augur/plant/parameters.h"
 #include "augur/plant/sensors.h"
 #include "augur/service/aircraft_monitor.h"
@@ -36,6 +37,12 @@ struct EvalFlight {
   plant::SensorProfile sensors;  // between the aircraft and the monitor (exact by default)
   bool pilot_levels = true;      // false: the monitor gets pde = ptr = 0, unknown
 };
+
+// The evaluation's normal flight (thesis 5.6: INPT=4, CINT=1 s) of `aircraft`, broken
+// into `broken` if given (the caller sets the accident's time), from `seed`.
+plant::Scenario NormalFlight(const plant::AircraftParameters& aircraft,
+                             const std::optional<plant::AircraftParameters>& broken, std::uint64_t seed,
+                             double duration_s);
 
 struct EvalOptions {
   std::uint64_t first_seed = 1;

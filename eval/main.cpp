@@ -328,6 +328,9 @@ Result<CampaignSettings> CampaignFrom(const cli::Arguments& args, const EvalOpti
   AUGUR_ASSIGN_OR_RETURN(
       auto window, NumberRange(args, "accident-window", {settings.accident_earliest_s, settings.accident_latest_s}));
   std::tie(settings.accident_earliest_s, settings.accident_latest_s) = window;
+  if (settings.accident_latest_s >= settings.duration_s)
+    return Status::InvalidArgument("--accident-window: the accident window must lie within the flight (--duration " +
+                                   FormatNumber(settings.duration_s) + " s)");
   AUGUR_ASSIGN_OR_RETURN(auto amplitude,
                          NumberRange(args, "amplitude", {settings.amplitude_low, settings.amplitude_high}));
   if (!(amplitude.first > 0)) return Status::InvalidArgument("--amplitude must be positive");

@@ -65,14 +65,9 @@ Result<AircraftParameters> ParseAircraft(std::string_view text, std::string_view
 }
 
 Result<AircraftParameters> LoadAircraft(std::string_view name_or_path) {
-  const bool is_path = name_or_path.find('/') != std::string_view::npos || name_or_path.ends_with(".params");
-  if (!is_path) {
-    AUGUR_ASSIGN_OR_RETURN(auto text, ShippedAircraftText(name_or_path));
-    return ParseAircraft(text, name_or_path);
-  }
-  const std::string path(name_or_path);
-  AUGUR_ASSIGN_OR_RETURN(auto text, detail::ReadSmallTextFile(path, "parameter file"));
-  return ParseAircraft(text, path);
+  AUGUR_ASSIGN_OR_RETURN(auto file,
+                         detail::ShippedOrFile(name_or_path, ".params", ShippedAircraftText, "parameter file"));
+  return ParseAircraft(file.text, file.origin);
 }
 
 std::string FormatAircraft(const AircraftParameters& set, std::string_view title) {

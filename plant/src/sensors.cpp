@@ -100,14 +100,8 @@ Result<SensorProfile> ParseSensors(std::string_view text, std::string_view origi
 }
 
 Result<SensorProfile> LoadSensors(std::string_view name_or_path) {
-  const bool is_path = name_or_path.find('/') != std::string_view::npos || name_or_path.ends_with(".sensors");
-  if (!is_path) {
-    AUGUR_ASSIGN_OR_RETURN(auto text, ShippedSensorText(name_or_path));
-    return ParseSensors(text, name_or_path);
-  }
-  const std::string path(name_or_path);
-  AUGUR_ASSIGN_OR_RETURN(auto text, detail::ReadSmallTextFile(path, "sensor file"));
-  return ParseSensors(text, path);
+  AUGUR_ASSIGN_OR_RETURN(auto file, detail::ShippedOrFile(name_or_path, ".sensors", ShippedSensorText, "sensor file"));
+  return ParseSensors(file.text, file.origin);
 }
 
 Sensors::Sensors(const SensorProfile& profile, double flight_seed)

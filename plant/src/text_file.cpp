@@ -29,6 +29,18 @@ Result<std::string> ReadSmallTextFile(const std::string& path, std::string_view 
   return text;
 }
 
+Result<NamedText> ShippedOrFile(std::string_view name_or_path, std::string_view extension,
+                                Result<std::string_view> (*shipped)(std::string_view), std::string_view kind) {
+  const bool is_path = name_or_path.find('/') != std::string_view::npos || name_or_path.ends_with(extension);
+  if (!is_path) {
+    AUGUR_ASSIGN_OR_RETURN(auto text, shipped(name_or_path));
+    return NamedText{std::string(text), std::string(name_or_path)};
+  }
+  const std::string path(name_or_path);
+  AUGUR_ASSIGN_OR_RETURN(auto text, ReadSmallTextFile(path, kind));
+  return NamedText{std::move(text), path};
+}
+
 std::string_view Trim(std::string_view s) {
   while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
   while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);

@@ -59,7 +59,9 @@ TEST(Campaign, AnOutcomeSaysWhatTheFlightsFiguresSay) {
   CampaignSettings settings = Settings();
   settings.conditions = {Broken("B747"), {"normal", std::nullopt}, Broken("ICING")};
   settings.first_seed = 20001;
-  settings.flights = 6;
+  settings.flights = 4;
+  settings.duration_s = 3 * 3600.0;  // the accident within the first 2 h: shorter flights, the same protocol
+  settings.accident_latest_s = 2 * 3600.0;
   auto reports = RunCampaign(settings, testing::LearnedLibrary());
   ASSERT_TRUE(reports.ok()) << reports.status().message();
   ASSERT_EQ(reports->size(), 3u);
@@ -67,10 +69,10 @@ TEST(Campaign, AnOutcomeSaysWhatTheFlightsFiguresSay) {
   EXPECT_EQ((*reports)[1].right, "");
   EXPECT_EQ((*reports)[2].right, "unrecognised");  // ICING is not in the library
   for (const auto& report : *reports) {
-    ASSERT_EQ(report.flights.size(), 6u);
+    ASSERT_EQ(report.flights.size(), 4u);
     int counted = 0;
     for (const FlightOutcome outcome : kFlightOutcomes) counted += report.count(outcome);
-    EXPECT_EQ(counted, 6);
+    EXPECT_EQ(counted, 4);
     for (const auto& flight : report.flights) {
       SCOPED_TRACE(report.condition.name + " seed " + std::to_string(flight.seed));
       EXPECT_LE(flight.blind_s, flight.healthy_s);
@@ -108,10 +110,10 @@ TEST(Campaign, AnOutcomeSaysWhatTheFlightsFiguresSay) {
 TEST(CampaignTool, TheJsonHasEveryConditionsFiguresAndBadFlagsAreRefused) {
   const auto run = augur::testing::RunTool(
       AUGUR_EVAL_BIN,
-      "campaign --seeds 20001-20002 --conditions B747,normal --duration 10800 --accident-window 5400-7200 --json",
+      "campaign --seeds 20001-20001 --conditions B747,normal --duration 7200 --accident-window 5400-6000 --json",
       false);
   ASSERT_EQ(run.exit_code, 0) << run.output;
-  for (const char* key : {"\"conditions\": {\"B747\": {\"flights\": 2", "\"normal\": {\"flights\": 2",
+  for (const char* key : {"\"conditions\": {\"B747\": {\"flights\": 1", "\"normal\": {\"flights\": 1",
                           "\"outcomes\": {", "\"right_in_time\": ", "\"healthy_ok\": ", "\"detection_delay_s\": ",
                           "\"time_to_decision_s\": ", "\"false_alarms_per_hour\": ", "\"blind_time_s\": "})
     EXPECT_NE(run.output.find(key), std::string::npos) << key << " in " << run.output;

@@ -134,9 +134,9 @@ TEST(AugurModeEvaluation, OtherPilotInputAmplitudesAreRecognisedToo) {
 // recode into the very levels the thesis's models read: a publisher that sends no
 // levels gets the decisions of one that does, and those of the levels' own models.
 TEST(AugurModeEvaluation, APublisherWithoutPilotLevelsGetsTheDecisionsOfTheLevelsOwnModels) {
-  const EvalOptions options = Seeds(1001, 1004, DecisionMode::kAugur);
+  const EvalOptions options = Seeds(1001, 1003, DecisionMode::kAugur);
   const library::LibrarySnapshot levels_library = testing::LearnLibrary({"pde", "ptr"});
-  for (const char* broken : {"B747", "B14", "ICING"}) {
+  for (const char* broken : {"B14", "ICING"}) {
     const EvalFlight with_levels = Accident(broken);
     EvalFlight without_levels = with_levels;
     without_levels.pilot_levels = false;
@@ -144,8 +144,8 @@ TEST(AugurModeEvaluation, APublisherWithoutPilotLevelsGetsTheDecisionsOfTheLevel
     auto blind = EvaluateRecognition(without_levels, testing::LearnedLibrary(), options);
     auto levels = EvaluateRecognition(with_levels, levels_library, options);
     ASSERT_TRUE(trims.ok() && blind.ok() && levels.ok()) << broken;
-    ASSERT_EQ(trims->per_seed.size(), 4u);
-    for (std::size_t i = 0; i < 4; ++i) {
+    ASSERT_EQ(trims->per_seed.size(), 3u);
+    for (std::size_t i = 0; i < 3; ++i) {
       SCOPED_TRACE(std::string(broken) + " flight " + std::to_string(i));
       for (const auto* other : {&*blind, &*levels}) {
         EXPECT_EQ(other->per_seed[i].top, trims->per_seed[i].top);

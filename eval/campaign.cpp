@@ -58,13 +58,14 @@ struct Watcher {
   }
 };
 
-FlightOutcome Classify(const CampaignFlight& flight, const std::string& right) {
+FlightOutcome Classify(const CampaignFlight& flight, const std::string& right, double in_time_s) {
   if (!flight.accident_s)
     return flight.misjudgements.empty() ? FlightOutcome::kHealthyOk : FlightOutcome::kHealthyMisjudged;
   if (flight.false_alarms > 0) return FlightOutcome::kFalseAlarmBefore;
   if (!flight.detection_delay_s) return FlightOutcome::kMissed;
   if (!flight.decision_delay_s) return FlightOutcome::kUndecided;
-  if (flight.decision == right) return FlightOutcome::kRightInTime;  // or late: the caller knows in_time_s
+  if (flight.decision == right)
+    return *flight.decision_delay_s <= in_time_s ? FlightOutcome::kRightInTime : FlightOutcome::kRightLate;
   if (flight.decision == "unrecognised") return FlightOutcome::kUnrecognised;
   return FlightOutcome::kWrong;
 }
@@ -99,9 +100,7 @@ Result<CampaignFlight> FlyOne(const CampaignSettings& settings, const CampaignCo
     flight.decision_delay_s = watcher.first_decision_after->first - *flight.accident_s;
     flight.decision = watcher.first_decision_after->second;
   }
-  flight.outcome = Classify(flight, right);
-  if (flight.outcome == FlightOutcome::kRightInTime && *flight.decision_delay_s > settings.in_time_s)
-    flight.outcome = FlightOutcome::kRightLate;
+  flight.outcome = Classify(flight, right, settings.in_time_s);
   return flight;
 }
 

@@ -1,7 +1,6 @@
 #include "augur/plant/aircraft_catalog.h"
 
 #include <algorithm>
-#include <cctype>
 #include <set>
 
 #include "augur/number_text.h"
@@ -9,33 +8,11 @@
 #include "text_file.h"
 
 namespace augur::plant {
-namespace {
 
-bool SameName(std::string_view a, std::string_view b) {
-  return std::equal(a.begin(), a.end(), b.begin(), b.end(), [](char x, char y) {
-    return std::toupper(static_cast<unsigned char>(x)) == std::toupper(static_cast<unsigned char>(y));
-  });
-}
-
-std::string KnownNames() {
-  std::string names;
-  for (auto name : ShippedAircraftNames()) names += (names.empty() ? "" : ", ") + std::string(name);
-  return names;
-}
-
-}  // namespace
-
-std::vector<std::string_view> ShippedAircraftNames() {
-  std::vector<std::string_view> names;
-  for (const auto& set : detail::ShippedAircraftTable()) names.push_back(set.name);
-  return names;
-}
+std::vector<std::string_view> ShippedAircraftNames() { return detail::NamesOf(detail::ShippedAircraftTable()); }
 
 Result<std::string_view> ShippedAircraftText(std::string_view name) {
-  for (const auto& set : detail::ShippedAircraftTable())
-    if (SameName(set.name, name)) return set.text;
-  return Status::NotFound("unknown aircraft '" + std::string(name) + "' (shipped: " + KnownNames() +
-                          "; or give a .params file)");
+  return detail::TextOf(detail::ShippedAircraftTable(), name, "aircraft", ".params");
 }
 
 Result<AircraftParameters> ParseAircraft(std::string_view text, std::string_view origin) {

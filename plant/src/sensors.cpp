@@ -16,12 +16,6 @@ constexpr auto kRecordMembers = TelemetryMembers<Record, &Record::t_s>();
 // the pilot's stream (SplitMix64 of the seed itself).
 constexpr std::uint64_t kSensorStreamSalt = 0x73656e736f727321ULL;  // "sensors!"
 
-std::string KnownNames() {
-  std::string names;
-  for (auto name : ShippedSensorNames()) names += (names.empty() ? "" : ", ") + std::string(name);
-  return names;
-}
-
 Result<std::size_t> MeasuredChannel(std::string_view name) {
   for (std::size_t i = 1; i < kTelemetryChannels.size(); ++i) {
     if (kTelemetryChannels[i].name != name) continue;
@@ -72,17 +66,10 @@ bool SensorProfile::exact() const {
   return dropout_probability == 0.0 && jitter_s == 0.0;
 }
 
-std::vector<std::string_view> ShippedSensorNames() {
-  std::vector<std::string_view> names;
-  for (const auto& file : detail::ShippedSensorsTable()) names.push_back(file.name);
-  return names;
-}
+std::vector<std::string_view> ShippedSensorNames() { return detail::NamesOf(detail::ShippedSensorsTable()); }
 
 Result<std::string_view> ShippedSensorText(std::string_view name) {
-  for (const auto& file : detail::ShippedSensorsTable())
-    if (file.name == name) return file.text;
-  return Status::NotFound("unknown sensor profile '" + std::string(name) + "' (shipped: " + KnownNames() +
-                          "; or give a .sensors file)");
+  return detail::TextOf(detail::ShippedSensorsTable(), name, "sensor profile", ".sensors");
 }
 
 Result<SensorProfile> ParseSensors(std::string_view text, std::string_view origin) {

@@ -5,6 +5,9 @@
 
 #include <span>
 #include <string_view>
+#include <vector>
+
+#include "augur/status.h"
 
 namespace augur::plant::detail {
 
@@ -15,5 +18,13 @@ struct ShippedFile {
 
 std::span<const ShippedFile> ShippedAircraftTable();
 std::span<const ShippedFile> ShippedSensorsTable();
+
+// The names of a table's files.
+std::vector<std::string_view> NamesOf(std::span<const ShippedFile> table);
+
+// The text of `name` in `table`, letters in any case; NotFound naming the `what` ("aircraft")
+// and the shipped names, and the `extension` a file of one's own would have.
+Result<std::string_view> TextOf(std::span<const ShippedFile> table, std::string_view name, std::string_view what,
+                                std::string_view extension);
 
 }  // namespace augur::plant::detail

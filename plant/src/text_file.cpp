@@ -1,8 +1,11 @@
 #include "text_file.h"
 
+#include <algorithm>
 #include <cctype>
 #include <filesystem>
 #include <fstream>
+
+#include "shipped_files.h"
 
 namespace augur::plant::detail {
 namespace {
@@ -39,6 +42,26 @@ Result<NamedText> ShippedOrFile(std::string_view name_or_path, std::string_view 
   const std::string path(name_or_path);
   AUGUR_ASSIGN_OR_RETURN(auto text, ReadSmallTextFile(path, kind));
   return NamedText{std::move(text), path};
+}
+
+std::vector<std::string_view> NamesOf(std::span<const ShippedFile> table) {
+  std::vector<std::string_view> names;
+  for (const auto& file : table) names.push_back(file.name);
+  return names;
+}
+
+Result<std::string_view> TextOf(std::span<const ShippedFile> table, std::string_view name, std::string_view what,
+                                std::string_view extension) {
+  const auto same = [](char x, char y) {
+    return std::toupper(static_cast<unsigned char>(x)) == std::toupper(static_cast<unsigned char>(y));
+  };
+  std::string known;
+  for (const auto& file : table) {
+    if (std::equal(file.name.begin(), file.name.end(), name.begin(), name.end(), same)) return file.text;
+    known += (known.empty() ? "" : ", ") + std::string(file.name);
+  }
+  return Status::NotFound("unknown " + std::string(what) + " '" + std::string(name) + "' (shipped: " + known +
+                          "; or give a " + std::string(extension) + " file)");
 }
 
 std::string_view Trim(std::string_view s) {

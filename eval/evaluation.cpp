@@ -78,7 +78,8 @@ Result<ExampleFlight> FlyExample(const EvalFlight& flight, const library::Librar
                          AircraftMonitor::Create(0, std::make_shared<const library::LibrarySnapshot>(library), config));
   AUGUR_ASSIGN_OR_RETURN(auto detector, Detector::Create(*cruise, config.detector));
   const double interval = cruise->model.sampling_interval_s();
-  AUGUR_ASSIGN_OR_RETURN(auto resampler, GridResampler::Create(interval, std::max(interval, config.max_gap_s)));
+  AUGUR_ASSIGN_OR_RETURN(auto resampler, GridResampler::Create(interval, std::max(interval, config.max_gap_s),
+                                                               RowValueOf(config.detector.mode)));
   ExampleFlight example;
   for (int column : cruise->model.source_model().output_columns())
     example.outputs.push_back(cruise->model.source_model().variable(column).name);
@@ -113,7 +114,8 @@ Result<DetectionReport> EvaluateDetection(const EvalFlight& flight, const librar
     AUGUR_ASSIGN_OR_RETURN(auto samples, Fly(flight, seed, duration));
     AUGUR_ASSIGN_OR_RETURN(auto detector, Detector::Create(*cruise, detector_config));
     AUGUR_ASSIGN_OR_RETURN(auto resampler,
-                           GridResampler::Create(interval, std::max(interval, options.monitor.max_gap_s)));
+                           GridResampler::Create(interval, std::max(interval, options.monitor.max_gap_s),
+                                                 RowValueOf(detector_config.mode)));
     bool in_alarm = false;
     for (const auto& sample : samples)
       for (const auto& row : resampler.Push(sample)) {

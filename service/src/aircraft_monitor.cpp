@@ -6,6 +6,7 @@
 
 #include "augur/number_text.h"
 #include "augur/service/monitor_settings.h"
+#include "augur_score.h"
 
 namespace augur::service {
 namespace {
@@ -118,11 +119,13 @@ Status AircraftMonitor::StartWatch(const std::string& model, std::span<const Tel
   AUGUR_ASSIGN_OR_RETURN(auto watch, Detector::Create(*loaded, detector));
   AUGUR_ASSIGN_OR_RETURN(auto resampler,
                          GridResampler::Create(loaded->model.sampling_interval_s(),
-                                               std::max(config_.max_gap_s, loaded->model.sampling_interval_s())));
+                                               std::max(config_.max_gap_s, loaded->model.sampling_interval_s()),
+                                               RowValueOf(config_.detector.mode)));
   watch_.emplace(std::move(watch));
   watch_library_ = library_;
   resampler_.emplace(std::move(resampler));
   watch_model_ = model;
+  following_ = false;
   state_ = MonitorState::kWarmingUp;
   operating_sum_ = {};
   operating_rows_ = 0;
@@ -147,24 +150,79 @@ Status AircraftMonitor::Watch(const TelemetrySample& sample, std::vector<Monitor
             events);
     if (!*step || !(*step)->alarm) continue;
     const Judgement& j = **step;
-    alarm_time_s_ = j.time_s;
     watched_ = OperatingPoint{watch_model_, operating_sum_};
     for (const auto& channel : TelemetryChannels())
       watched_->mean.*channel.member /= static_cast<double>(operating_rows_);
-    const bool saturated = std::any_of(j.saturation.begin(), j.saturation.end(), [](int s) { return s != 0; });
-    MonitorEvent event{MonitorEvent::Kind::kAlarm,
-                       j.time_s,
-                       MonitorState::kAlarm,
-                       j,
-                       {},
-                       {},
-                       std::string(saturated ? "saturated outputs" : "outputs the model cannot forecast") + " under " +
-                           watch_model_ + " (" + DecisionModeName(config_.detector.mode) + " mode)"};
-    state_ = MonitorState::kAlarm;
-    events.push_back(std::move(event));
-    Enter(MonitorState::kStabilising, j.time_s,
-          "waiting " + FormatSeconds(config_.stabilisation_s(), 0) + " for the transients", events);
+    following_ = watch_->can_follow();
+    watch_->set_adapting(false);
+    RaiseAlarm(j, "", events);
     return Status::Ok();
+  }
+  return Status::Ok();
+}
+
+void AircraftMonitor::RaiseAlarm(const Judgement& j, const std::string& cause, std::vector<MonitorEvent>& events) {
+  alarm_time_s_ = j.time_s;
+  quiet_rows_ = 0;
+  alarmed_again_ = false;
+  collected_.clear();
+  last_consult_s_.reset();
+  const bool saturated = std::any_of(j.saturation.begin(), j.saturation.end(), [](int s) { return s != 0; });
+  MonitorEvent event{MonitorEvent::Kind::kAlarm,
+                     j.time_s,
+                     MonitorState::kAlarm,
+                     j,
+                     {},
+                     {},
+                     cause + (saturated ? "saturated outputs" : "outputs the model cannot forecast") + " under " +
+                         watch_model_ + " (" + DecisionModeName(config_.detector.mode) + " mode)"};
+  state_ = MonitorState::kAlarm;
+  events.push_back(std::move(event));
+  Enter(MonitorState::kStabilising, j.time_s,
+        "waiting " + FormatSeconds(config_.stabilisation_s(), 0) + " for the transients", events);
+}
+
+// Quiet rows alone do not make an alarm false: an accident that keeps the watched
+// model's dynamics (a jammed flap, a shifted centre of gravity) leaves its watch
+// quiet. The model must also explain the data collected since, as a consultation
+// would accept it: scored, not ruled out by a moved operating point.
+Result<bool> AircraftMonitor::WatchedModelFitsAgain() const {
+  if (state_ != MonitorState::kCollecting) return false;
+  const library::LoadedModel* model = watch_library_->Find(watch_model_);
+  if (!model) return false;
+  AUGUR_ASSIGN_OR_RETURN(auto evidence,
+                         ScoreModel(*model, collected_, config_.consultation, config_.scoring, watched_));
+  return evidence.verdict == Verdict::kAccepted;
+}
+
+Status AircraftMonitor::Follow(const TelemetrySample& sample, std::vector<MonitorEvent>& events) {
+  for (const auto& row : resampler_->Push(sample)) {
+    auto step = watch_->Observe(row);
+    if (!step.ok()) return step.status().WithContext("watching with " + watch_model_);
+    if (!*step) continue;
+    const Judgement& j = **step;
+    if (j.alarm && !alarmed_again_ && quiet_rows_ >= config_.new_change_rows) {
+      const std::string during = MonitorStateName(state_);
+      context_ = {};
+      RaiseAlarm(j, "a new change while " + during + ": ", events);
+      return Status::Ok();
+    }
+    alarmed_again_ = alarmed_again_ || j.alarm;
+    quiet_rows_ = j.alarm ? 0 : quiet_rows_ + 1;
+    if (!alarmed_again_ && quiet_rows_ >= config_.return_rows) {
+      AUGUR_ASSIGN_OR_RETURN(const bool fits, WatchedModelFitsAgain());
+      if (!fits) continue;
+      following_ = false;
+      watch_->set_adapting(true);
+      collected_.clear();
+      last_consult_s_.reset();
+      context_ = {};
+      Enter(MonitorState::kNominal, j.time_s,
+            std::to_string(quiet_rows_) + " rows without an alarm: the alarm was false; " + watch_model_ +
+                " forecasts again",
+            events);
+      return Status::Ok();
+    }
   }
   return Status::Ok();
 }
@@ -307,6 +365,13 @@ Result<std::vector<MonitorEvent>> AircraftMonitor::Observe(const TelemetrySample
   }
   last_time_s_ = sample.time_s;
   ++samples_seen_;
+
+  const bool after_alarm = state_ == MonitorState::kStabilising || state_ == MonitorState::kCollecting ||
+                           state_ == MonitorState::kUnrecognised;
+  if (following_ && after_alarm) {
+    AUGUR_RETURN_IF_ERROR(Follow(sample, events));
+    if (state_ == MonitorState::kNominal) return events;
+  }
 
   switch (state_) {
     case MonitorState::kWarmingUp:

@@ -53,11 +53,7 @@ Result<std::optional<reasoning::QualitativeSeries>> DataModel(const library::Loa
     const ExcitationScale scale = MeasureExcitation(model.stored, samples);
     if (!scale.explanation.empty()) evidence.reasons.push_back(scale.explanation);
     evidence.excitation_factor = scale.factor;
-    for (auto& row : values)
-      for (std::size_t c = 0; c < row.size(); ++c)
-        if (const auto& v = model.stored.variables(static_cast<int>(c));
-            v.role() == library::v1::ROLE_OUTPUT && v.preprocessing() == library::v1::PREPROCESSING_DEVIATION)
-          row[c] = mean[c] + scale.factor * (row[c] - mean[c]);
+    for (auto& row : values) reader.ScaleOutputs(row, mean, scale.factor);
   }
   if (mean_out) *mean_out = mean;
   AUGUR_ASSIGN_OR_RETURN(auto series, reader.RecodeRows(values, mean));

@@ -41,4 +41,40 @@ ExcitationScale MeasureExcitation(const library::v1::Model& model, std::span<con
   return scale;
 }
 
+ExcitationTracker::ExcitationTracker(const library::v1::Model& model, int window_rows)
+    : window_rows_(static_cast<std::size_t>(std::max(window_rows, 1))) {
+  for (const auto& e : model.excitation())
+    if (const auto member = FindChannel(e.telemetry_field()); member && e.rms_deviation() > 0)
+      channels_.push_back({*member, e.rms_deviation(), 0, 0, 0, {}});
+}
+
+double ExcitationTracker::Observe(const TelemetrySample& sample) {
+  ++rows_;
+  double log_sum = 0;
+  int excited = 0;
+  for (auto& c : channels_) {
+    const double x = sample.*c.member;
+    c.total += x;
+    if (c.window.size() < window_rows_) {
+      c.window.push_back(x);
+    } else {
+      const double old = c.window[next_];
+      c.window_sum -= old;
+      c.window_squares -= old * old;
+      c.window[next_] = x;
+    }
+    c.window_sum += x;
+    c.window_squares += x * x;
+    const double n = static_cast<double>(c.window.size()), centre = c.total / static_cast<double>(rows_);
+    const double squares = c.window_squares - 2 * centre * c.window_sum + n * centre * centre;
+    const double rms = std::sqrt(std::max(0.0, squares) / n);
+    if (!(rms > 1e-3 * c.training_rms)) continue;
+    log_sum += std::log(c.training_rms / rms);
+    ++excited;
+  }
+  next_ = (next_ + 1) % window_rows_;
+  if (excited == 0) return 1.0;
+  return std::clamp(std::exp(log_sum / excited), kMinExcitationFactor, kMaxExcitationFactor);
+}
+
 }  // namespace augur::service

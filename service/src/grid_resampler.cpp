@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 
 namespace augur::service {
 namespace {
@@ -13,19 +14,47 @@ constexpr double kTimeSlack_s = 1e-9;
 
 }  // namespace
 
-Result<GridResampler> GridResampler::Create(double interval_s, double max_gap_s) {
+Result<GridResampler> GridResampler::Create(double interval_s, double max_gap_s, RowValue value) {
   if (!(interval_s > 0) || !std::isfinite(interval_s))
     return Status::InvalidArgument("the sampling interval must be positive, got " + std::to_string(interval_s));
   if (!(max_gap_s > 0) || !std::isfinite(max_gap_s))
     return Status::InvalidArgument("the largest gap must be positive, got " + std::to_string(max_gap_s));
-  return GridResampler(interval_s, max_gap_s);
+  return GridResampler(interval_s, max_gap_s, value);
 }
 
 std::int64_t GridResampler::FirstIndexFrom(double time_s) const {
   return static_cast<std::int64_t>(std::ceil(time_s / interval_s_ - kTimeSlack_s));
 }
 
+std::int64_t GridResampler::BinOf(double time_s) const {
+  return static_cast<std::int64_t>(std::floor(time_s / interval_s_ + kTimeSlack_s)) + 1;
+}
+
 std::vector<GridRow> GridResampler::Push(const TelemetrySample& sample) {
+  if (value_ == RowValue::kNearest) return PushNearest(sample);
+  // Samples come in time order, so the instant a sample belongs to only moves on: the
+  // sum it leaves behind is complete.
+  const std::int64_t k = BinOf(sample.time_s);
+  std::optional<Bin> closed;
+  if (open_bin_ && open_bin_->index != k) closed = std::exchange(open_bin_, std::nullopt);
+  if (!open_bin_) open_bin_ = Bin{k, {}, 0};
+  for (const auto& channel : MeasuredChannels()) open_bin_->sum.*channel.member += sample.*channel.member;
+  ++open_bin_->count;
+  for (auto& row : PushNearest(sample)) pending_.push_back(std::move(row));
+  std::vector<GridRow> rows;
+  std::size_t done = 0;
+  for (; done < pending_.size() && pending_[done].index < k; ++done) {
+    GridRow& row = pending_[done];
+    if (closed && closed->index == row.index)  // else no sample fell near it: the nearest stands
+      for (const auto& channel : MeasuredChannels())
+        row.sample.*channel.member = closed->sum.*channel.member / closed->count;
+    rows.push_back(std::move(row));
+  }
+  pending_.erase(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(done));
+  return rows;
+}
+
+std::vector<GridRow> GridResampler::PushNearest(const TelemetrySample& sample) {
   std::vector<GridRow> rows;
   if (!previous_) {  // the first sample, or the first after a restart
     next_index_ = FirstIndexFrom(sample.time_s);
@@ -68,6 +97,8 @@ void GridResampler::EmitIfOnGrid(const TelemetrySample& sample, std::vector<Grid
 }
 
 void GridResampler::Restart() {
+  open_bin_.reset();
+  pending_.clear();
   if (!previous_) return;
   previous_.reset();
   pending_gap_ = true;

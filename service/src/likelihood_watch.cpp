@@ -15,9 +15,12 @@ Result<LikelihoodWatch> LikelihoodWatch::Create(const library::LoadedModel& mode
 
 Status LikelihoodWatch::Start() {
   mean_ = reader_.MeanOf(warmup_);
+  if (config_.excitation_rows > 0)
+    for (std::size_t r = 0; r < warmup_.size(); ++r) reader_.ScaleOutputs(warmup_[r], mean_, warmup_factors_[r]);
   const auto& model = reader_.model();
   AUGUR_ASSIGN_OR_RETURN(auto past, reader_.RecodeRows(warmup_, mean_));
   warmup_.clear();
+  warmup_factors_.clear();
   expected_bits_ = 0;
   for (std::size_t i = 0; i < model.model.masks().size(); ++i) {
     AUGUR_ASSIGN_OR_RETURN(auto t, TransitionModel::Create(model, i, past, config_.prior_weight, config_.floor));
@@ -37,12 +40,15 @@ Status LikelihoodWatch::Start() {
 }
 
 Result<std::optional<LikelihoodStep>> LikelihoodWatch::Observe(const GridRow& row) {
+  const double factor = config_.excitation_rows > 0 ? excitation_.Observe(row.sample) : 1.0;
   if (!started_) {
     warmup_.push_back(reader_.Values(row.sample));
+    warmup_factors_.push_back(factor);
     if (static_cast<int>(warmup_.size()) >= config_.warmup_rows) AUGUR_RETURN_IF_ERROR(Start());
     return std::optional<LikelihoodStep>();
   }
   reader_.Values(row.sample, values_);
+  if (config_.excitation_rows > 0) reader_.ScaleOutputs(values_, mean_, factor);
   LikelihoodStep step{row.index, row.time_s, std::vector<int>(values_.size()), {}, {}, 0.0, false};
   AUGUR_RETURN_IF_ERROR(reader_.Recode(values_, mean_, step.levels));
   const std::vector<int>& levels = step.levels;
@@ -62,7 +68,7 @@ Result<std::optional<LikelihoodStep>> LikelihoodWatch::Observe(const GridRow& ro
   }
   // The window each mask just read, ending at this row, is the one it counts.
   AUGUR_RETURN_IF_ERROR(past_->Roll(levels));
-  for (std::size_t k = 0; k < outputs_.size(); ++k)
+  for (std::size_t k = 0; adapting_ && k < outputs_.size(); ++k)
     AUGUR_RETURN_IF_ERROR(outputs_[k].Count(states_[k], levels[static_cast<std::size_t>(outputs_[k].output_column())]));
   if (unjudged_rows_ > 0) {
     --unjudged_rows_;

@@ -73,6 +73,12 @@ Result<reasoning::QualitativeSeries> ModelReader::RecodeRows(const std::vector<s
   return series;
 }
 
+void ModelReader::ScaleOutputs(std::span<double> values, std::span<const double> mean, double factor) const {
+  for (std::size_t c = 0; c < values.size(); ++c)
+    if (deviation_[c] && model_->stored.variables(static_cast<int>(c)).role() == v1::ROLE_OUTPUT)
+      values[c] = mean[c] + factor * (values[c] - mean[c]);
+}
+
 std::vector<double> ModelReader::MeanOf(const std::vector<std::vector<double>>& rows) const {
   std::vector<double> mean(channels_.size(), 0.0);
   if (rows.empty()) return mean;

@@ -1,6 +1,7 @@
 #include "augur/service/telemetry.h"
 
 #include <cmath>
+#include <vector>
 
 namespace augur::service {
 namespace {
@@ -21,6 +22,18 @@ std::optional<std::string_view> FirstNonFiniteChannel(const TelemetrySample& sam
   for (const auto& channel : kChannels)
     if (!std::isfinite(sample.*(channel.member))) return channel.name;
   return std::nullopt;
+}
+
+std::span<const TelemetryChannel> MeasuredChannels() {
+  static const std::vector<TelemetryChannel> measured = [] {
+    std::vector<TelemetryChannel> channels;
+    for (const auto& channel : TelemetryChannels())
+      if (const auto* spec = FindTelemetryChannel(channel.name);
+          spec && spec->kind == TelemetryChannelKind::kMeasurement)
+        channels.push_back(channel);
+    return channels;
+  }();
+  return measured;
 }
 
 }  // namespace augur::service

@@ -679,6 +679,69 @@ TEST(AircraftMonitorStateMachine, AugurModeRecognisesB747AndWatchesOnWithTheAdop
                                        MonitorState::kConsulting, MonitorState::kRecognised, MonitorState::kNominal}));
 }
 
+// ---- Augur: the watch goes on after its alarm ---------------------------------------
+
+// A glitch of one row: the outputs saturated over B4's interval up to 5802 s (its
+// mean is the row), a healthy flight before and after.
+std::vector<TelemetrySample> WithGlitch(const std::vector<TelemetrySample>& samples) {
+  return WithSaturatingStep(samples, 5796, 5802);
+}
+
+// The watch judges on after the false alarm without another one; once B4's first
+// min_rows (40) rows of the collection (from 5982 s, its rows from 5982 s to 6216 s)
+// are scored and accepted, the monitor is back to nominal with B4: no consultation
+// was published, the aircraft was never called unrecognised.
+TEST(AircraftMonitorStateMachine, AFalseAlarmReturnsToNominalWithTheWatchingModelOnceItFitsTheDataAgain) {
+  auto monitor = Monitor(AugurMode());
+  const MonitorRun run = Feed(monitor, WithGlitch(Between(NormalFlight(7200), kAugurStart_s)));
+  ASSERT_EQ(run.Of(Kind::kAlarm).size(), 1u) << ::testing::PrintToString(Describe(run.Of(Kind::kAlarm)));
+  EXPECT_EQ(run.First(Kind::kAlarm)->time_s, 5802);
+  const MonitorEvent* back = run.Entered(MonitorState::kNominal, 5802);
+  ASSERT_NE(back, nullptr);
+  const MonitorConfig config = AugurMode();
+  const double collecting_s = 5802 + config.scoring.stabilisation_s;
+  EXPECT_GE(back->time_s, FirstGridInstant(collecting_s, 6) + (config.scoring.min_rows - 1) * 6.0);
+  EXPECT_LE(back->time_s, 5802 + 600);  // within ten minutes of the false alarm
+  EXPECT_NE(back->detail.find("the alarm was false; B4 forecasts again"), std::string::npos) << back->detail;
+  EXPECT_TRUE(run.Of(Kind::kHypotheses).empty());
+  EXPECT_EQ(run.states, (std::vector<MonitorState>{MonitorState::kNominal, MonitorState::kStabilising,
+                                                   MonitorState::kCollecting, MonitorState::kNominal}));
+  EXPECT_EQ(monitor.current_model(), "B4");
+  EXPECT_EQ(monitor.state(), MonitorState::kNominal);
+}
+
+// Without the return (return_rows out of reach) the same false alarm keeps the monitor
+// collecting until the library decides: the return is what shortens the blind time.
+TEST(AircraftMonitorStateMachine, WithoutTheReturnAFalseAlarmWaitsForTheConsultation) {
+  MonitorConfig config = AugurMode();
+  config.return_rows = 1'000'000;
+  auto monitor = Monitor(config);
+  const MonitorRun run = Feed(monitor, WithGlitch(Between(NormalFlight(7200), kAugurStart_s, 6600)));
+  EXPECT_EQ(run.Entered(MonitorState::kNominal, 5802), nullptr);
+  EXPECT_EQ(monitor.state(), MonitorState::kCollecting);
+}
+
+// The B747 accident of 6000 s, 198 s after a false alarm: B4's watch, quiet since
+// 5802 s (more than new_change_rows), alarms on the accident's first row (6006 s) as
+// a new change; the stabilisation and the collection start again from it, and B747 is
+// recognised from data of the accident alone.
+TEST(AircraftMonitorStateMachine, AnAccidentAfterAFalseAlarmIsANewChangeThatRestartsTheCollection) {
+  auto monitor = Monitor(AugurMode());
+  const MonitorRun run = Feed(monitor, WithGlitch(Between(Accident("B747", 9000), kAugurStart_s)));
+  const auto alarms = run.Of(Kind::kAlarm);
+  ASSERT_GE(alarms.size(), 2u);
+  EXPECT_EQ(alarms[0]->time_s, 5802);
+  EXPECT_EQ(alarms[1]->time_s, kB747Alarm_s);
+  EXPECT_EQ(alarms[1]->detail.rfind("a new change while collecting: ", 0), 0u) << alarms[1]->detail;
+  const MonitorEvent* collecting = run.Entered(MonitorState::kCollecting, kB747Alarm_s);
+  ASSERT_NE(collecting, nullptr);
+  EXPECT_EQ(collecting->time_s, kB747Collecting_s);
+  const MonitorEvent* recognised = run.Entered(MonitorState::kRecognised);
+  ASSERT_NE(recognised, nullptr);
+  EXPECT_EQ(recognised->detail, "adopting B747");
+  EXPECT_EQ(monitor.current_model(), "B747");
+}
+
 // ---- thesis: one consultation ------------------------------------------------------
 
 TEST(AircraftMonitorStateMachine, ThesisModeConsultsOnceWhenRequiredSpanIsCollected) {
@@ -897,15 +960,16 @@ TEST(AircraftMonitorStateMachine, AGapInNominalRaisesNoAlarmAndTheRowsGoOnAfterI
 }
 
 TEST(AircraftMonitorStateMachine, AfterAGapInNominalTheFirstRowsAreNotJudged) {
-  // One saturated row alarms (B4's 5802 s) ...
+  // One saturated row alarms (B4's 5802 s, the mean of the samples 5796..5801 s) ...
   const auto flight = Between(NormalFlight(7200), kAugurStart_s, 5900);
   auto plain = Monitor(AugurMode());
-  const MonitorRun alarmed = Feed(plain, WithSaturatingStep(flight, 5802, 5803));
+  const MonitorRun alarmed = Feed(plain, WithSaturatingStep(flight, 5796, 5802));
   ASSERT_NE(alarmed.First(Kind::kAlarm), nullptr);
   EXPECT_EQ(alarmed.First(Kind::kAlarm)->time_s, 5802);
   // ... but not as the first row after a gap: the masks' windows (depth 2) restart there.
   auto gapped = Monitor(AugurMode());
-  const MonitorRun run = Feed(gapped, WithSaturatingStep(WithGap(flight, 5760, 5802), 5802, 5803));
+  // (The gap leaves 5802 s no sample of its interval: its row is the nearest sample.)
+  const MonitorRun run = Feed(gapped, WithSaturatingStep(WithGap(flight, 5760, 5802), 5796, 5803));
   EXPECT_EQ(run.First(Kind::kAlarm), nullptr) << Describe(*run.First(Kind::kAlarm));
   EXPECT_EQ(gapped.state(), MonitorState::kNominal);
 }

@@ -55,5 +55,30 @@ TEST(Excitation, WithoutInputsOrTrainingFiguresNothingIsScaled) {
   EXPECT_EQ(MeasureExcitation(library::v1::Model(), Alternating(0.001, 3000)).factor, 1.0);
 }
 
+// The watch's tracker follows a pilot who starts flying harder: 100 rows at the
+// training amplitude (factor 1), then 1.5x. Over a 20-row window around the mean of
+// every row so far the rms is 1.5x once the window holds only the new rows
+// (the mean stays at the trims' centre, the alternation being symmetric).
+TEST(Excitation, TheTrackerFollowsAChangeOfThePilotsAmplitudeWithinItsWindow) {
+  const auto model = ModelExcitedBy(0.001, 3000);
+  ExcitationTracker tracker(model, 20);
+  const auto before = Alternating(0.001, 3000), after = Alternating(0.0015, 4500);
+  double factor = 0;
+  for (const auto& s : before) factor = tracker.Observe(s);
+  EXPECT_NEAR(factor, 1.0, 1e-9);
+  for (int i = 0; i < 20; ++i) factor = tracker.Observe(after[static_cast<std::size_t>(i)]);
+  EXPECT_NEAR(factor, 1 / 1.5, 1e-9);
+}
+
+TEST(Excitation, TheTrackerLeavesUnexcitedOrUntrainedDataUnscaled) {
+  ExcitationTracker untrained(library::v1::Model(), 20);
+  EXPECT_EQ(untrained.Observe(Alternating(0.002, 6000)[0]), 1.0);
+  ExcitationTracker steady(ModelExcitedBy(0.001, 3000), 20);
+  TelemetrySample trimmed;
+  trimmed.elevator_trim_rad = 0.05;
+  trimmed.thrust_trim_lbf = 33000;
+  for (int i = 0; i < 30; ++i) EXPECT_EQ(steady.Observe(trimmed), 1.0);
+}
+
 }  // namespace
 }  // namespace augur::service

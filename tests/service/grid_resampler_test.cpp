@@ -36,6 +36,55 @@ TEST(GridResampler, OneSecondDataReadEverySixSecondsKeepsEverySixthSample) {
   }
 }
 
+// Augur's rows: the mean of the interval up to each instant, [g − 6, g): a ramp of
+// 100 lbf/s gives 100 · (g − 3.5) (the mean of g − 6 .. g − 1), the level the nearest
+// sample's.
+TEST(GridResampler, IntervalMeansAreTheMeanOfTheSamplesUpToEachInstant) {
+  auto r = *GridResampler::Create(6.0, 6.0, RowValue::kIntervalMean);
+  std::vector<TelemetrySample> samples;
+  for (int t = 0; t <= 30; ++t) {
+    samples.push_back(At(t, 100.0 * t));
+    samples.back().pde = t % 3;  // a level: never averaged
+  }
+  const auto rows = Feed(r, samples);
+  ASSERT_EQ(rows.size(), 6u);  // 0 (only its own sample), 6, ..., 30
+  EXPECT_EQ(rows[0].sample.lift_lbf, 0.0);
+  for (std::size_t k = 1; k < rows.size(); ++k) {
+    const double g = 6.0 * static_cast<double>(k);
+    EXPECT_EQ(rows[k].time_s, g);
+    EXPECT_DOUBLE_EQ(rows[k].sample.lift_lbf, 100.0 * (g - 3.5));
+    EXPECT_EQ(rows[k].sample.pde, static_cast<double>(static_cast<int>(g) % 3));
+    EXPECT_EQ(rows[k].sample.time_s, g);  // the nearest sample's time
+  }
+}
+
+// Noise of σ shrinks to σ/√6 in the mean of six samples: ±1 alternating becomes ±0
+// or ±1/6 ... here exactly 0, as six alternating samples cancel.
+TEST(GridResampler, IntervalMeansCancelAlternatingNoise) {
+  auto r = *GridResampler::Create(6.0, 6.0, RowValue::kIntervalMean);
+  std::vector<TelemetrySample> samples;
+  for (int t = 0; t <= 60; ++t) samples.push_back(At(t, 5000.0 + (t % 2 ? 1000.0 : -1000.0)));
+  for (const auto& row : Feed(r, samples))
+    if (row.index > 0) {
+      EXPECT_DOUBLE_EQ(row.sample.lift_lbf, 5000.0) << row.time_s;
+    }
+}
+
+// A feed slower than the grid leaves instants without a sample of their own interval:
+// those rows are the nearest sample, as without means.
+TEST(GridResampler, IntervalMeansFallBackToTheNearestSampleWhereAnIntervalHasNone) {
+  auto mean = *GridResampler::Create(1.0, 10.0, RowValue::kIntervalMean);
+  auto nearest = *GridResampler::Create(1.0, 10.0);
+  const std::vector<TelemetrySample> samples = {At(0, 0), At(4, 400), At(8, 800), At(12, 1200)};
+  const auto a = Feed(mean, samples), b = Feed(nearest, samples);
+  ASSERT_EQ(a.size(), b.size());  // 0..12 s: the sample at 12 s belongs to the interval of 13 s
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    const double g = a[k].time_s;
+    const bool has_own = g == 1 || g == 5 || g == 9;  // the samples 0, 4, 8 s lie in [g - 1, g)
+    EXPECT_EQ(a[k].sample.lift_lbf, has_own ? 100.0 * (g - 1) : b[k].sample.lift_lbf) << g;
+  }
+}
+
 TEST(GridResampler, JitteredSamplesGiveTheNearestToEachGridInstant) {
   auto r = *GridResampler::Create(6.0, 6.0);
   // 1 s samples with ±0.3 s jitter; the one nearest 6 s is the one stamped 5.8 s.

@@ -7,7 +7,13 @@
 //
 // Nominal: the current model judges each row at its own interval (Detector: the
 // thesis's alarm filter, or Augur's accumulated surprise). Alarm: the filter fired; the
-// event carries the evidence. Stabilising: the transients are waited out (thesis 600 s,
+// event carries the evidence. In Augur mode the monitor watches all the time: after the
+// alarm the same watch judges on (without learning) through stabilising, collecting and
+// unrecognised. If it stays quiet for `return_rows` rows the alarm was false: back to
+// nominal with it. If it alarms again after at least `new_change_rows` quiet rows, that
+// is a new change (an accident after a false alarm): the stabilisation and the
+// collection start again from it. Any other alarm of it shows the change persists:
+// neither happens any more, and the consultations decide. Stabilising: the transients are waited out (thesis 600 s,
 // Augur 180 s). Collecting: samples are kept; the thesis consults once every library
 // model has its past + future rows at its own interval, Augur consults every minute
 // from the first rows on and publishes each provisional ranking until one is decisive
@@ -62,6 +68,13 @@ struct MonitorConfig {
   // data collected for it (augur-eval: 0.08 false alarms an hour after 60 rows, 0.06
   // after the 200 of a new aircraft's watch).
   int adopted_warmup_rows = 60;
+  // Augur: after an alarm the watch judges on, without learning, whatever the state.
+  // As many of its rows without another alarm show the alarm was false: the monitor
+  // returns to nominal with the model that watched.
+  int return_rows = 30;
+  // Its first alarm again after at least this many quiet rows is a new change (e.g. an
+  // accident after a false alarm): the collection starts again from it.
+  int new_change_rows = 20;
 
   // The knobs in their ranges (monitor_settings.h), and what no knob reaches: the
   // initial model named, the other row counts, max_gap_s, max_time_jump_s.
@@ -138,6 +151,11 @@ class AircraftMonitor {
   Status StartWatch(const std::string& model, std::span<const TelemetrySample> history, bool adopted,
                     std::vector<MonitorEvent>& events);
   Status Watch(const TelemetrySample& sample, std::vector<MonitorEvent>& events);
+  // After an alarm: the watch judges the sample's rows on; a new change restarts the
+  // stabilisation, enough rows without surprise return to nominal.
+  Status Follow(const TelemetrySample& sample, std::vector<MonitorEvent>& events);
+  Result<bool> WatchedModelFitsAgain() const;
+  void RaiseAlarm(const Judgement& judgement, const std::string& cause, std::vector<MonitorEvent>& events);
   Status Consult(double time_s, std::vector<MonitorEvent>& events);
   Status Collect(const TelemetrySample& sample, std::vector<MonitorEvent>& events);
   // A refused sample's time: whether it completes a run of kRestartSamples on a new time base.
@@ -157,6 +175,9 @@ class AircraftMonitor {
   std::optional<GridResampler> resampler_;
   double alarm_time_s_ = 0.0;
   std::optional<double> last_consult_s_;
+  bool following_ = false;      // the watch judges on after its alarm (Augur mode)
+  int quiet_rows_ = 0;          // its rows since its last alarm
+  bool alarmed_again_ = false;  // it alarmed again since the alarm: the change persists
   std::vector<TelemetrySample> collected_;
   // The watched model's operating point: every channel summed over its rows.
   TelemetrySample operating_sum_;

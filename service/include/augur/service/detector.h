@@ -25,6 +25,12 @@ namespace augur::service {
 using DecisionMode = wire_names::DecisionMode;
 const char* DecisionModeName(DecisionMode mode);  // "thesis", "augur"
 
+// How each mode reads its rows: the thesis the nearest sample (its data are sampled
+// every sint seconds), Augur the mean over the interval, which tames sensor noise.
+constexpr RowValue RowValueOf(DecisionMode mode) {
+  return mode == DecisionMode::kThesis ? RowValue::kNearest : RowValue::kIntervalMean;
+}
+
 struct DetectorConfig {
   DecisionMode mode = DecisionMode::kAugur;
   WatchConfig thesis;
@@ -52,6 +58,11 @@ class Detector {
   // Nothing while warming up or right after a gap.
   Result<std::optional<Judgement>> Observe(const GridRow& row);
   bool warming_up() const { return thesis_ ? thesis_->warming_up() : augur_->warming_up(); }
+  // Augur mode: the watch can judge on after its alarm without learning (LikelihoodWatch).
+  bool can_follow() const { return augur_.has_value(); }
+  void set_adapting(bool adapting) {
+    if (augur_) augur_->set_adapting(adapting);
+  }
 
  private:
   std::optional<NominalWatch> thesis_;

@@ -18,6 +18,7 @@
 
 #include "augur/library/snapshot.h"
 #include "augur/reasoning/behaviour_table.h"
+#include "augur/service/excitation.h"
 #include "augur/service/grid_resampler.h"
 #include "augur/service/model_reader.h"
 #include "augur/service/transition_model.h"
@@ -38,6 +39,9 @@ struct LikelihoodConfig {
   double floor = 0.01;           // share of probability spread evenly over all levels
   double drift_bits = 2.0;       // per row, beyond the expected surprise
   double threshold_bits = 20.0;  // accumulated surprise that raises the alarm
+  // Rows over which the pilot's input excitation is measured to scale the outputs to
+  // the training excitation (excitation.h); 0: unscaled.
+  int excitation_rows = 50;
 };
 
 struct LikelihoodStep {
@@ -60,21 +64,29 @@ class LikelihoodWatch {
   Result<std::optional<LikelihoodStep>> Observe(const GridRow& row);
 
   bool warming_up() const { return !started_; }
+  // Whether the rows judged are also counted into the flight's behaviour (the default).
+  // After an alarm the watch judges on without learning, so an accident's behaviour
+  // never becomes its normal and a false alarm shows as rows without surprise.
+  void set_adapting(bool adapting) { adapting_ = adapting; }
   double expected_bits() const { return expected_bits_; }
 
  private:
-  LikelihoodWatch(ModelReader reader, LikelihoodConfig config) : reader_(std::move(reader)), config_(config) {}
+  LikelihoodWatch(ModelReader reader, LikelihoodConfig config)
+      : reader_(std::move(reader)), config_(config), excitation_(reader_.model().stored, config.excitation_rows) {}
   Status Start();
 
   ModelReader reader_;
   LikelihoodConfig config_;
+  ExcitationTracker excitation_;
   std::vector<std::vector<double>> warmup_;
+  std::vector<double> warmup_factors_;  // the excitation factor at each warm-up row
   std::vector<double> mean_;
   std::optional<reasoning::QualitativeSeries> past_;           // once started, only the rows the masks read
   std::vector<TransitionModel> outputs_;                       // one per mask, in output-column order
   std::vector<double> values_;                                 // the row being judged, reused row after row
   std::vector<reasoning::BehaviourTable::InputState> states_;  // per mask, the row's input state
   bool started_ = false;
+  bool adapting_ = true;
   double expected_bits_ = 0.0;
   double evidence_bits_ = 0.0;
   int unjudged_rows_ = 0;

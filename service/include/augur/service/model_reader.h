@@ -36,6 +36,8 @@ class ModelReader {
   // The rows recoded into a data model (one row per element of `rows`).
   Result<reasoning::QualitativeSeries> RecodeRows(const std::vector<std::vector<double>>& rows,
                                                   const std::vector<double>& mean) const;
+  // The outputs recoded as deviations, scaled about their mean by `factor` (excitation.h).
+  void ScaleOutputs(std::span<double> values, std::span<const double> mean, double factor) const;
   // The mean of each deviation variable over `rows` (0 for the others).
   std::vector<double> MeanOf(const std::vector<std::vector<double>>& rows) const;
 

@@ -43,6 +43,8 @@ using TelemetryChannel = TelemetryMember<TelemetrySample>;
 // Every numeric channel, time included, in recording column order.
 std::span<const TelemetryChannel> TelemetryChannels();
 std::optional<double TelemetrySample::*> FindChannel(std::string_view name);
+// The measured channels (not the time, not the levels): those a mean may replace.
+std::span<const TelemetryChannel> MeasuredChannels();
 
 // The first channel that is NaN or infinite, if any.
 std::optional<std::string_view> FirstNonFiniteChannel(const TelemetrySample& sample);

@@ -4,8 +4,8 @@
 
 #include "augur/plant/flight.h"
 #include "augur/service/consultation.h"
-#include "augur/service/grid_resampler.h"
 #include "augur/service/nominal_watch.h"
+#include "augur/service/watch_rows.h"
 #include "augur/telemetry_channels.h"
 #include "parallel.h"
 
@@ -77,9 +77,7 @@ Result<ExampleFlight> FlyExample(const EvalFlight& flight, const library::Librar
   AUGUR_ASSIGN_OR_RETURN(auto monitor,
                          AircraftMonitor::Create(0, std::make_shared<const library::LibrarySnapshot>(library), config));
   AUGUR_ASSIGN_OR_RETURN(auto detector, Detector::Create(*cruise, config.detector));
-  const double interval = cruise->model.sampling_interval_s();
-  AUGUR_ASSIGN_OR_RETURN(auto resampler, GridResampler::Create(interval, std::max(interval, config.max_gap_s),
-                                                               RowValueOf(config.detector.mode)));
+  AUGUR_ASSIGN_OR_RETURN(auto resampler, WatchRows::Create(*cruise, config.max_gap_s, config.detector.mode));
   ExampleFlight example;
   for (int column : cruise->model.source_model().output_columns())
     example.outputs.push_back(cruise->model.source_model().variable(column).name);
@@ -113,9 +111,7 @@ Result<DetectionReport> EvaluateDetection(const EvalFlight& flight, const librar
   AUGUR_RETURN_IF_ERROR(ForEachSeed(options, progress, [&](std::uint64_t seed, std::size_t slot) -> Status {
     AUGUR_ASSIGN_OR_RETURN(auto samples, Fly(flight, seed, duration));
     AUGUR_ASSIGN_OR_RETURN(auto detector, Detector::Create(*cruise, detector_config));
-    AUGUR_ASSIGN_OR_RETURN(auto resampler,
-                           GridResampler::Create(interval, std::max(interval, options.monitor.max_gap_s),
-                                                 RowValueOf(detector_config.mode)));
+    AUGUR_ASSIGN_OR_RETURN(auto resampler, WatchRows::Create(*cruise, options.monitor.max_gap_s, detector_config.mode));
     bool in_alarm = false;
     for (const auto& sample : samples)
       for (const auto& row : resampler.Push(sample)) {

@@ -15,6 +15,8 @@ add_library(augur_monitor
   src/data_model.cpp
   src/augur_score.cpp
   src/excitation.cpp
+  src/sensor_noise.cpp
+  src/watch_rows.cpp
   src/aircraft_monitor.cpp
   src/monitor_settings.cpp
   src/setting.cpp

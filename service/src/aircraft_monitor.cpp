@@ -117,20 +117,17 @@ Status AircraftMonitor::StartWatch(const std::string& model, std::span<const Tel
   DetectorConfig detector = config_.detector;
   if (adopted) detector.augur.warmup_rows = config_.adopted_warmup_rows;
   AUGUR_ASSIGN_OR_RETURN(auto watch, Detector::Create(*loaded, detector));
-  AUGUR_ASSIGN_OR_RETURN(auto resampler,
-                         GridResampler::Create(loaded->model.sampling_interval_s(),
-                                               std::max(config_.max_gap_s, loaded->model.sampling_interval_s()),
-                                               RowValueOf(config_.detector.mode)));
+  AUGUR_ASSIGN_OR_RETURN(auto rows, WatchRows::Create(*loaded, config_.max_gap_s, config_.detector.mode));
   watch_.emplace(std::move(watch));
   watch_library_ = library_;
-  resampler_.emplace(std::move(resampler));
+  rows_.emplace(std::move(rows));
   watch_model_ = model;
   following_ = false;
   state_ = MonitorState::kWarmingUp;
   operating_sum_ = {};
   operating_rows_ = 0;
   for (const auto& sample : history)
-    for (const auto& row : resampler_->Push(sample)) {
+    for (const auto& row : rows_->Push(sample)) {
       AUGUR_ASSIGN_OR_RETURN(auto step, watch_->Observe(row));
     }
   if (!history.empty())
@@ -140,7 +137,7 @@ Status AircraftMonitor::StartWatch(const std::string& model, std::span<const Tel
 }
 
 Status AircraftMonitor::Watch(const TelemetrySample& sample, std::vector<MonitorEvent>& events) {
-  for (const auto& row : resampler_->Push(sample)) {
+  for (const auto& row : rows_->Push(sample)) {
     auto step = watch_->Observe(row);
     if (!step.ok()) return step.status().WithContext("watching with " + watch_model_);
     for (const auto& channel : TelemetryChannels()) operating_sum_.*channel.member += row.sample.*channel.member;
@@ -190,13 +187,13 @@ Result<bool> AircraftMonitor::WatchedModelFitsAgain() const {
   if (state_ != MonitorState::kCollecting) return false;
   const library::LoadedModel* model = watch_library_->Find(watch_model_);
   if (!model) return false;
-  AUGUR_ASSIGN_OR_RETURN(auto evidence,
-                         ScoreModel(*model, collected_, config_.consultation, config_.scoring, watched_));
+  AUGUR_ASSIGN_OR_RETURN(auto evidence, ScoreModel(*model, collected_, config_.consultation, config_.scoring, watched_,
+                                                   NoiseOf(collected_)));
   return evidence.verdict == Verdict::kAccepted;
 }
 
 Status AircraftMonitor::Follow(const TelemetrySample& sample, std::vector<MonitorEvent>& events) {
-  for (const auto& row : resampler_->Push(sample)) {
+  for (const auto& row : rows_->Push(sample)) {
     auto step = watch_->Observe(row);
     if (!step.ok()) return step.status().WithContext("watching with " + watch_model_);
     if (!*step) continue;
@@ -313,7 +310,7 @@ bool AircraftMonitor::CompletesNewTimeBase(double time_s) {
 // (and the model watching) stays.
 void AircraftMonitor::RestartTimeBase(const TelemetrySample& sample, std::vector<MonitorEvent>& events) {
   ++time_base_restarts_;
-  resampler_->Restart();
+  rows_->Restart();
   collected_.clear();
   last_consult_s_.reset();
   if (state_ == MonitorState::kStabilising) alarm_time_s_ = sample.time_s;

@@ -101,12 +101,12 @@ std::vector<std::string> OperatingShifts(const library::LoadedModel& model, cons
 // Augur's score of one model on the collected data.
 Result<ModelEvidence> ScoreModel(const library::LoadedModel& model, std::span<const TelemetrySample> collected,
                                  const ConsultationConfig& config, const AugurScoringConfig& scoring,
-                                 const std::optional<OperatingPoint>& watched) {
+                                 const std::optional<OperatingPoint>& watched, const NoiseLevels& noise) {
   ModelEvidence evidence{model.stored.name(), 0, Verdict::kRejected, {}, 0, 0, {}, {}};
   std::vector<double> mean;
   AUGUR_ASSIGN_OR_RETURN(auto data,
                          DataModel(model, collected, {scoring.min_rows, config.past_rows + config.future_rows},
-                                   config.max_gap_s, scoring.scale_excitation, evidence, &mean));
+                                   config.max_gap_s, &noise, scoring.scale_excitation, evidence, &mean));
   if (!data) return evidence;
   // A library learned before schema 3 lacks the figures the score is built on.
   const bool has_normal_counts = std::all_of(model.stored.masks().begin(), model.stored.masks().end(),

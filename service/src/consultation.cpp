@@ -26,8 +26,8 @@ Result<ModelEvidence> Try(const library::LoadedModel& model, std::span<const Tel
                           const ConsultationConfig& config) {
   ModelEvidence evidence{model.stored.name(), 0, Verdict::kRejected, {}, 0, 0, {}, {}};
   const int rows = config.past_rows + config.future_rows;
-  AUGUR_ASSIGN_OR_RETURN(
-      auto series, DataModel(model, collected, {rows, rows}, config.max_gap_s, /*scale_excitation=*/false, evidence));
+  AUGUR_ASSIGN_OR_RETURN(auto series, DataModel(model, collected, {rows, rows}, config.max_gap_s, /*noise=*/nullptr,
+                                                /*scale_excitation=*/false, evidence));
   if (!series) return evidence;
   const auto& source = model.model.source_model();
   auto past = series->Slice(0, config.past_rows);
@@ -168,9 +168,10 @@ Result<ConsultationResult> ConsultAugur(std::span<const TelemetrySample> collect
   AUGUR_RETURN_IF_ERROR(scoring.Validate());
   if (scoring.min_rows > config.past_rows + config.future_rows)
     return Status::InvalidArgument("scoring.min_rows must not exceed the consultation's past + future rows");
+  const NoiseLevels noise = NoiseOf(collected);
   auto result = Consult(
       library, context,
-      [&](const library::LoadedModel& m) { return ScoreModel(m, collected, config, scoring, watched); },
+      [&](const library::LoadedModel& m) { return ScoreModel(m, collected, config, scoring, watched, noise); },
       [](const ModelEvidence& a, const ModelEvidence& b) {
         const bool ta = a.verdict != Verdict::kNotTried, tb = b.verdict != Verdict::kNotTried;
         if (ta != tb) return ta;

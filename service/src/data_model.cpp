@@ -25,16 +25,33 @@ Result<std::vector<GridRow>> ConsecutiveRows(std::span<const TelemetrySample> sa
   return rows;
 }
 
+// Each row's measured channels as the mean of the samples within `span_s` / 2 of its
+// instant (the collection is in time order). Offline, so centred: no lag.
+void CentredMeans(std::span<const TelemetrySample> samples, double span_s, std::vector<GridRow>& rows) {
+  for (auto& row : rows) {
+    const auto first = std::lower_bound(samples.begin(), samples.end(), row.time_s - span_s / 2,
+                                        [](const TelemetrySample& s, double t) { return s.time_s < t; });
+    TelemetrySample sum;
+    int count = 0;
+    for (auto it = first; it != samples.end() && it->time_s <= row.time_s + span_s / 2; ++it, ++count)
+      for (const auto& channel : MeasuredChannels()) sum.*channel.member += (*it).*channel.member;
+    if (count > 0)
+      for (const auto& channel : MeasuredChannels()) row.sample.*channel.member = sum.*channel.member / count;
+  }
+}
+
 }  // namespace
 
 Result<std::optional<reasoning::QualitativeSeries>> DataModel(const library::LoadedModel& model,
                                                               std::span<const TelemetrySample> collected,
-                                                              RowRange range, double max_gap_s, bool scale_excitation,
+                                                              RowRange range, double max_gap_s,
+                                                              const NoiseLevels* noise, bool scale_excitation,
                                                               ModelEvidence& evidence, std::vector<double>* mean_out) {
   AUGUR_ASSIGN_OR_RETURN(auto reader, ModelReader::Create(model));
   const double interval = model.model.sampling_interval_s();
   AUGUR_ASSIGN_OR_RETURN(auto rows,
                          ConsecutiveRows(collected, interval, max_gap_s, static_cast<std::size_t>(range.max_rows)));
+  if (noise && ReadsAsNoisy(model, *noise)) CentredMeans(collected, interval / 2, rows);
   if (rows.size() < static_cast<std::size_t>(range.min_rows)) {
     evidence.verdict = Verdict::kNotTried;
     char text[96];

@@ -12,6 +12,7 @@
 #include "augur/library/snapshot.h"
 #include "augur/reasoning/source_model.h"
 #include "augur/service/consultation.h"
+#include "augur/service/sensor_noise.h"
 #include "augur/service/telemetry.h"
 #include "augur/status.h"
 
@@ -22,15 +23,16 @@ struct RowRange {
 };
 
 // The model's data model of the collected samples: its first consecutive rows at its
-// own interval (at least `min_rows`, at most `max_rows`), deviations from their mean
+// own interval (on samples that `noise` shows noisy for the model, each row's measured
+// channels the mean of the samples within a quarter interval of it: σ/√(interval/2)
+// at 1 Hz, the motion barely smoothed; the nearest sample otherwise, as the library
+// was learned; `noise` null: always the nearest) (at least `min_rows`, at most `max_rows`), deviations from their mean
 // (thesis 5.7: the post-accident mean), recoded with its landmarks and saturation
 // levels. With `scale_excitation` the deviations of the outputs recoded as deviations
 // are first scaled to the model's training excitation. None, with the reason in `evidence`, when the samples
 // do not give enough rows. `mean`, when given, receives the variables' mean.
-Result<std::optional<reasoning::QualitativeSeries>> DataModel(const library::LoadedModel& model,
-                                                              std::span<const TelemetrySample> collected,
-                                                              RowRange range, double max_gap_s, bool scale_excitation,
-                                                              ModelEvidence& evidence,
-                                                              std::vector<double>* mean_out = nullptr);
+Result<std::optional<reasoning::QualitativeSeries>> DataModel(
+    const library::LoadedModel& model, std::span<const TelemetrySample> collected, RowRange range, double max_gap_s,
+    const NoiseLevels* noise, bool scale_excitation, ModelEvidence& evidence, std::vector<double>* mean_out = nullptr);
 
 }  // namespace augur::service

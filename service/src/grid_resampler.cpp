@@ -81,7 +81,8 @@ std::vector<GridRow> GridResampler::PushNearest(const TelemetrySample& sample) {
   for (; GridTime(next_index_) <= sample.time_s + kTimeSlack_s; ++next_index_) {
     const double g = GridTime(next_index_);
     const bool nearer_before = g - before.time_s < sample.time_s - g;
-    rows.push_back({next_index_, g, nearer_before ? before : sample, pending_gap_});
+    const TelemetrySample& nearest = nearer_before ? before : sample;
+    rows.push_back({next_index_, g, nearest, pending_gap_, nearest});
     pending_gap_ = false;
   }
   previous_ = sample;
@@ -91,7 +92,7 @@ std::vector<GridRow> GridResampler::PushNearest(const TelemetrySample& sample) {
 // The sample's own row, when it falls on the next grid instant.
 void GridResampler::EmitIfOnGrid(const TelemetrySample& sample, std::vector<GridRow>& rows) {
   if (std::abs(GridTime(next_index_) - sample.time_s) > kTimeSlack_s) return;
-  rows.push_back({next_index_, GridTime(next_index_), sample, pending_gap_});
+  rows.push_back({next_index_, GridTime(next_index_), sample, pending_gap_, sample});
   pending_gap_ = false;
   ++next_index_;
 }

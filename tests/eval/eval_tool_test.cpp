@@ -13,8 +13,7 @@ augur::testing::ToolRun Eval(const std::string& arguments, bool with_stderr = tr
 TEST(EvalTool, DetectJsonHasTheDocumentedKeys) {
   const auto run = Eval("detect --true B747 --seeds 1-3 --json", false);
   ASSERT_EQ(run.exit_code, 0) << run.output;
-  // One or two rows of 6 s after the accident (seed 1: the interval's mean needs a second row).
-  EXPECT_NE(run.output.find("\"detection_delay_s\": [12, 6, 6]"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("\"detection_delay_s\": [6, 6, 6]"), std::string::npos) << run.output;
   EXPECT_NE(run.output.find("\"false_alarms_per_hour\": "), std::string::npos);
 }
 

@@ -681,10 +681,10 @@ TEST(AircraftMonitorStateMachine, AugurModeRecognisesB747AndWatchesOnWithTheAdop
 
 // ---- Augur: the watch goes on after its alarm ---------------------------------------
 
-// A glitch of one row: the outputs saturated over B4's interval up to 5802 s (its
-// mean is the row), a healthy flight before and after.
+// A glitch of one row: the outputs saturated in the sample of 5802 s, B4's row there
+// (exact telemetry: the watch reads the nearest samples), a healthy flight around it.
 std::vector<TelemetrySample> WithGlitch(const std::vector<TelemetrySample>& samples) {
-  return WithSaturatingStep(samples, 5796, 5802);
+  return WithSaturatingStep(samples, 5802, 5803);
 }
 
 // The watch judges on after the false alarm without another one; once B4's first
@@ -960,16 +960,15 @@ TEST(AircraftMonitorStateMachine, AGapInNominalRaisesNoAlarmAndTheRowsGoOnAfterI
 }
 
 TEST(AircraftMonitorStateMachine, AfterAGapInNominalTheFirstRowsAreNotJudged) {
-  // One saturated row alarms (B4's 5802 s, the mean of the samples 5796..5801 s) ...
+  // One saturated row alarms (B4's 5802 s) ...
   const auto flight = Between(NormalFlight(7200), kAugurStart_s, 5900);
   auto plain = Monitor(AugurMode());
-  const MonitorRun alarmed = Feed(plain, WithSaturatingStep(flight, 5796, 5802));
+  const MonitorRun alarmed = Feed(plain, WithSaturatingStep(flight, 5802, 5803));
   ASSERT_NE(alarmed.First(Kind::kAlarm), nullptr);
   EXPECT_EQ(alarmed.First(Kind::kAlarm)->time_s, 5802);
   // ... but not as the first row after a gap: the masks' windows (depth 2) restart there.
   auto gapped = Monitor(AugurMode());
-  // (The gap leaves 5802 s no sample of its interval: its row is the nearest sample.)
-  const MonitorRun run = Feed(gapped, WithSaturatingStep(WithGap(flight, 5760, 5802), 5796, 5803));
+  const MonitorRun run = Feed(gapped, WithSaturatingStep(WithGap(flight, 5760, 5802), 5802, 5803));
   EXPECT_EQ(run.First(Kind::kAlarm), nullptr) << Describe(*run.First(Kind::kAlarm));
   EXPECT_EQ(gapped.state(), MonitorState::kNominal);
 }

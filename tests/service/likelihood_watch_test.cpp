@@ -51,7 +51,7 @@ TEST(LikelihoodWatch, ExpectsTheSurpriseOfTheModelsOwnNormalFlight) {
   auto watch = *LikelihoodWatch::Create(B4(), config);
   double expected = 0;
   for (const auto& m : B4().stored.masks()) expected += NormalFlightSurpriseBits(m, 3, config.floor);
-  for (int i = 0; i < 200; ++i) ASSERT_TRUE(watch.Observe({i, 6.0 * i, Cruise(i % 2 ? 300 : -300), false}).ok());
+  for (int i = 0; i < 200; ++i) ASSERT_TRUE(watch.Observe({i, 6.0 * i, Cruise(i % 2 ? 300 : -300), false, {}}).ok());
   EXPECT_FALSE(watch.warming_up());
   EXPECT_NEAR(watch.expected_bits(), expected, 1e-9);
 }
@@ -59,9 +59,9 @@ TEST(LikelihoodWatch, ExpectsTheSurpriseOfTheModelsOwnNormalFlight) {
 TEST(LikelihoodWatch, SaturationOfEveryOutputAlarmsAtOnceAnIsolatedSurpriseDoesNot) {
   LikelihoodConfig config;
   auto watch = *LikelihoodWatch::Create(B4(), config);
-  for (int i = 0; i < 200; ++i) ASSERT_TRUE(watch.Observe({i, 6.0 * i, Cruise(i % 2 ? 300 : -300), false}).ok());
+  for (int i = 0; i < 200; ++i) ASSERT_TRUE(watch.Observe({i, 6.0 * i, Cruise(i % 2 ? 300 : -300), false, {}}).ok());
   // One lift far above fb4's outer limit: at most −log2(floor/5) ≈ 9 bits, below 20.
-  auto step = watch.Observe({200, 1200, Cruise(30000), false});
+  auto step = watch.Observe({200, 1200, Cruise(30000), false, {}});
   ASSERT_TRUE(step.ok() && step->has_value());
   EXPECT_EQ((*step)->saturation[0], 1);
   EXPECT_LE((*step)->surprise_bits[0], -std::log2(config.floor / 5) + 1e-9);
@@ -70,7 +70,7 @@ TEST(LikelihoodWatch, SaturationOfEveryOutputAlarmsAtOnceAnIsolatedSurpriseDoesN
   TelemetrySample broken = Cruise(30000);
   broken.airspeed_ft_s = 450;
   broken.flight_path_rad = 0.3;
-  step = watch.Observe({201, 1206, broken, false});
+  step = watch.Observe({201, 1206, broken, false, {}});
   ASSERT_TRUE(step.ok() && step->has_value());
   EXPECT_TRUE((*step)->alarm);
 }

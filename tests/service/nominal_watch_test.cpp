@@ -63,7 +63,7 @@ TEST(NominalWatch, WarmupBuildsThePastAndTheNormalMean) {
   for (double lift : {500000.0, 500300.0, 499700.0}) {
     s.lift_lbf = lift;
     s.airspeed_ft_s = 500;
-    auto step = watch.Observe({0, 0, s, false});
+    auto step = watch.Observe({0, 0, s, false, s});
     ASSERT_TRUE(step.ok());
     EXPECT_FALSE(step->has_value());
   }
@@ -72,7 +72,7 @@ TEST(NominalWatch, WarmupBuildsThePastAndTheNormalMean) {
   EXPECT_EQ(watch.normal_mean()[0], 0.0);              // pde holds levels: nothing removed
   // A lift 20000 lb above the mean is beyond fb4's outer limit: saturated, an alarm.
   s.lift_lbf = 520000;
-  auto step = watch.Observe({3, 18, s, false});
+  auto step = watch.Observe({3, 18, s, false, s});
   ASSERT_TRUE(step.ok() && step->has_value());
   EXPECT_EQ((*step)->levels[2], 4);  // level n+1
   EXPECT_TRUE((*step)->alarm.saturation_alarm);

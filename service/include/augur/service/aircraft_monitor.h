@@ -47,6 +47,7 @@
 #include "augur/service/detector.h"
 #include "augur/service/grid_resampler.h"
 #include "augur/service/telemetry.h"
+#include "augur/service/watch_rows.h"
 #include "augur/status.h"
 #include "augur/wire_names.h"
 
@@ -123,7 +124,7 @@ class AircraftMonitor {
   const std::string& current_model() const { return watch_model_; }
   // Samples further apart than this break the watch's rows (max_gap_s, or the watched
   // model's interval when that is longer).
-  double watch_gap_s() const { return resampler_->max_gap_s(); }
+  double watch_gap_s() const { return rows_->max_gap_s(); }
   std::int64_t samples_seen() const { return samples_seen_; }
   std::int64_t rejected(RejectCause cause) const;
   // The samples refused, by cause: only the causes seen.
@@ -172,7 +173,7 @@ class AircraftMonitor {
   std::string watch_model_;
   std::shared_ptr<const library::LibrarySnapshot> watch_library_;  // the watch reads its model
   std::optional<Detector> watch_;
-  std::optional<GridResampler> resampler_;
+  std::optional<WatchRows> rows_;
   double alarm_time_s_ = 0.0;
   std::optional<double> last_consult_s_;
   bool following_ = false;      // the watch judges on after its alarm (Augur mode)

@@ -25,12 +25,6 @@ namespace augur::service {
 using DecisionMode = wire_names::DecisionMode;
 const char* DecisionModeName(DecisionMode mode);  // "thesis", "augur"
 
-// How each mode reads its rows: the thesis the nearest sample (its data are sampled
-// every sint seconds), Augur the mean over the interval, which tames sensor noise.
-constexpr RowValue RowValueOf(DecisionMode mode) {
-  return mode == DecisionMode::kThesis ? RowValue::kNearest : RowValue::kIntervalMean;
-}
-
 struct DetectorConfig {
   DecisionMode mode = DecisionMode::kAugur;
   WatchConfig thesis;

@@ -37,10 +37,11 @@ enum class RowValue {
 };
 
 struct GridRow {
-  std::int64_t index;      // k: the row is at k·interval
-  double time_s;           // k·interval
-  TelemetrySample sample;  // the nearest sample
-  bool after_gap;          // grid instants before this one were skipped
+  std::int64_t index;       // k: the row is at k·interval
+  double time_s;            // k·interval
+  TelemetrySample sample;   // the nearest sample, or with RowValue::kIntervalMean the interval's mean
+  bool after_gap;           // grid instants before this one were skipped
+  TelemetrySample nearest;  // the nearest sample, whatever the RowValue
 };
 
 class GridResampler {

@@ -188,7 +188,7 @@ Result<bool> AircraftMonitor::WatchedModelFitsAgain() const {
   const library::LoadedModel* model = watch_library_->Find(watch_model_);
   if (!model) return false;
   AUGUR_ASSIGN_OR_RETURN(auto evidence, ScoreModel(*model, collected_, config_.consultation, config_.scoring, watched_,
-                                                   NoiseOf(collected_)));
+                                                   NoiseOf(collected_, NoiseChannels({model, 1}))));
   return evidence.verdict == Verdict::kAccepted;
 }
 

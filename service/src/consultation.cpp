@@ -168,7 +168,7 @@ Result<ConsultationResult> ConsultAugur(std::span<const TelemetrySample> collect
   AUGUR_RETURN_IF_ERROR(scoring.Validate());
   if (scoring.min_rows > config.past_rows + config.future_rows)
     return Status::InvalidArgument("scoring.min_rows must not exceed the consultation's past + future rows");
-  const NoiseLevels noise = NoiseOf(collected);
+  const NoiseLevels noise = NoiseOf(collected, NoiseChannels(library.models));
   auto result = Consult(
       library, context,
       [&](const library::LoadedModel& m) { return ScoreModel(m, collected, config, scoring, watched, noise); },

@@ -15,46 +15,17 @@ double RobustNoiseSigma(std::span<const double> values) {
   return *middle / (0.6745 * std::sqrt(6.0));
 }
 
-double NoiseLevels::of(double TelemetrySample::*channel) const {
-  const auto channels = MeasuredChannels();
-  for (std::size_t c = 0; c < channels.size() && c < sigma.size(); ++c)
-    if (channels[c].member == channel) return sigma[c];
+double NoiseLevels::of(Channel channel) const {
+  for (const auto& [c, value] : sigma)
+    if (c == channel) return value;
   return 0;
 }
 
-NoiseLevels NoiseOf(std::span<const TelemetrySample> samples) {
-  constexpr std::size_t kSamples = 512;
-  if (samples.size() > kSamples) samples = samples.subspan(samples.size() - kSamples);
-  NoiseLevels noise;
-  std::vector<double> values(samples.size());
-  for (const auto& channel : MeasuredChannels()) {
-    for (std::size_t i = 0; i < samples.size(); ++i) values[i] = samples[i].*channel.member;
-    noise.sigma.push_back(RobustNoiseSigma(values));
-  }
-  return noise;
-}
+namespace {
 
-NoiseMeter::NoiseMeter()
-    : recent_(MeasuredChannels().size(), std::vector<double>(kWindow)),
-      levels_{std::vector<double>(MeasuredChannels().size(), 0.0)} {}
-
-bool NoiseMeter::Observe(const TelemetrySample& sample) {
-  const auto channels = MeasuredChannels();
-  for (std::size_t c = 0; c < channels.size(); ++c) recent_[c][next_] = sample.*channels[c].member;
-  next_ = (next_ + 1) % kWindow;
-  ++seen_;
-  if (seen_ < kWindow || seen_ % kEvery != 0) return false;
-  std::vector<double> ordered(kWindow);
-  for (std::size_t c = 0; c < channels.size(); ++c) {
-    // The ring from its oldest value: the second differences need the samples in order.
-    std::rotate_copy(recent_[c].begin(), recent_[c].begin() + static_cast<std::ptrdiff_t>(next_), recent_[c].end(),
-                     ordered.begin());
-    levels_.sigma[c] = RobustNoiseSigma(ordered);
-  }
-  return true;
-}
-
-bool ReadsAsNoisy(const library::LoadedModel& model, const NoiseLevels& noise) {
+// The output a model recodes as a deviation, with its central level's width.
+template <class Visit>
+void ForEachDeviationOutput(const library::LoadedModel& model, Visit visit) {
   for (const auto& v : model.stored.variables()) {
     if (v.role() != library::v1::ROLE_OUTPUT || v.preprocessing() != library::v1::PREPROCESSING_DEVIATION ||
         v.inner_landmarks_size() < 2)
@@ -62,10 +33,53 @@ bool ReadsAsNoisy(const library::LoadedModel& model, const NoiseLevels& noise) {
     const auto channel = FindChannel(v.telemetry_field());
     if (!channel) continue;
     const int middle = v.inner_landmarks_size() / 2;
-    const double width = v.inner_landmarks(middle) - v.inner_landmarks(middle - 1);
-    if (noise.of(*channel) > kNoisyShare * width) return true;
+    visit(*channel, v.inner_landmarks(middle) - v.inner_landmarks(middle - 1));
   }
-  return false;
+}
+
+}  // namespace
+
+std::vector<Channel> NoiseChannels(std::span<const library::LoadedModel> models) {
+  std::vector<Channel> channels;
+  for (const auto& model : models)
+    ForEachDeviationOutput(model, [&](Channel channel, double) {
+      if (std::find(channels.begin(), channels.end(), channel) == channels.end()) channels.push_back(channel);
+    });
+  return channels;
+}
+
+NoiseLevels NoiseOf(std::span<const TelemetrySample> samples, const std::vector<Channel>& channels) {
+  constexpr std::size_t kSamples = 512;
+  if (samples.size() > kSamples) samples = samples.subspan(samples.size() - kSamples);
+  NoiseLevels noise;
+  std::vector<double> values(samples.size());
+  for (const Channel channel : channels) {
+    for (std::size_t i = 0; i < samples.size(); ++i) values[i] = samples[i].*channel;
+    noise.sigma.emplace_back(channel, RobustNoiseSigma(values));
+  }
+  return noise;
+}
+
+NoiseMeter::NoiseMeter(std::vector<Channel> channels) : channels_(std::move(channels)), window_(channels_.size()) {
+  for (const Channel channel : channels_) levels_.sigma.emplace_back(channel, 0.0);
+  for (auto& w : window_) w.reserve(kWindow);
+}
+
+bool NoiseMeter::Observe(const TelemetrySample& sample) {
+  for (std::size_t c = 0; c < channels_.size(); ++c) window_[c].push_back(sample.*channels_[c]);
+  if (window_.empty() || window_.front().size() < kWindow) return false;
+  for (std::size_t c = 0; c < channels_.size(); ++c) {
+    levels_.sigma[c].second = RobustNoiseSigma(window_[c]);
+    window_[c].clear();
+  }
+  return true;
+}
+
+bool ReadsAsNoisy(const library::LoadedModel& model, const NoiseLevels& noise) {
+  bool noisy = false;
+  ForEachDeviationOutput(
+      model, [&](Channel channel, double width) { noisy = noisy || noise.of(channel) > kNoisyShare * width; });
+  return noisy;
 }
 
 }  // namespace augur::service

@@ -19,6 +19,10 @@ using testing::LearnedLibrary;
 using DecisionMode = wire_names::DecisionMode;
 
 const library::LoadedModel& B4() { return *LearnedLibrary().Find("B4"); }
+const std::vector<Channel>& B4Outputs() {
+  static const std::vector<Channel> channels = NoiseChannels({&B4(), 1});
+  return channels;
+}
 
 // B4 in normal flight for 20 minutes, through the shipped sensor profile `name`.
 std::vector<TelemetrySample> Measured(const std::string& name) {
@@ -55,7 +59,9 @@ TEST(SensorNoise, TheSecondDifferencesFindTheNoiseAndIgnoreTheMotion) {
 // lift σ̂ is the profile's 1000 lbf within 15 %, some 45 % of B4's central level (the
 // airspeed's 0.8 ft/s within 25 %: its own motion at 1 Hz adds to it).
 TEST(SensorNoise, ExactTelemetryIsNotNoisyTypicalSensorsAre) {
-  const auto exact = NoiseOf(Measured("exact")), typical = NoiseOf(Measured("typical"));
+  EXPECT_EQ(B4Outputs(), (std::vector<Channel>{&TelemetrySample::lift_lbf, &TelemetrySample::airspeed_ft_s,
+                                               &TelemetrySample::flight_path_rad}));
+  const auto exact = NoiseOf(Measured("exact"), B4Outputs()), typical = NoiseOf(Measured("typical"), B4Outputs());
   EXPECT_FALSE(ReadsAsNoisy(B4(), exact));
   EXPECT_TRUE(ReadsAsNoisy(B4(), typical));
   EXPECT_NEAR(typical.of(&TelemetrySample::lift_lbf), 1000, 150);
@@ -63,13 +69,13 @@ TEST(SensorNoise, ExactTelemetryIsNotNoisyTypicalSensorsAre) {
   EXPECT_LT(exact.of(&TelemetrySample::lift_lbf), 0.01 * 2240);  // B4's central level: about 2240 lbf
 }
 
-// The meter over its last 128 samples agrees with the whole-flight estimate.
-TEST(SensorNoise, TheMeterFollowsTheFeedEveryFewSamples) {
+// The meter over each 128 samples agrees with the whole-flight estimate.
+TEST(SensorNoise, TheMeterFollowsTheFeedEveryWindow) {
   const auto samples = Measured("typical");
-  NoiseMeter meter;
+  NoiseMeter meter(B4Outputs());
   int updates = 0;
   for (const auto& s : samples) updates += meter.Observe(s);
-  EXPECT_EQ(updates, static_cast<int>((samples.size() - NoiseMeter::kWindow) / NoiseMeter::kEvery) + 1);
+  EXPECT_EQ(updates, static_cast<int>(samples.size() / NoiseMeter::kWindow));
   EXPECT_NEAR(meter.levels().of(&TelemetrySample::lift_lbf), 1000, 250);
 }
 

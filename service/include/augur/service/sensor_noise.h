@@ -15,6 +15,7 @@
 
 #include <cstddef>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "augur/library/snapshot.h"
@@ -25,31 +26,37 @@ namespace augur::service {
 // σ̂ of the values (3 at least; 0 with fewer).
 double RobustNoiseSigma(std::span<const double> values);
 
-// σ̂ of every measured channel (MeasuredChannels() order).
+using Channel = double TelemetrySample::*;
+
+// σ̂ of some channels.
 struct NoiseLevels {
-  std::vector<double> sigma;
-  double of(double TelemetrySample::*channel) const;  // 0 for a channel not measured
+  std::vector<std::pair<Channel, double>> sigma;
+  double of(Channel channel) const;  // 0 for a channel not measured
 };
 
-// σ̂ of every measured channel over the samples (in time order; the last 512 of
-// them, enough for a few % of accuracy).
-NoiseLevels NoiseOf(std::span<const TelemetrySample> samples);
+// The channels whose noise decides how the models read a feed: the outputs they
+// recode as deviations (the thesis's lift, airspeed, flight path).
+std::vector<Channel> NoiseChannels(std::span<const library::LoadedModel> models);
 
-// σ̂ of every measured channel over the last kWindow samples, brought up to date every
-// kEvery samples (a median per channel: a few µs every kEvery samples).
+// σ̂ of the channels over the samples (in time order; the last 512 of them, enough
+// for a few % of accuracy).
+NoiseLevels NoiseOf(std::span<const TelemetrySample> samples, const std::vector<Channel>& channels);
+
+// σ̂ of the channels over their last kWindow samples, brought up to date every kWindow
+// samples (a median per channel, a µs or two: a few ns per sample).
 class NoiseMeter {
  public:
-  static constexpr std::size_t kWindow = 128, kEvery = 32;
-  NoiseMeter();
-  // The sample's measured channels; true when the estimates were just brought up to date.
+  static constexpr std::size_t kWindow = 128;
+  explicit NoiseMeter(std::vector<Channel> channels);
+  // The sample's channels; true when the estimates were just brought up to date.
   bool Observe(const TelemetrySample& sample);
-  // Every channel's σ̂ in its unit; 0 until kWindow samples were seen.
+  // 0 until kWindow samples were seen.
   const NoiseLevels& levels() const { return levels_; }
 
  private:
-  std::vector<std::vector<double>> recent_;  // per measured channel, a ring of kWindow values
+  std::vector<Channel> channels_;
+  std::vector<std::vector<double>> window_;  // per channel, the samples since the last update
   NoiseLevels levels_;
-  std::size_t next_ = 0, seen_ = 0;
 };
 
 // Exact telemetry shows σ̂ below 1 % of a thesis model's central-level width (what the

@@ -33,7 +33,7 @@ class WatchRows {
 
  private:
   WatchRows(const library::LoadedModel& model, GridResampler resampler, bool averages)
-      : model_(&model), resampler_(std::move(resampler)), averages_(averages) {}
+      : model_(&model), resampler_(std::move(resampler)), noise_(NoiseChannels({&model, 1})), averages_(averages) {}
 
   const library::LoadedModel* model_;
   GridResampler resampler_;

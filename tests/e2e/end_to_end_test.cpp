@@ -22,7 +22,7 @@ using std::chrono::seconds;
 
 constexpr double kAccident_s = 6006.0;  // the first instant after TBREAK = 6000 s
 constexpr double kB4Interval_s = 6.0;   // one row of the B4 watch
-// The flight: the decision for seed 555 comes by 7372 s (B14, the slowest; augur-eval trace).
+// The flight: the decision for seed 559 comes by 7498 s (B14, the slowest; augur-eval trace).
 const std::vector<std::string> kFlight = {"--tmx", "8000", "--linger", "2"};
 // The console's line of the decision.
 constexpr const char* kRecognisedLine = "alarm aircraft=1 state=recognised";
@@ -90,10 +90,9 @@ TEST_F(EndToEndTest, TheControlFlightRaisesNoAlarm) {
 }
 
 TEST_F(EndToEndTest, AReplayedRecordingOfTheB747AccidentIsRecognisedToo) {
-  const ToolRun recorded = RunTool(AUGUR_PLANT_BIN,
-                                   "simulate --inpt 4 --cint 1 --seed 555 --broken B747 --tbreak 6000 "
-                                   "--tmx 8000 --output " +
-                                       Path("b747.csv"));
+  const ToolRun recorded =
+      RunTool(AUGUR_PLANT_BIN, "simulate --inpt 4 --cint 1 --seed " + std::to_string(kFlightSeed) +
+                                   " --broken B747 --tbreak 6000 --tmx 8000 --output " + Path("b747.csv"));
   ASSERT_EQ(recorded.exit_code, 0) << recorded.output;
   ExpectRecognised(Fly(
                        [&] {

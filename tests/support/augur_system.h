@@ -25,6 +25,10 @@
 
 namespace augur::testing {
 
+// The flights the system tests fly: not the library's training seed (555), so what
+// they see is what a new flight gets (the demo's seed, deploy/demo.sh).
+inline constexpr int kFlightSeed = 559;
+
 class AugurSystemTest : public TempDirTest {
  protected:
   void SetUp() override {
@@ -50,11 +54,13 @@ class AugurSystemTest : public TempDirTest {
     return ChildProcess(AUGUR_SERVICE_BIN, arguments, {}, Path(log));
   }
 
-  // One B4 flight of the plant as augur-eval flies it (INPT 4, CINT 1 s, seed 555), published.
+  // One B4 flight of the plant as augur-eval flies it (INPT 4, CINT 1 s, seed
+  // kFlightSeed), published.
   ChildProcess Publisher(int aircraft, std::vector<std::string> flight, const std::string& log = "publisher.log") {
     std::vector<std::string> arguments = {
-        "publish", "--domain", Domain(), "--aircraft-id", std::to_string(aircraft), "--inpt", "4",
-        "--cint",  "1",        "--seed", "555",           "--wait-for-service",     "20"};
+        "publish", "--domain", Domain(), "--aircraft-id", std::to_string(aircraft),    "--inpt",
+        "4",       "--cint",   "1",      "--seed",        std::to_string(kFlightSeed), "--wait-for-service",
+        "20"};
     arguments.insert(arguments.end(), flight.begin(), flight.end());
     return ChildProcess(AUGUR_PLANT_BIN, arguments, {}, Path(log));
   }

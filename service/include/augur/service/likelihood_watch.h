@@ -28,8 +28,10 @@ namespace augur::service {
 
 // The defaults were chosen with augur-eval over 100 seeds per case (library learned
 // from the plant with seed 555): 0.06 false alarm episodes per hour over 120 h of
-// normal flight; B747, B5, B13 detected a median of 1 row (6 s) after the accident, B14
-// 2 rows, none later than 4 rows. The expected surprise is the model's own on its
+// normal flight (0.07 over 300 h with the excitation scaling of 50 rows, which takes
+// augur-eval campaign's flights, whose pilot changes amplitude, from 0.22 to 0.08 an
+// hour with typical sensors, tune seeds 1-40); B747, B5, B13 detected a median of 1 row
+// (6 s) after the accident, B14 2 rows, none later than 4 rows. The expected surprise is the model's own on its
 // normal flight (the library's normal counts), not the training H_m: a model whose
 // normal flight costs more than H_m (B5, adopted after its accident) raised 1.8 alarm
 // episodes an hour against H_m with drift 3.5, and 0.46 now.

@@ -45,9 +45,10 @@ struct Watcher {
     if (e.kind == MonitorEvent::Kind::kStateChanged && e.state == MonitorState::kNominal && !watching_since_s)
       watching_since_s = e.time_s;
     if (e.kind == MonitorEvent::Kind::kAlarm) {
-      if (Healthy(e.time_s))
+      if (Healthy(e.time_s)) {
         ++flight.false_alarms;
-      else if (!first_alarm_after_s)
+        flight.false_alarms_at_s.push_back(e.time_s);
+      } else if (!first_alarm_after_s)
         first_alarm_after_s = e.time_s;
     }
     if (e.kind != MonitorEvent::Kind::kHypotheses || !(e.hypotheses->recognised || e.hypotheses->complete)) return;

@@ -85,6 +85,7 @@ struct CampaignFlight {
   std::vector<plant::PilotAmplitudeChange> amplitude_changes;
   FlightOutcome outcome = FlightOutcome::kHealthyOk;
   int false_alarms = 0;                     // alarm episodes in healthy time
+  std::vector<double> false_alarms_at_s;    // when each began
   double healthy_s = 0;                     // healthy time after the first warm-up
   double blind_s = 0;                       // of it, not watched by the initial model
   std::optional<double> detection_delay_s;  // from the accident to the first alarm after it

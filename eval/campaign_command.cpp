@@ -96,7 +96,17 @@ std::string Json(const std::vector<ConditionReport>& reports, const CampaignSett
       if (flight.detection_delay_s) w.Key("detection_delay_s").Number(*flight.detection_delay_s);
       if (flight.decision_delay_s)
         w.Key("decision_delay_s").Number(*flight.decision_delay_s).Key("decision").String(flight.decision);
-      w.Key("false_alarms").Int(flight.false_alarms).Key("blind_s").Number(flight.blind_s);
+      w.Key("false_alarms").Int(flight.false_alarms).Key("false_alarms_at_s").BeginArray();
+      for (const double t : flight.false_alarms_at_s) w.Number(t);
+      w.EndArray().Key("amplitude_changes").BeginArray();
+      for (const auto& change : flight.amplitude_changes)
+        w.BeginObject().Key("at_s").Number(change.time_s).Key("factor").Number(change.factor).EndObject();
+      w.EndArray().Key("blind_s").Number(flight.blind_s);
+      if (!flight.misjudgements.empty()) {
+        w.Key("misjudgements").BeginArray();
+        for (const auto& m : flight.misjudgements) w.String(m);
+        w.EndArray();
+      }
       w.EndObject();
     }
     w.EndArray().EndObject();

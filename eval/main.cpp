@@ -302,7 +302,8 @@ Result<std::pair<double, double>> NumberRange(const cli::Arguments& args, const 
   return std::pair{*a, *b};
 }
 
-constexpr std::string_view kCampaignConditions = "B747,B5,B13,B14,normal,ICING,AFTCG,FLAPJAM,TAILDMG";
+constexpr std::string_view kCampaignConditions =
+    "B747,B5,B13,B14,normal,ICING,AFTCG,FLAPJAM,TAILDMG,WINGTIP,LEDAMAGE";
 
 Result<CampaignSettings> CampaignFrom(const cli::Arguments& args, const EvalOptions& options,
                                       const plant::SensorProfile& sensors) {

@@ -252,7 +252,9 @@ Status AircraftMonitor::Consult(double time_s, std::vector<MonitorEvent>& events
                      {},
                      result,
                      {},
-                     result.recognised ? "recognised " + *result.recognised : "no model accepted"};
+                     result.recognised                    ? "recognised " + *result.recognised
+                     : result.unrecognised_because.empty() ? "no model accepted"
+                                                           : "unrecognised: " + result.unrecognised_because};
   events.push_back(std::move(event));
   if (result.recognised) {
     Enter(MonitorState::kRecognised, time_s, "adopting " + *result.recognised, events);

@@ -190,11 +190,28 @@ Result<ConsultationResult> ConsultAugur(std::span<const TelemetrySample> collect
     if (e.verdict == Verdict::kNotTried) all_tried = false;
     if (e.verdict == Verdict::kNotTried || e.rows < full_rows) result->complete = false;
   }
-  if (ranked.empty() || ranked.front().verdict != Verdict::kAccepted || !all_tried) return result;
+  if (!all_tried || ranked.empty()) return result;
+  const auto in_question = [](const ModelEvidence& e) { return e.verdict != Verdict::kNotTried && !e.ruled_out; };
+  if (watched && !result->complete) {
+    const auto own = std::find_if(ranked.begin(), ranked.end(), [&](const ModelEvidence& e) {
+      return e.model == watched->model && e.ruled_out && e.verdict != Verdict::kNotTried;
+    });
+    const auto best = std::find_if(ranked.begin(), ranked.end(), in_question);
+    if (own != ranked.end() && best != ranked.end() &&
+        best->score_bits - own->score_bits >= scoring.outside_lead_bits) {
+      char text[200];
+      std::snprintf(text, sizeof text,
+                    "%s explains the data best (%.2f bits/row, %.2f ahead of every other model) but its operating "
+                    "point moved: a change outside the library",
+                    own->model.c_str(), own->score_bits, best->score_bits - own->score_bits);
+      result->unrecognised_because = text;
+      result->complete = true;  // final: the data already say no model of the library explains them
+      return result;
+    }
+  }
+  if (ranked.front().verdict != Verdict::kAccepted) return result;
   // The lead over the best other model still in question.
-  const auto runner_up = std::find_if(ranked.begin() + 1, ranked.end(), [](const ModelEvidence& e) {
-    return e.verdict != Verdict::kNotTried && !e.ruled_out;
-  });
+  const auto runner_up = std::find_if(ranked.begin() + 1, ranked.end(), in_question);
   const double margin = runner_up != ranked.end() ? runner_up->score_bits - ranked.front().score_bits
                                                   : std::numeric_limits<double>::infinity();  // no competitor
   const bool early = margin >= scoring.decisive_margin_bits && ranked.front().score_bits <= scoring.early_accept_bits;

@@ -13,6 +13,37 @@ Result<LikelihoodWatch> LikelihoodWatch::Create(const library::LoadedModel& mode
   return LikelihoodWatch(std::move(reader), config);
 }
 
+// The warm-up's mean surprise per row over its second half, each row judged as the
+// watch judges, by the behaviour of the rows before it: what this feed costs the model
+// while healthy. Noisy sensors cost more than the exact normal flight the library
+// measured, and measuring against that alone alarmed on the noise in the first hours.
+Result<double> LikelihoodWatch::WarmupSurprise(const reasoning::QualitativeSeries& warmup) const {
+  const auto& model = reader_.model();
+  auto past = reasoning::QualitativeSeries::Empty(model.model.source_model());
+  std::vector<TransitionModel> masks;
+  for (std::size_t i = 0; i < model.model.masks().size(); ++i) {
+    AUGUR_ASSIGN_OR_RETURN(auto t, TransitionModel::Create(model, i, past, config_.prior_weight, config_.floor));
+    masks.push_back(std::move(t));
+  }
+  double bits = 0;
+  int judged = 0;
+  std::vector<int> row(static_cast<std::size_t>(warmup.columns()));
+  for (int r = 0; r < warmup.rows(); ++r) {
+    for (int c = 0; c < warmup.columns(); ++c) row[static_cast<std::size_t>(c)] = warmup.at(r, c);
+    if (past.rows() >= depth_) {
+      for (auto& t : masks) {
+        AUGUR_ASSIGN_OR_RETURN(auto state, t.StateFor(past, row));
+        const int level = row[static_cast<std::size_t>(t.output_column())];
+        if (2 * r >= warmup.rows()) bits -= std::log2(t.Probability(state, level));
+        AUGUR_RETURN_IF_ERROR(t.Count(state, level));
+      }
+      judged += 2 * r >= warmup.rows();
+    }
+    AUGUR_RETURN_IF_ERROR(past.Append(row));
+  }
+  return judged > 0 ? bits / judged : 0.0;
+}
+
 Status LikelihoodWatch::Start() {
   mean_ = reader_.MeanOf(warmup_);
   if (config_.excitation_rows > 0)
@@ -21,13 +52,15 @@ Status LikelihoodWatch::Start() {
   AUGUR_ASSIGN_OR_RETURN(auto past, reader_.RecodeRows(warmup_, mean_));
   warmup_.clear();
   warmup_factors_.clear();
-  expected_bits_ = 0;
+  double normal_bits = 0;
   for (std::size_t i = 0; i < model.model.masks().size(); ++i) {
     AUGUR_ASSIGN_OR_RETURN(auto t, TransitionModel::Create(model, i, past, config_.prior_weight, config_.floor));
     depth_ = std::max(depth_, t.depth());
-    expected_bits_ += t.normal_surprise_bits();
+    normal_bits += t.normal_surprise_bits();
     outputs_.push_back(std::move(t));
   }
+  AUGUR_ASSIGN_OR_RETURN(const double feed_bits, WarmupSurprise(past));
+  expected_bits_ = std::max(normal_bits, feed_bits);
   // From here on the tables count each row as it comes, so the past need only hold the
   // rows the deepest mask reads (a nominal flight may last for days).
   const int kept = std::min(depth_, past.rows());

@@ -852,36 +852,68 @@ TEST(AircraftMonitorStateMachine, ThesisModeWithOnlyB4IsUnrecognisedOnB747AndCon
   EXPECT_EQ(monitor.state(), MonitorState::kUnrecognised);
 }
 
-TEST(AircraftMonitorStateMachine, AugurModeFindsFlapJamOutsideTheLibrary) {
+// A jammed flap moves B4's trim and leaves its dynamics: B4, ruled out for its moved
+// operating point, explains the data better than every accident of the library, so
+// the first consultation, on 40 rows of B5's 19 s, already calls it unrecognised.
+TEST(AircraftMonitorStateMachine, AugurModeCallsFlapJamOutsideTheLibraryOnItsFirstConsultation) {
   auto monitor = Monitor(AugurMode());
   const MonitorRun run = Feed(monitor, Between(Accident("FLAPJAM", 12000), kAugurStart_s));
   const MonitorEvent* alarm = run.First(Kind::kAlarm);
   ASSERT_NE(alarm, nullptr);
   EXPECT_GT(alarm->time_s, 6000);
-  // Collecting from the alarm + 180 s; provisional rankings every minute from 760 s of
-  // data on; unrecognised on the first consultation with every model's 210 rows.
+  // Collecting from the alarm + 180 s; the first consultation once B5 has 40 rows of 19 s.
   const double collecting_s = alarm->time_s + 180;
   ASSERT_NE(run.Entered(MonitorState::kCollecting), nullptr);
   EXPECT_EQ(run.Entered(MonitorState::kCollecting)->time_s, collecting_s);
+  const double decided_s = collecting_s + 40 * 19;
+  const MonitorEvent* unrecognised = run.Entered(MonitorState::kUnrecognised);
+  ASSERT_NE(unrecognised, nullptr) << "recognised " << monitor.current_model();
+  EXPECT_EQ(unrecognised->time_s, decided_s);
+  const MonitorEvent* decision = run.First(Kind::kHypotheses);
+  ASSERT_NE(decision, nullptr);
+  EXPECT_EQ(decision->time_s, decided_s);
+  const ConsultationResult& h = *decision->hypotheses;
+  EXPECT_FALSE(h.recognised.has_value());
+  EXPECT_TRUE(h.complete);  // final, on 40 rows of B5 and not its 210
+  EXPECT_NE(decision->detail.find("unrecognised: B4 explains the data best"), std::string::npos) << decision->detail;
+  EXPECT_NE(decision->detail.find("its operating point moved: a change outside the library"), std::string::npos);
+  const auto b4 = std::find_if(h.ranked.begin(), h.ranked.end(), [](const ModelEvidence& e) { return e.model == "B4"; });
+  ASSERT_NE(b4, h.ranked.end());
+  EXPECT_TRUE(b4->ruled_out);
+  for (const auto& e : h.ranked) {
+    if (e.model == "B4") continue;
+    EXPECT_GE(e.score_bits - b4->score_bits, AugurScoringConfig{}.outside_lead_bits) << e.model;
+  }
+  // The next consultation, on fresh data from the sample after the decision, says the same.
+  const MonitorEvent* again = run.First(Kind::kHypotheses, decided_s);
+  ASSERT_NE(again, nullptr);
+  EXPECT_EQ(again->time_s, decided_s + 1 + 760);
+  EXPECT_FALSE(again->hypotheses->recognised.has_value());
+  EXPECT_TRUE(again->hypotheses->complete);
+  EXPECT_EQ(monitor.state(), MonitorState::kUnrecognised);
+  EXPECT_EQ(monitor.current_model(), "B4");
+}
+
+// With outside_lead_bits out of reach the flap jam waits for every model's 210 rows.
+TEST(AircraftMonitorStateMachine, WithoutTheOutsideLeadFlapJamIsUnrecognisedOnCompleteData) {
+  MonitorConfig config = AugurMode();
+  config.scoring.outside_lead_bits = 1000;
+  auto monitor = Monitor(config);
+  const MonitorRun run = Feed(monitor, Between(Accident("FLAPJAM", 12000), kAugurStart_s));
+  const MonitorEvent* alarm = run.First(Kind::kAlarm);
+  ASSERT_NE(alarm, nullptr);
+  const double collecting_s = alarm->time_s + 180;
   const double first_s = collecting_s + 760;
   const double decided_s = ConsultationAtOrAfter(RowsCompleteAt(*Library(), collecting_s, 210), first_s, 60);
   const MonitorEvent* unrecognised = run.Entered(MonitorState::kUnrecognised);
   ASSERT_NE(unrecognised, nullptr) << "recognised " << monitor.current_model();
   EXPECT_EQ(unrecognised->time_s, decided_s);
-  const auto hypotheses = run.Of(Kind::kHypotheses);
-  ASSERT_FALSE(hypotheses.empty());
-  EXPECT_EQ(hypotheses.front()->time_s, first_s);
-  for (const auto* e : hypotheses) {
+  for (const auto* e : run.Of(Kind::kHypotheses)) {
     if (e->time_s >= decided_s) break;
     EXPECT_EQ(e->state, MonitorState::kCollecting) << Describe(*e);
     EXPECT_FALSE(e->hypotheses->recognised.has_value()) << Describe(*e);
   }
-  // The next consultation, on fresh data from the sample after the decision.
-  const MonitorEvent* again = run.First(Kind::kHypotheses, decided_s);
-  ASSERT_NE(again, nullptr);
-  EXPECT_EQ(again->time_s, decided_s + 1 + 760);
-  EXPECT_EQ(again->state, MonitorState::kUnrecognised);
-  EXPECT_EQ(monitor.current_model(), "B4");
+  EXPECT_EQ(run.At(decided_s)[1]->detail, "no model accepted");
 }
 
 // ---- jitter -------------------------------------------------------------------------

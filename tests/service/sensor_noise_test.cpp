@@ -5,10 +5,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <random>
 #include <vector>
 
 #include "augur/plant/sensors.h"
+#include "augur/service/likelihood_watch.h"
 #include "augur/service/watch_rows.h"
 #include "plant_flights.h"
 
@@ -24,15 +26,18 @@ const std::vector<Channel>& B4Outputs() {
   return channels;
 }
 
-// B4 in normal flight for 20 minutes, through the shipped sensor profile `name`.
-std::vector<TelemetrySample> Measured(const std::string& name) {
+// B4 in normal flight for 20 minutes, through the shipped sensor profile `name`; flown
+// once per profile and program.
+const std::vector<TelemetrySample>& Measured(const std::string& name) {
+  static std::map<std::string, std::vector<TelemetrySample>> flights;
+  if (const auto it = flights.find(name); it != flights.end()) return it->second;
   plant::Scenario s;
   s.settings.driving_function = 4;
   s.settings.communication_interval_s = 1;
   s.settings.duration_s = 1200;
   auto truth = plant::Simulate(s);
   EXPECT_TRUE(truth.ok());
-  std::vector<TelemetrySample> samples;
+  auto& samples = flights[name];
   for (const auto& r : plant::Measure(*plant::LoadSensors(name), 1, *truth)) samples.push_back(testing::ToSample(r));
   return samples;
 }
@@ -106,6 +111,32 @@ TEST(WatchRows, NoisyTelemetryIsReadAsIntervalMeansExactAsTheNearestSamples) {
       EXPECT_EQ(last.sample.lift_lbf, last.nearest.lift_lbf);
     }
   }
+}
+
+// A watch measures the warm-up's own surprise, each row judged by the rows before it.
+// On exact telemetry it is below the surprise of the library's normal flight, which
+// stays the level the CUSUM expects (a steady cruise shows that level: the watch's own
+// tests compute it by hand); the noise of `poor` sensors costs half a bit a row more, and
+// that cost is expected instead, so the noise alone does not accumulate to an alarm.
+TEST(LikelihoodWatch, ExpectsTheCostOfANoisyFeedMeasuredOnItsWarmUp) {
+  const auto expected_on = [](const std::vector<TelemetrySample>& samples) {
+    auto watch = *LikelihoodWatch::Create(B4(), LikelihoodConfig{});
+    auto rows = *WatchRows::Create(B4(), 6.0, DecisionMode::kAugur);
+    for (const auto& s : samples)
+      for (const auto& row : rows.Push(s)) EXPECT_TRUE(watch.Observe(row).ok());
+    EXPECT_FALSE(watch.warming_up());
+    return watch.expected_bits();
+  };
+  std::vector<TelemetrySample> cruise;
+  for (int i = 0; i <= 1200; ++i) {
+    TelemetrySample s = Measured("exact")[static_cast<std::size_t>(i)];
+    s.lift_lbf += (i / 6) % 2 ? 300 : -300;  // rows alternating about the mean: the normal flight's level
+    cruise.push_back(s);
+  }
+  const double normal = expected_on(cruise);
+  EXPECT_EQ(expected_on(Measured("exact")), normal);
+  EXPECT_GT(expected_on(Measured("typical")), normal);
+  EXPECT_GT(expected_on(Measured("poor")), normal + 0.4);
 }
 
 }  // namespace

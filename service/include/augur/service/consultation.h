@@ -68,13 +68,18 @@ struct ConsultationConfig {
 // every model has all its rows (complete) and the best is accepted; with none
 // accepted on complete data the condition is unrecognised. The early bar is the
 // stricter one because short data let an accident outside the library look like a
-// near neighbour in it.
+// near neighbour in it. The condition is also unrecognised early when the watched
+// model, ruled out for its moved operating point, explains the data better than every
+// model still in question by `outside_lead_bits`: the aircraft still flies with its normal
+// dynamics at a new trim, which no accident of the library does (each changes the
+// dynamics as well), so the change is outside the library.
 struct AugurScoringConfig {
   double floor = 0.01;                // share of probability spread evenly over all levels
   double level_weight = 20.0;         // B5 and B13 forecast each other's data; their levels differ
   double accept_bits = 1.5;           // a model's score at most this is accepted
   double early_accept_bits = 0.5;     // the best model's score that can end a consultation early
   double decisive_margin_bits = 1.5;  // lead over the runner-up that ends a consultation early
+  double outside_lead_bits = 1.0;     // the ruled-out watched model's lead that says "unrecognised" early
   int min_rows = 40;                  // rows a model needs before it is scored
   double max_operating_shift = 1.0;   // central-level widths the watched model's trim may move
   double stabilisation_s = 180.0;     // after the alarm, before collecting
@@ -129,6 +134,7 @@ struct ConsultationResult {
   std::optional<std::string> recognised;
   double confidence = 0.0;  // 0..1
   bool complete = true;     // every model judged on all its rows: final
+  std::string unrecognised_because;  // final and unrecognised before the data are complete: why
 };
 
 // How long the collected samples must span for every model to get its rows at its own

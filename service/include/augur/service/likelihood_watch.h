@@ -6,7 +6,9 @@
 // knowledge (TransitionModel). The row's surprise is Σ_outputs −log2 p(measured); minus what
 // a fitting model is expected to show (its surprise on its own normal flight) and a drift, it feeds a
 // one-sided CUSUM: S = max(0, S + surprise − expected − drift), alarm when S exceeds the
-// threshold. An accident that saturates the recoding alarms on its first row; the
+// threshold. The expected surprise is the higher of the model's on its normal flight and
+// the feed's own over the second half of the warm-up (each row judged by the rows
+// before it): noisy sensors cost more than the exact flight the library measured. An accident that saturates the recoding alarms on its first row; the
 // isolated surprises of a normal flight are absorbed by the drift.
 //
 // Thread safety: a value owned by one thread.
@@ -76,6 +78,7 @@ class LikelihoodWatch {
   LikelihoodWatch(ModelReader reader, LikelihoodConfig config)
       : reader_(std::move(reader)), config_(config), excitation_(reader_.model().stored, config.excitation_rows) {}
   Status Start();
+  Result<double> WarmupSurprise(const reasoning::QualitativeSeries& warmup) const;
 
   ModelReader reader_;
   LikelihoodConfig config_;

@@ -214,7 +214,14 @@ Result<ConsultationResult> ConsultAugur(std::span<const TelemetrySample> collect
   const auto runner_up = std::find_if(ranked.begin() + 1, ranked.end(), in_question);
   const double margin = runner_up != ranked.end() ? runner_up->score_bits - ranked.front().score_bits
                                                   : std::numeric_limits<double>::infinity();  // no competitor
-  const bool early = margin >= scoring.decisive_margin_bits && ranked.front().score_bits <= scoring.early_accept_bits;
+  // The lead over every other model tried, the ruled-out one too.
+  const auto second = std::find_if(ranked.begin() + 1, ranked.end(),
+                                   [](const ModelEvidence& e) { return e.verdict != Verdict::kNotTried; });
+  const double lead = second != ranked.end() ? second->score_bits - ranked.front().score_bits
+                                             : std::numeric_limits<double>::infinity();
+  const bool early =
+      (margin >= scoring.decisive_margin_bits && ranked.front().score_bits <= scoring.early_accept_bits) ||
+      lead >= scoring.clear_lead_bits;  // accepted, and far ahead of every other explanation
   if (early || result->complete) {
     result->recognised = ranked.front().model;
     result->confidence = 1.0 - std::exp(-std::max(0.0, margin));  // the lead, bits per row, mapped to 0..1

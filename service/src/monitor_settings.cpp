@@ -44,6 +44,8 @@ const std::vector<Setting<MonitorConfig>>& MonitorKnobs() {
       {"Scoring", "outside_lead_bits", AUGUR_KNOB(scoring.outside_lead_bits), "bits per row",
        OrInfinity(AtLeast(0)),
        "lead of the ruled-out watched model over every model in question that calls the change unrecognised early"},
+      {"Scoring", "clear_lead_bits", AUGUR_KNOB(scoring.clear_lead_bits), "bits per row", OrInfinity(AtLeast(0)),
+       "lead of an accepted model over every other tried, the ruled-out one too, that adopts it early"},
       {"Scoring", "min_rows", AUGUR_KNOB(scoring.min_rows), "rows", AtLeast(3),
        "rows a model needs before it is scored"},
       {"Scoring", "max_operating_shift", AUGUR_KNOB(scoring.max_operating_shift), "central-level widths",

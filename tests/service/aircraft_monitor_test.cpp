@@ -552,9 +552,6 @@ const MonitorRun& AugurB747Run() {
   return run;
 }
 
-// With decisive_margin_bits out of reach no consultation ends early: a provisional
-// ranking every minute from 6946 s until every model has its 200 + 10 rows (B5's from
-// 6194 s by 6194 + 209·19 = 10165 s): the consultation of 10186 s decides.
 TEST(AircraftMonitorStateMachine, AFastFeedWhileCollectingKeepsOneSampleATwentiethOfTheShortestIntervalApart) {
   // The B747 flight at 50 Hz once collecting (each 1 s sample repeated every 20 ms): the
   // collection keeps a sample every 0.3 s at most (B4's 6 s / 20), not 50 a second,
@@ -588,9 +585,14 @@ TEST(AircraftMonitorStateMachine, AFastFeedWhileCollectingKeepsOneSampleATwentie
   EXPECT_LE(samples, static_cast<std::size_t>(span_s / 0.3) + 2) << decided->detail;  // not 50 x 760
 }
 
+// With decisive_margin_bits and clear_lead_bits out of reach no consultation ends
+// early: a provisional ranking every minute from 6946 s until every model has its
+// 200 + 10 rows (B5's from 6194 s by 6194 + 209·19 = 10165 s): the consultation of
+// 10186 s decides.
 TEST(AircraftMonitorStateMachine, AugurModePublishesProvisionalHypothesesEveryMinuteUntilTheDataAreComplete) {
   MonitorConfig config = AugurMode();
   config.scoring.decisive_margin_bits = 1000;
+  config.scoring.clear_lead_bits = 1000;
   auto monitor = Monitor(config);
   const MonitorRun run = Feed(monitor, Between(Accident("B747", 10300), kAugurStart_s));
   ASSERT_NE(run.Entered(MonitorState::kCollecting), nullptr);

@@ -113,5 +113,32 @@ TEST(AugurConsultation, AModelThatDidNotLoadDoesNotBlockTheDecision) {
   EXPECT_EQ(result->recognised, "B747");
 }
 
+// On its first rows (B5's 40 rows of 19 s in 800 s of data) B747 leads every other
+// model, B4 ruled out for its trim included, by more than clear_lead_bits: it is
+// adopted there and then, however strict the early bar (here out of reach); with the
+// clear lead out of reach too, the ranking stays provisional.
+TEST(AugurConsultation, AModelFarAheadOfEveryOtherIsAdoptedOnItsFirstRows) {
+  auto samples = PostAccidentSamples("B747", 559);
+  samples.resize(800);
+  AugurScoringConfig scoring;
+  scoring.early_accept_bits = -10;
+  auto result = ConsultAugur(samples, LearnedLibrary(), {}, ConsultationConfig{}, scoring, B4Cruise());
+  ASSERT_TRUE(result.ok()) << result.status().message();
+  EXPECT_FALSE(result->complete);
+  ASSERT_EQ(result->recognised, "B747");
+  const ModelEvidence& best = result->ranked.front();
+  EXPECT_LE(best.score_bits, scoring.accept_bits);
+  EXPECT_GT(best.score_bits, scoring.early_accept_bits);
+  for (const auto& e : result->ranked) {
+    if (&e == &best || e.verdict == Verdict::kNotTried) continue;
+    EXPECT_GE(e.score_bits - best.score_bits, scoring.clear_lead_bits) << e.model;
+  }
+  scoring.clear_lead_bits = 1000;
+  auto strict = ConsultAugur(samples, LearnedLibrary(), {}, ConsultationConfig{}, scoring, B4Cruise());
+  ASSERT_TRUE(strict.ok());
+  EXPECT_FALSE(strict->recognised.has_value());
+  EXPECT_FALSE(strict->complete);
+}
+
 }  // namespace
 }  // namespace augur::service

@@ -64,7 +64,9 @@ struct ConsultationConfig {
 // Consultations are sequential: each model is scored on its first rows at its own
 // interval (at least `min_rows`, at most past + future rows); the best model is
 // recognised early once every model is scored, the best scores at most
-// `early_accept_bits` and it leads the runner-up by `decisive_margin_bits`, or when
+// `early_accept_bits` and it leads the runner-up by `decisive_margin_bits` (or, accepted,
+// leads every other model tried, the ruled-out one too, by `clear_lead_bits`: noise
+// raises the right model's score above the early bar, not its lead), or when
 // every model has all its rows (complete) and the best is accepted; with none
 // accepted on complete data the condition is unrecognised. The early bar is the
 // stricter one because short data let an accident outside the library look like a
@@ -80,6 +82,7 @@ struct AugurScoringConfig {
   double early_accept_bits = 0.5;     // the best model's score that can end a consultation early
   double decisive_margin_bits = 1.5;  // lead over the runner-up that ends a consultation early
   double outside_lead_bits = 1.0;     // the ruled-out watched model's lead that says "unrecognised" early
+  double clear_lead_bits = 4.0;       // an accepted model's lead over every other that adopts it early
   int min_rows = 40;                  // rows a model needs before it is scored
   double max_operating_shift = 1.0;   // central-level widths the watched model's trim may move
   double stabilisation_s = 180.0;     // after the alarm, before collecting

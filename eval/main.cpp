@@ -74,7 +74,8 @@ std::vector<cli::Option> Options() {
        "or a .sensors file (augur-plant sensors lists them)"},
       {"no-pilot-levels", "", "the monitor gets pde = ptr = 0 (unknown), as from a publisher without pilot levels"},
       {"compare", "", "recognize: also the thesis's rules and Augur's variants, side by side"},
-      {"conditions", "LIST", "campaign: the conditions, comma separated (default the library's four accidents, normal and the six outside it)"},
+      {"conditions", "LIST",
+       "campaign: the conditions, comma separated (default the library's four accidents, normal and the six outside it)"},
       {"accident-window", "A-B", "campaign: the accident's seconds are drawn in A..B (default 5400-16200)"},
       {"amplitude", "LOW-HIGH", "campaign: the pilot's pulses change to LOW..HIGH times their size (default 0.67-1.5)"},
       {"report", "DIR", "also write DIR/report.md with SVG figures"},
@@ -302,8 +303,7 @@ Result<std::pair<double, double>> NumberRange(const cli::Arguments& args, const 
   return std::pair{*a, *b};
 }
 
-constexpr std::string_view kCampaignConditions =
-    "B747,B5,B13,B14,normal,ICING,AFTCG,FLAPJAM,TAILDMG,WINGTIP,LEDAMAGE";
+constexpr std::string_view kCampaignConditions = "B747,B5,B13,B14,normal,ICING,AFTCG,FLAPJAM,TAILDMG,WINGTIP,LEDAMAGE";
 
 Result<CampaignSettings> CampaignFrom(const cli::Arguments& args, const EvalOptions& options,
                                       const plant::SensorProfile& sensors) {

@@ -252,7 +252,7 @@ Status AircraftMonitor::Consult(double time_s, std::vector<MonitorEvent>& events
                      {},
                      result,
                      {},
-                     result.recognised                    ? "recognised " + *result.recognised
+                     result.recognised                     ? "recognised " + *result.recognised
                      : result.unrecognised_because.empty() ? "no model accepted"
                                                            : "unrecognised: " + result.unrecognised_because};
   events.push_back(std::move(event));

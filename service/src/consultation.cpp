@@ -217,8 +217,8 @@ Result<ConsultationResult> ConsultAugur(std::span<const TelemetrySample> collect
   // The lead over every other model tried, the ruled-out one too.
   const auto second = std::find_if(ranked.begin() + 1, ranked.end(),
                                    [](const ModelEvidence& e) { return e.verdict != Verdict::kNotTried; });
-  const double lead = second != ranked.end() ? second->score_bits - ranked.front().score_bits
-                                             : std::numeric_limits<double>::infinity();
+  const double lead =
+      second != ranked.end() ? second->score_bits - ranked.front().score_bits : std::numeric_limits<double>::infinity();
   const bool early =
       (margin >= scoring.decisive_margin_bits && ranked.front().score_bits <= scoring.early_accept_bits) ||
       lead >= scoring.clear_lead_bits;  // accepted, and far ahead of every other explanation

@@ -879,7 +879,8 @@ TEST(AircraftMonitorStateMachine, AugurModeCallsFlapJamOutsideTheLibraryOnItsFir
   EXPECT_TRUE(h.complete);  // final, on 40 rows of B5 and not its 210
   EXPECT_NE(decision->detail.find("unrecognised: B4 explains the data best"), std::string::npos) << decision->detail;
   EXPECT_NE(decision->detail.find("its operating point moved: a change outside the library"), std::string::npos);
-  const auto b4 = std::find_if(h.ranked.begin(), h.ranked.end(), [](const ModelEvidence& e) { return e.model == "B4"; });
+  const auto b4 =
+      std::find_if(h.ranked.begin(), h.ranked.end(), [](const ModelEvidence& e) { return e.model == "B4"; });
   ASSERT_NE(b4, h.ranked.end());
   EXPECT_TRUE(b4->ruled_out);
   for (const auto& e : h.ranked) {

@@ -135,8 +135,8 @@ struct ModelEvidence {
 struct ConsultationResult {
   std::vector<ModelEvidence> ranked;  // accepted, put aside, rejected, not tried
   std::optional<std::string> recognised;
-  double confidence = 0.0;  // 0..1
-  bool complete = true;     // every model judged on all its rows: final
+  double confidence = 0.0;           // 0..1
+  bool complete = true;              // every model judged on all its rows: final
   std::string unrecognised_because;  // final and unrecognised before the data are complete: why
 };
 

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # How good Augur's decisions are: installs what is missing, builds Augur, flies every
 # evaluation the README quotes and writes them, each with its protocol and the command
-# that reproduces it, to docs/evaluation.md (about five minutes on 2 cores).
+# that reproduces it, to docs/evaluation.md (about five minutes on 2 cores, the
+# machine otherwise idle: the ingest benchmark measures it).
 #   deploy/evaluate.sh [--seeds A-B] [--output FILE]
 # The monitor's settings were tuned on seeds 1-40; the report flies 10001-10100 by
 # default, seeds neither the tuning nor the library (555) saw.
@@ -14,14 +15,14 @@ while [ $# -gt 0 ]; do
   case "$1" in
     --seeds) seeds=${2:?"--seeds needs A-B"}; shift 2 ;;
     --output) output=${2:?"--output needs a file"}; shift 2 ;;
-    -h|--help) sed -n '2,7p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,8p' "$0"; exit 0 ;;
     *) echo "deploy/evaluate.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
 
 "$root/deploy/install-deps.sh"
 cmake -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=Release -DAUGUR_WERROR=ON > /dev/null
-cmake --build "$root/build" -j"$(nproc)" --target augur-eval augur-bench-monitor > /dev/null
+cmake --build "$root/build" -j"$(nproc)" --target augur-eval augur-bench-monitor augur-bench-ingest augur-service > /dev/null
 bin="$root/build/bin"
 started=$(date +%s)
 
@@ -73,6 +74,10 @@ done
 section "Monitor benchmarks" \
   "One monitor step per sample in the nominal state (target 1 us) and a consultation of the five-model library (target 1 ms), Google Benchmark, Release build on this machine." \
   ./augur-bench-monitor --benchmark_min_time=0.2
+
+section "Ingest over DDS" \
+  "The real augur-service process on Cyclone DDS over loopback: the highest rate of 1,000 aircraft it takes with nothing lost, from a publisher that writes a datagram per sample (plain) and from one that batches as ddsperf does; ddsperf beside it on the same machine." \
+  ./augur-bench-ingest --parts max-rate
 
 mkdir -p "$(dirname "$output")"
 {

@@ -109,7 +109,7 @@ Result<std::optional<LikelihoodStep>> LikelihoodWatch::Observe(const GridRow& ro
   }
   evidence_bits_ = std::max(0.0, evidence_bits_ + surprise - expected_bits_ - config_.drift_bits);
   step.evidence_bits = evidence_bits_;
-  step.alarm = evidence_bits_ >= config_.threshold_bits;
+  step.alarm = evidence_bits_ >= (row.noisy ? config_.noisy_threshold_bits : config_.threshold_bits);
   if (step.alarm) evidence_bits_ = 0;  // the next alarm needs evidence of its own
   return std::optional<LikelihoodStep>(std::move(step));
 }

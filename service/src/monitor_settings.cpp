@@ -21,6 +21,8 @@ const std::vector<Setting<MonitorConfig>>& MonitorKnobs() {
        "surprise absorbed per row beyond the expected"},
       {"Detector", "threshold_bits", AUGUR_KNOB(detector.augur.threshold_bits), "bits", MoreThan(0),
        "accumulated surprise that raises the alarm"},
+      {"Detector", "noisy_threshold_bits", AUGUR_KNOB(detector.augur.noisy_threshold_bits), "bits", MoreThan(0),
+       "the same on a feed read as noisy"},
       {"Detector", "warmup_rows", AUGUR_KNOB(detector.augur.warmup_rows), "rows", AtLeast(3),
        "the flight's own past before judging starts"},
       {"Detector", "excitation_rows", AUGUR_KNOB(detector.augur.excitation_rows), "rows", AtLeast(0),

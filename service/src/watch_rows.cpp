@@ -17,8 +17,10 @@ Result<WatchRows> WatchRows::Create(const library::LoadedModel& model, double ma
 std::vector<GridRow> WatchRows::Push(const TelemetrySample& sample) {
   if (averages_ && noise_.Observe(sample)) noisy_ = ReadsAsNoisy(*model_, noise_.levels());
   std::vector<GridRow> rows = resampler_.Push(sample);
-  if (!noisy_)
-    for (auto& row : rows) row.sample = row.nearest;
+  for (auto& row : rows) {
+    if (!noisy_) row.sample = row.nearest;
+    row.noisy = noisy_;
+  }
   return rows;
 }
 

@@ -75,6 +75,34 @@ TEST(LikelihoodWatch, SaturationOfEveryOutputAlarmsAtOnceAnIsolatedSurpriseDoesN
   EXPECT_TRUE((*step)->alarm);
 }
 
+// The same saturated rows: read from an exact feed they cross threshold_bits at once;
+// read as the means of a noisy feed they need noisy_threshold_bits (here 60): the alarm
+// comes on the first row whose accumulated surprise reaches it, a few rows later.
+TEST(LikelihoodWatch, RowsOfANoisyFeedNeedTheNoisyThreshold) {
+  LikelihoodConfig config;
+  config.noisy_threshold_bits = 60;
+  TelemetrySample broken = Cruise(30000);
+  broken.airspeed_ft_s = 450;
+  broken.flight_path_rad = 0.3;
+  for (const bool noisy : {false, true}) {
+    SCOPED_TRACE(noisy);
+    auto watch = *LikelihoodWatch::Create(B4(), config);
+    for (int i = 0; i < 200; ++i)
+      ASSERT_TRUE(watch.Observe({i, 6.0 * i, Cruise(i % 2 ? 300 : -300), false, {}, noisy}).ok());
+    std::vector<double> evidence;
+    for (int i = 200; i < 206; ++i) {
+      auto step = watch.Observe({i, 6.0 * i, broken, false, {}, noisy});
+      ASSERT_TRUE(step.ok() && step->has_value());
+      evidence.push_back((*step)->evidence_bits);
+      if ((*step)->alarm) break;
+    }
+    const double threshold = noisy ? config.noisy_threshold_bits : config.threshold_bits;
+    EXPECT_GE(evidence.back(), threshold);
+    for (std::size_t k = 0; k + 1 < evidence.size(); ++k) EXPECT_LT(evidence[k], threshold);
+    EXPECT_EQ(evidence.size() > 1, noisy);
+  }
+}
+
 TEST(LikelihoodWatch, SettingsAreChecked) {
   LikelihoodConfig config;
   config.floor = 0;

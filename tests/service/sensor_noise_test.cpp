@@ -102,6 +102,8 @@ TEST(WatchRows, NoisyTelemetryIsReadAsIntervalMeansExactAsTheNearestSamples) {
     const auto [thesis, thesis_noisy] = rows_of(Measured(profile), DecisionMode::kThesis);
     EXPECT_EQ(augur_noisy, noisy);
     EXPECT_FALSE(thesis_noisy);
+    EXPECT_EQ(augur.back().noisy, noisy);  // the watch's threshold follows the row
+    EXPECT_FALSE(thesis.back().noisy);
     ASSERT_EQ(augur.size(), thesis.size());
     const GridRow& last = augur.back();
     EXPECT_EQ(thesis.back().sample.lift_lbf, last.nearest.lift_lbf);

@@ -42,6 +42,7 @@ struct GridRow {
   TelemetrySample sample;   // the nearest sample, or with RowValue::kIntervalMean the interval's mean
   bool after_gap;           // grid instants before this one were skipped
   TelemetrySample nearest;  // the nearest sample, whatever the RowValue
+  bool noisy = false;       // `sample` is the mean of a feed read as noisy (WatchRows)
 };
 
 class GridResampler {

@@ -43,6 +43,11 @@ struct LikelihoodConfig {
   double floor = 0.01;           // share of probability spread evenly over all levels
   double drift_bits = 2.0;       // per row, beyond the expected surprise
   double threshold_bits = 20.0;  // accumulated surprise that raises the alarm
+  // The same on rows read as noisy (GridRow::noisy): the noise's surprise comes in
+  // bursts the exact flights never show, which a threshold of 20 turned into 0.10 false
+  // alarm episodes an hour with typical sensors, 0.046 at 23, 0.028 at 26, 0.009 at 30
+  // (tune seeds 1-100; B14's median delay 21, 23, 26, 28 s, two B14 flights missed at 30).
+  double noisy_threshold_bits = 26.0;
   // Rows over which the pilot's input excitation is measured to scale the outputs to
   // the training excitation (excitation.h); 0: unscaled.
   int excitation_rows = 50;

@@ -6,10 +6,11 @@
 // knowledge (TransitionModel). The row's surprise is Σ_outputs −log2 p(measured); minus what
 // a fitting model is expected to show (its surprise on its own normal flight) and a drift, it feeds a
 // one-sided CUSUM: S = max(0, S + surprise − expected − drift), alarm when S exceeds the
-// threshold. The expected surprise is the higher of the model's on its normal flight and
-// the feed's own over the second half of the warm-up (each row judged by the rows
-// before it): noisy sensors cost more than the exact flight the library measured. An accident that saturates the recoding alarms on its first row; the
-// isolated surprises of a normal flight are absorbed by the drift.
+// threshold (noisy_threshold_bits on rows read as noisy). The expected surprise is the
+// higher of the model's on its normal flight and the feed's own over the second half of
+// the warm-up (each row judged by the rows before it): noisy sensors cost more than the
+// exact flight the library measured. An accident that saturates the recoding alarms on
+// its first row; the isolated surprises of a normal flight are absorbed by the drift.
 //
 // Thread safety: a value owned by one thread.
 #pragma once

@@ -15,30 +15,25 @@ namespace {
 Result<std::optional<double>> ExcessSurprise(const library::LoadedModel& model,
                                              const reasoning::QualitativeSeries& series, double floor) {
   const auto& source = model.model.source_model();
-  auto past = reasoning::QualitativeSeries::Empty(source);
-  std::vector<TransitionModel> masks;
+  AUGUR_ASSIGN_OR_RETURN(auto masks,
+                         TransitionModel::CreateAll(model, reasoning::QualitativeSeries::Empty(source), 0.0, floor));
   double baseline = 0;
   int depth = 0;
-  for (std::size_t i = 0; i < model.model.masks().size(); ++i) {
-    AUGUR_ASSIGN_OR_RETURN(auto t, TransitionModel::Create(model, i, past, 0.0, floor));
+  for (const auto& t : masks) {
     baseline += t.normal_surprise_bits();
     depth = std::max(depth, t.depth());
-    masks.push_back(std::move(t));
   }
   double bits = 0;
   int judged = 0;
-  std::vector<int> row(static_cast<std::size_t>(source.size()));
-  for (int r = 0; r < series.rows(); ++r) {
-    for (int c = 0; c < source.size(); ++c) row[static_cast<std::size_t>(c)] = series.at(r, c);
-    if (past.rows() >= depth) {
-      for (const auto& t : masks) {
-        AUGUR_ASSIGN_OR_RETURN(auto state, t.StateFor(past, row));
-        bits -= std::log2(t.PriorProbability(state, row[static_cast<std::size_t>(t.output_column())]));
-      }
-      ++judged;
-    }
-    AUGUR_RETURN_IF_ERROR(past.Append(row));
-  }
+  AUGUR_RETURN_IF_ERROR(
+      WalkRows(source, series, depth, [&](int, const reasoning::QualitativeSeries& past, std::span<const int> row) {
+        for (const auto& t : masks) {
+          AUGUR_ASSIGN_OR_RETURN(auto state, t.StateFor(past, row));
+          bits -= std::log2(t.PriorProbability(state, row[static_cast<std::size_t>(t.output_column())]));
+        }
+        ++judged;
+        return Status::Ok();
+      }));
   if (judged == 0) return std::optional<double>();
   return std::optional<double>(bits / judged - baseline);
 }

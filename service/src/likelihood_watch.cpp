@@ -19,28 +19,23 @@ Result<LikelihoodWatch> LikelihoodWatch::Create(const library::LoadedModel& mode
 // measured, and measuring against that alone alarmed on the noise in the first hours.
 Result<double> LikelihoodWatch::WarmupSurprise(const reasoning::QualitativeSeries& warmup) const {
   const auto& model = reader_.model();
-  auto past = reasoning::QualitativeSeries::Empty(model.model.source_model());
-  std::vector<TransitionModel> masks;
-  for (std::size_t i = 0; i < model.model.masks().size(); ++i) {
-    AUGUR_ASSIGN_OR_RETURN(auto t, TransitionModel::Create(model, i, past, config_.prior_weight, config_.floor));
-    masks.push_back(std::move(t));
-  }
+  AUGUR_ASSIGN_OR_RETURN(
+      auto masks, TransitionModel::CreateAll(model, reasoning::QualitativeSeries::Empty(model.model.source_model()),
+                                             config_.prior_weight, config_.floor));
   double bits = 0;
   int judged = 0;
-  std::vector<int> row(static_cast<std::size_t>(warmup.columns()));
-  for (int r = 0; r < warmup.rows(); ++r) {
-    for (int c = 0; c < warmup.columns(); ++c) row[static_cast<std::size_t>(c)] = warmup.at(r, c);
-    if (past.rows() >= depth_) {
-      for (auto& t : masks) {
-        AUGUR_ASSIGN_OR_RETURN(auto state, t.StateFor(past, row));
-        const int level = row[static_cast<std::size_t>(t.output_column())];
-        if (2 * r >= warmup.rows()) bits -= std::log2(t.Probability(state, level));
-        AUGUR_RETURN_IF_ERROR(t.Count(state, level));
-      }
-      judged += 2 * r >= warmup.rows();
-    }
-    AUGUR_RETURN_IF_ERROR(past.Append(row));
-  }
+  AUGUR_RETURN_IF_ERROR(WalkRows(model.model.source_model(), warmup, depth_,
+                                 [&](int r, const reasoning::QualitativeSeries& past, std::span<const int> row) {
+                                   const bool second_half = 2 * r >= warmup.rows();
+                                   for (auto& t : masks) {
+                                     AUGUR_ASSIGN_OR_RETURN(auto state, t.StateFor(past, row));
+                                     const int level = row[static_cast<std::size_t>(t.output_column())];
+                                     if (second_half) bits -= std::log2(t.Probability(state, level));
+                                     AUGUR_RETURN_IF_ERROR(t.Count(state, level));
+                                   }
+                                   judged += second_half;
+                                   return Status::Ok();
+                                 }));
   return judged > 0 ? bits / judged : 0.0;
 }
 
@@ -52,12 +47,11 @@ Status LikelihoodWatch::Start() {
   AUGUR_ASSIGN_OR_RETURN(auto past, reader_.RecodeRows(warmup_, mean_));
   warmup_.clear();
   warmup_factors_.clear();
+  AUGUR_ASSIGN_OR_RETURN(outputs_, TransitionModel::CreateAll(model, past, config_.prior_weight, config_.floor));
   double normal_bits = 0;
-  for (std::size_t i = 0; i < model.model.masks().size(); ++i) {
-    AUGUR_ASSIGN_OR_RETURN(auto t, TransitionModel::Create(model, i, past, config_.prior_weight, config_.floor));
+  for (const auto& t : outputs_) {
     depth_ = std::max(depth_, t.depth());
     normal_bits += t.normal_surprise_bits();
-    outputs_.push_back(std::move(t));
   }
   AUGUR_ASSIGN_OR_RETURN(const double feed_bits, WarmupSurprise(past));
   expected_bits_ = std::max(normal_bits, feed_bits);

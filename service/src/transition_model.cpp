@@ -5,6 +5,17 @@
 
 namespace augur::service {
 
+Result<std::vector<TransitionModel>> TransitionModel::CreateAll(const library::LoadedModel& model,
+                                                                const reasoning::QualitativeSeries& data,
+                                                                double prior_weight, double floor) {
+  std::vector<TransitionModel> masks;
+  for (std::size_t i = 0; i < model.model.masks().size(); ++i) {
+    AUGUR_ASSIGN_OR_RETURN(auto t, Create(model, i, data, prior_weight, floor));
+    masks.push_back(std::move(t));
+  }
+  return masks;
+}
+
 Result<TransitionModel> TransitionModel::Create(const library::LoadedModel& model, std::size_t mask_index,
                                                 const reasoning::QualitativeSeries& data, double prior_weight,
                                                 double floor) {

@@ -25,6 +25,10 @@ class TransitionModel {
   // The model's mask for the output in `mask_index` (output-column order), over `data`.
   static Result<TransitionModel> Create(const library::LoadedModel& model, std::size_t mask_index,
                                         const reasoning::QualitativeSeries& data, double prior_weight, double floor);
+  // Every mask of the model, in output-column order.
+  static Result<std::vector<TransitionModel>> CreateAll(const library::LoadedModel& model,
+                                                        const reasoning::QualitativeSeries& data, double prior_weight,
+                                                        double floor);
 
   // The input state of a new row after the rows of `past`.
   Result<reasoning::BehaviourTable::InputState> StateFor(const reasoning::QualitativeSeries& past,
@@ -72,5 +76,21 @@ class TransitionModel {
   std::vector<std::int32_t> prior_row_;  // per input state of the table
   std::vector<double> prior_;
 };
+
+// The rows of `series` (of `source`'s variables) in order, as a watch reads them:
+// `judge(r, past, row)` for each row r after the `depth` rows every mask reads, `past`
+// holding the rows before it.
+template <class Judge>
+Status WalkRows(const reasoning::SourceModel& source, const reasoning::QualitativeSeries& series, int depth,
+                Judge judge) {
+  auto past = reasoning::QualitativeSeries::Empty(source);
+  std::vector<int> row(static_cast<std::size_t>(series.columns()));
+  for (int r = 0; r < series.rows(); ++r) {
+    for (int c = 0; c < series.columns(); ++c) row[static_cast<std::size_t>(c)] = series.at(r, c);
+    if (past.rows() >= depth) AUGUR_RETURN_IF_ERROR(judge(r, past, row));
+    AUGUR_RETURN_IF_ERROR(past.Append(row));
+  }
+  return Status::Ok();
+}
 
 }  // namespace augur::service

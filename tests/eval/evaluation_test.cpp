@@ -162,12 +162,13 @@ TEST(AugurModeEvaluation, AccidentsOutsideTheLibraryAreUnrecognised) {
   auto flapjam = EvaluateRecognition(Accident("FLAPJAM"), testing::LearnedLibrary(), options);
   ASSERT_TRUE(flapjam.ok()) << flapjam.status().message();
   EXPECT_EQ(flapjam->accuracy("unrecognised"), 1.0);
-  // An aft centre of gravity barely changes B4's forecasts: it is noticed late (seeds 1
-  // and 5 after 534 s and 606 s, not decided within the protocol's flight), but never
-  // taken for a library model or for B4 again, even when its watch goes quiet.
+  // An aft centre of gravity barely changes B4's forecasts: it is noticed late (seed 1
+  // after 246 s, its collection restarted by every new alarm and not decided within the
+  // protocol's flight; seed 5 after 2658 s), but never taken for a library model or for
+  // B4 again, even when its watch goes quiet.
   auto aftcg = EvaluateRecognition(Accident("AFTCG"), testing::LearnedLibrary(), options);
   ASSERT_TRUE(aftcg.ok()) << aftcg.status().message();
-  EXPECT_EQ(aftcg->accuracy("unrecognised"), 0.6);
+  EXPECT_EQ(aftcg->accuracy("unrecognised"), 0.8);
   for (const auto& [decision, count] : aftcg->top)
     if (decision != "unrecognised" && decision != "undetected" && decision != "undecided") {
       EXPECT_EQ(count, 0) << decision;

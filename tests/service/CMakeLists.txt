@@ -7,6 +7,7 @@ add_executable(augur_service_tests
   likelihood_watch_test.cpp
   consultation_test.cpp
   excitation_test.cpp
+  model_reader_test.cpp
   sensor_noise_test.cpp
   aircraft_monitor_test.cpp
   monitor_settings_test.cpp)

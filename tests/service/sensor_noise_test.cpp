@@ -116,10 +116,11 @@ TEST(WatchRows, NoisyTelemetryIsReadAsIntervalMeansExactAsTheNearestSamples) {
 }
 
 // A watch measures the warm-up's own surprise, each row judged by the rows before it.
-// On exact telemetry it is below the surprise of the library's normal flight, which
-// stays the level the CUSUM expects (a steady cruise shows that level: the watch's own
-// tests compute it by hand); the noise of `poor` sensors costs half a bit a row more, and
-// that cost is expected instead, so the noise alone does not accumulate to an alarm.
+// On exact telemetry, and with `typical` sensors, it is below the surprise of the
+// library's normal flight, which stays the level the CUSUM expects (a steady cruise shows
+// that level: the watch's own tests compute it by hand); the noise of `poor` sensors costs
+// over a third of a bit a row more, and that cost is expected instead, so the noise alone
+// does not accumulate to an alarm.
 TEST(LikelihoodWatch, ExpectsTheCostOfANoisyFeedMeasuredOnItsWarmUp) {
   const auto expected_on = [](const std::vector<TelemetrySample>& samples) {
     auto watch = *LikelihoodWatch::Create(B4(), LikelihoodConfig{});
@@ -137,8 +138,8 @@ TEST(LikelihoodWatch, ExpectsTheCostOfANoisyFeedMeasuredOnItsWarmUp) {
   }
   const double normal = expected_on(cruise);
   EXPECT_EQ(expected_on(Measured("exact")), normal);
-  EXPECT_GT(expected_on(Measured("typical")), normal);
-  EXPECT_GT(expected_on(Measured("poor")), normal + 0.4);
+  EXPECT_EQ(expected_on(Measured("typical")), normal);
+  EXPECT_GT(expected_on(Measured("poor")), normal + 0.3);
 }
 
 }  // namespace

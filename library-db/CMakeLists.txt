@@ -7,6 +7,7 @@ find_package(SQLite3 REQUIRED)
 add_library(augur_library_model
   src/model_validation.cpp
   src/model_counts.cpp
+  src/model_reading.cpp
   src/rule_features.cpp
   src/priority_rules.cpp)
 add_library(augur::library_model ALIAS augur_library_model)

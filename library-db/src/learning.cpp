@@ -7,11 +7,13 @@
 #include <sstream>
 
 #include "augur/json.h"
+#include "augur/library/model_reading.h"
 #include "augur/library/model_validation.h"
 #include "augur/number_text.h"
 #include "augur/plant/aircraft_catalog.h"
 #include "augur/plant/linearization.h"
 #include "augur/plant/recording.h"
+#include "augur/plant/sensors.h"
 #include "augur/reasoning/behaviour_table.h"
 #include "augur/telemetry_channels.h"
 
@@ -272,6 +274,19 @@ Status AddExcitation(const RecordingTable& normal, v1::Model& model) {
   return Status::Ok();
 }
 
+// The mask's behaviour table on `series` into `counts` (a table of v1::OutputMasks).
+Status AddCounts(const reasoning::Mask& mask, const reasoning::QualitativeSeries& series,
+                 google::protobuf::RepeatedPtrField<v1::BehaviourCount>& counts) {
+  AUGUR_ASSIGN_OR_RETURN(auto table, reasoning::BehaviourTable::Build(mask, series));
+  for (const auto& transition : table.Transitions()) {
+    auto* count = counts.Add();
+    for (int level : transition.input_levels) count->add_input_levels(static_cast<unsigned>(level));
+    count->set_output_level(static_cast<unsigned>(transition.output_level));
+    count->set_count(static_cast<std::uint64_t>(transition.count));
+  }
+  return Status::Ok();
+}
+
 // Each output's optimal mask and runner-up, with the optimal mask's behaviour counts in
 // the shaken (training) and the normal flight.
 Status AddMasks(const Analysis& analysis, const reasoning::QualitativeSeries& normal_series, v1::Model& model) {
@@ -280,17 +295,99 @@ Status AddMasks(const Analysis& analysis, const reasoning::QualitativeSeries& no
     masks->set_output(VariableName(output.field));
     *masks->mutable_mask() = ToRanked(output.search.optimum);
     if (output.search.runner_up) *masks->add_runner_ups() = ToRanked(*output.search.runner_up);
-    for (const bool training : {true, false}) {
-      AUGUR_ASSIGN_OR_RETURN(auto table, reasoning::BehaviourTable::Build(output.search.optimum.mask,
-                                                                          training ? analysis.series : normal_series));
-      for (const auto& transition : table.Transitions()) {
-        auto* count = training ? masks->add_training_counts() : masks->add_normal_counts();
-        for (int level : transition.input_levels) count->add_input_levels(static_cast<unsigned>(level));
-        count->set_output_level(static_cast<unsigned>(transition.output_level));
-        count->set_count(static_cast<std::uint64_t>(transition.count));
+    AUGUR_RETURN_IF_ERROR(AddCounts(output.search.optimum.mask, analysis.series, *masks->mutable_training_counts()));
+    AUGUR_RETURN_IF_ERROR(AddCounts(output.search.optimum.mask, normal_series, *masks->mutable_normal_counts()));
+  }
+  return Status::Ok();
+}
+
+// The rows a watch reads from a noisy feed of `records` (in time order) at `interval`:
+// for the grid instants k·interval, k in [first, first + count), the mean of the samples
+// in [g - interval, g) (grid_resampler.h), the `levels` fields (the pilot's) from the
+// sample nearest g; an interval that lost every sample repeats the row before it.
+Result<RecordingTable> IntervalMeans(std::span<const plant::Record> records, double interval, std::size_t first,
+                                     std::size_t count, const std::vector<std::string>& levels) {
+  const RecordingTable table = plant::RecordingOf(records);
+  AUGUR_ASSIGN_OR_RETURN(auto times, table.Column("t_s"));
+  std::vector<std::span<const double>> fields;
+  std::vector<bool> is_level;
+  for (const auto& name : table.names()) {
+    AUGUR_ASSIGN_OR_RETURN(auto column, table.Column(name));
+    fields.push_back(column);
+    is_level.push_back(std::find(levels.begin(), levels.end(), name) != levels.end());
+  }
+  std::vector<std::vector<double>> columns(fields.size());
+  for (std::size_t k = first; k < first + count; ++k) {
+    const double g = static_cast<double>(k) * interval;
+    const auto from = std::lower_bound(times.begin(), times.end(), g - interval - 1e-9);
+    const auto to = std::lower_bound(times.begin(), times.end(), g - 1e-9);
+    const auto nearest = std::min(to, times.end() - 1);
+    for (std::size_t c = 0; c < columns.size(); ++c) {
+      const auto at = [&](auto it) { return fields[c][static_cast<std::size_t>(it - times.begin())]; };
+      double value = 0;
+      if (is_level[c]) {
+        value = at(nearest);
+      } else if (from < to) {
+        for (auto it = from; it != to; ++it) value += at(it);
+        value /= static_cast<double>(to - from);
+      } else {
+        if (columns[c].empty()) return Status::FailedPrecondition("the sensors lost every sample of the first row");
+        value = columns[c].back();
       }
+      columns[c].push_back(value);
     }
   }
+  return RecordingTable::Create(table.names(), std::move(columns));
+}
+
+// The rows of `table` recoded as the monitor reads `model`'s variables (model_reading.h),
+// deviations taken from each column's mean over the rows.
+Result<reasoning::QualitativeSeries> RecodedAsRead(const v1::Model& model, const RecordingTable& table) {
+  AUGUR_ASSIGN_OR_RETURN(auto generative, ToGenerativeModel(model));
+  std::vector<int> levels;
+  std::vector<std::vector<reasoning::Level>> columns;
+  for (int c = 0; c < model.variables_size(); ++c) {
+    const auto& v = model.variables(c);
+    AUGUR_ASSIGN_OR_RETURN(auto column, table.Column(v.telemetry_field()));
+    levels.push_back(static_cast<int>(v.levels()));
+    const auto& recoding = generative.recoding(c);
+    if (!recoding) {
+      AUGUR_ASSIGN_OR_RETURN(auto read, reasoning::LevelsFromNumbers(column, static_cast<int>(v.levels())));
+      columns.push_back(std::move(read));
+      continue;
+    }
+    std::vector<double> values(column.begin(), column.end());
+    if (v.preprocessing() == v1::PREPROCESSING_DEVIATION) {
+      AUGUR_ASSIGN_OR_RETURN(values, Deviations(values));
+    }
+    AUGUR_ASSIGN_OR_RETURN(auto reading, ReadingRecoding(v, *recoding));
+    AUGUR_ASSIGN_OR_RETURN(auto read, reading.Recode(values));
+    columns.push_back(std::move(read));
+  }
+  return reasoning::QualitativeSeries::FromColumns(std::move(levels), std::move(columns));
+}
+
+// The sensed counts (idl/library.proto) of the shaken and normal flights' fine records.
+Status AddSensedCounts(const plant::SensorProfile& sensors, double seed, std::span<const plant::Record> shaken,
+                       std::span<const plant::Record> normal, double interval, std::size_t first, std::size_t rows,
+                       v1::Model& model) {
+  AUGUR_ASSIGN_OR_RETURN(auto source, ToSourceModel(model));
+  std::vector<std::string> levels;
+  for (const auto& v : model.variables())
+    if (v.preprocessing() == v1::PREPROCESSING_LEVELS) levels.push_back(v.telemetry_field());
+  std::vector<reasoning::QualitativeSeries> series;
+  for (const auto flight : {shaken, normal}) {
+    const auto measured = plant::Measure(sensors, seed, {flight.begin(), flight.end()});
+    AUGUR_ASSIGN_OR_RETURN(auto table, IntervalMeans(measured, interval, first, rows, levels));
+    AUGUR_ASSIGN_OR_RETURN(auto recoded, RecodedAsRead(model, table));
+    series.push_back(std::move(recoded));
+  }
+  for (auto& masks : *model.mutable_masks()) {
+    AUGUR_ASSIGN_OR_RETURN(auto mask, ToMask(source, masks.mask().mask()));
+    AUGUR_RETURN_IF_ERROR(AddCounts(mask, series[0], *masks.mutable_sensed_training_counts()));
+    AUGUR_RETURN_IF_ERROR(AddCounts(mask, series[1], *masks.mutable_sensed_normal_counts()));
+  }
+  model.mutable_provenance()->set_sensors(sensors.name);
   return Status::Ok();
 }
 
@@ -379,7 +476,23 @@ Result<v1::Model> LearnFromScenario(const ScenarioLearnRequest& request, const P
   learn.sampling_interval_s = interval;
   learn.provenance.set_method("scenario");
   learn.provenance.add_seeds(request.seed);
-  return LearnFromRecordings(shaken_table.Rows(first, kRows), normal_table.Rows(first, kRows), learn, progress);
+  AUGUR_ASSIGN_OR_RETURN(auto model, LearnFromRecordings(shaken_table.Rows(first, kRows),
+                                                         normal_table.Rows(first, kRows), learn, progress));
+
+  AUGUR_ASSIGN_OR_RETURN(auto sensors, plant::LoadSensors(request.sensors));
+  if (sensors.exact()) return model;
+  plant::Scenario fine_shaken = shaken;
+  fine_shaken.settings.communication_interval_s = normal.settings.communication_interval_s;
+  if (progress)
+    progress(
+        "sensed counts: the shaken flight again at CINT=" + FormatNumber(normal.settings.communication_interval_s) +
+        " s, both flights through the " + sensors.name + " sensors");
+  auto fine_shaken_records = plant::Simulate(fine_shaken);
+  if (!fine_shaken_records.ok()) return fine_shaken_records.status().WithContext("shaken flight at the normal CINT");
+  AUGUR_RETURN_IF_ERROR(AddSensedCounts(sensors, shaken.settings.seed, *fine_shaken_records, *normal_records, interval,
+                                        std::max<std::size_t>(first, 1), kRows - 1, model));
+  AUGUR_RETURN_IF_ERROR(ValidateModel(model));
+  return model;
 }
 
 namespace {
@@ -413,6 +526,7 @@ Result<std::vector<v1::Model>> LearnThesisLibrary(const ThesisLibraryRequest& re
       learn.broken = broken;
     }
     learn.seed = request.seed;
+    learn.sensors = request.sensors;
     learn.learn.name = condition.name;
     learn.learn.description = condition.description;
     learn.learn.analysis = request.analysis;

@@ -1,5 +1,6 @@
 #include "model_counts.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -113,11 +114,65 @@ Status CheckNormalLevels(const v1::Model& model, const reasoning::Mask& mask, co
   return Status::Ok();
 }
 
+// A flight's rows, and the mask whose table said so.
+using Flight = std::optional<std::pair<std::uint64_t, std::string>>;
+
+// The rows of one flight a table of every mask counts: the table's total plus the rows
+// before a mask's first window; every mask must agree (the first sets `flight`).
+Status CheckOneFlight(std::uint64_t total, const reasoning::Mask& mask, const std::string& at, const char* flight_name,
+                      Flight& flight, const std::string& mask_name) {
+  const std::uint64_t rows = total + static_cast<std::uint64_t>(mask.depth());
+  if (!flight) {
+    flight = {rows, mask_name};
+  } else if (rows != flight->first) {
+    return Invalid(at, std::string("add up to a ") + flight_name + " flight of " + std::to_string(rows) +
+                           " rows, those of " + flight->second + " to " + std::to_string(flight->first) +
+                           ": the masks of a model learn from one flight");
+  }
+  return Status::Ok();
+}
+
+// The sensed tables (idl/library.proto) are optional, but a model has both for every
+// mask or none, names the sensors they were measured with, and each pair of them counts
+// one training and one normal flight.
+Status ValidateSensedCounts(const v1::Model& model, const reasoning::SourceModel& source, const std::string& where) {
+  const bool any = std::any_of(model.masks().begin(), model.masks().end(), [](const v1::OutputMasks& m) {
+    return !m.sensed_training_counts().empty() || !m.sensed_normal_counts().empty();
+  });
+  if (!any) return Status::Ok();
+  if (model.provenance().sensors().empty())
+    return Invalid(where + ": provenance.sensors",
+                   "is empty, but the masks have sensed counts: name the sensor profile they were measured with");
+  Flight training, normal;
+  for (int i = 0; i < model.masks_size(); ++i) {
+    const auto& entry = model.masks(i);
+    const std::string name = "masks[" + std::to_string(i) + "] '" + entry.output() + "'";
+    const reasoning::Mask mask = *ToMask(source, entry.mask().mask());
+    const struct {
+      const char* field;
+      const Counts& counts;
+      const char* flight;
+      Flight& seen;
+    } tables[] = {{"sensed_training_counts", entry.sensed_training_counts(), "training", training},
+                  {"sensed_normal_counts", entry.sensed_normal_counts(), "normal", normal}};
+    for (const auto& table : tables) {
+      const std::string at = where + ": " + name;
+      if (table.counts.empty())
+        return Invalid(at + "." + table.field,
+                       "are missing, while other masks' or tables' sensed counts are there: a model has them for "
+                       "every mask or for none (relearn the model)");
+      AUGUR_ASSIGN_OR_RETURN(auto total, CheckTable(source, mask, table.counts, at, table.field));
+      AUGUR_RETURN_IF_ERROR(CheckOneFlight(total, mask, at + "." + table.field, table.flight, table.seen, name));
+    }
+  }
+  return Status::Ok();
+}
+
 }  // namespace
 
 Status ValidateCounts(const v1::Model& model, const reasoning::SourceModel& source, const std::string& where) {
   AUGUR_ASSIGN_OR_RETURN(auto normal_rows, NormalFlightRows(model, where));
-  std::optional<std::pair<std::uint64_t, std::string>> training;  // the flight's rows, and the mask that said so
+  Flight training;
   for (int i = 0; i < model.masks_size(); ++i) {
     const auto& entry = model.masks(i);
     const std::string at = where + ": masks[" + std::to_string(i) + "] '" + entry.output() + "'";
@@ -145,17 +200,10 @@ Status ValidateCounts(const v1::Model& model, const reasoning::SourceModel& sour
     AUGUR_RETURN_IF_ERROR(CheckNormalLevels(model, mask, entry.normal_counts(), at + ".normal_counts"));
 
     AUGUR_ASSIGN_OR_RETURN(auto trained, CheckTable(source, mask, entry.training_counts(), at, "training_counts"));
-    const std::uint64_t training_rows = trained + depth;
-    if (!training) {
-      training = {training_rows, "masks[" + std::to_string(i) + "] '" + entry.output() + "'"};
-    } else if (training_rows != training->first) {
-      return Invalid(at + ".training_counts", "add up to a training flight of " + std::to_string(training_rows) +
-                                                  " rows, those of " + training->second + " to " +
-                                                  std::to_string(training->first) +
-                                                  ": the masks of a model learn from one flight");
-    }
+    AUGUR_RETURN_IF_ERROR(CheckOneFlight(trained, mask, at + ".training_counts", "training", training,
+                                         "masks[" + std::to_string(i) + "] '" + entry.output() + "'"));
   }
-  return Status::Ok();
+  return ValidateSensedCounts(model, source, where);
 }
 
 }  // namespace augur::library

@@ -15,7 +15,10 @@
 // - the training_counts of every mask add up to T - (r - 1) for the one training flight
 //   of T rows;
 // - each pair of input levels and output level is counted once per table, with levels
-//   within the variables' 0..n+1.
+//   within the variables' 0..n+1;
+// - the sensed tables (the same flights through noisy sensors, which a watch on a noisy
+//   feed reads) are optional, but then there for every mask, with provenance.sensors
+//   naming the profile, and each of the two counts one flight for all masks.
 //
 // Thread safety: pure functions.
 #pragma once

@@ -51,9 +51,25 @@ Status InsertRankedMask(sqlite::Database& db, std::int64_t id, const std::string
   return insert.Run();
 }
 
-// A behaviour table's counts into `table` (training_count or normal_count), in order.
+using Counts = google::protobuf::RepeatedPtrField<v1::BehaviourCount>;
+
+// The behaviour tables of a mask and the SQLite tables that hold them.
+struct CountTable {
+  const char* name;
+  const Counts& (v1::OutputMasks::*counts)() const;
+  Counts* (v1::OutputMasks::*mutable_counts)();
+};
+constexpr CountTable kCountTables[] = {
+    {"training_count", &v1::OutputMasks::training_counts, &v1::OutputMasks::mutable_training_counts},
+    {"normal_count", &v1::OutputMasks::normal_counts, &v1::OutputMasks::mutable_normal_counts},
+    {"sensed_training_count", &v1::OutputMasks::sensed_training_counts,
+     &v1::OutputMasks::mutable_sensed_training_counts},
+    {"sensed_normal_count", &v1::OutputMasks::sensed_normal_counts, &v1::OutputMasks::mutable_sensed_normal_counts},
+};
+
+// A behaviour table's counts into `table` (one of kCountTables), in order.
 Status InsertCounts(sqlite::Database& db, const std::string& table, std::int64_t id, const std::string& output,
-                    const google::protobuf::RepeatedPtrField<v1::BehaviourCount>& counts) {
+                    const Counts& counts) {
   for (int k = 0; k < counts.size(); ++k) {
     const auto& count = counts.Get(k);
     AUGUR_ASSIGN_OR_RETURN(
@@ -154,8 +170,8 @@ Status InsertModel(sqlite::Database& db, const v1::Model& m) {
     AUGUR_RETURN_IF_ERROR(InsertRankedMask(db, id, masks.output(), 0, masks.mask()));
     for (int k = 0; k < masks.runner_ups_size(); ++k)
       AUGUR_RETURN_IF_ERROR(InsertRankedMask(db, id, masks.output(), k + 1, masks.runner_ups(k)));
-    AUGUR_RETURN_IF_ERROR(InsertCounts(db, "training_count", id, masks.output(), masks.training_counts()));
-    AUGUR_RETURN_IF_ERROR(InsertCounts(db, "normal_count", id, masks.output(), masks.normal_counts()));
+    for (const auto& table : kCountTables)
+      AUGUR_RETURN_IF_ERROR(InsertCounts(db, table.name, id, masks.output(), (masks.*table.counts)()));
   }
   return Status::Ok();
 }
@@ -299,23 +315,22 @@ Status LoadMasks(sqlite::Database& db, std::int64_t id, v1::Model& m) {
         ranked->set_quality(s.Real(7));
         return Status::Ok();
       }));
-  for (const bool training : {true, false}) {
-    const std::string table = training ? "training_count" : "normal_count";
-    AUGUR_RETURN_IF_ERROR(
-        ForEachRow(db,
-                   ("SELECT output, input_levels, output_level, count FROM " + table +
-                    " WHERE model_id = ? ORDER BY output, position")
-                       .c_str(),
-                   id, [&](sqlite::Statement& s) {
-                     auto it = by_output.find(s.Text(0));
-                     if (it == by_output.end())
-                       return Status::DataLoss(table + " rows belong to '" + s.Text(0) + "', not an output");
-                     auto* count = training ? it->second->add_training_counts() : it->second->add_normal_counts();
-                     AUGUR_RETURN_IF_ERROR(ParseLevels(s.Text(1), *count));
-                     count->set_output_level(static_cast<std::uint32_t>(s.Int(2)));
-                     count->set_count(static_cast<std::uint64_t>(s.Int(3)));
-                     return Status::Ok();
-                   }));
+  for (const auto& table : kCountTables) {
+    AUGUR_RETURN_IF_ERROR(ForEachRow(db,
+                                     (std::string("SELECT output, input_levels, output_level, count FROM ") +
+                                      table.name + " WHERE model_id = ? ORDER BY output, position")
+                                         .c_str(),
+                                     id, [&](sqlite::Statement& s) {
+                                       auto it = by_output.find(s.Text(0));
+                                       if (it == by_output.end())
+                                         return Status::DataLoss(std::string(table.name) + " rows belong to '" +
+                                                                 s.Text(0) + "', not an output");
+                                       auto* count = (it->second->*table.mutable_counts)()->Add();
+                                       AUGUR_RETURN_IF_ERROR(ParseLevels(s.Text(1), *count));
+                                       count->set_output_level(static_cast<std::uint32_t>(s.Int(2)));
+                                       count->set_count(static_cast<std::uint64_t>(s.Int(3)));
+                                       return Status::Ok();
+                                     }));
   }
   return Status::Ok();
 }

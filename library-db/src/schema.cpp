@@ -122,6 +122,30 @@ CREATE TABLE normal_count (
   FOREIGN KEY (model_id, output) REFERENCES variable (model_id, name) ON DELETE CASCADE
 ) STRICT;
 )sql",
+    // 3 -> 4: the behaviour tables as noisy instruments report the same flights
+    R"sql(
+CREATE TABLE sensed_training_count (
+  model_id INTEGER NOT NULL,
+  output TEXT NOT NULL,
+  position INTEGER NOT NULL,
+  input_levels TEXT NOT NULL,
+  output_level INTEGER NOT NULL,
+  count INTEGER NOT NULL CHECK (count > 0),
+  PRIMARY KEY (model_id, output, position),
+  FOREIGN KEY (model_id, output) REFERENCES variable (model_id, name) ON DELETE CASCADE
+) STRICT;
+
+CREATE TABLE sensed_normal_count (
+  model_id INTEGER NOT NULL,
+  output TEXT NOT NULL,
+  position INTEGER NOT NULL,
+  input_levels TEXT NOT NULL,
+  output_level INTEGER NOT NULL,
+  count INTEGER NOT NULL CHECK (count > 0),
+  PRIMARY KEY (model_id, output, position),
+  FOREIGN KEY (model_id, output) REFERENCES variable (model_id, name) ON DELETE CASCADE
+) STRICT;
+)sql",
 };
 static_assert(std::size(kMigrations) == kCurrentVersion);
 

@@ -10,7 +10,7 @@
 
 namespace augur::library::schema {
 
-inline constexpr int kCurrentVersion = 3;
+inline constexpr int kCurrentVersion = 4;
 
 // Brings the file to kCurrentVersion, one migration per transaction. A file from a
 // newer Augur (user_version > kCurrentVersion) is refused, untouched.

@@ -10,6 +10,7 @@
 #include "augur/library/model_validation.h"
 #include "augur/number_text.h"
 #include "augur/plant/aircraft_catalog.h"
+#include "augur/plant/sensors.h"
 #include "augur/recording.h"
 #include "commands.h"
 
@@ -144,6 +145,17 @@ Status Store(const cli::Arguments& args, std::vector<v1::Model> models) {
   return WriteLibrary(args, [&](Library& library) { return library.Import(file, mode); });
 }
 
+// --sensors, checked before any flight is flown.
+Result<std::string> SensorsArgument(const cli::Arguments& args) {
+  const std::string sensors = args.Value("sensors").value_or("typical");
+  AUGUR_RETURN_IF_ERROR(plant::LoadSensors(sensors).status().WithContext("--sensors"));
+  return sensors;
+}
+
+constexpr const char* kSensorsHelp =
+    "the instruments the sensed counts (a watch's tables on a noisy feed) are measured through: typical "
+    "(default), poor, a .sensors file, or exact for none";
+
 int RunLearn(const cli::Arguments& args) {
   if (args.positional().size() != 1) return Usage("learn: give the new model's name");
   auto analysis = AnalysisFromArguments(args);
@@ -156,7 +168,7 @@ int RunLearn(const cli::Arguments& args) {
     return Usage("learn: --sampling-interval must be " + FormatNumber(kMinSamplingInterval_s) + ".." +
                  FormatNumber(kMaxSamplingInterval_s) + " s, the intervals the monitor runs");
   const bool from_recordings = args.Has("shaken") || args.Has("normal");
-  for (const char* scenario_only : {"aircraft", "broken", "seed"})
+  for (const char* scenario_only : {"aircraft", "broken", "seed", "sensors"})
     if (from_recordings && args.Has(scenario_only))
       return Usage(std::string("learn: --") + scenario_only + " is for learning from the plant, not from recordings");
   // Refuse what would fail at the end before the flights and the search run (without
@@ -207,6 +219,9 @@ int RunLearn(const cli::Arguments& args) {
     request.aircraft = *aircraft;
     request.broken = *broken;
     request.seed = static_cast<std::uint64_t>(*seed);
+    auto sensors = SensorsArgument(args);
+    if (!sensors.ok()) return Fail(sensors.status());
+    request.sensors = *sensors;
     const std::string broken_name = args.Value("broken").value_or("");
     learn.description = args.Value("description")
                             .value_or(broken_name.empty() ? "the aircraft " + args.Value("aircraft").value_or("B4")
@@ -237,6 +252,9 @@ int RunBootstrap(const cli::Arguments& args) {
   request.analysis = *analysis;
   request.seed = static_cast<std::uint64_t>(*seed);
   request.derive_intervals = args.Has("derive-intervals");
+  auto sensors = SensorsArgument(args);
+  if (!sensors.ok()) return Fail(sensors.status());
+  request.sensors = *sensors;
   request.tool_version = "augur-library 0.1.0 bootstrap";
   auto models = LearnThesisLibrary(request, ProgressFor);
   if (!models.ok()) return Fail(models.status().WithContext("bootstrap"));
@@ -268,6 +286,7 @@ std::vector<Command> LearningCommands() {
                                 {"normal", "FILE", "recording of a normal flight: outer limits, level distribution"},
                                 {"sampling-interval", "SECONDS", "the model's interval (default: the linearization's)"},
                                 {"seed", "N", "plant seed (default 555)"},
+                                {"sensors", "NAME|FILE", kSensorsHelp},
                                 {"description", "TEXT", "what the model is"},
                                 {"tag", "TAG", "a tag (flight phase, aircraft type)", true},
                                 {"replace", "", "replace a model of the same name"}}),
@@ -275,6 +294,7 @@ std::vector<Command> LearningCommands() {
       {"bootstrap", "", "learn the thesis's library (B4, B747, B5, B13, B14) from the plant",
        With(AnalysisOptions(), {{"derive-intervals", "", "use the linearization's intervals, not 6/11/19/16/12 s"},
                                 {"seed", "N", "plant seed (default 555)"},
+                                {"sensors", "NAME|FILE", kSensorsHelp},
                                 {"replace", "", "replace models of the same names"}}),
        RunBootstrap},
   };

@@ -106,6 +106,7 @@ void PrintModel(const v1::Model& m) {
     }
     if (!p.learned_at_utc().empty()) std::cout << ", " << Printable(p.learned_at_utc());
     if (!p.tool_version().empty()) std::cout << ", " << Printable(p.tool_version());
+    if (!p.sensors().empty()) std::cout << ", sensed through " << Printable(p.sensors()) << " sensors";
     std::cout << "\n";
   }
   if (!m.excitation().empty()) {
@@ -139,7 +140,11 @@ void PrintModel(const v1::Model& m) {
     const auto& r = masks.mask();
     std::cout << "    " << Printable(masks.output()) << ": Q " << FormatFixed(r.quality(), 4) << ", H_m "
               << FormatFixed(r.entropy_hm(), 4) << ", H_r " << FormatFixed(r.entropy_hr(), 4) << ", "
-              << masks.runner_ups_size() << " runner-up(s), " << masks.training_counts_size() << " training states\n"
+              << masks.runner_ups_size() << " runner-up(s), " << masks.training_counts_size() << " training states"
+              << (masks.sensed_training_counts().empty()
+                      ? ""
+                      : ", " + std::to_string(masks.sensed_training_counts_size()) + " sensed")
+              << "\n"
               << MaskRows(r.mask(), "      ");
   }
   if (m.has_strategy()) {

@@ -21,7 +21,7 @@ Result<double> LikelihoodWatch::WarmupSurprise(const reasoning::QualitativeSerie
   const auto& model = reader_.model();
   AUGUR_ASSIGN_OR_RETURN(
       auto masks, TransitionModel::CreateAll(model, reasoning::QualitativeSeries::Empty(model.model.source_model()),
-                                             config_.prior_weight, config_.floor));
+                                             config_.prior_weight, config_.floor, tables_));
   double bits = 0;
   int judged = 0;
   AUGUR_RETURN_IF_ERROR(WalkRows(model.model.source_model(), warmup, depth_,
@@ -47,7 +47,9 @@ Status LikelihoodWatch::Start() {
   AUGUR_ASSIGN_OR_RETURN(auto past, reader_.RecodeRows(warmup_, mean_));
   warmup_.clear();
   warmup_factors_.clear();
-  AUGUR_ASSIGN_OR_RETURN(outputs_, TransitionModel::CreateAll(model, past, config_.prior_weight, config_.floor));
+  tables_ = warmup_noisy_ ? Tables::kSensed : Tables::kExact;
+  AUGUR_ASSIGN_OR_RETURN(outputs_,
+                         TransitionModel::CreateAll(model, past, config_.prior_weight, config_.floor, tables_));
   double normal_bits = 0;
   for (const auto& t : outputs_) {
     depth_ = std::max(depth_, t.depth());
@@ -71,6 +73,7 @@ Result<std::optional<LikelihoodStep>> LikelihoodWatch::Observe(const GridRow& ro
   if (!started_) {
     warmup_.push_back(reader_.Values(row.sample));
     warmup_factors_.push_back(factor);
+    warmup_noisy_ = row.noisy;
     if (static_cast<int>(warmup_.size()) >= config_.warmup_rows) AUGUR_RETURN_IF_ERROR(Start());
     return std::optional<LikelihoodStep>();
   }

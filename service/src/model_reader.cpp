@@ -3,22 +3,11 @@
 #include <cmath>
 #include <string>
 
+#include "augur/library/model_reading.h"
+
 namespace augur::service {
 
 namespace v1 = ::augur::library::v1;
-
-namespace {
-
-// The recoding with its outer limits moved kSetPointReach times as far from their middle.
-Result<reasoning::Recoding> WithSetPointReach(const reasoning::Recoding& recoding) {
-  const double middle = (recoding.lower_limit() + recoding.upper_limit()) / 2;
-  const double half = (recoding.upper_limit() - recoding.lower_limit()) / 2;
-  const auto inner = recoding.inner_landmarks();
-  return reasoning::Recoding::Create(recoding.levels(), {inner.begin(), inner.end()}, middle - kSetPointReach * half,
-                                     middle + kSetPointReach * half);
-}
-
-}  // namespace
 
 Result<ModelReader> ModelReader::Create(const library::LoadedModel& model) {
   std::vector<double TelemetrySample::*> channels;
@@ -34,11 +23,8 @@ Result<ModelReader> ModelReader::Create(const library::LoadedModel& model) {
     channels.push_back(*channel);
     deviation.push_back(v.preprocessing() == v1::PREPROCESSING_DEVIATION);
     if (const auto& recoding = generative.recoding(column)) {
-      AUGUR_ASSIGN_OR_RETURN(auto read, v.role() == v1::ROLE_INPUT && v.preprocessing() == v1::PREPROCESSING_RAW
-                                            ? WithSetPointReach(*recoding)
-                                            : Result<reasoning::Recoding>(*recoding));
-      AUGUR_ASSIGN_OR_RETURN(auto saturated, reasoning::WithSaturationLevels(read, {}));
-      recodings.emplace_back(saturated);
+      AUGUR_ASSIGN_OR_RETURN(auto read, library::ReadingRecoding(v, *recoding));
+      recodings.emplace_back(std::move(read));
     } else {
       recodings.emplace_back(std::nullopt);
     }

@@ -1,5 +1,6 @@
 #include "augur/service/transition_model.h"
 
+#include <algorithm>
 #include <cmath>
 #include <span>
 
@@ -7,10 +8,10 @@ namespace augur::service {
 
 Result<std::vector<TransitionModel>> TransitionModel::CreateAll(const library::LoadedModel& model,
                                                                 const reasoning::QualitativeSeries& data,
-                                                                double prior_weight, double floor) {
+                                                                double prior_weight, double floor, Tables tables) {
   std::vector<TransitionModel> masks;
   for (std::size_t i = 0; i < model.model.masks().size(); ++i) {
-    AUGUR_ASSIGN_OR_RETURN(auto t, Create(model, i, data, prior_weight, floor));
+    AUGUR_ASSIGN_OR_RETURN(auto t, Create(model, i, data, prior_weight, floor, tables));
     masks.push_back(std::move(t));
   }
   return masks;
@@ -18,7 +19,7 @@ Result<std::vector<TransitionModel>> TransitionModel::CreateAll(const library::L
 
 Result<TransitionModel> TransitionModel::Create(const library::LoadedModel& model, std::size_t mask_index,
                                                 const reasoning::QualitativeSeries& data, double prior_weight,
-                                                double floor) {
+                                                double floor, Tables tables) {
   const auto& masks = model.model.masks();
   if (mask_index >= masks.size()) return Status::InvalidArgument("no mask " + std::to_string(mask_index));
   const reasoning::Mask& mask = masks[mask_index];
@@ -36,11 +37,12 @@ Result<TransitionModel> TransitionModel::Create(const library::LoadedModel& mode
               c.input_levels(k);
     return state;
   };
+  const bool sensed = tables == Tables::kSensed && HasSensedTables(model);
   t.prior_row_.assign(t.table_.input_states(), -1);
   for (const auto& stored : model.stored.masks()) {
     if (stored.output() != source.variable(column).name) continue;
     t.training_entropy_bits_ = stored.mask().entropy_hm();
-    for (const auto& c : stored.training_counts()) {
+    for (const auto& c : sensed ? stored.sensed_training_counts() : stored.training_counts()) {
       const auto state = state_of(c);
       if (state >= t.prior_row_.size()) continue;  // no row of the data can read it
       auto& slot = t.prior_row_[state];
@@ -62,7 +64,7 @@ Result<TransitionModel> TransitionModel::Create(const library::LoadedModel& mode
   double bits = 0, windows = 0;
   for (const auto& stored : model.stored.masks()) {
     if (stored.output() != source.variable(column).name) continue;
-    for (const auto& c : stored.normal_counts()) {
+    for (const auto& c : sensed ? stored.sensed_normal_counts() : stored.normal_counts()) {
       const auto state = state_of(c);
       if (state >= t.prior_row_.size()) continue;
       bits -= static_cast<double>(c.count()) * std::log2(t.PriorProbability(state, static_cast<int>(c.output_level())));
@@ -71,6 +73,13 @@ Result<TransitionModel> TransitionModel::Create(const library::LoadedModel& mode
   }
   t.normal_surprise_bits_ = windows > 0 ? bits / windows : t.training_entropy_bits_;
   return t;
+}
+
+bool TransitionModel::HasSensedTables(const library::LoadedModel& model) {
+  const auto& masks = model.stored.masks();
+  return !masks.empty() && std::all_of(masks.begin(), masks.end(), [](const library::v1::OutputMasks& m) {
+    return !m.sensed_training_counts().empty() && !m.sensed_normal_counts().empty();
+  });
 }
 
 double TransitionModel::TrainingPrior(reasoning::BehaviourTable::InputState state, int level) const {

@@ -84,6 +84,50 @@ TEST(Learning, ModelsCarryWhatConsultationNeedsFromTraining) {
   EXPECT_NEAR(b4.excitation(1).rms_deviation(), 3000 * std::sqrt(2.0 / 3.0), 0.05 * 2449);
 }
 
+std::uint64_t Windows(const google::protobuf::RepeatedPtrField<v1::BehaviourCount>& counts) {
+  std::uint64_t windows = 0;
+  for (const auto& count : counts) windows += count.count();
+  return windows;
+}
+
+// The sensed tables: the same two flights through the `typical` sensors, 2500 rows each
+// (one less than the exact ones: a row is the mean of the interval before its instant,
+// and the first instant has none), counted with the same masks; the exact tables stay
+// what they are without them.
+TEST(Learning, SensedCountsAreTheFlightsAsTypicalSensorsReportThem) {
+  ScenarioLearnRequest request;
+  request.aircraft = *plant::LoadAircraft("B4");
+  request.learn.name = "B4";
+  request.learn.sampling_interval_s = 6;
+  request.learn.analysis.inputs = kThesisInputs;
+  request.learn.analysis.outputs = kThesisOutputs;
+  const auto sensed = LearnFromScenario(request);
+  ASSERT_TRUE(sensed.ok()) << sensed.status().message();
+  request.sensors = "exact";
+  const auto exact = LearnFromScenario(request);
+  ASSERT_TRUE(exact.ok()) << exact.status().message();
+  EXPECT_EQ(sensed->provenance().sensors(), "typical");
+  EXPECT_EQ(exact->provenance().sensors(), "");
+  EXPECT_TRUE(ValidateModel(*sensed).ok());
+  ASSERT_EQ(sensed->masks_size(), 3);
+  for (int i = 0; i < 3; ++i) {
+    const auto& with = sensed->masks(i);
+    const auto& without = exact->masks(i);
+    SCOPED_TRACE(with.output());
+    EXPECT_EQ(Windows(with.sensed_training_counts()), 2500u - 2u);
+    EXPECT_EQ(Windows(with.sensed_normal_counts()), 2500u - 2u);
+    EXPECT_TRUE(without.sensed_training_counts().empty() && without.sensed_normal_counts().empty());
+    EXPECT_EQ(with.training_counts_size(), without.training_counts_size());
+    for (int k = 0; k < with.training_counts_size(); ++k)
+      EXPECT_EQ(with.training_counts(k).count(), without.training_counts(k).count());
+    // The noise moves rows across landmarks: the sensed flight is not the exact one.
+    bool differ = with.sensed_normal_counts_size() != with.normal_counts_size();
+    for (int k = 0; !differ && k < with.normal_counts_size(); ++k)
+      differ = with.sensed_normal_counts(k).count() != with.normal_counts(k).count();
+    EXPECT_TRUE(differ);
+  }
+}
+
 TEST(Learning, AnalysisNamesAMissingField) {
   auto recording = RecordingTable::Create({"t_s", "pde"}, {{0, 6}, {1, 2}});
   AnalysisRequest request;

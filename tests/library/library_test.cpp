@@ -109,7 +109,7 @@ TEST_F(LibraryTest, VersionOneFileIsMigratedWithItsModels) {
   EXPECT_NE(library->Verify()->problems.at(0).find("model 'B4': variables[0] 'pde': normal_level_counts are missing"),
             std::string::npos)
       << "a model from before schema 2 cannot be consulted: verify says so";
-  // The version 2 and 3 tables take training data now.
+  // The version 2, 3 and 4 tables take training data now.
   ASSERT_TRUE(library
                   ->Import(
                       [] {

@@ -4,8 +4,8 @@
 // LibraryReader with the model's name, the other models still loaded.
 //
 // The models are the thesis's FMB4 and FMB747 (thesis_models.h) with counts from
-// made-up flights of 60 training and 50 normal rows; their masks have 3 rows, so each
-// sees 58 training and 48 normal windows.
+// made-up flights of 60 training and 50 normal rows (the sensed ones 40 and 30); their
+// masks have 3 rows, so each sees 58 training and 48 normal windows.
 #include <gtest/gtest.h>
 
 #include <functional>
@@ -102,6 +102,18 @@ std::vector<Mutation> Mutations() {
        "UPDATE training_count SET count = count + 1" + Where("output = 'ga' AND position = 0"),
        "model 'B747': masks[2] 'ga'.training_counts: add up to a training flight of 61 rows, those of masks[0] 'l' "
        "to 60: the masks of a model learn from one flight"},
+      {"sensed counts of some masks only", [](v1::Model& m) { m.mutable_masks(1)->clear_sensed_training_counts(); },
+       "DELETE FROM sensed_training_count" + Where("output = 'v'"),
+       "model 'B747': masks[1] 'v'.sensed_training_counts: are missing, while other masks' or tables' sensed "
+       "counts are there"},
+      {"sensed counts of another flight",
+       [](v1::Model& m) { OnceMore(*m.mutable_masks(2)->mutable_sensed_normal_counts(0)); },
+       "UPDATE sensed_normal_count SET count = count + 1" + Where("output = 'ga' AND position = 0"),
+       "model 'B747': masks[2] 'ga'.sensed_normal_counts: add up to a normal flight of 31 rows, those of "
+       "masks[0] 'l' to 30: the masks of a model learn from one flight"},
+      {"sensed counts of unnamed sensors", [](v1::Model& m) { m.mutable_provenance()->clear_sensors(); },
+       "UPDATE model SET provenance = X'' WHERE name = 'B747'",
+       "model 'B747': provenance.sensors: is empty, but the masks have sensed counts"},
       {"a behaviour counted twice",  // mb747_l sees 51 behaviours on the made-up flight; the copy comes last
        [](v1::Model& m) {
          auto* masks = m.mutable_masks(0);

@@ -75,9 +75,12 @@ inline reasoning::QualitativeSeries MadeUpFlight(const v1::Model& m, int rows, i
 // The counts a consultation scores with, which the thesis does not print and the library
 // requires: each mask's behaviour tables and the variables' level counts on made-up
 // training and normal flights, counted by the engine's own behaviour tables as the
-// learner counts them, so that they are consistent with each other.
+// learner counts them, so that they are consistent with each other; the sensed tables
+// (optional) on made-up flights of 40 and 30 rows, said to be `typical` sensors'.
 inline void AddMadeUpCounts(v1::Model& m) {
   const auto training = MadeUpFlight(m, 60, 1), normal = MadeUpFlight(m, 50, 2);
+  const auto sensed_training = MadeUpFlight(m, 40, 3), sensed_normal = MadeUpFlight(m, 30, 4);
+  m.mutable_provenance()->set_sensors("typical");
   const auto source = *ToSourceModel(m);
   for (int c = 0; c < m.variables_size(); ++c) {
     std::vector<std::uint64_t> counts(m.variables(c).levels() + 2, 0);
@@ -86,11 +89,16 @@ inline void AddMadeUpCounts(v1::Model& m) {
   }
   for (auto& masks : *m.mutable_masks()) {
     const auto mask = *ToMask(source, masks.mask().mask());
-    for (const bool on_training : {true, false}) {
-      const auto table = reasoning::BehaviourTable::Build(mask, on_training ? training : normal);
+    const std::pair<const reasoning::QualitativeSeries*, google::protobuf::RepeatedPtrField<v1::BehaviourCount>*>
+        tables[] = {{&training, masks.mutable_training_counts()},
+                    {&normal, masks.mutable_normal_counts()},
+                    {&sensed_training, masks.mutable_sensed_training_counts()},
+                    {&sensed_normal, masks.mutable_sensed_normal_counts()}};
+    for (const auto& [flight, counts] : tables) {
+      const auto table = reasoning::BehaviourTable::Build(mask, *flight);
       EXPECT_TRUE(table.ok()) << table.status().message();
       for (const auto& transition : table->Transitions()) {
-        auto* count = on_training ? masks.add_training_counts() : masks.add_normal_counts();
+        auto* count = counts->Add();
         for (int level : transition.input_levels) count->add_input_levels(static_cast<unsigned>(level));
         count->set_output_level(static_cast<unsigned>(transition.output_level));
         count->set_count(static_cast<std::uint64_t>(transition.count));
@@ -102,9 +110,12 @@ inline void AddMadeUpCounts(v1::Model& m) {
 // `m` as a library before schema version 2 held it: without its counts.
 inline v1::Model WithoutCounts(v1::Model m) {
   for (auto& v : *m.mutable_variables()) v.clear_normal_level_counts();
+  m.mutable_provenance()->clear_sensors();
   for (auto& masks : *m.mutable_masks()) {
     masks.clear_training_counts();
     masks.clear_normal_counts();
+    masks.clear_sensed_training_counts();
+    masks.clear_sensed_normal_counts();
   }
   return m;
 }

@@ -26,12 +26,13 @@ TelemetrySample Cruise(double lift_deviation) {
 // training behaviour alone, p = (1 − floor)·q(o | i) + floor / (n + 2), q the training
 // share of o among the windows of state i (for a state training never saw, 1/n for a
 // regular level and 0 for a saturation level).
-double NormalFlightSurpriseBits(const library::v1::OutputMasks& masks, int levels, double floor) {
+using Counts = google::protobuf::RepeatedPtrField<library::v1::BehaviourCount>;
+double NormalFlightSurpriseBits(const Counts& training_counts, const Counts& normal_counts, int levels, double floor) {
   std::map<std::vector<unsigned>, std::map<unsigned, double>> training;
-  for (const auto& c : masks.training_counts())
+  for (const auto& c : training_counts)
     training[{c.input_levels().begin(), c.input_levels().end()}][c.output_level()] += static_cast<double>(c.count());
   double bits = 0, windows = 0;
-  for (const auto& c : masks.normal_counts()) {
+  for (const auto& c : normal_counts) {
     const auto state = training.find({c.input_levels().begin(), c.input_levels().end()});
     const unsigned level = c.output_level();
     double q = level >= 1 && level <= static_cast<unsigned>(levels) ? 1.0 / levels : 0.0;
@@ -50,10 +51,29 @@ TEST(LikelihoodWatch, ExpectsTheSurpriseOfTheModelsOwnNormalFlight) {
   const LikelihoodConfig config;
   auto watch = *LikelihoodWatch::Create(B4(), config);
   double expected = 0;
-  for (const auto& m : B4().stored.masks()) expected += NormalFlightSurpriseBits(m, 3, config.floor);
+  for (const auto& m : B4().stored.masks())
+    expected += NormalFlightSurpriseBits(m.training_counts(), m.normal_counts(), 3, config.floor);
   for (int i = 0; i < 200; ++i) ASSERT_TRUE(watch.Observe({i, 6.0 * i, Cruise(i % 2 ? 300 : -300), false, {}}).ok());
   EXPECT_FALSE(watch.warming_up());
+  EXPECT_EQ(watch.tables(), Tables::kExact);
   EXPECT_NEAR(watch.expected_bits(), expected, 1e-9);
+}
+
+// A warm-up that ends on rows read as noisy: the same, by the sensed tables.
+TEST(LikelihoodWatch, OnANoisyFeedExpectsTheSurpriseOfTheSensedNormalFlight) {
+  const LikelihoodConfig config;
+  auto watch = *LikelihoodWatch::Create(B4(), config);
+  double sensed = 0, exact = 0;
+  for (const auto& m : B4().stored.masks()) {
+    ASSERT_FALSE(m.sensed_training_counts().empty());
+    sensed += NormalFlightSurpriseBits(m.sensed_training_counts(), m.sensed_normal_counts(), 3, config.floor);
+    exact += NormalFlightSurpriseBits(m.training_counts(), m.normal_counts(), 3, config.floor);
+  }
+  ASSERT_GT(std::abs(sensed - exact), 0.1);  // the tables differ: the test tells which was read
+  for (int i = 0; i < 200; ++i)
+    ASSERT_TRUE(watch.Observe({i, 6.0 * i, Cruise(i % 2 ? 300 : -300), false, {}, true}).ok());
+  EXPECT_EQ(watch.tables(), Tables::kSensed);
+  EXPECT_NEAR(watch.expected_bits(), sensed, 1e-9);
 }
 
 TEST(LikelihoodWatch, SaturationOfEveryOutputAlarmsAtOnceAnIsolatedSurpriseDoesNot) {

@@ -7,6 +7,7 @@
 #include <limits>
 #include <vector>
 
+#include "augur/library/model_reading.h"
 #include "augur/plant/aircraft_catalog.h"
 #include "plant_flights.h"
 
@@ -55,7 +56,7 @@ TEST(ModelReader, SetPointsBeyondTrainingsAreItsLowAndHighLevelsWithinTheReach) 
   EXPECT_EQ(LevelOfElevatorTrim(middle - 1.5 * pulse), 1);
   // Beyond the reach, and at B747's elevator reference (-0.0366 rad, 64 pulses below
   // B4's), the saturation levels.
-  EXPECT_EQ(LevelOfElevatorTrim(middle + 1.01 * kSetPointReach * pulse), 4);
+  EXPECT_EQ(LevelOfElevatorTrim(middle + 1.01 * library::kSetPointReach * pulse), 4);
   EXPECT_EQ(LevelOfElevatorTrim(plant::LoadAircraft("B747")->elevator_reference_rad), 0);
 }
 

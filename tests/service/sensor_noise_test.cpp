@@ -116,30 +116,40 @@ TEST(WatchRows, NoisyTelemetryIsReadAsIntervalMeansExactAsTheNearestSamples) {
 }
 
 // A watch measures the warm-up's own surprise, each row judged by the rows before it.
-// On exact telemetry, and with `typical` sensors, it is below the surprise of the
-// library's normal flight, which stays the level the CUSUM expects (a steady cruise shows
-// that level: the watch's own tests compute it by hand); the noise of `poor` sensors costs
-// over a third of a bit a row more, and that cost is expected instead, so the noise alone
-// does not accumulate to an alarm.
+// On exact telemetry it is below the surprise of the library's normal flight, which stays
+// the level the CUSUM expects (a steady cruise shows that level: the watch's own tests
+// compute it by hand). With `typical` sensors the watch judges by the sensed tables, whose
+// normal flight went through `typical` sensors too: the feed costs within a quarter bit a
+// row of it (2.77 against 2.59); the noise of `poor` sensors costs more than half a bit
+// more, and that cost is expected, so the noise alone does not accumulate to an alarm.
 TEST(LikelihoodWatch, ExpectsTheCostOfANoisyFeedMeasuredOnItsWarmUp) {
-  const auto expected_on = [](const std::vector<TelemetrySample>& samples) {
+  const auto watch_on = [](const std::vector<TelemetrySample>& samples) {
     auto watch = *LikelihoodWatch::Create(B4(), LikelihoodConfig{});
     auto rows = *WatchRows::Create(B4(), 6.0, DecisionMode::kAugur);
     for (const auto& s : samples)
       for (const auto& row : rows.Push(s)) EXPECT_TRUE(watch.Observe(row).ok());
     EXPECT_FALSE(watch.warming_up());
-    return watch.expected_bits();
+    return watch;
   };
-  std::vector<TelemetrySample> cruise;
-  for (int i = 0; i <= 1200; ++i) {
-    TelemetrySample s = Measured("exact")[static_cast<std::size_t>(i)];
-    s.lift_lbf += (i / 6) % 2 ? 300 : -300;  // rows alternating about the mean: the normal flight's level
-    cruise.push_back(s);
-  }
-  const double normal = expected_on(cruise);
-  EXPECT_EQ(expected_on(Measured("exact")), normal);
-  EXPECT_EQ(expected_on(Measured("typical")), normal);
-  EXPECT_GT(expected_on(Measured("poor")), normal + 0.3);
+  const auto normal_flight = [](Tables tables) {
+    const LikelihoodConfig config;
+    const auto masks = TransitionModel::CreateAll(B4(), reasoning::QualitativeSeries::Empty(B4().model.source_model()),
+                                                  config.prior_weight, config.floor, tables);
+    EXPECT_TRUE(masks.ok());
+    double bits = 0;
+    for (const auto& t : *masks) bits += t.normal_surprise_bits();
+    return bits;
+  };
+  const auto exact = watch_on(Measured("exact"));
+  EXPECT_EQ(exact.tables(), Tables::kExact);
+  EXPECT_EQ(exact.expected_bits(), normal_flight(Tables::kExact));
+  const auto typical = watch_on(Measured("typical"));
+  EXPECT_EQ(typical.tables(), Tables::kSensed);
+  EXPECT_GE(typical.expected_bits(), normal_flight(Tables::kSensed));
+  EXPECT_LT(typical.expected_bits(), normal_flight(Tables::kSensed) + 0.25);
+  const auto poor = watch_on(Measured("poor"));
+  EXPECT_EQ(poor.tables(), Tables::kSensed);
+  EXPECT_GT(poor.expected_bits(), normal_flight(Tables::kSensed) + 0.5);
 }
 
 }  // namespace

@@ -100,12 +100,19 @@ struct ScenarioLearnRequest {
   std::optional<plant::AircraftParameters> broken;  // the condition to learn, if not B4 itself
   std::uint64_t seed = 555;
   double h_max_s = 0.1;
+  // The sensor profile (plant/sensors.h: a shipped name or a file) the sensed counts are
+  // measured through; "exact": the model gets none.
+  std::string sensors = "typical";
 };
 
 // Thesis 5.3-5.5: a shaken flight (INPT=2) at the model's own interval (for a broken
 // model the accident at 10 intervals and the first 100 records discarded), 2501 rows;
 // the outer limits from an INPT=4 flight flown at CINT=1 (or the largest step below
-// 1 s that divides a non-integer interval) and sampled every interval.
+// 1 s that divides a non-integer interval) and sampled every interval. The sensed
+// counts: the shaken flight flown again at the normal flight's CINT, both through the
+// request's sensors, each row the mean of its interval's samples, as a watch reads a
+// noisy feed (the shaken flight's pulses then fall on whole seconds, not on its rows,
+// as a real pilot's do).
 Result<v1::Model> LearnFromScenario(const ScenarioLearnRequest& request, const Progress& progress = {});
 
 // The library of thesis 5.5 learned from the plant: B4, B747, B5, B13, B14 at the
@@ -117,6 +124,7 @@ struct ThesisLibraryRequest {
   std::uint64_t seed = 555;
   bool derive_intervals = false;
   std::string tool_version = "augur 0.1.0";
+  std::string sensors = "typical";  // as ScenarioLearnRequest::sensors
 };
 Result<std::vector<v1::Model>> LearnThesisLibrary(const ThesisLibraryRequest& request,
                                                   const std::function<Progress(const std::string&)>& progress_for = {});

@@ -9,8 +9,12 @@
 // threshold (noisy_threshold_bits on rows read as noisy). The expected surprise is the
 // higher of the model's on its normal flight and the feed's own over the second half of
 // the warm-up (each row judged by the rows before it): noisy sensors cost more than the
-// exact flight the library measured. An accident that saturates the recoding alarms on
-// its first row; the isolated surprises of a normal flight are absorbed by the drift.
+// exact flight the library measured. A watch whose warm-up ended on rows read as noisy
+// takes its prior and its normal flight from the model's sensed tables (the training and
+// normal flights as noisy instruments report them, idl/library.proto), where it has
+// them: with the exact ones the noise itself surprised it into false alarms. An accident
+// that saturates the recoding alarms on its first row; the isolated surprises of a
+// normal flight are absorbed by the drift.
 //
 // Thread safety: a value owned by one thread.
 #pragma once
@@ -45,9 +49,10 @@ struct LikelihoodConfig {
   double drift_bits = 2.0;       // per row, beyond the expected surprise
   double threshold_bits = 20.0;  // accumulated surprise that raises the alarm
   // The same on rows read as noisy (GridRow::noisy): the noise's surprise comes in
-  // bursts the exact flights never show, which a threshold of 20 turned into 0.10 false
-  // alarm episodes an hour with typical sensors, 0.046 at 23, 0.028 at 26, 0.009 at 30
-  // (tune seeds 1-100; B14's median delay 21, 23, 26, 28 s, two B14 flights missed at 30).
+  // bursts the exact flights never show. Judged by the exact tables, a threshold of 20
+  // gave 0.10 false alarm episodes an hour with typical sensors, 26 gave 0.028; by the
+  // sensed tables 18 gives 0.088, 22 0.035, 26 0.004 (augur-eval campaign, tune seeds
+  // 1-100; B14's median delay 18, 22, 23 s).
   double noisy_threshold_bits = 26.0;
   // Rows over which the pilot's input excitation is measured to scale the outputs to
   // the training excitation (excitation.h); 0: unscaled.
@@ -79,6 +84,8 @@ class LikelihoodWatch {
   // never becomes its normal and a false alarm shows as rows without surprise.
   void set_adapting(bool adapting) { adapting_ = adapting; }
   double expected_bits() const { return expected_bits_; }
+  // The tables it judges by, chosen when the warm-up ends.
+  Tables tables() const { return tables_; }
 
  private:
   LikelihoodWatch(ModelReader reader, LikelihoodConfig config)
@@ -98,6 +105,8 @@ class LikelihoodWatch {
   std::vector<reasoning::BehaviourTable::InputState> states_;  // per mask, the row's input state
   bool started_ = false;
   bool adapting_ = true;
+  bool warmup_noisy_ = false;  // the last warm-up row was read as noisy
+  Tables tables_ = Tables::kExact;
   double expected_bits_ = 0.0;
   double evidence_bits_ = 0.0;
   int unjudged_rows_ = 0;

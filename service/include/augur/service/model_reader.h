@@ -1,15 +1,6 @@
 // How one library model reads telemetry: each variable's channel, whether its mean is
-// removed, and its recoding with the saturation levels 0 and n+1 (thesis `fadjust`:
-// values beyond the outer limits are saturated, not errors).
-//
-// An input recoded by its value (PREPROCESSING_RAW: the learner recodes so the set
-// points the pilot's pulses step, DEZ + (PDE - 2)·DDE) has the training flight's
-// extreme set points as its outer limits, so a pilot who pulses only a little harder
-// than in training would put every pulse into a saturation level, an input state
-// training never saw, and every forecast would fail. Its outer limits are read
-// kSetPointReach times as far from their middle: pulses up to 1.6 times the training's
-// are the same low and high levels, while a set point far outside (B747's elevator
-// reference, 64 pulses below B4's) still saturates.
+// removed, and its recoding as the library says the monitor reads it (model_reading.h:
+// saturation levels, the set points' reach).
 //
 // Thread safety: an immutable value.
 #pragma once
@@ -24,8 +15,6 @@
 #include "augur/status.h"
 
 namespace augur::service {
-
-inline constexpr double kSetPointReach = 1.6;
 
 class ModelReader {
  public:

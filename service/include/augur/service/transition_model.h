@@ -6,7 +6,9 @@
 //
 // n(i, o) counts the data's windows, q is the training flight's p(o | i) (uniform over
 // the regular levels for an input state training never saw), w the prior's weight in
-// windows, and the floor keeps every level possible.
+// windows, and the floor keeps every level possible. The training and normal flights'
+// tables are the exact ones, or the sensed ones (the same flights as noisy instruments
+// report them, idl/library.proto) for a watch on a noisy feed.
 //
 // Thread safety: a value owned by one thread.
 #pragma once
@@ -20,15 +22,24 @@
 
 namespace augur::service {
 
+// Which of a model's tables of the training and normal flights a TransitionModel reads.
+enum class Tables {
+  kExact,
+  kSensed,  // the sensed ones where the model has them, else the exact ones
+};
+
 class TransitionModel {
  public:
   // The model's mask for the output in `mask_index` (output-column order), over `data`.
   static Result<TransitionModel> Create(const library::LoadedModel& model, std::size_t mask_index,
-                                        const reasoning::QualitativeSeries& data, double prior_weight, double floor);
+                                        const reasoning::QualitativeSeries& data, double prior_weight, double floor,
+                                        Tables tables = Tables::kExact);
   // Every mask of the model, in output-column order.
   static Result<std::vector<TransitionModel>> CreateAll(const library::LoadedModel& model,
                                                         const reasoning::QualitativeSeries& data, double prior_weight,
-                                                        double floor);
+                                                        double floor, Tables tables = Tables::kExact);
+  // Whether `model` has sensed tables.
+  static bool HasSensedTables(const library::LoadedModel& model);
 
   // The input state of a new row after the rows of `past`.
   Result<reasoning::BehaviourTable::InputState> StateFor(const reasoning::QualitativeSeries& past,
@@ -48,7 +59,8 @@ class TransitionModel {
   // p(o | i) from training alone, as if no data had been counted.
   double PriorProbability(reasoning::BehaviourTable::InputState state, int level) const;
   // Mean −log2 PriorProbability over the model's normal flight (the library's normal
-  // counts; H_m without them): what a fitting model's data cost per row.
+  // counts, exact or sensed as the tables read; H_m without them): what a fitting
+  // model's data cost per row.
   double normal_surprise_bits() const { return normal_surprise_bits_; }
   int depth() const { return table_.mask().depth(); }
 

@@ -237,6 +237,9 @@ Result<std::vector<reasoning::Level>> AddVariable(const AnalysedVariable& analys
             ? Deviations(*normal_column)
             : Result<std::vector<double>>(std::vector<double>(normal_column->begin(), normal_column->end()));
     if (!deviations.ok()) return deviations.status().WithContext("normal flight " + analysed.field);
+    double sum = 0;
+    for (double x : *normal_column) sum += x;
+    v->set_normal_mean(sum / static_cast<double>(normal_column->size()));
     const auto [lo, hi] = std::minmax_element(deviations->begin(), deviations->end());
     v->set_lower_limit(std::min(*lo, analysed.recoding->lower_limit()));
     v->set_upper_limit(std::max(*hi, analysed.recoding->upper_limit()));

@@ -145,12 +145,17 @@ Status InsertModel(sqlite::Database& db, const v1::Model& m) {
   }
   for (int position = 0; position < m.variables_size(); ++position) {
     const auto& v = m.variables(position);
-    AUGUR_ASSIGN_OR_RETURN(
-        auto s, db.Prepare("INSERT INTO variable (model_id, position, name, role, telemetry_field, preprocessing, "
-                           "levels, lower_limit, upper_limit) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)",
-                           id, position, v.name(), std::string_view(RoleName(v.role())), v.telemetry_field(),
-                           std::string_view(PreprocessingName(v.preprocessing())),
-                           static_cast<std::int64_t>(v.levels()), v.lower_limit(), v.upper_limit()));
+    // normal_mean (schema 4) only when the model has it, so older schemas take older models.
+    const std::string sql = std::string(
+                                "INSERT INTO variable (model_id, position, name, role, telemetry_field, "
+                                "preprocessing, levels, lower_limit, upper_limit") +
+                            (v.has_normal_mean() ? ", normal_mean) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"
+                                                 : ") VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)");
+    AUGUR_ASSIGN_OR_RETURN(auto s,
+                           db.Prepare(sql, id, position, v.name(), std::string_view(RoleName(v.role())),
+                                      v.telemetry_field(), std::string_view(PreprocessingName(v.preprocessing())),
+                                      static_cast<std::int64_t>(v.levels()), v.lower_limit(), v.upper_limit()));
+    if (v.has_normal_mean()) AUGUR_RETURN_IF_ERROR(s.Bind(10, v.normal_mean()));
     AUGUR_RETURN_IF_ERROR(s.Run());
     for (int k = 0; k < v.inner_landmarks_size(); ++k) {
       AUGUR_ASSIGN_OR_RETURN(auto l, db.Prepare("INSERT INTO landmark (model_id, variable_position, position, value) "
@@ -245,8 +250,8 @@ Status LoadVariables(sqlite::Database& db, std::int64_t id, v1::Model& m) {
   std::map<std::int64_t, int> index_of_position;
   AUGUR_RETURN_IF_ERROR(
       ForEachRow(db,
-                 "SELECT position, name, role, telemetry_field, preprocessing, levels, lower_limit, upper_limit "
-                 "FROM variable WHERE model_id = ? ORDER BY position",
+                 "SELECT position, name, role, telemetry_field, preprocessing, levels, lower_limit, upper_limit, "
+                 "normal_mean FROM variable WHERE model_id = ? ORDER BY position",
                  id, [&](sqlite::Statement& s) {
                    if (s.Int(0) != m.variables_size())
                      return Status::DataLoss("variable positions are not 0.." + std::to_string(m.variables_size()) +
@@ -260,6 +265,7 @@ Status LoadVariables(sqlite::Database& db, std::int64_t id, v1::Model& m) {
                    v->set_levels(static_cast<std::uint32_t>(s.Int(5)));
                    v->set_lower_limit(s.Real(6));
                    v->set_upper_limit(s.Real(7));
+                   if (!s.IsNull(8)) v->set_normal_mean(s.Real(8));
                    return Status::Ok();
                  }));
   const auto variable_at = [&](std::int64_t position) -> Result<v1::Variable*> {

@@ -59,6 +59,7 @@ Status ValidateVariable(const v1::Variable& v, const std::string& where) {
   if (v.name().empty()) return Invalid(where, "name is empty");
   if (!std::isfinite(v.lower_limit()) || !std::isfinite(v.upper_limit()))
     return Invalid(where, "lower_limit and upper_limit must be finite");
+  if (v.has_normal_mean() && !std::isfinite(v.normal_mean())) return Invalid(where, "normal_mean must be finite");
   if (v.role() != v1::ROLE_INPUT && v.role() != v1::ROLE_OUTPUT)
     return Invalid(where, "role must be ROLE_INPUT or ROLE_OUTPUT");
   AUGUR_ASSIGN_OR_RETURN(auto channel, ChannelOf(v.telemetry_field(), where));

@@ -122,8 +122,11 @@ CREATE TABLE normal_count (
   FOREIGN KEY (model_id, output) REFERENCES variable (model_id, name) ON DELETE CASCADE
 ) STRICT;
 )sql",
-    // 3 -> 4: the behaviour tables as noisy instruments report the same flights
+    // 3 -> 4: the behaviour tables as noisy instruments report the same flights, and
+    // where each condition puts the aircraft
     R"sql(
+ALTER TABLE variable ADD COLUMN normal_mean REAL;
+
 CREATE TABLE sensed_training_count (
   model_id INTEGER NOT NULL,
   output TEXT NOT NULL,

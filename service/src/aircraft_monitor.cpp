@@ -147,7 +147,9 @@ Status AircraftMonitor::Watch(const TelemetrySample& sample, std::vector<Monitor
             events);
     if (!*step || !(*step)->alarm) continue;
     const Judgement& j = **step;
-    watched_ = OperatingPoint{watch_model_, operating_sum_};
+    watched_ = OperatingPoint{watch_model_, operating_sum_, {}};
+    if (const library::LoadedModel* model = watch_library_->Find(watch_model_))
+      watched_->learned_means = LearnedMeans(*model);
     for (const auto& channel : TelemetryChannels())
       watched_->mean.*channel.member /= static_cast<double>(operating_rows_);
     following_ = watch_->can_follow();

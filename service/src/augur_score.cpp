@@ -70,7 +70,8 @@ double LevelDivergence(const library::LoadedModel& model, const reasoning::Quali
 // `max_shift` central-level widths (the middle level's two landmarks; an output with
 // a single landmark has no middle level and is not checked), as reasons.
 std::vector<std::string> OperatingShifts(const library::LoadedModel& model, const TelemetrySample& before,
-                                         const std::vector<double>& after, double factor, double max_shift) {
+                                         const std::vector<double>& after, double factor, double max_shift,
+                                         double& largest) {
   std::vector<std::string> moved;
   for (int c = 0; c < model.stored.variables_size(); ++c) {
     const auto& v = model.stored.variables(c);
@@ -81,6 +82,7 @@ std::vector<std::string> OperatingShifts(const library::LoadedModel& model, cons
     const int middle = v.inner_landmarks_size() / 2;  // n - 1 landmarks; level n/2 + 1 is between these
     const double width = v.inner_landmarks(middle) - v.inner_landmarks(middle - 1);
     const double shift = factor * (after[static_cast<std::size_t>(c)] - before.**channel) / width;
+    largest = std::max(largest, std::abs(shift));
     if (std::abs(shift) > max_shift) {
       char text[160];
       std::snprintf(text, sizeof text, "its operating point moved: %s by %+.1f central-level widths since the alarm",
@@ -89,6 +91,36 @@ std::vector<std::string> OperatingShifts(const library::LoadedModel& model, cons
     }
   }
   return moved;
+}
+
+// The outputs whose mean since the alarm is not where `model`'s condition puts the
+// aircraft: the watched operating point moved by the difference of the two models'
+// normal flights, within `max_mismatch` of `model`'s central-level widths; as reasons.
+std::vector<std::string> MisplacedOutputs(const library::LoadedModel& model, const OperatingPoint& watched,
+                                          const std::vector<double>& after, double max_mismatch) {
+  std::vector<std::string> misplaced;
+  for (int c = 0; c < model.stored.variables_size(); ++c) {
+    const auto& v = model.stored.variables(c);
+    const auto channel = FindChannel(v.telemetry_field());
+    if (v.role() != library::v1::ROLE_OUTPUT || v.preprocessing() != library::v1::PREPROCESSING_DEVIATION ||
+        v.inner_landmarks_size() < 2 || !v.has_normal_mean() || !channel)
+      continue;
+    const auto learned = std::find_if(watched.learned_means.begin(), watched.learned_means.end(),
+                                      [&](const auto& m) { return m.first == *channel; });
+    if (learned == watched.learned_means.end()) continue;
+    const int middle = v.inner_landmarks_size() / 2;
+    const double width = v.inner_landmarks(middle) - v.inner_landmarks(middle - 1);
+    const double expected = watched.mean.**channel + (v.normal_mean() - learned->second);
+    const double mismatch = (after[static_cast<std::size_t>(c)] - expected) / width;
+    if (std::abs(mismatch) > max_mismatch) {
+      char text[200];
+      std::snprintf(text, sizeof text,
+                    "the aircraft is not where this condition puts it: %s %+.1f central-level widths from it",
+                    v.name().c_str(), mismatch);
+      misplaced.emplace_back(text);
+    }
+  }
+  return misplaced;
 }
 
 }  // namespace
@@ -120,7 +152,10 @@ Result<ModelEvidence> ScoreModel(const library::LoadedModel& model, std::span<co
   }
   evidence.excess_surprise_bits = *excess;
   evidence.level_divergence_bits = LevelDivergence(model, *data, evidence);
-  evidence.score_bits = evidence.excess_surprise_bits + scoring.level_weight * evidence.level_divergence_bits;
+  const bool watching = watched && watched->model == model.stored.name();
+  evidence.score_bits =
+      evidence.excess_surprise_bits +
+      (watching ? scoring.watched_level_weight : scoring.level_weight) * evidence.level_divergence_bits;
   char text[160];
   std::snprintf(text, sizeof text,
                 "score %.2f bits/row over %d rows: surprise %+.2f over its normal flight, level divergence %.3f",
@@ -128,7 +163,10 @@ Result<ModelEvidence> ScoreModel(const library::LoadedModel& model, std::span<co
   evidence.reasons.emplace_back(text);
   std::vector<std::string> moved;
   if (watched && watched->model == model.stored.name())
-    moved = OperatingShifts(model, watched->mean, mean, evidence.excitation_factor, scoring.max_operating_shift);
+    moved = OperatingShifts(model, watched->mean, mean, evidence.excitation_factor, scoring.max_operating_shift,
+                            evidence.operating_shift);
+  else if (watched)
+    moved = MisplacedOutputs(model, *watched, mean, scoring.max_operating_mismatch);
   evidence.ruled_out = !moved.empty();
   evidence.verdict =
       evidence.score_bits <= scoring.accept_bits && !evidence.ruled_out ? Verdict::kAccepted : Verdict::kRejected;

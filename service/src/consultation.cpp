@@ -160,6 +160,14 @@ double SpanForRows(const library::LibrarySnapshot& library, int rows) {
   return span;
 }
 
+std::vector<std::pair<double TelemetrySample::*, double>> LearnedMeans(const library::LoadedModel& model) {
+  std::vector<std::pair<double TelemetrySample::*, double>> means;
+  for (const auto& v : model.stored.variables())
+    if (const auto channel = FindChannel(v.telemetry_field()); channel && v.has_normal_mean())
+      means.emplace_back(*channel, v.normal_mean());
+  return means;
+}
+
 Result<ConsultationResult> ConsultAugur(std::span<const TelemetrySample> collected,
                                         const library::LibrarySnapshot& library,
                                         const library::ConsultationContext& context, const ConsultationConfig& config,
@@ -197,13 +205,19 @@ Result<ConsultationResult> ConsultAugur(std::span<const TelemetrySample> collect
       return e.model == watched->model && e.ruled_out && e.verdict != Verdict::kNotTried;
     });
     const auto best = std::find_if(ranked.begin(), ranked.end(), in_question);
-    if (own != ranked.end() && best != ranked.end() &&
-        best->score_bits - own->score_bits >= scoring.outside_lead_bits) {
-      char text[200];
+    char text[200] = "";
+    if (own != ranked.end() && best == ranked.end() && own->operating_shift > scoring.max_operating_mismatch)
+      std::snprintf(text, sizeof text,
+                    "%s's operating point moved, and the aircraft is not where any other model of the library puts "
+                    "it: a change outside the library",
+                    own->model.c_str());
+    else if (own != ranked.end() && best != ranked.end() &&
+             best->score_bits - own->score_bits >= scoring.outside_lead_bits)
       std::snprintf(text, sizeof text,
                     "%s explains the data best (%.2f bits/row, %.2f ahead of every other model) but its operating "
                     "point moved: a change outside the library",
                     own->model.c_str(), own->score_bits, best->score_bits - own->score_bits);
+    if (*text) {
       result->unrecognised_because = text;
       result->complete = true;  // final: the data already say no model of the library explains them
       return result;
@@ -219,9 +233,16 @@ Result<ConsultationResult> ConsultAugur(std::span<const TelemetrySample> collect
                                    [](const ModelEvidence& e) { return e.verdict != Verdict::kNotTried; });
   const double lead =
       second != ranked.end() ? second->score_bits - ranked.front().score_bits : std::numeric_limits<double>::infinity();
+  // The only model still in question while the watched one is ruled out: every other
+  // model's condition would have put the aircraft elsewhere.
+  const bool alone =
+      runner_up == ranked.end() && watched && std::any_of(ranked.begin(), ranked.end(), [&](const ModelEvidence& e) {
+        return e.model == watched->model && e.ruled_out && e.operating_shift > scoring.max_operating_mismatch;
+      });
   const bool early =
       (margin >= scoring.decisive_margin_bits && ranked.front().score_bits <= scoring.early_accept_bits) ||
-      lead >= scoring.clear_lead_bits;  // accepted, and far ahead of every other explanation
+      lead >= scoring.clear_lead_bits ||  // accepted, and far ahead of every other explanation
+      alone;
   if (early || result->complete) {
     result->recognised = ranked.front().model;
     result->confidence = 1.0 - std::exp(-std::max(0.0, margin));  // the lead, bits per row, mapped to 0..1

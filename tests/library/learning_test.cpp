@@ -109,6 +109,12 @@ TEST(Learning, SensedCountsAreTheFlightsAsTypicalSensorsReportThem) {
   EXPECT_EQ(sensed->provenance().sensors(), "typical");
   EXPECT_EQ(exact->provenance().sensors(), "");
   EXPECT_TRUE(ValidateModel(*sensed).ok());
+  // Where B4 flies: its trim airspeed VZ (500.1 ft/s), lift that carries its weight
+  // (500,000 lbf) in level flight and the elevator reference DEZ (0.027886 rad), the
+  // pilot's pulses of -1, 0, +1 DDE averaging out.
+  EXPECT_NEAR(sensed->variables(3).normal_mean(), 500.1375, 1.0);
+  EXPECT_NEAR(sensed->variables(2).normal_mean(), 500000, 0.005 * 500000);
+  EXPECT_NEAR(sensed->variables(0).normal_mean(), 0.027886, 0.1 * 0.001);
   ASSERT_EQ(sensed->masks_size(), 3);
   for (int i = 0; i < 3; ++i) {
     const auto& with = sensed->masks(i);

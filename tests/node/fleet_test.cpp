@@ -660,15 +660,17 @@ TEST(Fleet, AnUnrecognisedAlarmKeepsTheTimeItBecameUnrecognised) {
     for (const auto& p : outcome.publish)
       if (p.topic() == Topic::kAlarm) alarms.push_back(Record(fleet, kId).alarm);
   }
-  ASSERT_EQ(unrecognised_decisions, 2);
+  // Collecting from 6006 + 180 s; B4, its operating point moved and alone in the
+  // library, is ruled out on its first 30 rows of 6 s: unrecognised at 6366 s, and
+  // again on each fresh collection, every 181 s.
+  ASSERT_GE(unrecognised_decisions, 2);
   ASSERT_GE(alarms.size(), 3u);  // CLEAR, RAISED, UNRECOGNISED (, ...)
   EXPECT_EQ(alarms[1].state, AlarmState::kRaised);
   EXPECT_EQ(alarms[2].state, AlarmState::kUnrecognised);
-  // Collecting from 6006 + 180 s; B4's 210 rows of 6 s by 7440 s, decided at 7446 s.
-  EXPECT_EQ(alarms[2].since_s, 7446);
+  EXPECT_EQ(alarms[2].since_s, 6366);
   const AlarmRecord& now = Record(fleet, kId).alarm;
   EXPECT_EQ(now.state, AlarmState::kUnrecognised);
-  EXPECT_EQ(now.since_s, 7446);  // the first decision, not the second (8707 s)
+  EXPECT_EQ(now.since_s, 6366);  // the first decision, not a later one (6547 s, ...)
   EXPECT_EQ(now.raised_s, alarms[1].raised_s);
   EXPECT_TRUE(now.recognised_model.empty());
 }

@@ -336,10 +336,10 @@ TEST(AircraftMonitorStateMachine, TheHandComputationsUseTheLibrarysIntervalsAndT
   EXPECT_EQ(IntervalOf(library, "B5"), 19.0);
   EXPECT_EQ(IntervalOf(library, "B13"), 16.0);
   EXPECT_EQ(IntervalOf(library, "B14"), 12.0);
-  // The slowest model (B5) sets both spans: 40 rows and 200 + 10 rows of 19 s.
-  EXPECT_EQ(SpanForRows(library, AugurScoringConfig{}.min_rows), 19.0 * 40);
+  // The slowest model (B5) sets both spans: 30 rows and 200 + 10 rows of 19 s.
+  EXPECT_EQ(SpanForRows(library, AugurScoringConfig{}.min_rows), 19.0 * 30);
   EXPECT_EQ(RequiredSpan_s(library, ConsultationConfig{}), 19.0 * 210);
-  EXPECT_EQ(SpanForRows(*OnlyB4(), AugurScoringConfig{}.min_rows), 6.0 * 40);
+  EXPECT_EQ(SpanForRows(*OnlyB4(), AugurScoringConfig{}.min_rows), 6.0 * 30);
   EXPECT_EQ(RequiredSpan_s(*OnlyB4(), ConsultationConfig{}), 6.0 * 210);
   // The wait after an alarm follows the mode.
   EXPECT_EQ(ThesisMode().stabilisation_s(), 600.0);
@@ -538,9 +538,9 @@ TEST(AircraftMonitorStateMachine, ZeroStabilisationCollectsFromTheSampleAfterThe
 // ---- Augur: collecting -> (provisional hypotheses) -> consulting -> recognised --------
 
 // B747 at 6000 s, watched from 4501 s: alarm at 6006 s, collecting at 6186 s, the first
-// consultation when the slowest model (B5, 19 s) has its 40 rows: 6186 + 760 = 6946 s,
+// consultation when the slowest model (B5, 19 s) has its 30 rows: 6186 + 570 = 6756 s,
 // then one every 60 s.
-constexpr double kB747Alarm_s = 6006, kB747Collecting_s = 6186, kB747FirstConsultation_s = 6946;
+constexpr double kB747Alarm_s = 6006, kB747Collecting_s = 6186, kB747FirstConsultation_s = 6756;
 
 const MonitorRun& AugurB747Run() {
   static const MonitorRun run = [] {
@@ -585,21 +585,23 @@ TEST(AircraftMonitorStateMachine, AFastFeedWhileCollectingKeepsOneSampleATwentie
   EXPECT_LE(samples, static_cast<std::size_t>(span_s / 0.3) + 2) << decided->detail;  // not 50 x 760
 }
 
-// With decisive_margin_bits and clear_lead_bits out of reach no consultation ends
-// early: a provisional ranking every minute from 6946 s until every model has its
+// With decisive_margin_bits, clear_lead_bits and max_operating_mismatch (which leaves
+// B747 alone in question) out of reach no consultation ends
+// early: a provisional ranking every minute from 6756 s until every model has its
 // 200 + 10 rows (B5's from 6194 s by 6194 + 209·19 = 10165 s): the consultation of
-// 10186 s decides.
+// 10176 s decides.
 TEST(AircraftMonitorStateMachine, AugurModePublishesProvisionalHypothesesEveryMinuteUntilTheDataAreComplete) {
   MonitorConfig config = AugurMode();
   config.scoring.decisive_margin_bits = 1000;
   config.scoring.clear_lead_bits = 1000;
+  config.scoring.max_operating_mismatch = 1000;
   auto monitor = Monitor(config);
   const MonitorRun run = Feed(monitor, Between(Accident("B747", 10300), kAugurStart_s));
   ASSERT_NE(run.Entered(MonitorState::kCollecting), nullptr);
   EXPECT_EQ(run.Entered(MonitorState::kCollecting)->time_s, kB747Collecting_s);
   const double decided_s = ConsultationAtOrAfter(RowsCompleteAt(*Library(), kB747Collecting_s, 210),
                                                  kB747FirstConsultation_s, config.scoring.consult_every_s);
-  EXPECT_EQ(decided_s, 10186);
+  EXPECT_EQ(decided_s, 10176);
   const auto hypotheses = run.Of(Kind::kHypotheses);
   ASSERT_EQ(hypotheses.size(), static_cast<std::size_t>((decided_s - kB747FirstConsultation_s) / 60 + 1));
   for (std::size_t i = 0; i < hypotheses.size(); ++i) {
@@ -666,19 +668,25 @@ TEST(AircraftMonitorStateMachine, AugurModeRecognisesB747AndWatchesOnWithTheAdop
   EXPECT_EQ(at[2]->state, MonitorState::kRecognised);
   EXPECT_EQ(at[2]->detail, "adopting B747");
   EXPECT_EQ(at[3]->kind, Kind::kStateChanged);
-  // The collected samples (from 6186 s) fill B747's warm-up of adopted_warmup_rows
-  // (60): its rows at 11 s from 6193 s, 60 of them by 6193 + 59·11 = 6842 s, before
-  // the decision: it forecasts at once.
+  // The first consultation decides: B4's operating point moved and B747 is the only
+  // model whose condition puts the aircraft where it flies. B747's warm-up of
+  // adopted_warmup_rows (60) starts with the collected samples (from 6186 s): its rows
+  // at 11 s from 6193 s, 60 of them by 6193 + 59·11 = 6842 s, after the decision: it
+  // warms up on until then, and forecasts from there.
+  EXPECT_EQ(decided_s, kB747FirstConsultation_s);
   const double warm_s = FirstGridInstant(kB747Collecting_s, 11) + (MonitorConfig{}.adopted_warmup_rows - 1) * 11;
   EXPECT_EQ(warm_s, 6842);
-  ASSERT_GT(decided_s, warm_s);
-  EXPECT_EQ(at[3]->state, MonitorState::kNominal);
-  EXPECT_EQ(at[3]->detail, "watching with B747");
+  EXPECT_EQ(at[3]->state, MonitorState::kWarmingUp);
+  ASSERT_NE(run.Entered(MonitorState::kNominal, decided_s), nullptr);
+  EXPECT_EQ(run.Entered(MonitorState::kNominal, decided_s)->time_s, warm_s);
+  EXPECT_EQ(run.Entered(MonitorState::kNominal, decided_s)->detail,
+            "the normal flight is learned; forecasting with B747");
   // B747 watches its own accident without alarm up to 9000 s.
   EXPECT_EQ(run.Of(Kind::kAlarm).size(), 1u);
   EXPECT_EQ(run.states,
             (std::vector<MonitorState>{MonitorState::kNominal, MonitorState::kStabilising, MonitorState::kCollecting,
-                                       MonitorState::kConsulting, MonitorState::kRecognised, MonitorState::kNominal}));
+                                       MonitorState::kConsulting, MonitorState::kRecognised, MonitorState::kWarmingUp,
+                                       MonitorState::kNominal}));
 }
 
 // ---- Augur: the watch goes on after its alarm ---------------------------------------
@@ -784,12 +792,11 @@ TEST(AircraftMonitorStateMachine, ThesisModeConsultsOnceWhenRequiredSpanIsCollec
 TEST(AircraftMonitorStateMachine, AugurModeWithOnlyB4IsUnrecognisedOnB747AndConsultsAgainOnFreshData) {
   auto monitor = Monitor(AugurMode(), OnlyB4());
   const MonitorRun run = Feed(monitor, Between(Accident("B747", 9000), kAugurStart_s));
-  // Collecting at 6186 s; B4 is scored from 40 rows of 6 s: every minute from 6426 s on.
-  // Its 210 rows from 6186 s are there by 6186 + 209·6 = 7440 s: the consultation of
-  // 7446 s is complete and decides.
-  const double first_s = kB747Collecting_s + 40 * 6;
-  const double decided_s = ConsultationAtOrAfter(RowsCompleteAt(*OnlyB4(), kB747Collecting_s, 210), first_s, 60);
-  EXPECT_EQ(decided_s, 7446);
+  // Collecting at 6186 s; B4 is scored from 30 rows of 6 s, at 6186 + 180 = 6366 s. The
+  // B747 flies 170 central widths of airspeed slower than B4's trim: B4 is ruled out,
+  // and no other model is in question, so that first consultation is final.
+  const double decided_s = kB747Collecting_s + 30 * 6;
+  EXPECT_EQ(decided_s, 6366);
   const MonitorEvent* unrecognised = run.Entered(MonitorState::kUnrecognised);
   ASSERT_NE(unrecognised, nullptr);
   EXPECT_EQ(unrecognised->time_s, decided_s);
@@ -798,35 +805,27 @@ TEST(AircraftMonitorStateMachine, AugurModeWithOnlyB4IsUnrecognisedOnB747AndCons
   EXPECT_EQ(at[0]->state, MonitorState::kConsulting);
   EXPECT_EQ(at[1]->kind, Kind::kHypotheses);
   EXPECT_FALSE(at[1]->hypotheses->recognised.has_value());
-  EXPECT_TRUE(at[1]->hypotheses->complete);
+  EXPECT_TRUE(at[1]->hypotheses->complete);         // final on 30 rows, not 210
   ASSERT_EQ(at[1]->hypotheses->ranked.size(), 5u);  // B4 and the four disabled models
   EXPECT_EQ(at[1]->hypotheses->ranked.front().model, "B4");
-  EXPECT_EQ(at[1]->hypotheses->ranked.front().verdict, Verdict::kRejected);
-  EXPECT_EQ(at[1]->hypotheses->ranked.front().rows, 210);
-  EXPECT_EQ(at[1]->detail, "no model accepted");
+  EXPECT_TRUE(at[1]->hypotheses->ranked.front().ruled_out);
+  EXPECT_EQ(at[1]->hypotheses->ranked.front().rows, 31);  // its rows at 6 s from 6186 to 6366 s
+  EXPECT_NE(at[1]->detail.find("B4's operating point moved, and the aircraft is not where any other model"),
+            std::string::npos)
+      << at[1]->detail;
   EXPECT_EQ(at[2]->state, MonitorState::kUnrecognised);
-  // Before: provisional rankings every minute from 6426 s, the state collecting.
-  for (const auto* e : run.Of(Kind::kHypotheses)) {
-    if (e->time_s >= decided_s) break;
-    EXPECT_EQ(e->state, MonitorState::kCollecting);
-    EXPECT_EQ(ConsultationAtOrAfter(e->time_s, first_s, 60), e->time_s);
-  }
-  EXPECT_EQ(run.Of(Kind::kHypotheses).front()->time_s, first_s);
-  // Fresh data from 7447 s: provisional at 7447 + 240 = 7687 s, then every minute; the
-  // state stays unrecognised. Complete again with B4's rows from 7452 s by 8706 s: 8707 s.
+  EXPECT_EQ(run.Of(Kind::kHypotheses).front()->time_s, decided_s);
+  // Fresh data from 6367 s: decided again at 6367 + 180 = 6547 s, then every 181 s;
+  // the state stays unrecognised.
   const MonitorEvent* again = run.First(Kind::kHypotheses, decided_s);
   ASSERT_NE(again, nullptr);
-  EXPECT_EQ(again->time_s, decided_s + 1 + 40 * 6);
-  EXPECT_EQ(again->state, MonitorState::kUnrecognised);
-  EXPECT_EQ(again->hypotheses->ranked.front().rows, 40);
-  const double second_s = ConsultationAtOrAfter(RowsCompleteAt(*OnlyB4(), decided_s + 1, 210), again->time_s, 60);
-  EXPECT_EQ(second_s, 8707);
-  const MonitorEvent* second = run.Entered(MonitorState::kConsulting, decided_s);
-  ASSERT_NE(second, nullptr);
-  EXPECT_EQ(second->time_s, second_s);
-  EXPECT_EQ(KindsOf(run.At(second_s)),
+  EXPECT_EQ(again->time_s, decided_s + 1 + 30 * 6);
+  EXPECT_EQ(again->state, MonitorState::kConsulting);
+  EXPECT_TRUE(again->hypotheses->complete);
+  EXPECT_EQ(again->hypotheses->ranked.front().rows, 30);
+  EXPECT_EQ(KindsOf(run.At(again->time_s)),
             (std::vector<Kind>{Kind::kStateChanged, Kind::kHypotheses, Kind::kStateChanged}));
-  EXPECT_EQ(run.At(second_s)[2]->state, MonitorState::kUnrecognised);
+  EXPECT_EQ(run.At(again->time_s)[2]->state, MonitorState::kUnrecognised);
   EXPECT_EQ(monitor.state(), MonitorState::kUnrecognised);
   EXPECT_EQ(monitor.current_model(), "B4");
   EXPECT_EQ(run.Of(Kind::kAlarm).size(), 1u);
@@ -854,20 +853,21 @@ TEST(AircraftMonitorStateMachine, ThesisModeWithOnlyB4IsUnrecognisedOnB747AndCon
   EXPECT_EQ(monitor.state(), MonitorState::kUnrecognised);
 }
 
-// A jammed flap moves B4's trim and leaves its dynamics: B4, ruled out for its moved
-// operating point, explains the data better than every accident of the library, so
-// the first consultation, on 40 rows of B5's 19 s, already calls it unrecognised.
+// A jammed flap moves B4's trim and leaves its dynamics: B4 is ruled out for its moved
+// operating point, and every accident of the library would have put the aircraft
+// elsewhere, so the first consultation, on 30 rows of B5's 19 s, already calls it
+// unrecognised.
 TEST(AircraftMonitorStateMachine, AugurModeCallsFlapJamOutsideTheLibraryOnItsFirstConsultation) {
   auto monitor = Monitor(AugurMode());
   const MonitorRun run = Feed(monitor, Between(Accident("FLAPJAM", 12000), kAugurStart_s));
   const MonitorEvent* alarm = run.First(Kind::kAlarm);
   ASSERT_NE(alarm, nullptr);
   EXPECT_GT(alarm->time_s, 6000);
-  // Collecting from the alarm + 180 s; the first consultation once B5 has 40 rows of 19 s.
+  // Collecting from the alarm + 180 s; the first consultation once B5 has 30 rows of 19 s.
   const double collecting_s = alarm->time_s + 180;
   ASSERT_NE(run.Entered(MonitorState::kCollecting), nullptr);
   EXPECT_EQ(run.Entered(MonitorState::kCollecting)->time_s, collecting_s);
-  const double decided_s = collecting_s + 40 * 19;
+  const double decided_s = collecting_s + 30 * 19;
   const MonitorEvent* unrecognised = run.Entered(MonitorState::kUnrecognised);
   ASSERT_NE(unrecognised, nullptr) << "recognised " << monitor.current_model();
   EXPECT_EQ(unrecognised->time_s, decided_s);
@@ -876,37 +876,41 @@ TEST(AircraftMonitorStateMachine, AugurModeCallsFlapJamOutsideTheLibraryOnItsFir
   EXPECT_EQ(decision->time_s, decided_s);
   const ConsultationResult& h = *decision->hypotheses;
   EXPECT_FALSE(h.recognised.has_value());
-  EXPECT_TRUE(h.complete);  // final, on 40 rows of B5 and not its 210
-  EXPECT_NE(decision->detail.find("unrecognised: B4 explains the data best"), std::string::npos) << decision->detail;
-  EXPECT_NE(decision->detail.find("its operating point moved: a change outside the library"), std::string::npos);
-  const auto b4 =
-      std::find_if(h.ranked.begin(), h.ranked.end(), [](const ModelEvidence& e) { return e.model == "B4"; });
-  ASSERT_NE(b4, h.ranked.end());
-  EXPECT_TRUE(b4->ruled_out);
+  EXPECT_TRUE(h.complete);  // final, on 30 rows of B5 and not its 210
+  EXPECT_NE(decision->detail.find("unrecognised: B4's operating point moved, and the aircraft is not where any "
+                                  "other model of the library puts it: a change outside the library"),
+            std::string::npos)
+      << decision->detail;
   for (const auto& e : h.ranked) {
-    if (e.model == "B4") continue;
-    EXPECT_GE(e.score_bits - b4->score_bits, AugurScoringConfig{}.outside_lead_bits) << e.model;
+    EXPECT_TRUE(e.ruled_out) << e.model;
+    if (e.model != "B4") {
+      EXPECT_TRUE(std::any_of(e.reasons.begin(), e.reasons.end(), [](const std::string& r) {
+        return r.starts_with("the aircraft is not where this condition puts it");
+      })) << e.model;
+    }
   }
   // The next consultation, on fresh data from the sample after the decision, says the same.
   const MonitorEvent* again = run.First(Kind::kHypotheses, decided_s);
   ASSERT_NE(again, nullptr);
-  EXPECT_EQ(again->time_s, decided_s + 1 + 760);
+  EXPECT_EQ(again->time_s, decided_s + 1 + 570);
   EXPECT_FALSE(again->hypotheses->recognised.has_value());
   EXPECT_TRUE(again->hypotheses->complete);
   EXPECT_EQ(monitor.state(), MonitorState::kUnrecognised);
   EXPECT_EQ(monitor.current_model(), "B4");
 }
 
-// With outside_lead_bits out of reach the flap jam waits for every model's 210 rows.
-TEST(AircraftMonitorStateMachine, WithoutTheOutsideLeadFlapJamIsUnrecognisedOnCompleteData) {
+// With outside_lead_bits and max_operating_mismatch out of reach the flap jam waits for
+// every model's 210 rows.
+TEST(AircraftMonitorStateMachine, WithoutTheOutsideRulesFlapJamIsUnrecognisedOnCompleteData) {
   MonitorConfig config = AugurMode();
   config.scoring.outside_lead_bits = 1000;
+  config.scoring.max_operating_mismatch = 1000;
   auto monitor = Monitor(config);
   const MonitorRun run = Feed(monitor, Between(Accident("FLAPJAM", 12000), kAugurStart_s));
   const MonitorEvent* alarm = run.First(Kind::kAlarm);
   ASSERT_NE(alarm, nullptr);
   const double collecting_s = alarm->time_s + 180;
-  const double first_s = collecting_s + 760;
+  const double first_s = collecting_s + 570;
   const double decided_s = ConsultationAtOrAfter(RowsCompleteAt(*Library(), collecting_s, 210), first_s, 60);
   const MonitorEvent* unrecognised = run.Entered(MonitorState::kUnrecognised);
   ASSERT_NE(unrecognised, nullptr) << "recognised " << monitor.current_model();
@@ -1009,19 +1013,21 @@ TEST(AircraftMonitorStateMachine, AfterAGapInNominalTheFirstRowsAreNotJudged) {
 }
 
 TEST(AircraftMonitorStateMachine, AGapWhileCollectingRestartsTheAugurRows) {
-  // Only B4, collecting from 6186 s, consultations every minute from 6426 s (as above);
-  // the feed dead from 7000 to 7100 s. The gap breaks the rows: the collection starts
-  // again at 7100 s, so the next consultation waits for B4's 40 rows after it (7104 ..
-  // 7338 s), at 7100 + 40·6 = 7340 s, then every minute; 210 rows by 7104 + 209·6 =
-  // 8358 s, decided at 8360 s (without the gap: 7446 s).
-  auto monitor = Monitor(AugurMode(), OnlyB4());
+  // Only B4, collecting from 6186 s, consultations every minute from 6366 s (B4's
+  // operating point may move as far as it likes: no early decision); the feed dead from
+  // 7000 to 7100 s. The gap breaks the rows: the collection starts again at 7100 s, so
+  // the next consultation waits for B4's 30 rows after it, at 7100 + 30·6 = 7280 s,
+  // then every minute; 210 rows by 7104 + 209·6 = 8358 s, decided at 8360 s.
+  MonitorConfig config = AugurMode();
+  config.scoring.max_operating_mismatch = 1000;
+  auto monitor = Monitor(config, OnlyB4());
   const MonitorRun run = Feed(monitor, WithGap(Between(Accident("B747", 9000), kAugurStart_s), 7000, 7100));
-  const double decided_s = ConsultationAtOrAfter(RowsCompleteAt(*OnlyB4(), 7100, 210), 7340, 60);
+  const double decided_s = ConsultationAtOrAfter(RowsCompleteAt(*OnlyB4(), 7100, 210), 7280, 60);
   EXPECT_EQ(decided_s, 8360);
   const MonitorEvent* after_gap = run.First(Kind::kHypotheses, 6999);
   ASSERT_NE(after_gap, nullptr);
-  EXPECT_EQ(after_gap->time_s, 7340);
-  EXPECT_EQ(after_gap->hypotheses->ranked.front().rows, 40);
+  EXPECT_EQ(after_gap->time_s, 7280);
+  EXPECT_EQ(after_gap->hypotheses->ranked.front().rows, 30);
   const MonitorEvent* consulting = run.Entered(MonitorState::kConsulting);
   ASSERT_NE(consulting, nullptr);
   EXPECT_EQ(consulting->time_s, decided_s);

@@ -57,7 +57,7 @@ OperatingPoint B4Cruise() {
   s.settings.driving_function = 4;
   s.settings.communication_interval_s = 1;
   s.settings.duration_s = 1200;
-  OperatingPoint point{"B4", {}};
+  OperatingPoint point{"B4", {}, {}};
   const auto samples = testing::Fly(s);
   for (const auto& sample : samples)
     for (const auto& channel : TelemetryChannels()) point.mean.*channel.member += sample.*channel.member;
@@ -86,16 +86,45 @@ TEST(AugurConsultation, NamesB747OnItsDataAndRulesOutB4WhoseTrimMoved) {
   EXPECT_FALSE(Find(*blind, "B4").ruled_out);
 }
 
+// With B4's normal flight as the point the others are measured from, every accident
+// model but B747 would have put the aircraft elsewhere: the B747 flies some 170 central
+// widths of airspeed slower than B4's trim, B5 and B13 speed it up, B14 slows it by 7.
+TEST(AugurConsultation, ModelsWhoseConditionPutsTheAircraftElsewhereAreRuledOut) {
+  OperatingPoint b4 = B4Cruise();
+  b4.learned_means = LearnedMeans(*LearnedLibrary().Find("B4"));
+  ASSERT_FALSE(b4.learned_means.empty());
+  const auto samples = PostAccidentSamples("B747", 556);
+  auto result = ConsultAugur(samples, LearnedLibrary(), {}, ConsultationConfig{}, AugurScoringConfig{}, b4);
+  ASSERT_TRUE(result.ok()) << result.status().message();
+  EXPECT_EQ(result->recognised, "B747");
+  EXPECT_FALSE(Find(*result, "B747").ruled_out);
+  for (const char* other : {"B5", "B13", "B14"}) {
+    const auto& e = Find(*result, other);
+    EXPECT_TRUE(e.ruled_out) << other;
+    EXPECT_TRUE(std::any_of(e.reasons.begin(), e.reasons.end(), [](const std::string& r) {
+      return r.starts_with("the aircraft is not where this condition puts it: v -");  // slower than each
+    })) << other;
+  }
+  // The only model left in question, B4 ruled out: adopted on the first rows (600 s:
+  // 31 of B5's), long before every model has its 210.
+  auto first = samples;
+  first.resize(600);
+  auto early = ConsultAugur(first, LearnedLibrary(), {}, ConsultationConfig{}, AugurScoringConfig{}, b4);
+  ASSERT_TRUE(early.ok()) << early.status().message();
+  EXPECT_FALSE(early->complete);
+  EXPECT_EQ(early->recognised, "B747");
+}
+
 TEST(AugurConsultation, UntilEveryModelHasItsFirstRowsTheRankingIsProvisional) {
   auto samples = PostAccidentSamples("B747", 555);
-  samples.resize(600);  // 1000..1599 s: B5's grid instants 19·53 = 1007 .. 19·84 = 1596 s, 32 rows < 40
+  samples.resize(500);  // 1000..1499 s: B5's grid instants 19·53 = 1007 .. 19·78 = 1482 s, 26 rows < 30
   auto result = ConsultAugur(samples, LearnedLibrary(), {}, ConsultationConfig{}, AugurScoringConfig{});
   ASSERT_TRUE(result.ok());
   EXPECT_FALSE(result->recognised.has_value());
   EXPECT_FALSE(result->complete);
   const auto& b5 = Find(*result, "B5");
   EXPECT_EQ(b5.verdict, Verdict::kNotTried);
-  EXPECT_EQ(b5.reasons.front(), "only 32 consecutive rows at 19 s; it needs 40");
+  EXPECT_EQ(b5.reasons.front(), "only 26 consecutive rows at 19 s; it needs 30");
   EXPECT_EQ(result->ranked.back().model, "B5");  // not tried: ranked last
 }
 

@@ -49,7 +49,7 @@ TEST(MonitorKnobs, EachKnobHasItsOwnNameAndMemberAndHelp) {
     EXPECT_FALSE(knob.group.empty());
     EXPECT_FALSE(knob.help.empty());
   }
-  EXPECT_EQ(names.size(), 23u);
+  EXPECT_EQ(names.size(), 25u);
 }
 
 TEST(MonitorKnobs, TuningAKnobChangesItsMemberAndNoOther) {

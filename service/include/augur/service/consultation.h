@@ -59,7 +59,13 @@ struct ConsultationConfig {
 // own operating point before the alarm: if an output's mean moved by more than
 // `max_operating_shift` central-level widths, the alarm stands and that model is
 // rejected, however well it explains the deviations (a jammed flap leaves B4's
-// dynamics, not its trim).
+// dynamics, not its trim). Every other model is checked against where its condition
+// puts the aircraft: the operating point before the alarm moved by the difference of
+// the two models' normal flights (learned from the same trim references); an output
+// whose mean since the alarm is more than `max_operating_mismatch` of that model's
+// central-level widths from it rules the model out (each accident moves the trim its
+// own way: B5 speeds the aircraft up by some 30 central widths of airspeed, B14 slows
+// it by 7, an iced wing by 18).
 //
 // Consultations are sequential: each model is scored on its first rows at its own
 // interval (at least `min_rows`, at most past + future rows); the best model is
@@ -70,24 +76,33 @@ struct ConsultationConfig {
 // every model has all its rows (complete) and the best is accepted; with none
 // accepted on complete data the condition is unrecognised. The early bar is the
 // stricter one because short data let an accident outside the library look like a
-// near neighbour in it. The condition is also unrecognised early when the watched
-// model, ruled out for its moved operating point, explains the data better than every
-// model still in question by `outside_lead_bits`: the aircraft still flies with its normal
-// dynamics at a new trim, which no accident of the library does (each changes the
-// dynamics as well), so the change is outside the library.
+// near neighbour in it. An accepted model is also recognised early when it is the only
+// one still in question and the watched model's operating point moved by more than
+// `max_operating_mismatch`: no other condition of the library puts the aircraft where
+// it flies. The condition is unrecognised early when the watched model, ruled out for
+// its moved operating point, explains the data better than every model still in
+// question by `outside_lead_bits` (the aircraft still flies with its normal dynamics at
+// a new trim, which no accident of the library does: each changes the dynamics as
+// well), or when no model is in question and the watched one moved by more than
+// `max_operating_mismatch`: the change is outside the library. The watched model's
+// levels are weighed with `watched_level_weight`, more than the others': putting it
+// back calls the alarm false, and a subtle accident (an aft centre of gravity) changes
+// how often the levels occur more than how well they are forecast.
 struct AugurScoringConfig {
-  double floor = 0.01;                // share of probability spread evenly over all levels
-  double level_weight = 20.0;         // B5 and B13 forecast each other's data; their levels differ
-  double accept_bits = 1.5;           // a model's score at most this is accepted
-  double early_accept_bits = 0.5;     // the best model's score that can end a consultation early
-  double decisive_margin_bits = 1.5;  // lead over the runner-up that ends a consultation early
-  double outside_lead_bits = 1.0;     // the ruled-out watched model's lead that says "unrecognised" early
-  double clear_lead_bits = 4.0;       // an accepted model's lead over every other that adopts it early
-  int min_rows = 40;                  // rows a model needs before it is scored
-  double max_operating_shift = 1.0;   // central-level widths the watched model's trim may move
-  double stabilisation_s = 180.0;     // after the alarm, before collecting
-  double consult_every_s = 60.0;      // between the sequential consultations
-  bool scale_excitation = true;       // scale the outputs to the training excitation
+  double floor = 0.01;                  // share of probability spread evenly over all levels
+  double level_weight = 5.0;            // how far the levels may stray with the pilot's amplitude and noise
+  double watched_level_weight = 20.0;   // the same for the watched model: putting it back calls the alarm false
+  double accept_bits = 2.0;             // a model's score at most this is accepted
+  double early_accept_bits = 0.5;       // the best model's score that can end a consultation early
+  double decisive_margin_bits = 1.5;    // lead over the runner-up that ends a consultation early
+  double outside_lead_bits = 1.0;       // the ruled-out watched model's lead that says "unrecognised" early
+  double clear_lead_bits = 4.0;         // an accepted model's lead over every other that adopts it early
+  int min_rows = 30;                    // rows a model needs before it is scored
+  double max_operating_shift = 1.0;     // central-level widths the watched model's trim may move
+  double max_operating_mismatch = 3.0;  // central-level widths between another model's trim and the data's
+  double stabilisation_s = 180.0;       // after the alarm, before collecting
+  double consult_every_s = 60.0;        // between the sequential consultations
+  bool scale_excitation = true;         // scale the outputs to the training excitation
 
   // Its knobs in their ranges (monitor_settings.h), with the errors MonitorConfig::Validate gives.
   Status Validate() const;
@@ -95,11 +110,18 @@ struct AugurScoringConfig {
 
 // The model watching when the alarm came and the mean of every channel over the rows
 // it read since it started watching (its warm-up included, the alarm's few rows after
-// the accident too, negligible against hours): its operating point.
+// the accident too, negligible against hours): its operating point. With the means of
+// its normal flight (LearnedMeans), where the library has them: the point every other
+// model's normal flight is measured from.
 struct OperatingPoint {
   std::string model;
   TelemetrySample mean;
+  std::vector<std::pair<double TelemetrySample::*, double>> learned_means;
 };
+
+// The normal flight's mean of each channel `model` recodes, where the library has it
+// (library.proto: Variable.normal_mean).
+std::vector<std::pair<double TelemetrySample::*, double>> LearnedMeans(const library::LoadedModel& model);
 
 // The wire's enum, with its names (augur/wire_names.h).
 using Verdict = wire_names::Verdict;
@@ -130,6 +152,8 @@ struct ModelEvidence {
   int rows = 0;                  // rows of the data model
   bool ruled_out = false;        // out of the question whatever its score: its operating
                                  // point moved, or it did not load
+  double operating_shift = 0;    // the watched model: its outputs' largest move since the
+                                 // alarm, central-level widths
 };
 
 struct ConsultationResult {

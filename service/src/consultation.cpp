@@ -200,19 +200,21 @@ Result<ConsultationResult> ConsultAugur(std::span<const TelemetrySample> collect
   }
   if (!all_tried || ranked.empty()) return result;
   const auto in_question = [](const ModelEvidence& e) { return e.verdict != Verdict::kNotTried && !e.ruled_out; };
-  if (watched && !result->complete) {
-    const auto own = std::find_if(ranked.begin(), ranked.end(), [&](const ModelEvidence& e) {
-      return e.model == watched->model && e.ruled_out && e.verdict != Verdict::kNotTried;
-    });
-    const auto best = std::find_if(ranked.begin(), ranked.end(), in_question);
+  // The watched model, ruled out for its moved operating point (the alarm stands), and
+  // whether it moved beyond doubt: further than any other model may be from the data.
+  const auto own = std::find_if(ranked.begin(), ranked.end(), [&](const ModelEvidence& e) {
+    return watched && e.model == watched->model && e.ruled_out && e.verdict != Verdict::kNotTried;
+  });
+  const bool moved_far = own != ranked.end() && own->operating_shift > scoring.max_operating_mismatch;
+  const auto best = std::find_if(ranked.begin(), ranked.end(), in_question);
+  if (own != ranked.end() && !result->complete) {
     char text[200] = "";
-    if (own != ranked.end() && best == ranked.end() && own->operating_shift > scoring.max_operating_mismatch)
+    if (best == ranked.end() && moved_far)
       std::snprintf(text, sizeof text,
                     "%s's operating point moved, and the aircraft is not where any other model of the library puts "
                     "it: a change outside the library",
                     own->model.c_str());
-    else if (own != ranked.end() && best != ranked.end() &&
-             best->score_bits - own->score_bits >= scoring.outside_lead_bits)
+    else if (best != ranked.end() && best->score_bits - own->score_bits >= scoring.outside_lead_bits)
       std::snprintf(text, sizeof text,
                     "%s explains the data best (%.2f bits/row, %.2f ahead of every other model) but its operating "
                     "point moved: a change outside the library",
@@ -233,16 +235,10 @@ Result<ConsultationResult> ConsultAugur(std::span<const TelemetrySample> collect
                                    [](const ModelEvidence& e) { return e.verdict != Verdict::kNotTried; });
   const double lead =
       second != ranked.end() ? second->score_bits - ranked.front().score_bits : std::numeric_limits<double>::infinity();
-  // The only model still in question while the watched one is ruled out: every other
-  // model's condition would have put the aircraft elsewhere.
-  const bool alone =
-      runner_up == ranked.end() && watched && std::any_of(ranked.begin(), ranked.end(), [&](const ModelEvidence& e) {
-        return e.model == watched->model && e.ruled_out && e.operating_shift > scoring.max_operating_mismatch;
-      });
   const bool early =
       (margin >= scoring.decisive_margin_bits && ranked.front().score_bits <= scoring.early_accept_bits) ||
-      lead >= scoring.clear_lead_bits ||  // accepted, and far ahead of every other explanation
-      alone;
+      lead >= scoring.clear_lead_bits ||         // accepted, and far ahead of every other explanation
+      (runner_up == ranked.end() && moved_far);  // the only condition that puts the aircraft where it flies
   if (early || result->complete) {
     result->recognised = ranked.front().model;
     result->confidence = 1.0 - std::exp(-std::max(0.0, margin));  // the lead, bits per row, mapped to 0..1

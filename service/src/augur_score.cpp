@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "augur/service/model_reader.h"
 #include "augur/service/transition_model.h"
 #include "data_model.h"
 
@@ -67,21 +68,14 @@ double LevelDivergence(const library::LoadedModel& model, const reasoning::Quali
 }
 
 // The outputs whose mean moved from the watched model's operating point by more than
-// `max_shift` central-level widths (the middle level's two landmarks; an output with
-// a single landmark has no middle level and is not checked), as reasons.
+// `max_shift` central-level widths (an output without a central level is not checked),
+// as reasons; `largest` receives the largest move.
 std::vector<std::string> OperatingShifts(const library::LoadedModel& model, const TelemetrySample& before,
                                          const std::vector<double>& after, double factor, double max_shift,
                                          double& largest) {
   std::vector<std::string> moved;
-  for (int c = 0; c < model.stored.variables_size(); ++c) {
-    const auto& v = model.stored.variables(c);
-    const auto channel = FindChannel(v.telemetry_field());
-    if (v.role() != library::v1::ROLE_OUTPUT || v.preprocessing() != library::v1::PREPROCESSING_DEVIATION ||
-        v.inner_landmarks_size() < 2 || !channel)
-      continue;
-    const int middle = v.inner_landmarks_size() / 2;  // n - 1 landmarks; level n/2 + 1 is between these
-    const double width = v.inner_landmarks(middle) - v.inner_landmarks(middle - 1);
-    const double shift = factor * (after[static_cast<std::size_t>(c)] - before.**channel) / width;
+  ForEachDeviationOutput(model, [&](int c, const library::v1::Variable& v, Channel channel, double width) {
+    const double shift = factor * (after[static_cast<std::size_t>(c)] - before.*channel) / width;
     largest = std::max(largest, std::abs(shift));
     if (std::abs(shift) > max_shift) {
       char text[160];
@@ -89,7 +83,7 @@ std::vector<std::string> OperatingShifts(const library::LoadedModel& model, cons
                     v.name().c_str(), shift);
       moved.emplace_back(text);
     }
-  }
+  });
   return moved;
 }
 
@@ -99,18 +93,11 @@ std::vector<std::string> OperatingShifts(const library::LoadedModel& model, cons
 std::vector<std::string> MisplacedOutputs(const library::LoadedModel& model, const OperatingPoint& watched,
                                           const std::vector<double>& after, double max_mismatch) {
   std::vector<std::string> misplaced;
-  for (int c = 0; c < model.stored.variables_size(); ++c) {
-    const auto& v = model.stored.variables(c);
-    const auto channel = FindChannel(v.telemetry_field());
-    if (v.role() != library::v1::ROLE_OUTPUT || v.preprocessing() != library::v1::PREPROCESSING_DEVIATION ||
-        v.inner_landmarks_size() < 2 || !v.has_normal_mean() || !channel)
-      continue;
+  ForEachDeviationOutput(model, [&](int c, const library::v1::Variable& v, Channel channel, double width) {
     const auto learned = std::find_if(watched.learned_means.begin(), watched.learned_means.end(),
-                                      [&](const auto& m) { return m.first == *channel; });
-    if (learned == watched.learned_means.end()) continue;
-    const int middle = v.inner_landmarks_size() / 2;
-    const double width = v.inner_landmarks(middle) - v.inner_landmarks(middle - 1);
-    const double expected = watched.mean.**channel + (v.normal_mean() - learned->second);
+                                      [&](const auto& m) { return m.first == channel; });
+    if (!v.has_normal_mean() || learned == watched.learned_means.end()) return;
+    const double expected = watched.mean.*channel + (v.normal_mean() - learned->second);
     const double mismatch = (after[static_cast<std::size_t>(c)] - expected) / width;
     if (std::abs(mismatch) > max_mismatch) {
       char text[200];
@@ -119,7 +106,7 @@ std::vector<std::string> MisplacedOutputs(const library::LoadedModel& model, con
                     v.name().c_str(), mismatch);
       misplaced.emplace_back(text);
     }
-  }
+  });
   return misplaced;
 }
 

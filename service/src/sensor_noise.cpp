@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "augur/service/model_reader.h"
+
 namespace augur::service {
 
 double RobustNoiseSigma(std::span<const double> values) {
@@ -21,28 +23,10 @@ double NoiseLevels::of(Channel channel) const {
   return 0;
 }
 
-namespace {
-
-// The output a model recodes as a deviation, with its central level's width.
-template <class Visit>
-void ForEachDeviationOutput(const library::LoadedModel& model, Visit visit) {
-  for (const auto& v : model.stored.variables()) {
-    if (v.role() != library::v1::ROLE_OUTPUT || v.preprocessing() != library::v1::PREPROCESSING_DEVIATION ||
-        v.inner_landmarks_size() < 2)
-      continue;
-    const auto channel = FindChannel(v.telemetry_field());
-    if (!channel) continue;
-    const int middle = v.inner_landmarks_size() / 2;
-    visit(*channel, v.inner_landmarks(middle) - v.inner_landmarks(middle - 1));
-  }
-}
-
-}  // namespace
-
 std::vector<Channel> NoiseChannels(std::span<const library::LoadedModel> models) {
   std::vector<Channel> channels;
   for (const auto& model : models)
-    ForEachDeviationOutput(model, [&](Channel channel, double) {
+    ForEachDeviationOutput(model, [&](int, const auto&, Channel channel, double) {
       if (std::find(channels.begin(), channels.end(), channel) == channels.end()) channels.push_back(channel);
     });
   return channels;
@@ -77,8 +61,9 @@ bool NoiseMeter::Observe(const TelemetrySample& sample) {
 
 bool ReadsAsNoisy(const library::LoadedModel& model, const NoiseLevels& noise) {
   bool noisy = false;
-  ForEachDeviationOutput(
-      model, [&](Channel channel, double width) { noisy = noisy || noise.of(channel) > kNoisyShare * width; });
+  ForEachDeviationOutput(model, [&](int, const auto&, Channel channel, double width) {
+    noisy = noisy || noise.of(channel) > kNoisyShare * width;
+  });
   return noisy;
 }
 

@@ -58,4 +58,20 @@ class ModelReader {
   std::vector<bool> deviation_;
 };
 
+// Each output `model` recodes as a deviation from a Telemetry channel with a central
+// level (n - 1 >= 2 inner landmarks; level n/2 + 1 lies between the middle two):
+// visit(column, variable, channel, the central level's width), in column order.
+template <class Visit>
+void ForEachDeviationOutput(const library::LoadedModel& model, Visit visit) {
+  for (int c = 0; c < model.stored.variables_size(); ++c) {
+    const auto& v = model.stored.variables(c);
+    const auto channel = FindChannel(v.telemetry_field());
+    if (v.role() != library::v1::ROLE_OUTPUT || v.preprocessing() != library::v1::PREPROCESSING_DEVIATION ||
+        v.inner_landmarks_size() < 2 || !channel)
+      continue;
+    const int middle = v.inner_landmarks_size() / 2;
+    visit(c, v, *channel, v.inner_landmarks(middle) - v.inner_landmarks(middle - 1));
+  }
+}
+
 }  // namespace augur::service
